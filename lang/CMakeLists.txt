@@ -1,0 +1,11 @@
+# The plain scene description (std + GLM only): what every later stage reads.
+file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
+add_library(thrifty_scene STATIC ${scene_sources})
+target_include_directories(thrifty_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(thrifty_scene PUBLIC glm::glm)
+
+# The scene language: text -> scene description. PEGTL and assimp stay private here.
+file(GLOB lang_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(thrifty_lang STATIC ${lang_sources})
+target_include_directories(thrifty_lang PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(thrifty_lang PUBLIC thrifty_scene PRIVATE pegtl assimp::assimp)

@@ -1,0 +1,1 @@
+// Placeholder until the language lands; replaced by the parser.

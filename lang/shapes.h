@@ -1,0 +1,54 @@
+#pragma once
+/// Tessellation of the language's shapes into triangles, in object space, facing outward (front normal =
+/// normalize(cross(b - a, c - a))). Pure functions on plain data; errors are returned as text for the parser to
+/// place at the right location.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace thrifty::lang {
+
+/// Triangles in object space.
+struct TriangleSet {
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> indices;  ///< three per triangle
+};
+
+/// A shape result: triangles, or an error message ("polygon is not planar: vertex 4 lies 0.2 off its plane").
+struct ShapeResult {
+  TriangleSet triangles;
+  std::optional<std::string> error;
+};
+
+ShapeResult make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c);
+/// Planar convex polygon, n >= 3, fanned from the first vertex.
+ShapeResult make_polygon(const std::vector<glm::vec3>& points);
+/// Axis-aligned box between two opposite corners; 12 triangles facing out.
+ShapeResult make_box(glm::vec3 corner1, glm::vec3 corner2);
+/// Geodesic sphere: an icosahedron subdivided `subdivisions` times (default 3: 1280 triangles), facing out.
+ShapeResult make_sphere(glm::vec3 center, float radius, int subdivisions);
+/// Cylinder from a to b; closed with caps unless `open`.
+ShapeResult make_cylinder(glm::vec3 a, glm::vec3 b, float radius, int segments, bool open);
+/// Cone (frustum) from a (radius ra) to b (radius rb); closed unless `open`.
+ShapeResult make_cone(glm::vec3 a, float ra, glm::vec3 b, float rb, int segments, bool open);
+/// Flat disc facing along `normal`.
+ShapeResult make_disc(glm::vec3 center, glm::vec3 normal, float radius, int segments);
+/// POV-Ray mesh2: vertex_vectors and face_indices; checks indices are in range.
+ShapeResult make_mesh(const std::vector<glm::vec3>& vertices, const std::vector<glm::ivec3>& faces);
+/// Reads a Wavefront OBJ or PLY file (through assimp), triangulated. Error names the path and the cause.
+ShapeResult load_mesh_file(const std::string& path);
+
+/// POV-Ray transforms as matrices that act on column vectors: world_from_object = T * ... * R * S.
+glm::mat4 translate_matrix(glm::vec3 offset);
+/// Rotation in degrees about x, then y, then z (POV-Ray order), left-handed as POV-Ray.
+glm::mat4 rotate_matrix(glm::vec3 degrees);
+glm::mat4 scale_matrix(glm::vec3 factors);
+/// Applies a transform to positions; flips the winding if the transform mirrors (negative determinant) so
+/// fronts stay fronts.
+void transform(TriangleSet& set, const glm::mat4& world_from_object);
+
+}  // namespace thrifty::lang

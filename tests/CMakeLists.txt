@@ -1,0 +1,29 @@
+# Tests, one folder per kind: unit/ (label unit, each under a second), golden/ (label golden), bench/ (not run).
+include(GoogleTest)
+
+# thrifty_unit_test(name SOURCES a.cpp b.cpp LIBS lib...) : one GoogleTest binary, every case a ctest test.
+function(thrifty_unit_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE THRIFTY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             THRIFTY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# The one-way flow lang -> solver -> gather, checked on every #include line.
+add_test(NAME include_edges COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+set_tests_properties(include_edges PROPERTIES LABELS unit)
+# The checker itself must reject a tree that crosses an edge.
+add_test(NAME include_edges_rejects_violation COMMAND ${CMAKE_COMMAND}
+              -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/unit/include_violation -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+set_tests_properties(include_edges_rejects_violation PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+add_subdirectory(unit)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/golden/CMakeLists.txt)
+  add_subdirectory(golden)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+#include "gather/render.h"  // deliberate: the solver must not see the gather
