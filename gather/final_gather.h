@@ -1,0 +1,47 @@
+#pragma once
+/// The final gather over the HR solution: `thrifty` (paper section 2) and `brute` (every sender resampled at its
+/// full share of N). Built once per render (push, vertex pass, classification), then asked for the radiance at
+/// points of the leaf mesh from any number of threads.
+#include <cstdint>
+#include <memory>
+
+#include <glm/vec3.hpp>
+
+#include "lang/scene/progress.h"
+#include "lang/scene/settings.h"
+#include "lang/scene/statistics.h"
+#include "solver/input_geometry.h"
+#include "solver/solution.h"
+
+namespace thrifty::gather {
+
+/// What one shading point cost, as the paper counts it (Table 1).
+struct SampleCounts {
+  double visibility = 0.0;   ///< shadow rays traced
+  double form_factor = 0.0;  ///< form-factor kernel or analytic evaluations
+};
+
+class FinalGather {
+ public:
+  /// Prepares the gather: pushes links to the leaves (paper 2.2), builds per-vertex sender lists, sample numbers
+  /// (2.4) and, for method thrifty, the classification (2.3). Fills "time.gather.push", ".classify", ".vertex"
+  /// and counts in `stats`. `settings.gather.method` must be thrifty or brute.
+  FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
+              const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress);
+  ~FinalGather();
+  FinalGather(const FinalGather&) = delete;
+  FinalGather& operator=(const FinalGather&) = delete;
+
+  /// Outgoing radiance (B / pi) at the point of leaf-mesh triangle `triangle` with barycentrics (u, v)
+  /// (p = (1-u-v) v0 + u v1 + v v2), seen from `eye`. Thread-safe; deterministic for the same arguments.
+  glm::vec3 radiance(std::uint32_t triangle, float u, float v, glm::vec3 eye, SampleCounts& counts) const;
+
+  /// Adds the per-point timings (visibility, form factor, rest) accumulated by radiance() into `stats`.
+  void report(scene::Statistics& stats) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace thrifty::gather
