@@ -41,7 +41,8 @@ class RayTracer {
   bool occluded(glm::vec3 from, glm::vec3 to) const;
   /// Batched: blocked[i] = occluded(segments[i]). Spans must have equal length.
   void occluded(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const;
-  /// The first blocker seen from `to` towards `from` (the one nearest `to`), if the segment is blocked.
+  /// The blocker nearest to `to` on the segment (from, to), both ends trimmed by `epsilon()`. If valid, the hit
+  /// point is to + hit.t * (from - to): t is the fraction of the way back from `to` towards `from`.
   Hit nearest_blocker_to_end(glm::vec3 from, glm::vec3 to) const;
 
   /// Scene-relative offset used at ray ends: a small fraction of the bounding-box diagonal.

@@ -1,0 +1,195 @@
+#include "solver/ray_tracer.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace thrifty::solver {
+namespace {
+
+// Embree reports errors through a callback; keep the first message so construction can name the cause.
+struct DeviceErrors {
+  std::mutex mutex;
+  std::string first;
+};
+
+void on_device_error(void* user, RTCError code, const char* message) {
+  auto* errors = static_cast<DeviceErrors*>(user);
+  std::lock_guard<std::mutex> lock(errors->mutex);
+  if (errors->first.empty()) errors->first = "Embree error " + std::to_string(code) + ": " + (message ? message : "");
+}
+
+// Rays are shortened by this fraction of the scene's bounding-box diagonal at both ends, so that a ray leaving a
+// surface never hits that surface again, whatever the scene's scale.
+constexpr float kRelativeEpsilon = 1e-5f;
+
+RTCRay make_ray(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) {
+  RTCRay ray;
+  ray.org_x = origin.x;
+  ray.org_y = origin.y;
+  ray.org_z = origin.z;
+  ray.dir_x = direction.x;
+  ray.dir_y = direction.y;
+  ray.dir_z = direction.z;
+  ray.tnear = t_near;
+  ray.tfar = t_far;
+  ray.time = 0.0f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  return ray;
+}
+
+}  // namespace
+
+struct RayTracer::Impl {
+  DeviceErrors errors;
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  float epsilon = 1e-6f;
+  std::uint32_t triangles = 0;
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  void fail_if_error(const char* what) {
+    std::lock_guard<std::mutex> lock(errors.mutex);
+    if (!errors.first.empty()) throw std::runtime_error(std::string(what) + ": " + errors.first);
+  }
+
+  // A segment's ray: direction = to - from, t in (0, 1) trimmed by epsilon at both ends.
+  bool segment_ray(glm::vec3 from, glm::vec3 to, RTCRay& ray) const {
+    glm::vec3 d = to - from;
+    float length = glm::length(d);
+    if (!(length > 2.0f * epsilon)) return false;
+    float trim = epsilon / length;
+    ray = make_ray(from, d, trim, 1.0f - trim);
+    return true;
+  }
+};
+
+RayTracer::RayTracer(std::span<const glm::vec3> corners) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.device = rtcNewDevice(nullptr);
+  if (!m.device) throw std::runtime_error("cannot create the Embree device (error " +
+                                          std::to_string(rtcGetDeviceError(nullptr)) + ")");
+  rtcSetDeviceErrorFunction(m.device, on_device_error, &m.errors);
+  m.scene = rtcNewScene(m.device);
+  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+
+  m.triangles = static_cast<std::uint32_t>(corners.size() / 3);
+  glm::vec3 lo(0.0f), hi(0.0f);
+  if (!corners.empty()) lo = hi = corners[0];
+  for (const glm::vec3& p : corners) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  m.epsilon = std::max(kRelativeEpsilon * glm::length(hi - lo), 1e-7f);
+
+  if (m.triangles > 0) {
+    RTCGeometry geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // rtcSetNewGeometryBuffer pads the vertex buffer as Embree's SSE loads require.
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                                 RTC_FORMAT_FLOAT3, 3 * sizeof(float), corners.size()));
+    auto* indices = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangles));
+    m.fail_if_error("cannot allocate the ray-tracing buffers");
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      vertices[3 * i + 0] = corners[i].x;
+      vertices[3 * i + 1] = corners[i].y;
+      vertices[3 * i + 2] = corners[i].z;
+      indices[i] = static_cast<unsigned>(i);
+    }
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(m.scene, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+  rtcCommitScene(m.scene);
+  m.fail_if_error("cannot build the ray-tracing scene");
+}
+
+RayTracer::~RayTracer() = default;
+RayTracer::RayTracer(RayTracer&&) noexcept = default;
+RayTracer& RayTracer::operator=(RayTracer&&) noexcept = default;
+
+Hit RayTracer::intersect(glm::vec3 origin, glm::vec3 direction, float t_max) const {
+  Hit result;
+  float length = glm::length(direction);
+  if (!(length > 0.0f) || impl_->triangles == 0) return result;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit query;
+  query.ray = make_ray(origin, direction, impl_->epsilon / length, t_max);
+  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &context, &query);
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return result;
+  result.valid = true;
+  result.t = query.ray.tfar;
+  result.triangle = query.hit.primID;
+  result.u = query.hit.u;
+  result.v = query.hit.v;
+  return result;
+}
+
+bool RayTracer::occluded(glm::vec3 from, glm::vec3 to) const {
+  RTCRay ray;
+  if (impl_->triangles == 0 || !impl_->segment_ray(from, to, ray)) return false;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcOccluded1(impl_->scene, &context, &ray);
+  return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+}
+
+void RayTracer::occluded(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const {
+  constexpr std::size_t kBatch = 64;
+  RTCRay rays[kBatch];
+  std::size_t index[kBatch];
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t start = 0; start < segments.size(); start += kBatch) {
+    std::size_t end = std::min(segments.size(), start + kBatch), count = 0;
+    for (std::size_t i = start; i < end; ++i) {
+      blocked[i] = 0;
+      if (impl_->triangles > 0 && impl_->segment_ray(segments[i].from, segments[i].to, rays[count])) index[count++] = i;
+    }
+    if (count == 0) continue;
+    rtcOccluded1M(impl_->scene, &context, rays, static_cast<unsigned>(count), sizeof(RTCRay));
+    for (std::size_t k = 0; k < count; ++k) blocked[index[k]] = rays[k].tfar < 0.0f ? 1 : 0;
+  }
+}
+
+Hit RayTracer::nearest_blocker_to_end(glm::vec3 from, glm::vec3 to) const {
+  Hit result;
+  RTCRay ray;
+  if (impl_->triangles == 0 || !impl_->segment_ray(to, from, ray)) return result;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit query;
+  query.ray = ray;
+  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &context, &query);
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return result;
+  result.valid = true;
+  result.t = query.ray.tfar;
+  result.triangle = query.hit.primID;
+  result.u = query.hit.u;
+  result.v = query.hit.v;
+  return result;
+}
+
+float RayTracer::epsilon() const { return impl_->epsilon; }
+std::uint32_t RayTracer::triangle_count() const { return impl_->triangles; }
+
+}  // namespace thrifty::solver

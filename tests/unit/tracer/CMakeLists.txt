@@ -1,0 +1,1 @@
+thrifty_unit_test(tracer_test SOURCES ray_tracer_test.cpp input_geometry_test.cpp LIBS thrifty_solver)

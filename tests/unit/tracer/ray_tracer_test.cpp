@@ -1,0 +1,77 @@
+// The Embree-backed tracer: nearest hits with barycentrics, segment occlusion trimmed at both ends, batches.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "solver/ray_tracer.h"
+
+namespace thrifty::solver {
+namespace {
+
+// A unit square in the plane z = 0 (two triangles) and, above it, a small blocker square at z = 1.
+std::vector<glm::vec3> floor_and_blocker() {
+  return {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0},
+          {0.4f, 0.4f, 1}, {0.6f, 0.4f, 1}, {0.6f, 0.6f, 1}, {0.4f, 0.4f, 1}, {0.6f, 0.6f, 1}, {0.4f, 0.6f, 1}};
+}
+
+TEST(RayTracer, NearestHitHasTriangleAndBarycentrics) {
+  RayTracer tracer(floor_and_blocker());
+  Hit hit = tracer.intersect({0.9f, 0.2f, 5.0f}, {0, 0, -1});
+  ASSERT_TRUE(hit.valid);
+  EXPECT_EQ(hit.triangle, 0u);
+  EXPECT_NEAR(hit.t, 5.0f, 1e-5f);
+  // p = (1-u-v) p0 + u p1 + v p2 with p0 = (0,0), p1 = (1,0), p2 = (1,1): u = 0.7, v = 0.2.
+  EXPECT_NEAR(hit.u, 0.7f, 1e-5f);
+  EXPECT_NEAR(hit.v, 0.2f, 1e-5f);
+  Hit blocked = tracer.intersect({0.5f, 0.5f, 5.0f}, {0, 0, -2});
+  ASSERT_TRUE(blocked.valid);
+  EXPECT_GE(blocked.triangle, 2u);
+  EXPECT_NEAR(blocked.t, 2.0f, 1e-5f);
+}
+
+TEST(RayTracer, SegmentsEndingOnSurfacesAreNotBlockedByThem) {
+  RayTracer tracer(floor_and_blocker());
+  // From a floor point to a point on the blocker's underside: neither end counts as a blocker.
+  EXPECT_FALSE(tracer.occluded({0.5f, 0.5f, 0.0f}, {0.5f, 0.5f, 1.0f}));
+  EXPECT_TRUE(tracer.occluded({0.5f, 0.5f, 0.0f}, {0.5f, 0.5f, 2.0f}));
+  EXPECT_FALSE(tracer.occluded({0.1f, 0.1f, 0.0f}, {0.1f, 0.1f, 2.0f}));
+}
+
+TEST(RayTracer, BatchAgreesWithSingleQueries) {
+  RayTracer tracer(floor_and_blocker());
+  std::vector<Segment> segments;
+  for (int i = 0; i < 150; ++i) {
+    float s = i / 150.0f;
+    segments.push_back({{s, 0.5f, 0.0f}, {1.0f - s, 0.5f, 3.0f}});
+  }
+  std::vector<std::uint8_t> blocked(segments.size());
+  tracer.occluded(segments, blocked);
+  int count = 0;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    EXPECT_EQ(blocked[i] != 0, tracer.occluded(segments[i].from, segments[i].to)) << i;
+    count += blocked[i];
+  }
+  EXPECT_GT(count, 0);
+  EXPECT_LT(count, 150);
+}
+
+TEST(RayTracer, NearestBlockerToTheEnd) {
+  // Two blockers at z = 1 and z = 2 over the floor; seen from the floor end, z = 1 is nearest.
+  std::vector<glm::vec3> corners = floor_and_blocker();
+  for (glm::vec3 p : floor_and_blocker()) corners.push_back(p + glm::vec3(0, 0, 1));
+  RayTracer tracer(corners);
+  glm::vec3 light(0.5f, 0.5f, 4.0f), floor_point(0.5f, 0.5f, 0.0f);
+  Hit hit = tracer.nearest_blocker_to_end(light, floor_point);
+  ASSERT_TRUE(hit.valid);
+  glm::vec3 p = floor_point + hit.t * (light - floor_point);
+  EXPECT_NEAR(p.z, 1.0f, 1e-4f);
+}
+
+TEST(RayTracer, EmptySceneBlocksNothing) {
+  RayTracer tracer(std::vector<glm::vec3>{});
+  EXPECT_FALSE(tracer.occluded({0, 0, 0}, {1, 1, 1}));
+  EXPECT_FALSE(tracer.intersect({0, 0, 0}, {1, 0, 0}).valid);
+}
+
+}  // namespace
+}  // namespace thrifty::solver
