@@ -22,10 +22,18 @@ struct TriangleSet {
 struct ShapeResult {
   TriangleSet triangles;
   std::optional<std::string> error;
+  std::vector<std::string> warnings;  ///< non-fatal notes, e.g. "dropped 2 zero-area faces (first: face 7)"
 };
 
+/// True when the triangle has no usable front normal: its area is zero, or below 1e-8 of its longest edge
+/// squared, or its float cross product vanishes or is not finite. Thread-safe.
+bool is_degenerate_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c);
+
+/// One triangle, winding as given; errors if degenerate.
 ShapeResult make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c);
-/// Planar convex polygon, n >= 3, fanned from the first vertex.
+/// Planar convex polygon, n >= 3, fanned from the first vertex. Planar within 1e-3 of its bounding-box
+/// diagonal; a repeated closing point and repeated consecutive points are ignored. Vertex numbers in error
+/// messages count from 1 in the order given.
 ShapeResult make_polygon(const std::vector<glm::vec3>& points);
 /// Axis-aligned box between two opposite corners; 12 triangles facing out.
 ShapeResult make_box(glm::vec3 corner1, glm::vec3 corner2);
@@ -37,16 +45,24 @@ ShapeResult make_cylinder(glm::vec3 a, glm::vec3 b, float radius, int segments, 
 ShapeResult make_cone(glm::vec3 a, float ra, glm::vec3 b, float rb, int segments, bool open);
 /// Flat disc facing along `normal`.
 ShapeResult make_disc(glm::vec3 center, glm::vec3 normal, float radius, int segments);
-/// POV-Ray mesh2: vertex_vectors and face_indices; checks indices are in range.
+/// POV-Ray mesh2: vertex_vectors and face_indices; checks indices are in range (face and index numbers in
+/// messages count from 0, as face_indices do) and coordinates are finite. Zero-area faces are dropped with a
+/// warning; a mesh left with no faces is an error.
 ShapeResult make_mesh(const std::vector<glm::vec3>& vertices, const std::vector<glm::ivec3>& faces);
-/// Reads a Wavefront OBJ or PLY file (through assimp), triangulated. Error names the path and the cause.
+/// Reads a Wavefront OBJ or PLY file (through assimp), triangulated, all meshes merged with their node
+/// transforms applied, winding as in the file. Error names the path and the cause.
 ShapeResult load_mesh_file(const std::string& path);
 
 /// POV-Ray transforms as matrices that act on column vectors: world_from_object = T * ... * R * S.
+/// All are pure and thread-safe.
+/// Translation by `offset`.
 glm::mat4 translate_matrix(glm::vec3 offset);
 /// Rotation in degrees about x, then y, then z (POV-Ray order), left-handed as POV-Ray.
 glm::mat4 rotate_matrix(glm::vec3 degrees);
+/// Scale by per-axis factors.
 glm::mat4 scale_matrix(glm::vec3 factors);
+/// An error when a transform cannot be applied to a shape: a non-finite entry or a zero determinant.
+std::optional<std::string> check_transform(const glm::mat4& world_from_object);
 /// Applies a transform to positions; flips the winding if the transform mirrors (negative determinant) so
 /// fronts stay fronts.
 void transform(TriangleSet& set, const glm::mat4& world_from_object);
