@@ -1,0 +1,35 @@
+#pragma once
+/// Fixed, reproducible sample positions per sender (paper 2.5; algorithm.md 2.6): a 2D Sobol' (0,2)-sequence
+/// with hashed nested (Owen-style) scrambling seeded per sender, mapped to triangles with Heitz's low-distortion
+/// map, and member selection inside a cluster by a fixed power CDF. All functions are pure and thread-safe.
+#include <cstdint>
+#include <span>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace thrifty::gather {
+
+/// A 64-bit mix of two values (splitmix64 finaliser on their combination).
+std::uint64_t hash_combine(std::uint64_t a, std::uint64_t b);
+
+/// Point `index` of the 2D Sobol' sequence in [0, 1)^2, unscrambled (dimension 0: van der Corput).
+glm::vec2 sobol_2d(std::uint32_t index);
+
+/// Point `index` of the Sobol' sequence scrambled by a nested uniform hash scramble seeded by `seed`. Every
+/// prefix of 2^k points keeps one point per elementary interval of area 2^-k. Fixed for a given seed.
+glm::vec2 scrambled_sobol_2d(std::uint32_t index, std::uint64_t seed);
+
+/// Heitz (2019) low-distortion map of the unit square to barycentrics (b1, b2) of a triangle: the point is
+/// p0 + b1 (p1 - p0) + b2 (p2 - p0). Area-uniform.
+glm::vec2 heitz_triangle_map(glm::vec2 u);
+
+/// A point of the triangle (p0, p1, p2) for the unit-square sample `u` (Heitz map).
+glm::vec3 point_on_triangle(glm::vec2 u, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2);
+
+/// Picks an entry of an inclusive CDF (cdf[i] = sum of weights 0..i, last entry the total > 0) with `u` in
+/// [0, 1); returns the index and rescales `u` to [0, 1) inside the chosen bin, so the rest of the sample can be
+/// reused for the position.
+std::uint32_t select_from_cdf(std::span<const float> cdf, float& u);
+
+}  // namespace thrifty::gather
