@@ -1,1 +1,161 @@
-// Placeholder until the gather lands.
+#include "gather/render.h"
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include "gather/camera.h"
+#include "gather/final_gather.h"
+#include "gather/overlays.h"
+#include "gather/path_tracer.h"
+#include "gather/pixel_loop.h"
+#include "gather/radiosity_view.h"
+#include "gather/sampling.h"
+
+namespace thrifty::gather {
+namespace {
+
+/// What every method needs to walk the image.
+struct Frame {
+  Camera camera;
+  int width = 0, height = 0;
+  int antialias = 1;
+  std::uint64_t seed = 0;
+};
+
+// Method path: path_samples per pixel, placed like the other methods' samples (centre, or n x n strata).
+void render_path(const RenderRequest& request, const Frame& frame, RenderOutput& out, scene::Statistics& stats,
+                 scene::Progress& progress) {
+  const scene::GatherSettings& gather = request.settings.gather;
+  PathTracer tracer(*request.geometry, gather.path_depth);
+  int samples = gather.path_samples;
+  for_each_pixel(frame.width, frame.height, "gather", progress, [&](int x, int y) {
+    std::uint64_t pixel = pixel_index(x, y, frame.width);
+    glm::vec3 sum(0.0f);
+    for (int k = 0; k < samples; ++k) {
+      SampleRng rng(frame.seed, pixel, static_cast<std::uint64_t>(k));
+      sum += tracer.radiance(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng)), rng);
+    }
+    out.image.at(x, y) = sum / static_cast<float>(samples);
+  });
+  double pixels = static_cast<double>(frame.width) * frame.height;
+  stats.set("gather.primary_rays", pixels * samples);
+  stats.set("path.samples", pixels * samples);
+  stats.set("path.samples_per_pixel", samples);
+  stats.set("path.emitters", static_cast<double>(tracer.emitter_count()));
+}
+
+// Method radiosity: Gouraud over the leaf mesh, antialias^2 samples per pixel.
+Image render_radiosity(const LeafMeshView& view, const Frame& frame, std::string_view phase,
+                       scene::Progress& progress) {
+  Image image(frame.width, frame.height);
+  int samples = frame.antialias * frame.antialias;
+  for_each_pixel(frame.width, frame.height, phase, progress, [&](int x, int y) {
+    std::uint64_t pixel = pixel_index(x, y, frame.width);
+    glm::vec3 sum(0.0f);
+    for (int k = 0; k < samples; ++k) {
+      SampleRng rng(frame.seed, pixel, static_cast<std::uint64_t>(k));
+      sum += view.gouraud_radiance(view.intersect(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng))));
+    }
+    image.at(x, y) = sum / static_cast<float>(samples);
+  });
+  return image;
+}
+
+#if __has_include("gather/final_gather.cpp")
+std::size_t index_of(int x, int y, int width) { return static_cast<std::size_t>(pixel_index(x, y, width)); }
+
+// Fixed-order reduction of the per-pixel counts into the per-pixel means of "gather.avg_*_samples".
+void report_counts(const std::vector<SampleCounts>& counts, scene::Statistics& stats) {
+  double vis = 0.0, ff = 0.0;
+  for (const SampleCounts& c : counts) {
+    vis += c.visibility;
+    ff += c.form_factor;
+  }
+  double pixels = static_cast<double>(std::max<std::size_t>(1, counts.size()));
+  stats.set("gather.avg_vis_samples", vis / pixels);
+  stats.set("gather.avg_ff_samples", ff / pixels);
+}
+
+// Methods thrifty and brute: primary rays against the leaf mesh, then the final gather at each hit (paper 2.5).
+void render_final_gather(const RenderRequest& request, const LeafMeshView& view, const Frame& frame,
+                         RenderOutput& out, scene::Statistics& stats, scene::Progress& progress) {
+  FinalGather gather(*request.geometry, *request.solution, request.settings, stats, progress);
+  int samples = frame.antialias * frame.antialias;
+  std::vector<SampleCounts> counts(static_cast<std::size_t>(frame.width) * frame.height);
+  for_each_pixel(frame.width, frame.height, "gather", progress, [&](int x, int y) {
+    std::uint64_t pixel = pixel_index(x, y, frame.width);
+    glm::vec3 sum(0.0f);
+    SampleCounts& cost = counts[index_of(x, y, frame.width)];
+    for (int k = 0; k < samples; ++k) {
+      SampleRng rng(frame.seed, pixel, static_cast<std::uint64_t>(k));
+      LeafHit hit = view.intersect(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng)));
+      if (hit.shaded()) sum += gather.radiance(hit.triangle, hit.u, hit.v, frame.camera.location(), cost);
+    }
+    out.image.at(x, y) = sum / static_cast<float>(samples);
+  });
+  gather.report(stats);
+  out.sample_counts = sample_count_image(counts, frame.width, frame.height, samples, request.settings.gather.samples);
+  report_counts(counts, stats);
+}
+#else
+void render_final_gather(const RenderRequest&, const LeafMeshView&, const Frame&, RenderOutput& out,
+                         scene::Statistics& stats, scene::Progress&) {
+  out.error = "the final gather (methods thrifty and brute) is not built into this binary yet";
+  stats.set("gather.error", 1.0);
+}
+#endif
+
+std::string missing_input(const RenderRequest& request) {
+  if (!request.scene) return "no scene to render";
+  if (!request.scene->camera) return "the scene has no camera";
+  if (!request.geometry) return "no input geometry";
+  bool needs_solution = request.settings.gather.method != scene::GatherMethod::path;
+  if (needs_solution && !request.solution) return "this method needs a radiosity solution";
+  return {};
+}
+
+}  // namespace
+
+RenderOutput render(const RenderRequest& request, scene::Statistics& stats, scene::Progress& progress) {
+  scene::Stopwatch clock;
+  const scene::Settings& settings = request.settings;
+  int width = std::max(1, settings.image.width), height = std::max(1, settings.image.height);
+  RenderOutput out{Image(width, height), Image(width, height), std::nullopt, {}};
+  stats.set("image.width", width);
+  stats.set("image.height", height);
+  out.error = missing_input(request);
+  if (!out.error.empty()) {
+    stats.set("gather.error", 1.0);
+    return out;
+  }
+  Frame frame{Camera(*request.scene->camera, width, height), width, height, std::max(1, settings.gather.antialias),
+              settings.seed};
+  std::unique_ptr<LeafMeshView> view;
+  if (request.solution) view = std::make_unique<LeafMeshView>(*request.solution);
+  double primary = static_cast<double>(width) * height * frame.antialias * frame.antialias;
+  switch (settings.gather.method) {
+    case scene::GatherMethod::path:
+      render_path(request, frame, out, stats, progress);
+      primary = stats.get("gather.primary_rays");
+      break;
+    case scene::GatherMethod::radiosity:
+      out.image = render_radiosity(*view, frame, "gather", progress);
+      break;
+    case scene::GatherMethod::thrifty:
+    case scene::GatherMethod::brute:
+      render_final_gather(request, *view, frame, out, stats, progress);
+      break;
+  }
+  stats.set("gather.primary_rays", primary);
+  if (request.want_mesh && view && !progress.cancelled()) {
+    Image base = settings.gather.method == scene::GatherMethod::radiosity
+                     ? out.image
+                     : render_radiosity(*view, frame, "mesh", progress);
+    out.mesh = draw_leaf_mesh(base, *view, frame.camera, leaf_depth_buffer(*view, frame.camera, width, height));
+  }
+  stats.set("time.gather.total", clock.seconds());
+  return out;
+}
+
+}  // namespace thrifty::gather

@@ -3,6 +3,7 @@
 /// thrifty (paper section 2), brute (every sender resampled), radiosity (Gouraud over the leaf mesh),
 /// path (Monte Carlo reference, which needs no solution).
 #include <optional>
+#include <string>
 
 #include "gather/image.h"
 #include "lang/scene/progress.h"
@@ -18,6 +19,7 @@ struct RenderOutput {
   Image image;                   ///< radiance, linear
   Image sample_counts;           ///< red: visibility samples, green: form-factor samples per pixel, divided by N
   std::optional<Image> mesh;     ///< the leaf mesh drawn as a wireframe over the radiosity image, if asked for
+  std::string error;             ///< empty on success; else why nothing (or only a black image) was rendered
 };
 
 struct RenderRequest {
