@@ -1,0 +1,36 @@
+#pragma once
+/// Writing output files so that a reader never sees half a file and a failed or interrupted run leaves the
+/// previous file intact: write a temporary file in the same folder, flush it to disk, then rename it over the
+/// target. Not safe against two runs writing the same path at once beyond "one of them wins".
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "gather/image.h"
+
+namespace thrifty::cli {
+
+/// The temporary name used for `path`: ".STEM.tmp-PID.EXT" in the same folder, keeping the extension so the
+/// image writer picks the same format.
+std::string temporary_path_for(const std::string& path);
+
+/// Writes a file at the given (temporary) path; returns an error message or nullopt.
+using FileWriter = std::function<std::optional<std::string>(const std::string& temporary_path)>;
+
+/// Runs `write` on the temporary name, then renames it over `path`. On any failure the temporary file is
+/// removed, `path` is left as it was, and the error message is returned.
+std::optional<std::string> write_atomically(const std::string& path, const FileWriter& write);
+
+/// write_atomically for a text file.
+std::optional<std::string> write_text_atomically(const std::string& path, std::string_view text);
+
+/// write_atomically for an image (format from the extension; exposure for .png and .jpg only).
+std::optional<std::string> write_image_atomically(const std::string& path, const gather::Image& image,
+                                                  double exposure);
+
+/// Checks up front that `path` could be written: a known image extension (if `image`), an existing folder, and
+/// not a folder itself. Returns an error message or nullopt.
+std::optional<std::string> check_output_path(const std::string& path, bool image);
+
+}  // namespace thrifty::cli

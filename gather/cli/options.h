@@ -1,0 +1,65 @@
+#pragma once
+/// The command line as data: a pure function from argv to Options, with the exact error and help texts, so
+/// tests can check every case without running a command.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "lang/scene/settings.h"
+
+namespace thrifty::cli {
+
+enum class Command { none, render, check, compare };
+
+/// `thrifty render FILE.scene ...`
+struct RenderOptions {
+  std::string scene_file;
+  std::string output;                                         ///< -o; empty: settings image.output
+  std::string variant;                                        ///< --variant NAME or "all"; empty: the base
+  std::vector<std::pair<std::string, std::string>> defines;   ///< -D Name=value
+  std::vector<std::string> include_dirs;                      ///< -I DIR
+  std::vector<std::pair<std::string, std::string>> sets;      ///< --set key=value, in order
+  std::optional<int> threads;                                 ///< --threads N (0: every core)
+  std::optional<std::uint64_t> seed;                          ///< --seed N
+  bool quiet = false;
+  bool mesh = false;                                          ///< also write OUT-mesh.png
+  bool samples_image = false;                                 ///< also write OUT-samples.exr
+};
+
+/// `thrifty compare A B ...`
+struct CompareOptions {
+  std::string a, b;
+  std::string diff;      ///< --diff OUT; empty: none
+  double scale = 1.0;    ///< --scale S: the difference image shows |a - b| * S
+};
+
+struct Options {
+  Command command = Command::none;
+  bool help = false;     ///< --help, alone or after a command
+  bool version = false;  ///< --version
+  RenderOptions render;  ///< render and check (check uses scene_file, defines, include_dirs)
+  CompareOptions compare;
+};
+
+/// Options, or an error message (without the usage text, which the caller prints after it).
+struct ParsedArguments {
+  Options options;
+  std::string error;
+
+  bool ok() const { return error.empty(); }
+};
+
+/// Parses the arguments after the program name. Never throws, never prints.
+ParsedArguments parse_arguments(const std::vector<std::string>& args);
+
+/// Help for one command, or the general help for Command::none. Ends with a newline.
+std::string usage_text(Command command);
+
+/// The type a `--set key=value` text gets: a number if it reads as one, on/off/true/false/yes/no as a boolean,
+/// else a string (double quotes around it are removed).
+scene::SettingValue typed_setting_value(std::string_view text);
+
+}  // namespace thrifty::cli

@@ -1,0 +1,58 @@
+// The help texts of the command line (declared in options.h).
+#include "gather/cli/options.h"
+
+namespace thrifty::cli {
+namespace {
+
+constexpr std::string_view kGeneral =
+    "usage: thrifty render FILE.scene [options]      render an image\n"
+    "       thrifty check FILE.scene [options]       parse, validate, print a summary and the settings in force\n"
+    "       thrifty compare A B [--diff OUT] [--scale S]   RMSE and CIELAB Delta E between two images\n"
+    "       thrifty --help | --version | COMMAND --help\n"
+    "exit status: 0 success, 1 internal failure, 2 bad input, 130 interrupted\n";
+
+constexpr std::string_view kRender =
+    "usage: thrifty render FILE.scene [options]\n"
+    "  -o OUT               output image (.exr .hdr .pfm linear; .png .jpg with exposure and sRGB);\n"
+    "                       default: the setting image.output\n"
+    "  --variant NAME|all   render a variant of the scene (output gets -NAME before the extension),\n"
+    "                       or the base and every variant in turn\n"
+    "  -D Name=value        declare Name before the scene is read (value is an expression's text)\n"
+    "  -I DIR               search DIR for included files\n"
+    "  --set key=value      override a setting after the variant (thrifty check lists them)\n"
+    "  --threads N          worker threads (0: every core)\n"
+    "  --seed N             seed of every random choice\n"
+    "  --mesh               also write OUT-mesh.png, the leaf mesh over the radiosity image\n"
+    "  --samples-image      also write OUT-samples.exr (red: visibility, green: form-factor samples / N)\n"
+    "  -q, --quiet          print only errors and warnings\n"
+    "writes OUT and OUT.stats.json (OUT without its extension), each atomically\n";
+
+constexpr std::string_view kCheck =
+    "usage: thrifty check FILE.scene [options]\n"
+    "  -D Name=value        declare Name before the scene is read\n"
+    "  -I DIR               search DIR for included files\n"
+    "  --variant NAME       show the settings of a variant\n"
+    "  --set key=value      override a setting, as thrifty render would\n"
+    "prints counts of objects, triangles, emitters, materials and variants, the camera, and every setting\n"
+    "with its value ('*' marks a value changed from the default)\n";
+
+constexpr std::string_view kCompare =
+    "usage: thrifty compare A B [--diff OUT] [--scale S]\n"
+    "  --diff OUT           write |A - B| * S to OUT\n"
+    "  --scale S            scale of the difference image (default 1)\n"
+    "prints the RMSE of the radiance and the mean, 99th percentile and largest CIELAB Delta E\n"
+    "(linear sRGB, exposure 1, D65); .png and .jpg are read through the inverse sRGB curve\n";
+
+}  // namespace
+
+std::string usage_text(Command command) {
+  switch (command) {
+    case Command::render: return std::string(kRender);
+    case Command::check: return std::string(kCheck);
+    case Command::compare: return std::string(kCompare);
+    case Command::none: break;
+  }
+  return std::string(kGeneral);
+}
+
+}  // namespace thrifty::cli
