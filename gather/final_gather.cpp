@@ -1,0 +1,229 @@
+#include "gather/final_gather.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "gather/leaf_links.h"
+#include "gather/oracle.h"
+#include "gather/point_shader.h"
+#include "gather/sender_sampler.h"
+#include "gather/vertex_senders.h"
+
+namespace thrifty::gather {
+namespace {
+
+struct ThreadState {
+  PointScratch point;
+  GatherTimers timers;
+  double rest = 0.0;
+};
+
+// The receiving point of a vertex: vertices are shared only inside one plane of one mesh, so any triangle
+// around it gives the normal and material.
+ReceiverPoint vertex_point(const solver::Solution& solution, const VertexAdjacency& adjacency, std::uint32_t v) {
+  ReceiverPoint r;
+  r.x = solution.leaf_mesh.positions[v];
+  std::span<const std::uint32_t> around = adjacency.around(v);
+  if (around.empty()) return r;
+  const solver::Node& e = solution.nodes[solution.leaf_mesh.element[around[0]]];
+  r.n = e.normal;
+  r.two_sided = e.double_sided;
+  return r;
+}
+
+const solver::Node& vertex_material(const solver::Solution& solution, const VertexAdjacency& adjacency,
+                                    std::uint32_t v) {
+  return solution.nodes[solution.leaf_mesh.element[adjacency.around(v)[0]]];
+}
+
+template <class F>
+void for_each_index(std::size_t n, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) f(static_cast<std::uint32_t>(i));
+  });
+}
+
+}  // namespace
+
+struct FinalGather::Impl {
+  const solver::InputGeometry& geometry;
+  const solver::Solution& solution;
+  scene::Settings settings;
+  bool brute;
+  VertexAdjacency adjacency;
+  SenderSampler sampler;
+  VertexData data;
+  PointShader shader;
+  mutable tbb::enumerable_thread_specific<ThreadState> threads;
+
+  Impl(const solver::InputGeometry& g, const solver::Solution& s, const scene::Settings& st)
+      : geometry(g), solution(s), settings(st), brute(st.gather.method == scene::GatherMethod::brute),
+        adjacency(build_vertex_adjacency(s.leaf_mesh)), sampler(s, g.tracer, st.seed),
+        shader(s.leaf_mesh, data, sampler, brute) {}
+
+  void prepare(scene::Statistics& stats, scene::Progress& progress);
+  void vertex_irradiance(std::vector<VertexSenderList>& lists, scene::Statistics& stats, scene::Progress& progress);
+  void classify(std::vector<VertexSenderList>& lists, scene::Statistics& stats);
+};
+
+void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progress) {
+  const std::size_t nt = solution.leaf_mesh.triangle_count(), nv = adjacency.vertex_count();
+  const bool link_oracle = !brute && settings.gather.oracle == scene::Oracle::link;
+  // Paper 2.2: push every link down to the leaf triangles, F recomputed, visibility reused.
+  scene::Stopwatch push_clock;
+  std::vector<std::vector<LeafLink>> links(nt);
+  if (!solution.link_offsets.empty())
+    for_each_index(nt, [&](std::uint32_t t) { links[t] = push_links_to_leaf(solution, t, link_oracle); });
+  std::size_t leaf_links = 0;
+  for (const auto& l : links) leaf_links += l.size();
+  stats.set("time.gather.push", push_clock.seconds());
+  stats.set("gather.leaf_links", static_cast<double>(leaf_links));
+
+  // Paper 2.2, 2.4: sender lists and sample numbers per vertex (brute keeps senders the links call invisible).
+  scene::Stopwatch vertex_clock;
+  std::vector<VertexSenderList> lists(nv);
+  for_each_index(nv, [&](std::uint32_t v) {
+    lists[v] = collect_vertex_senders(solution, adjacency, links, v, settings.gather.samples, !brute, link_oracle);
+  });
+  links.clear();
+  links.shrink_to_fit();
+  if (!brute) vertex_irradiance(lists, stats, progress);
+  stats.set("time.gather.vertex", vertex_clock.seconds());
+
+  scene::Stopwatch classify_clock;
+  if (!brute) classify(lists, stats);
+  stats.set("time.gather.classify", classify_clock.seconds());
+
+  std::size_t total = 0;
+  for (const VertexSenderList& l : lists) total += l.senders.size();
+  data.offsets.assign(nv + 1, 0);
+  data.senders.reserve(total);
+  for (std::size_t v = 0; v < nv; ++v) {
+    data.senders.insert(data.senders.end(), lists[v].senders.begin(), lists[v].senders.end());
+    data.offsets[v + 1] = static_cast<std::uint32_t>(data.senders.size());
+  }
+  stats.set("gather.vertices", static_cast<double>(nv));
+  stats.set("gather.senders_per_vertex", nv ? static_cast<double>(total) / nv : 0.0);
+}
+
+// Paper 2.4: the irradiance at each vertex from ceil(N_vs) fixed samples per sender.
+void FinalGather::Impl::vertex_irradiance(std::vector<VertexSenderList>& lists, scene::Statistics& stats,
+                                          scene::Progress& progress) {
+  const std::size_t nv = lists.size();
+  std::vector<SampleCounts> counts(nv);
+  tbb::enumerable_thread_specific<ThreadState> local;
+  progress.begin("gather vertices", nv);
+  for_each_index(nv, [&](std::uint32_t v) {
+    if (progress.cancelled()) return;
+    VertexSenderList& list = lists[v];
+    ThreadState& ts = local.local();
+    ts.point.requests.clear();
+    for (const VertexSender& s : list.senders) ts.point.requests.push_back({s.sender, std::max(1.0f, s.N), true, true});
+    ts.point.results.resize(list.senders.size());
+    sampler.estimate(ts.point.requests, vertex_point(solution, adjacency, v), ts.point.results, ts.point.sampler,
+                     counts[v], ts.timers);
+    for (std::size_t i = 0; i < list.senders.size(); ++i) {
+      list.senders[i].Eu = ts.point.results[i].Eu;
+      list.senders[i].V = ts.point.results[i].V_valid ? ts.point.results[i].V : list.link_V[i];
+    }
+    progress.advance(1);
+  });
+  progress.end();
+  double rays = 0.0;
+  for (const SampleCounts& c : counts) rays += c.visibility;
+  stats.set("gather.vertex_shadow_rays", rays);
+}
+
+// Paper 2.3: both oracles, then the colour test per vertex.
+void FinalGather::Impl::classify(std::vector<VertexSenderList>& lists, scene::Statistics& stats) {
+  const std::size_t nv = lists.size();
+  const bool link_oracle = settings.gather.oracle == scene::Oracle::link;
+  const float k = static_cast<float>(settings.image.exposure / glm::pi<double>());
+  const float jnd = static_cast<float>(settings.gather.jnd);
+  std::vector<std::vector<std::uint8_t>> classes(nv);
+  for_each_index(nv, [&](std::uint32_t v) {
+    const VertexSenderList& list = lists[v];
+    if (list.senders.empty()) return;
+    const solver::Node& m = vertex_material(solution, adjacency, v);
+    std::vector<VariationEntry> entries;
+    glm::vec3 Bref;
+    if (link_oracle) {
+      link_oracle_entries(list.variation, m.rho, entries);
+      bool have = solution.leaf_mesh.vertex_B.size() == nv;
+      Bref = have ? solution.leaf_mesh.vertex_B[v] : m.B;
+    } else {
+      std::span<const std::uint32_t> ring = adjacency.ring(v);
+      std::vector<std::span<const VertexSender>> ring_lists;
+      std::vector<ReceiverPoint> ring_points;
+      for (std::uint32_t u : ring) {
+        ring_lists.emplace_back(lists[u].senders);
+        ring_points.push_back(vertex_point(solution, adjacency, u));
+      }
+      vertex_oracle_entries(list.senders, m.rho, ring_lists, ring_points, sampler, entries);
+      // Algorithm.md 6.11: the vertex radiosity is the reference in vertex mode.
+      Bref = m.Be;
+      for (const VertexSender& s : list.senders) Bref += m.rho * s.Eu * s.V;
+    }
+    std::vector<VertexSender> copy = list.senders;
+    classify_senders(copy, entries, Bref, k, jnd);
+    classes[v].resize(copy.size());
+    for (std::size_t i = 0; i < copy.size(); ++i) classes[v][i] = copy[i].classes;
+  });
+  double n_all = 0, n_F = 0, n_V = 0, pairs = 0, pairs_F = 0, pairs_V = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+    for (std::size_t i = 0; i < classes[v].size(); ++i) {
+      VertexSender& s = lists[v].senders[i];
+      s.classes = classes[v][i];
+      n_all += s.N, pairs += 1;
+      if (s.classes & kSampleF) n_F += s.N, pairs_F += 1;
+      if (s.classes & kSampleV) n_V += s.N, pairs_V += 1;
+    }
+  stats.set("gather.fraction_vis_sampled", n_all > 0 ? n_V / n_all : 0.0);
+  stats.set("gather.fraction_ff_sampled", n_all > 0 ? n_F / n_all : 0.0);
+  stats.set("gather.pairs_vis_sampled", pairs > 0 ? pairs_V / pairs : 0.0);
+  stats.set("gather.pairs_ff_sampled", pairs > 0 ? pairs_F / pairs : 0.0);
+}
+
+FinalGather::FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
+                         const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress)
+    : impl_(std::make_unique<Impl>(geometry, solution, settings)) {
+  impl_->prepare(stats, progress);
+}
+
+FinalGather::~FinalGather() = default;
+
+glm::vec3 FinalGather::radiance(std::uint32_t triangle, float u, float v, glm::vec3 eye, SampleCounts& counts) const {
+  auto t0 = std::chrono::steady_clock::now();
+  const solver::Solution& s = impl_->solution;
+  ThreadState& ts = impl_->threads.local();
+  const glm::vec3 l(1.0f - u - v, u, v);
+  const solver::LeafMesh& mesh = s.leaf_mesh;
+  const solver::Node& e = s.nodes[mesh.element[triangle]];
+  ReceiverPoint r;
+  for (int i = 0; i < 3; ++i) r.x += l[i] * mesh.positions[mesh.indices[3 * triangle + i]];
+  r.n = e.normal;
+  r.two_sided = e.double_sided;
+  const double before = ts.timers.visibility + ts.timers.form_factor;
+  glm::vec3 E = impl_->shader.irradiance(triangle, l, r, counts, ts.timers, ts.point);
+  // Emission is front-only; a double-sided surface seen from its back shows only what it reflects.
+  glm::vec3 Be = e.double_sided && glm::dot(e.normal, eye - r.x) < 0.0f ? glm::vec3(0.0f) : e.Be;
+  glm::vec3 B = Be + e.rho * E;
+  double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ts.rest += spent - (ts.timers.visibility + ts.timers.form_factor - before);
+  return B / glm::pi<float>();
+}
+
+void FinalGather::report(scene::Statistics& stats) const {
+  double vis = 0.0, ff = 0.0, rest = 0.0;
+  for (const ThreadState& ts : impl_->threads) vis += ts.timers.visibility, ff += ts.timers.form_factor, rest += ts.rest;
+  stats.set("time.gather.vis", vis);
+  stats.set("time.gather.ff", ff);
+  stats.set("time.gather.rest", rest);
+}
+
+}  // namespace thrifty::gather

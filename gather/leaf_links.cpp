@@ -1,0 +1,91 @@
+#include "gather/leaf_links.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "gather/sender_geometry.h"
+
+namespace thrifty::gather {
+namespace {
+
+constexpr float kWiden = 0.1f;      // algorithm.md 6.8: the seven-point range widened by 10%
+constexpr float kMinCosR = 0.1f;    // algorithm.md 2.4: clamp cos a_r >= 0.1
+
+bool is_black(glm::vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
+
+// Algorithm.md 6.8: Fmax - Fmin from the form factor at corners, edge midpoints and centroid, widened by 10%.
+float form_factor_spread(const solver::Node& s, const LeafReceiver& r) {
+  const glm::vec3 points[7] = {r.corner[0], r.corner[1], r.corner[2], 0.5f * (r.corner[0] + r.corner[1]),
+                               0.5f * (r.corner[1] + r.corner[2]), 0.5f * (r.corner[2] + r.corner[0]), r.centroid};
+  float lo = 1.0f, hi = 0.0f;
+  for (const glm::vec3& p : points) {
+    float f = sender_form_factor(s, p, r.normal, r.two_sided);
+    lo = std::min(lo, f);
+    hi = std::max(hi, f);
+  }
+  return std::max(0.0f, std::min(1.0f, (1.0f + kWiden) * hi) - (1.0f - kWiden) * lo);
+}
+
+// Paper eq. 4: the visibility swing a partial link may cause inside t, cut to h_t / P by a wide penumbra.
+float visibility_factor(const solver::Link& link, const solver::Node& s, const LeafReceiver& r) {
+  if (!link.partial) return 0.0f;
+  if (!link.has_blocker) return 1.0f;
+  float P = penumbra_width(s, link.blocker, r.centroid, r.normal);
+  return P > r.longest_edge ? r.longest_edge / P : 1.0f;
+}
+
+}  // namespace
+
+LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t) {
+  const solver::LeafMesh& mesh = solution.leaf_mesh;
+  const solver::Node& e = solution.nodes[mesh.element[t]];
+  LeafReceiver r;
+  for (int i = 0; i < 3; ++i) r.corner[i] = mesh.positions[mesh.indices[3 * t + i]];
+  r.centroid = (r.corner[0] + r.corner[1] + r.corner[2]) / 3.0f;
+  r.normal = e.normal;
+  r.two_sided = e.double_sided;
+  r.longest_edge = std::max({glm::length(r.corner[1] - r.corner[0]), glm::length(r.corner[2] - r.corner[1]),
+                             glm::length(r.corner[0] - r.corner[2])});
+  return r;
+}
+
+float penumbra_width(const solver::Node& s, glm::vec3 blocker, glm::vec3 receiver_centre, glm::vec3 receiver_normal) {
+  glm::vec3 axis = receiver_centre - s.centroid;
+  float len = glm::length(axis);
+  if (!(len > 0.0f)) return 0.0f;
+  axis /= len;
+  float cos_s = s.kind == solver::NodeKind::surface ? std::fabs(glm::dot(s.normal, axis)) : 1.0f;
+  float cos_r = std::max(kMinCosR, std::fabs(glm::dot(receiver_normal, axis)));
+  float d_sb = glm::length(blocker - s.centroid), d_br = glm::length(receiver_centre - blocker);
+  if (!(d_sb > 0.0f)) return std::numeric_limits<float>::infinity();
+  return sender_diameter(s) * (cos_s / cos_r) * (d_br / d_sb);
+}
+
+std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds) {
+  const LeafReceiver r = leaf_receiver(solution, t);
+  std::vector<LeafLink> out;
+  // Paper 2.2: links arriving at every level above the leaf, clusters included.
+  for (solver::NodeId a = solution.leaf_mesh.element[t]; a != solver::kNoNode; a = solution.nodes[a].parent) {
+    if (a + 1 >= solution.link_offsets.size()) continue;
+    for (const solver::Link& link : solution.links_into(a)) {
+      const solver::Node& s = solution.nodes[link.sender];
+      if (is_black(s.B)) continue;
+      LeafLink leaf;
+      leaf.sender = link.sender;
+      leaf.F = sender_form_factor(s, r.centroid, r.normal, r.two_sided);
+      if (!(leaf.F > 0.0f)) continue;  // algorithm.md 2.1: the sender lies behind t, or t behind it
+      leaf.V = link.V;
+      if (with_bounds) {
+        leaf.F_spread = form_factor_spread(s, r);
+        leaf.V_factor = visibility_factor(link, s, r);
+      }
+      out.push_back(leaf);
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const LeafLink& p, const LeafLink& q) { return p.sender < q.sender; });
+  return out;
+}
+
+}  // namespace thrifty::gather

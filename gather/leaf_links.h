@@ -1,0 +1,46 @@
+#pragma once
+/// Links pushed down to the leaf-mesh triangles (paper 2.2; algorithm.md 2.1): every link into a triangle's HR
+/// leaf or any ancestor (clusters included) becomes a compact leaf link with F recomputed at the triangle
+/// (analytic at the centroid for triangle senders, isotropic for clusters) and visibility reused.
+/// Built per triangle, on the fly; thread-safe (reads the solution only).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "solver/solution.h"
+
+namespace thrifty::gather {
+
+/// One pushed link, triangle t <- sender s (20 bytes).
+struct LeafLink {
+  solver::NodeId sender = solver::kNoNode;
+  float F = 0.0f;          ///< unoccluded form factor at t's centroid
+  float F_spread = 0.0f;   ///< Fmax - Fmin over t (link oracle, eq. 3); 0 unless asked for
+  float V = 1.0f;          ///< visibility reused from the HR link
+  float V_factor = 0.0f;   ///< eq. 4: partial ? min(1, h_t / P_ts) : 0, with P from eq. 5; 0 unless asked for
+};
+
+/// The receiving side of a leaf-mesh triangle.
+struct LeafReceiver {
+  glm::vec3 corner[3];
+  glm::vec3 centroid;
+  glm::vec3 normal;            ///< front normal of its HR leaf
+  bool two_sided = false;      ///< double-sided: it receives on both sides (as the solver does)
+  float longest_edge = 0.0f;   ///< h_t of eq. 4
+};
+
+/// The receiver of leaf-mesh triangle `t`.
+LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
+
+/// Pushes every link into t's element and its ancestors down to t, sorted by sender id. Links with F = 0 or with
+/// a black sender are dropped. With `with_bounds`, F_spread and V_factor are filled too (the link oracle's
+/// needs: seven extra analytic form factors per link).
+std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds);
+
+/// Paper eq. 5: the penumbra width that sender s casts through blocker point `blocker` on a receiver at
+/// `receiver_centre` with normal `receiver_normal`: D_s (cos a_s / cos a_r) (d_br / d_sb), cos a_r >= 0.1.
+float penumbra_width(const solver::Node& s, glm::vec3 blocker, glm::vec3 receiver_centre, glm::vec3 receiver_normal);
+
+}  // namespace thrifty::gather

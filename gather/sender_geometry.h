@@ -1,0 +1,30 @@
+#pragma once
+/// Geometry shared by the push, the vertex pass and the point shader: the unoccluded irradiance a sender node
+/// gives a receiving point (analytic for triangle senders, isotropic for clusters; algorithm.md 1.1, 3.1), the
+/// radiosity a sender shows towards a point, and receiver and sender sizes for the penumbra (eq. 5).
+/// All functions read the solution only and are thread-safe.
+#include <glm/vec3.hpp>
+
+#include "solver/solution.h"
+
+namespace thrifty::gather {
+
+/// The radiosity (W/m^2 RGB) that sender `s` shows towards `x`: B, or B - Be from the back of a double-sided
+/// surface (emission is front-only).
+glm::vec3 sender_radiosity_towards(const solver::Node& s, glm::vec3 x);
+
+/// Analytic point-to-triangle form factor of surface sender `s` at x with normal n, unoccluded. A double-sided
+/// receiver (`receiver_two_sided`) sees both hemispheres; a double-sided sender seen from behind is flipped.
+float triangle_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n, bool receiver_two_sided);
+
+/// Isotropic cluster form factor A_c cos+(th_x) / (4 pi d^2) at x (|cos| for a two-sided receiver), clamped to 1;
+/// the distance is kept at least the cluster's bounding radius.
+float cluster_form_factor(const solver::Node& c, glm::vec3 x, glm::vec3 n, bool receiver_two_sided);
+
+/// Unoccluded form factor of any sender node at x: the triangle or the cluster formula above.
+float sender_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n, bool receiver_two_sided);
+
+/// The largest diameter of a sender (paper eq. 5: D_s): longest edge of a triangle, box diagonal of a cluster.
+float sender_diameter(const solver::Node& s);
+
+}  // namespace thrifty::gather
