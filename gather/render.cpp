@@ -132,7 +132,8 @@ RenderOutput render(const RenderRequest& request, scene::Statistics& stats, scen
   Frame frame{Camera(*request.scene->camera, width, height), width, height, std::max(1, settings.gather.antialias),
               settings.seed};
   std::unique_ptr<LeafMeshView> view;
-  if (request.solution) view = std::make_unique<LeafMeshView>(*request.solution);
+  bool needs_view = settings.gather.method != scene::GatherMethod::path || request.want_mesh;
+  if (request.solution && needs_view) view = std::make_unique<LeafMeshView>(*request.solution);
   double primary = static_cast<double>(width) * height * frame.antialias * frame.antialias;
   switch (settings.gather.method) {
     case scene::GatherMethod::path:
