@@ -62,7 +62,6 @@ Image render_radiosity(const LeafMeshView& view, const Frame& frame, std::string
   return image;
 }
 
-#if __has_include("gather/final_gather.cpp")
 std::size_t index_of(int x, int y, int width) { return static_cast<std::size_t>(pixel_index(x, y, width)); }
 
 // Fixed-order reduction of the per-pixel counts into the per-pixel means of "gather.avg_*_samples".
@@ -98,13 +97,6 @@ void render_final_gather(const RenderRequest& request, const LeafMeshView& view,
   out.sample_counts = sample_count_image(counts, frame.width, frame.height, samples, request.settings.gather.samples);
   report_counts(counts, stats);
 }
-#else
-void render_final_gather(const RenderRequest&, const LeafMeshView&, const Frame&, RenderOutput& out,
-                         scene::Statistics& stats, scene::Progress&) {
-  out.error = "the final gather (methods thrifty and brute) is not built into this binary yet";
-  stats.set("gather.error", 1.0);
-}
-#endif
 
 std::string missing_input(const RenderRequest& request) {
   if (!request.scene) return "no scene to render";
