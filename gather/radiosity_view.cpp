@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
@@ -46,6 +47,9 @@ glm::vec3 LeafMeshView::gouraud_radiance(const LeafHit& hit) const {
   const std::uint32_t* corner = &mesh.indices[3 * hit.triangle];
   glm::vec3 B = (1.0f - hit.u - hit.v) * mesh.vertex_B[corner[0]] + hit.u * mesh.vertex_B[corner[1]] +
                 hit.v * mesh.vertex_B[corner[2]];
+  // Emission is front-only: the back of a double-sided emitter shows only what it reflects.
+  if (!hit.front && hit.triangle < mesh.element.size() && mesh.element[hit.triangle] < solution_.nodes.size())
+    B = glm::max(glm::vec3(0.0f), B - solution_.nodes[mesh.element[hit.triangle]].Be);
   return B * glm::one_over_pi<float>();
 }
 

@@ -34,8 +34,8 @@ class LeafMeshView {
   /// The nearest leaf triangle along the ray. Thread-safe.
   LeafHit intersect(const Ray& ray) const;
 
-  /// Gouraud radiance B / pi at the hit (black for a single-sided triangle seen from behind, and for a miss).
-  /// Thread-safe.
+  /// Gouraud radiance B / pi at the hit (black for a single-sided triangle seen from behind, and for a miss;
+  /// the back of a double-sided triangle shows B - Be of its leaf, as emission is front-only). Thread-safe.
   glm::vec3 gouraud_radiance(const LeafHit& hit) const;
 
   const solver::RayTracer& tracer() const { return tracer_; }

@@ -1,13 +1,23 @@
 #pragma once
 /// The command line: `thrifty render`, `thrifty check`, `thrifty compare`. Exit status: 0 success,
-/// 1 internal failure, 2 bad input (see docs/robustness.md).
+/// 1 internal failure, 2 bad input, 130 interrupted (see docs/robustness.md).
+#include "gather/cli/options.h"
+
 namespace thrifty::cli {
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130;  ///< 128 + SIGINT, as a shell reports a Ctrl-C
 
-/// Runs the command line and returns the exit status.
+/// Runs the command line and returns the exit status. Catches every exception ("thrifty: internal error: ...").
 int run(int argc, char** argv);
+
+/// `thrifty render`: parse, solve, gather, write the image and its statistics atomically.
+int run_render(const RenderOptions& options);
+/// `thrifty check`: parse, validate, print a summary and the settings in force to stdout.
+int run_check(const RenderOptions& options);
+/// `thrifty compare`: print RMSE and CIELAB Delta E of two images to stdout; optionally write a difference image.
+int run_compare(const CompareOptions& options);
 
 }  // namespace thrifty::cli
