@@ -50,7 +50,7 @@ TEST(RadiosityView, GouraudReproducesLinearRadiosity) {
 }
 
 TEST(RadiosityView, SingleSidedBackIsBlackDoubleSidedIsNot) {
-  // Seen from behind, a single-sided leaf shows black and a double-sided one its interpolated B / pi.
+  // Seen from behind, a single-sided leaf shows black and a double-sided one its interpolated B / pi less Be.
   Ray from_behind{{0, 0, 4}, {0, 0, -1}};
   solver::Solution single = test::linear_quad_solution({1, 1, 1}, {0, 0, 0});
   solver::Solution both = test::linear_quad_solution({1, 1, 1}, {0, 0, 0}, true);
@@ -59,6 +59,9 @@ TEST(RadiosityView, SingleSidedBackIsBlackDoubleSidedIsNot) {
   ASSERT_TRUE(a.valid && !a.front);
   EXPECT_EQ(single_view.gouraud_radiance(a), glm::vec3(0.0f));
   EXPECT_NEAR(both_view.gouraud_radiance(b).x, glm::one_over_pi<float>(), 1e-6f);
+  // A double-sided emitter's back shows B - Be only.
+  for (solver::Node& node : both.nodes) node.Be = glm::vec3(0.25f);
+  EXPECT_NEAR(both_view.gouraud_radiance(b).x, 0.75f * glm::one_over_pi<float>(), 1e-6f);
 }
 
 TEST(RadiosityView, RenderMethodRadiosityUsesTheLeafMesh) {
