@@ -1,0 +1,222 @@
+#include "solver/hierarchy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+
+namespace thrifty::solver {
+namespace {
+
+// Centroid, bounding radius and box of a surface from its corners.
+void set_surface_bounds(Node& node) {
+  node.centroid = (node.corner[0] + node.corner[1] + node.corner[2]) / 3.0f;
+  node.box_lo = glm::min(node.corner[0], glm::min(node.corner[1], node.corner[2]));
+  node.box_hi = glm::max(node.corner[0], glm::max(node.corner[1], node.corner[2]));
+  node.radius = 0.0f;
+  for (const glm::vec3& p : node.corner) node.radius = std::max(node.radius, glm::length(p - node.centroid));
+}
+
+Node surface_root(const InputTriangle& t, std::uint32_t index, NodeId parent) {
+  Node node;
+  node.kind = NodeKind::surface;
+  node.parent = parent;
+  node.input_triangle = index;
+  for (int k = 0; k < 3; ++k) node.corner[k] = t.p[k];
+  node.normal = t.normal;
+  node.area = t.area;
+  node.rho = t.rho;
+  node.Be = t.Be;
+  node.B = t.Be;
+  node.double_sided = t.double_sided;
+  set_surface_bounds(node);
+  return node;
+}
+
+class BvhBuilder {
+ public:
+  explicit BvhBuilder(SolverState& state) : state_(state), tris_(state.geometry.triangles) {}
+
+  void build() {
+    Solution& sol = state_.solution;
+    const std::size_t n = tris_.size();
+    sol.cluster_members.resize(n);
+    std::iota(sol.cluster_members.begin(), sol.cluster_members.end(), 0u);
+    sol.triangle_root.assign(n, kNoNode);
+    centroids_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) centroids_[i] = (tris_[i].p[0] + tris_[i].p[1] + tris_[i].p[2]) / 3.0f;
+    sol.nodes.clear();
+    state_.extra.clear();
+    state_.member_cdf.assign(1, 0.0);
+    if (n == 0) {
+      sol.root = kNoNode;
+      return;
+    }
+    sol.nodes.emplace_back();
+    sol.root = 0;
+    if (n == 1) {  // the root is always a cluster, even over one triangle
+      init_cluster(0, 0, 1, kNoNode);
+      sol.nodes[0].first_child = 1;
+      sol.nodes[0].child_count = 1;
+      sol.nodes.push_back(surface_root(tris_[0], 0, 0));
+      sol.triangle_root[0] = 1;
+      finish_cluster(0);
+    } else {
+      build_range(0, 0, n, kNoNode);
+    }
+    state_.extra.resize(sol.nodes.size());
+    for (NodeId id = 0; id < sol.nodes.size(); ++id) set_cone(id);
+    state_.member_cdf.assign(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      state_.member_cdf[i + 1] = state_.member_cdf[i] + tris_[sol.cluster_members[i]].area;
+  }
+
+ private:
+  void init_cluster(NodeId id, std::size_t begin, std::size_t end, NodeId parent) {
+    Node& c = state_.solution.nodes[id];
+    c.kind = NodeKind::cluster;
+    c.parent = parent;
+    c.first_member = static_cast<std::uint32_t>(begin);
+    c.member_count = static_cast<std::uint32_t>(end - begin);
+  }
+
+  // Median split along the longest axis of the centroid box; ties broken by index so the order is unique.
+  void build_range(NodeId id, std::size_t begin, std::size_t end, NodeId parent) {
+    Solution& sol = state_.solution;
+    if (end - begin == 1) {
+      std::uint32_t t = sol.cluster_members[begin];
+      sol.nodes[id] = surface_root(tris_[t], t, parent);
+      sol.triangle_root[t] = id;
+      return;
+    }
+    init_cluster(id, begin, end, parent);
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (std::size_t i = begin; i < end; ++i) {
+      lo = glm::min(lo, centroids_[sol.cluster_members[i]]);
+      hi = glm::max(hi, centroids_[sol.cluster_members[i]]);
+    }
+    glm::vec3 ext = hi - lo;
+    int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+    auto first = sol.cluster_members.begin() + static_cast<std::ptrdiff_t>(begin);
+    auto last = sol.cluster_members.begin() + static_cast<std::ptrdiff_t>(end);
+    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
+      float ca = centroids_[a][axis], cb = centroids_[b][axis];
+      return ca < cb || (ca == cb && a < b);
+    });
+    std::size_t mid = begin + (end - begin) / 2;
+    NodeId child = static_cast<NodeId>(sol.nodes.size());
+    sol.nodes[id].first_child = child;
+    sol.nodes[id].child_count = 2;
+    sol.nodes.emplace_back();
+    sol.nodes.emplace_back();
+    build_range(child, begin, mid, id);
+    build_range(child + 1, mid, end, id);
+    finish_cluster(id);
+  }
+
+  // Paper 2 / algorithm.md 1.1: a cluster's area, mean emission and radiosity, largest reflectance, bounds.
+  void finish_cluster(NodeId id) {
+    Solution& sol = state_.solution;
+    Node& c = sol.nodes[id];
+    c.area = 0.0f;
+    glm::vec3 power(0.0f), weighted_centroid(0.0f);
+    c.box_lo = glm::vec3(std::numeric_limits<float>::max());
+    c.box_hi = -c.box_lo;
+    for (std::uint32_t k = 0; k < c.member_count; ++k) {
+      const InputTriangle& t = tris_[sol.cluster_members[c.first_member + k]];
+      c.area += t.area;
+      power += t.area * t.Be;
+      weighted_centroid += t.area * centroids_[sol.cluster_members[c.first_member + k]];
+      c.rho = glm::max(c.rho, t.rho);
+      for (const glm::vec3& p : t.p) {
+        c.box_lo = glm::min(c.box_lo, p);
+        c.box_hi = glm::max(c.box_hi, p);
+      }
+      c.double_sided = c.double_sided || t.double_sided;
+    }
+    c.Be = power / c.area;
+    c.B = c.Be;
+    c.centroid = weighted_centroid / c.area;
+    c.radius = 0.0f;
+    for (std::uint32_t k = 0; k < c.member_count; ++k)
+      for (const glm::vec3& p : tris_[sol.cluster_members[c.first_member + k]].p)
+        c.radius = std::max(c.radius, glm::length(p - c.centroid));
+  }
+
+  // The normal cone of a cluster: area-weighted mean normal and the widest member normal about it.
+  void set_cone(NodeId id) {
+    const Solution& sol = state_.solution;
+    const Node& node = sol.nodes[id];
+    NodeExtra& e = state_.extra[id];
+    if (node.kind == NodeKind::surface) {
+      e.cone_axis = node.normal;
+      e.cone_angle = node.double_sided ? glm::pi<float>() : 0.0f;
+      return;
+    }
+    glm::vec3 sum(0.0f);
+    for (std::uint32_t k = 0; k < node.member_count; ++k) {
+      const InputTriangle& t = tris_[sol.cluster_members[node.first_member + k]];
+      sum += t.area * t.normal;
+    }
+    float len = glm::length(sum);
+    if (node.double_sided || !(len > 1e-6f * node.area)) {
+      e.cone_axis = glm::vec3(0.0f);
+      e.cone_angle = glm::pi<float>();
+      return;
+    }
+    e.cone_axis = sum / len;
+    float min_cos = 1.0f;
+    for (std::uint32_t k = 0; k < node.member_count; ++k)
+      min_cos = std::min(min_cos, glm::dot(e.cone_axis, tris_[sol.cluster_members[node.first_member + k]].normal));
+    e.cone_angle = std::acos(std::clamp(min_cos, -1.0f, 1.0f));
+  }
+
+  SolverState& state_;
+  const std::vector<InputTriangle>& tris_;
+  std::vector<glm::vec3> centroids_;
+};
+
+}  // namespace
+
+void build_hierarchy(SolverState& state) { BvhBuilder(state).build(); }
+
+bool splittable(const SolverState& state, NodeId id) {
+  const Node& node = state.solution.nodes[id];
+  if (node.kind == NodeKind::cluster) return node.child_count > 0;
+  if (!node.is_leaf()) return true;
+  return node.area * 0.25 >= state.settings.min_area && state.extra[id].level < kMaxSurfaceLevel;
+}
+
+void split_surface(SolverState& state, NodeId id) {
+  std::vector<Node>& nodes = state.solution.nodes;
+  if (nodes[id].kind != NodeKind::surface || !nodes[id].is_leaf()) return;
+  const Node parent = nodes[id];
+  const glm::vec3 p0 = parent.corner[0], p1 = parent.corner[1], p2 = parent.corner[2];
+  const glm::vec3 m01 = 0.5f * (p0 + p1), m12 = 0.5f * (p1 + p2), m20 = 0.5f * (p2 + p0);
+  // Midpoint split; the centre child keeps the parent's winding: (m12, m20, m01) is a rotation of (m01, m12, m20).
+  const glm::vec3 corners[4][3] = {{p0, m01, m20}, {m01, p1, m12}, {m20, m12, p2}, {m12, m20, m01}};
+  NodeId first = static_cast<NodeId>(nodes.size());
+  nodes[id].first_child = first;
+  nodes[id].child_count = 4;
+  NodeExtra child_extra = state.extra[id];
+  child_extra.level = static_cast<std::uint8_t>(child_extra.level + 1);
+  for (const auto& c : corners) {
+    Node child = parent;
+    child.parent = id;
+    child.first_child = kNoNode;
+    child.child_count = 0;
+    for (int k = 0; k < 3; ++k) child.corner[k] = c[k];
+    child.area = 0.25f * parent.area;
+    child.H = glm::vec3(0.0f);
+    set_surface_bounds(child);
+    nodes.push_back(child);
+    state.extra.push_back(child_extra);
+  }
+}
+
+float node_size(const Node& node, bool compare_areas) { return compare_areas ? node.area : node.radius; }
+
+}  // namespace thrifty::solver

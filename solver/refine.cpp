@@ -1,0 +1,207 @@
+#include "solver/refine.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include <glm/common.hpp>
+#include <tbb/parallel_for.h>
+
+#include "lang/scene/statistics.h"
+#include "solver/hierarchy.h"
+#include "solver/link_estimate.h"
+#include "solver/visibility.h"
+
+namespace thrifty::solver {
+namespace {
+
+enum class Action : std::uint8_t { keep, need_visibility, split_receiver, split_sender, split_both };
+
+WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable) {
+  LinkEstimate e = estimate_link(state, r, s);
+  WorkLink w;
+  w.link.receiver = r;
+  w.link.sender = s;
+  w.link.F = e.F;
+  w.link.Fmin = e.Fmin;
+  w.link.Fmax = e.Fmax;
+  w.sender_back = e.sender_back;
+  usable = e.Fmax > 0.0f;
+  return w;
+}
+
+// Paper 2 (HR oracle) / algorithm.md 1.3: the power estimate A_r * Y(rho_r B_s) per unit of form factor.
+double power_per_form_factor(const SolverState& state, const WorkLink& w) {
+  const Node& r = state.solution.nodes[w.link.receiver];
+  const Node& s = state.solution.nodes[w.link.sender];
+  glm::vec3 B = w.sender_back ? glm::max(s.B - s.Be, glm::vec3(0.0f)) : s.B;
+  return static_cast<double>(r.area) * luminance(r.rho * B);
+}
+
+Action choose_split(const SolverState& state, const WorkLink& w) {
+  const std::vector<Node>& nodes = state.solution.nodes;
+  NodeId r = w.link.receiver, s = w.link.sender;
+  if (r == s) return Action::split_both;
+  bool r_ok = splittable(state, r), s_ok = splittable(state, s);
+  bool areas = nodes[r].kind == NodeKind::surface && nodes[s].kind == NodeKind::surface;
+  bool receiver_larger = node_size(nodes[r], areas) >= node_size(nodes[s], areas);
+  if (r_ok && (receiver_larger || !s_ok)) return Action::split_receiver;
+  return s_ok ? Action::split_sender : Action::keep;
+}
+
+// The oracle with the visibility known (algorithm.md 1.3): a partial link may vary over [0, Fmax].
+Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
+  const Link& l = w.link;
+  if (l.receiver == l.sender) return power_per_form_factor(state, w) > state.threshold ? Action::split_both : Action::keep;
+  double eps = power_per_form_factor(state, w) * (l.partial ? l.Fmax : l.V * (l.Fmax - l.Fmin));
+  return eps > state.threshold ? choose_split(state, w) : Action::keep;
+}
+
+// Before tracing: a link whose worst case (Vlo = 0, Vhi = 1) passes is kept; one that fails even when fully
+// visible is split at once; only the links in between need their shadow rays to decide.
+Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
+  const Link& l = w.link;
+  double power = power_per_form_factor(state, w);
+  // A cluster's self-link carries nothing (F = 0) until it is split; it is split once the cluster is bright.
+  if (l.receiver == l.sender) return power > state.threshold ? Action::split_both : Action::need_visibility;
+  if (power * l.Fmax <= state.threshold) return Action::need_visibility;
+  Action split = choose_split(state, w);
+  if (split == Action::keep) return Action::need_visibility;
+  return power * (l.Fmax - l.Fmin) > state.threshold ? split : Action::need_visibility;
+}
+
+void trace_links(const SolverState& state, std::vector<WorkLink>& work, const std::vector<Action>& action,
+                 RefineCounters& counters) {
+  scene::Stopwatch clock;
+  std::vector<std::uint32_t> rays(work.size(), 0);
+  tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
+    if (action[i] != Action::need_visibility) return;
+    work[i].has_visibility = true;
+    if (work[i].link.receiver == work[i].link.sender) {
+      work[i].link.V = 0.0f;
+      return;
+    }
+    VisibilityEstimate v = estimate_visibility(state, work[i].link.receiver, work[i].link.sender);
+    work[i].link.V = v.V;
+    work[i].link.partial = v.partial;
+    rays[i] = v.rays;
+  });
+  for (std::uint32_t n : rays) counters.shadow_rays += n;
+  counters.visibility_seconds += clock.seconds();
+}
+
+// The children pairs that replace a split link, in a fixed order.
+void child_pairs(const SolverState& state, const WorkLink& w, Action a, std::vector<std::pair<NodeId, NodeId>>& out) {
+  const std::vector<Node>& nodes = state.solution.nodes;
+  NodeId r = w.link.receiver, s = w.link.sender;
+  out.clear();
+  if (a == Action::split_receiver) {
+    for (std::uint32_t k = 0; k < nodes[r].child_count; ++k) out.emplace_back(nodes[r].first_child + k, s);
+  } else if (a == Action::split_sender) {
+    for (std::uint32_t k = 0; k < nodes[s].child_count; ++k) out.emplace_back(r, nodes[s].first_child + k);
+  } else {
+    const Node& c = nodes[r];
+    for (std::uint32_t i = 0; i < c.child_count; ++i)
+      for (std::uint32_t j = 0; j < c.child_count; ++j) {
+        NodeId a_id = c.first_child + i, b_id = c.first_child + j;
+        if (a_id == b_id && nodes[a_id].kind == NodeKind::surface) continue;  // a flat triangle cannot see itself
+        out.emplace_back(a_id, b_id);
+      }
+  }
+}
+
+std::uint32_t child_pair_count(const SolverState& state, const WorkLink& w, Action a) {
+  const std::vector<Node>& nodes = state.solution.nodes;
+  if (a == Action::split_receiver) return nodes[w.link.receiver].child_count;
+  if (a == Action::split_sender) return nodes[w.link.sender].child_count;
+  std::uint32_t n = nodes[w.link.receiver].child_count, count = 0;
+  for (std::uint32_t i = 0; i < n; ++i)
+    count += n - (nodes[nodes[w.link.receiver].first_child + i].kind == NodeKind::surface ? 1 : 0);
+  return count;
+}
+
+// Builds the finer links of every split link, in link order, dropping those that cannot carry light.
+std::vector<WorkLink> split_links(const SolverState& state, const std::vector<WorkLink>& work,
+                                  const std::vector<Action>& action) {
+  const std::size_t n = work.size();
+  std::vector<std::size_t> offset(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    offset[i + 1] = offset[i] + (action[i] >= Action::split_receiver ? child_pair_count(state, work[i], action[i]) : 0);
+  std::vector<WorkLink> next(offset[n]);
+  std::vector<std::uint8_t> usable(offset[n], 0);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    if (action[i] < Action::split_receiver) return;
+    std::vector<std::pair<NodeId, NodeId>> pairs;
+    child_pairs(state, work[i], action[i], pairs);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      bool ok = false;
+      next[offset[i] + k] = make_link(state, pairs[k].first, pairs[k].second, ok);
+      usable[offset[i] + k] = ok ? 1 : 0;
+    }
+  });
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < next.size(); ++k)
+    if (usable[k]) next[out++] = next[k];
+  next.resize(out);
+  return next;
+}
+
+}  // namespace
+
+std::vector<WorkLink> initial_links(const SolverState& state) {
+  const Solution& sol = state.solution;
+  std::vector<WorkLink> links;
+  if (sol.root == kNoNode) return links;
+  if (state.settings.clustering) {
+    WorkLink self;
+    self.link.receiver = self.link.sender = sol.root;
+    self.link.Fmax = 1.0f;
+    links.push_back(self);
+    return links;
+  }
+  // Clustering off: every ordered pair of input triangles that can exchange light (quadratic).
+  const std::size_t n = sol.triangle_root.size();
+  std::vector<std::vector<WorkLink>> per_receiver(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      bool ok = false;
+      WorkLink w = make_link(state, sol.triangle_root[i], sol.triangle_root[j], ok);
+      if (ok) per_receiver[i].push_back(w);
+    }
+  });
+  for (auto& v : per_receiver) links.insert(links.end(), v.begin(), v.end());
+  return links;
+}
+
+void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounters& counters,
+                  const scene::Progress& progress) {
+  std::vector<WorkLink> work = std::move(links), kept;
+  while (!work.empty()) {
+    const bool stop = progress.cancelled();
+    std::vector<Action> action(work.size());
+    // Paper 2 / algorithm.md 1.3: the oracle, first without visibility, then with it where it decides.
+    tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
+      if (stop) action[i] = work[i].has_visibility ? Action::keep : Action::need_visibility;
+      else action[i] = work[i].has_visibility ? decide_with_visibility(state, work[i])
+                                              : decide_without_visibility(state, work[i]);
+    });
+    trace_links(state, work, action, counters);
+    tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
+      if (action[i] == Action::need_visibility) action[i] = stop ? Action::keep : decide_with_visibility(state, work[i]);
+      if (action[i] >= Action::split_receiver && work[i].link.receiver == work[i].link.sender &&
+          state.solution.nodes[work[i].link.receiver].kind == NodeKind::surface)
+        action[i] = Action::keep;
+    });
+    // New surface children are made here, serially and in link order, so node ids never depend on scheduling.
+    for (std::size_t i = 0; i < work.size(); ++i) {
+      if (action[i] == Action::split_receiver) split_surface(state, work[i].link.receiver);
+      if (action[i] == Action::split_sender) split_surface(state, work[i].link.sender);
+      if (action[i] >= Action::split_receiver) ++counters.splits;
+      else kept.push_back(work[i]);
+    }
+    work = split_links(state, work, action);
+  }
+  links = std::move(kept);
+}
+
+}  // namespace thrifty::solver

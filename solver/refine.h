@@ -1,0 +1,35 @@
+#pragma once
+/// Link refinement (paper section 2; algorithm.md 1.3): the oracle, the choice of the side to split, and new
+/// links with their estimates. Parallel and deterministic: decisions read only the current nodes and links;
+/// nodes are added from the calling thread, in link order.
+#include <cstdint>
+#include <vector>
+
+#include "lang/scene/progress.h"
+#include "solver/solver_state.h"
+
+namespace thrifty::solver {
+
+/// A link while the solver works on it.
+struct WorkLink {
+  Link link;
+  bool sender_back = false;     ///< the sender (double-sided surface) is seen from its back: it sends B - Be
+  bool has_visibility = false;  ///< V and partial are estimated
+};
+
+struct RefineCounters {
+  std::uint64_t shadow_rays = 0;
+  std::uint64_t splits = 0;          ///< links replaced by finer ones
+  double visibility_seconds = 0.0;   ///< time spent tracing shadow rays
+};
+
+/// The links refinement starts from: one self-link of the root cluster (clustering on), or every pair of input
+/// triangles that can exchange light (clustering off; quadratic in the triangle count).
+std::vector<WorkLink> initial_links(const SolverState& state);
+
+/// One refinement round with the current B: every link is tested by the oracle and split, recursively, until
+/// each remaining link passes it or can no longer be split. Every link left has its visibility estimated.
+void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounters& counters,
+                  const scene::Progress& progress);
+
+}  // namespace thrifty::solver

@@ -1,0 +1,116 @@
+#include <tbb/parallel_for.h>
+
+#include "lang/scene/statistics.h"
+#include "solver/hierarchy.h"
+#include "solver/leaf_mesh.h"
+#include "solver/refine.h"
+#include "solver/solution.h"
+#include "solver/transport.h"
+#include "solver/visibility.h"
+
+namespace thrifty::solver {
+namespace {
+
+constexpr double kSweepTolerance = 1e-6;  // relative change of the brightest leaf at which sweeps stop
+constexpr int kMaxSweeps = 300;
+
+// algorithm.md 1.3: links are compared against `error` times the total emitted power, Y(Be) * A summed over
+// the input triangles; both sides scale with area, so the criterion is invariant to the scene's unit of length.
+double refinement_threshold(const InputGeometry& geometry, double error) {
+  double power = 0.0;
+  for (const InputTriangle& t : geometry.triangles) power += static_cast<double>(luminance(t.Be)) * t.area;
+  return error * power;
+}
+
+// The blocker nearest the receiver, for every partially visible link that survived refinement (paper eq. 5).
+std::uint64_t find_blockers(const SolverState& state, std::vector<WorkLink>& links) {
+  std::vector<std::uint32_t> rays(links.size(), 0);
+  tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {
+    Link& l = links[i].link;
+    if (!l.partial) return;
+    BlockerEstimate b = nearest_blocker(state, l.receiver, l.sender);
+    l.has_blocker = b.valid;
+    l.blocker = b.point;
+    rays[i] = b.rays;
+  });
+  std::uint64_t total = 0;
+  for (std::uint32_t n : rays) total += n;
+  return total;
+}
+
+void publish_links(Solution& sol, const std::vector<WorkLink>& links, std::vector<std::uint32_t> offsets) {
+  sol.links.resize(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) sol.links[i] = links[i].link;
+  sol.link_offsets = std::move(offsets);
+  sol.link_offsets.resize(sol.nodes.size() + 1, sol.link_offsets.empty() ? 0u : sol.link_offsets.back());
+}
+
+void record(scene::Statistics& stats, const Solution& sol, std::size_t triangles, int rounds,
+            const RefineCounters& counters) {
+  std::size_t clusters = 0, leaves = 0;
+  for (const Node& n : sol.nodes) {
+    clusters += n.kind == NodeKind::cluster ? 1 : 0;
+    leaves += n.kind == NodeKind::surface && n.is_leaf() ? 1 : 0;
+  }
+  stats.set("hr.input_triangles", static_cast<double>(triangles));
+  stats.set("hr.clusters", static_cast<double>(clusters));
+  stats.set("hr.leaves", static_cast<double>(leaves));
+  stats.set("hr.links", static_cast<double>(sol.links.size()));
+  stats.set("hr.shadow_rays", static_cast<double>(counters.shadow_rays));
+  stats.set("hr.leaf_mesh_triangles", static_cast<double>(sol.leaf_mesh.triangle_count()));
+  stats.set("hr.iterations", rounds);
+}
+
+}  // namespace
+
+Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& settings, std::uint64_t seed,
+               scene::Statistics& stats, scene::Progress& progress) {
+  scene::Stopwatch total;
+  Solution sol;
+  SolverState state{geometry, settings, seed, sol, {}, {}, 0.0};
+  build_hierarchy(state);
+  state.threshold = refinement_threshold(geometry, settings.error);
+  if (!settings.clustering) {
+    const double n = static_cast<double>(geometry.triangles.size());
+    stats.set("hr.warning.unclustered_pairs", n * (n - 1));  // clustering off: quadratic initial linking
+  }
+  RefineCounters counters;
+  double refine_seconds = 0.0, solve_seconds = 0.0;
+  std::vector<WorkLink> links = initial_links(state);
+  std::vector<std::uint32_t> offsets;
+  int rounds = 0;
+  progress.begin("radiosity", static_cast<std::uint64_t>(std::max(settings.iterations, 0)));
+  while (rounds < settings.iterations && !progress.cancelled()) {
+    // Paper 2: refine with the current radiosity, then solve on the new links (gather + push-pull).
+    scene::Stopwatch refine_clock;
+    std::uint64_t splits_before = counters.splits;
+    refine_round(state, links, counters, progress);
+    index_links(links, sol.nodes.size(), offsets);
+    refine_seconds += refine_clock.seconds();
+    scene::Stopwatch solve_clock;
+    solve_links(state, links, offsets, kSweepTolerance, kMaxSweeps, progress);
+    solve_seconds += solve_clock.seconds();
+    ++rounds;
+    progress.advance(1);
+    if (counters.splits == splits_before && rounds > 1) break;  // the links are stable: B has converged
+  }
+  progress.end();
+  const double round_visibility_seconds = counters.visibility_seconds;
+  scene::Stopwatch blocker_clock;
+  counters.shadow_rays += find_blockers(state, links);
+  counters.visibility_seconds += blocker_clock.seconds();
+  scene::Stopwatch mesh_clock;
+  sol.leaf_mesh = build_leaf_mesh(state);
+  double mesh_seconds = mesh_clock.seconds();
+  if (offsets.empty()) index_links(links, sol.nodes.size(), offsets);
+  publish_links(sol, links, std::move(offsets));
+  record(stats, sol, geometry.triangles.size(), rounds, counters);
+  stats.set("time.hr.refine", refine_seconds - round_visibility_seconds);
+  stats.set("time.hr.visibility", counters.visibility_seconds);
+  stats.set("time.hr.solve", solve_seconds);
+  stats.set("time.hr.mesh", mesh_seconds);
+  stats.set("time.hr.total", total.seconds());
+  return sol;
+}
+
+}  // namespace thrifty::solver

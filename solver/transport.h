@@ -1,0 +1,23 @@
+#pragma once
+/// Light transport over a fixed set of links (paper section 2; algorithm.md 1.3): gather, push-pull, and Jacobi
+/// sweeps until B settles. Parallel over receivers with a fixed summation order: deterministic.
+#include <cstdint>
+#include <vector>
+
+#include "lang/scene/progress.h"
+#include "solver/refine.h"
+#include "solver/solver_state.h"
+
+namespace thrifty::solver {
+
+/// Sorts the links by (receiver, sender) and sets offsets (size nodes + 1): node i's links are
+/// links[offsets[i], offsets[i + 1]).
+void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vector<std::uint32_t>& offsets);
+
+/// Repeats gather and push-pull until the largest change of a leaf's Y(B) falls below `tolerance` times the
+/// largest leaf Y(B), or `max_sweeps` is reached. Updates Node::H (gathered at each node's level) and Node::B.
+/// Returns the number of sweeps.
+int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
+                double tolerance, int max_sweeps, const scene::Progress& progress);
+
+}  // namespace thrifty::solver

@@ -1,0 +1,33 @@
+#pragma once
+/// Shadow-ray visibility of a link receiver <- sender (algorithm.md 1.2). Stratified points on both ends, seeded
+/// by a hash of (seed, receiver, sender), so the result never depends on thread scheduling. Thread-safe.
+#include <cstdint>
+
+#include "solver/solver_state.h"
+
+namespace thrifty::solver {
+
+/// Most shadow rays per link; RadiositySettings::shadow_rays is clamped to [1, kMaxShadowRays].
+inline constexpr int kMaxShadowRays = 64;
+
+struct VisibilityEstimate {
+  float V = 0.0f;           ///< unblocked / facing sample pairs (0 if no pair faces each other)
+  bool partial = false;     ///< 0 < unblocked < facing
+  std::uint32_t rays = 0;   ///< shadow rays traced
+};
+
+/// Casts the link's shadow rays. A sample pair counts only if each point lies in front of the other's surface
+/// (either side for a double-sided surface); pairs that do not face each other carry no light and are not traced.
+/// For a cluster end the points lie on its input triangles, chosen by area.
+VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeId s);
+
+struct BlockerEstimate {
+  bool valid = false;
+  glm::vec3 point{0.0f};    ///< world space: the blocking hit nearest the receiver over all blocked rays
+  std::uint32_t rays = 0;
+};
+
+/// Re-traces the link's sample pairs (the same ones as estimate_visibility) for the blocker nearest the receiver.
+BlockerEstimate nearest_blocker(const SolverState& state, NodeId r, NodeId s);
+
+}  // namespace thrifty::solver

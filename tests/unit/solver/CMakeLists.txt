@@ -1,0 +1,1 @@
+thrifty_unit_test(solver_test SOURCES form_factor_test.cpp closed_box_test.cpp LIBS thrifty_solver)
