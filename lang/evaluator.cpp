@@ -1,0 +1,166 @@
+// Names, files and locations of the evaluator (expressions are in expressions.cpp).
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lang/evaluator.h"
+#include "lang/grammar.h"
+
+namespace thrifty::lang {
+
+namespace g = grammar;
+
+ItemKind kind_of(const Node& n) {
+  if (n.is_type<g::word>()) return ItemKind::word;
+  if (n.is_type<g::block>()) return ItemKind::block;
+  if (n.is_type<g::comma>()) return ItemKind::comma;
+  return ItemKind::expression;
+}
+
+std::string_view word_of(const Item& item) {
+  return kind_of(*item.node) == ItemKind::word ? item.node->string_view() : std::string_view();
+}
+
+Evaluator::Evaluator(const ParseOptions& options, scene::Scene& scene, scene::Diagnostics& diagnostics)
+    : options(options), scene(scene), diagnostics(diagnostics) {}
+
+scene::SourceLocation Evaluator::location(const Node& n, const Context& context) const {
+  scene::SourceLocation where;
+  where.position = {context.file ? context.file->name : std::string(), line_of(n), column_of(n)};
+  if (context.chain) where.chain = *context.chain;
+  return where;
+}
+
+void Evaluator::fail(const Node& n, const Context& context, std::string message) const {
+  throw EvalError{location(n, context), std::move(message), context.file ? context.file->line(line_of(n)) : ""};
+}
+
+void Evaluator::fail(const scene::SourceLocation& where, std::string message) const {
+  std::string line;
+  for (const auto& f : files_)
+    if (f->name == where.position.file && where.position.line) line = f->line(where.position.line);
+  throw EvalError{where, std::move(message), std::move(line)};
+}
+
+void Evaluator::report(scene::Severity severity, const Node& n, const Context& context, std::string message) {
+  diagnostics.items.push_back({severity, location(n, context), std::move(message), context.file->line(line_of(n))});
+}
+
+const Value* Evaluator::lookup(const std::string& name) const {
+  for (auto scope = locals_.rbegin(); scope != locals_.rend(); ++scope)
+    if (auto it = scope->find(name); it != scope->end()) return &it->second;
+  auto it = globals_.find(name);
+  return it == globals_.end() ? nullptr : &it->second;
+}
+
+const Macro* Evaluator::macro(const std::string& name) const {
+  auto it = macros_.find(name);
+  return it == macros_.end() ? nullptr : &it->second;
+}
+
+void Evaluator::declare(const std::string& name, Value value, bool local) {
+  if (local && !locals_.empty()) {
+    locals_.back()[name] = std::move(value);
+    return;
+  }
+  for (auto scope = locals_.rbegin(); scope != locals_.rend(); ++scope)
+    if (auto it = scope->find(name); it != scope->end()) {
+      it->second = std::move(value);
+      return;
+    }
+  globals_[name] = std::move(value);
+}
+
+std::string Evaluator::suggestion(std::string_view name) const {
+  std::string best;
+  std::size_t best_distance = name.size() <= 3 ? 2 : 3;
+  auto consider = [&](std::string_view candidate) {
+    std::size_t d = edit_distance(name, candidate);
+    if (d < best_distance && d < name.size()) {
+      best_distance = d;
+      best = candidate;
+    }
+  };
+  for (std::string_view w : reserved_words()) consider(w);
+  for (const auto& scope : locals_)
+    for (const auto& [n, v] : scope) consider(n);
+  for (const auto& [n, v] : globals_) consider(n);
+  for (const auto& [n, m] : macros_) consider(n);
+  return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::optional<std::string> Evaluator::find_file(const std::string& name, const Context& context) const {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates;
+  fs::path own(name);
+  if (own.is_absolute()) {
+    candidates.push_back(own);
+  } else {
+    fs::path folder = context.file ? fs::path(context.file->name).parent_path() : fs::path();
+    candidates.push_back(folder / own);
+    for (const std::string& dir : options.include_dirs) candidates.push_back(fs::path(dir) / own);
+  }
+  std::error_code ec;
+  for (const fs::path& c : candidates)
+    if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+  return std::nullopt;
+}
+
+const SourceFile* Evaluator::load_include(const std::string& name, const Node& at, const Context& context) {
+  std::optional<std::string> path = find_file(name, context);
+  if (!path) {
+    std::string where = "the including file's folder";
+    if (!options.include_dirs.empty()) where += " and the -I folders";
+    fail(at, context, "cannot find include file '" + name + "' (searched " + where + ")");
+  }
+  for (const auto& f : files_)
+    if (f->name == *path) return f.get();
+  std::ifstream in(*path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) fail(at, context, "cannot read include file '" + *path + "'");
+  scene::SourceFrame frame{scene::SourceFrame::Kind::included_from, location(at, context).position, {}};
+  auto chain = std::make_shared<std::vector<scene::SourceFrame>>();
+  chain->push_back(frame);
+  if (context.chain) chain->insert(chain->end(), context.chain->begin(), context.chain->end());
+  return add_file(*path, text.str(), chain);
+}
+
+const SourceFile* Evaluator::add_file(std::string name, std::string text, Chain chain) {
+  SourceFile copy;
+  copy.text = text;
+  SourceError error;
+  std::unique_ptr<SourceFile> file = parse_source(name, std::move(text), error);
+  if (!file) {
+    scene::SourceLocation where{{name, error.line, error.column}, chain ? *chain : std::vector<scene::SourceFrame>{}};
+    throw EvalError{where, error.message, copy.line(error.line)};
+  }
+  files_.push_back(std::move(file));
+  return files_.back().get();
+}
+
+Value Evaluator::evaluate_define(const std::string& name, const std::string& text) {
+  SourceError error;
+  std::unique_ptr<SourceFile> file = parse_define("-D " + name, text, error);
+  if (!file) throw EvalError{{{"-D " + name, error.line, error.column}, {}}, error.message, text};
+  files_.push_back(std::move(file));
+  const SourceFile* f = files_.back().get();
+  return evaluate(f->body(), Context{f, nullptr});
+}
+
+}  // namespace thrifty::lang

@@ -1,0 +1,186 @@
+#pragma once
+/// The evaluator: walks the syntax tree of the scene files, carrying out directives, expanding macros and
+/// computing expression values. Private to lang/. Not thread-safe (one per parse).
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lang/parse.h"
+#include "lang/syntax_tree.h"
+#include "lang/values.h"
+
+namespace thrifty::lang {
+
+/// Deepest include / macro-call nesting, and most #while / #for rounds, before the parse gives up.
+constexpr std::size_t kMaxNesting = 64;
+constexpr std::uint64_t kMaxLoopRounds = 10'000'000;
+
+using Chain = std::shared_ptr<const std::vector<scene::SourceFrame>>;
+
+/// Where items are read: the file and the include / macro frames that led there, innermost first.
+struct Context {
+  const SourceFile* file = nullptr;
+  Chain chain;
+};
+
+/// One item of a body, with the context it was read in.
+struct Item {
+  const Node* node = nullptr;
+  Context context;
+};
+
+/// An input error; thrown inside the parser only and turned into one diagnostic.
+struct EvalError {
+  scene::SourceLocation where;
+  std::string message;
+  std::string source_line;
+};
+
+/// What an item is.
+enum class ItemKind { word, block, comma, expression };
+ItemKind kind_of(const Node& n);
+/// A word item's text ("sphere"), or "" for other items.
+std::string_view word_of(const Item& item);
+
+/// A macro: its parameters and body, in the file that defined it.
+struct Macro {
+  const Node* node = nullptr;
+  const SourceFile* file = nullptr;
+  std::vector<std::string> parameters;
+};
+
+class Evaluator;
+
+/// The items of a body in order, with directives carried out and macro calls expanded on the way.
+class Cursor {
+ public:
+  /// Reads the items of `body` (a body node) in `context`; `end` is where the list ends (its closing brace).
+  Cursor(Evaluator& ev, const Node& body, Context context, scene::SourceLocation end);
+  /// Reads the items of a block item.
+  Cursor(Evaluator& ev, const Item& block);
+  /// An empty cursor; push_macro() gives it items.
+  Cursor(Evaluator& ev, scene::SourceLocation end);
+  ~Cursor();
+  Cursor(const Cursor&) = delete;
+  Cursor& operator=(const Cursor&) = delete;
+
+  /// The next item, or nullopt at the end.
+  std::optional<Item> next();
+  /// The next item without taking it (nullptr at the end).
+  const Item* peek();
+  /// Where the list ends, for "missing ... before '}'" errors.
+  const scene::SourceLocation& end() const { return end_; }
+  /// Expands the macro call `call` (a macro_call node) into this cursor.
+  void push_macro(const Node& call, const Context& context);
+
+ private:
+  enum class Loop { none, while_loop, for_loop };
+  struct Frame {
+    const std::vector<std::unique_ptr<Node>>* items = nullptr;
+    std::size_t index = 0;
+    Context context;
+    bool scope = false;
+    Loop loop = Loop::none;
+    const Node* loop_node = nullptr;
+    std::string variable;
+    double last = 0, step = 0;
+    std::uint64_t rounds = 0;
+  };
+
+  void push(const Node& body, Context context, bool scope, Loop loop = Loop::none, const Node* loop_node = nullptr);
+  void pop();
+  bool repeat(Frame& f);
+  void directive(const Node& n, const Context& context);
+  void declare(const Node& n, const Context& context);
+  void include(const Node& n, const Context& context);
+  void if_directive(const Node& n, const Context& context);
+  void for_directive(const Node& n, const Context& context);
+  void message(const Node& n, const Context& context);
+
+  Evaluator& ev_;
+  std::vector<Frame> frames_;
+  std::optional<Item> peeked_;
+  scene::SourceLocation end_;
+};
+
+class Evaluator {
+ public:
+  Evaluator(const ParseOptions& options, scene::Scene& scene, scene::Diagnostics& diagnostics);
+
+  const ParseOptions& options;
+  scene::Scene& scene;
+  scene::Diagnostics& diagnostics;
+
+  // ---- Locations and errors
+  scene::SourceLocation location(const Node& n, const Context& context) const;
+  scene::SourceLocation location(const Item& item) const { return location(*item.node, item.context); }
+  [[noreturn]] void fail(const Node& n, const Context& context, std::string message) const;
+  [[noreturn]] void fail(const Item& item, std::string message) const { fail(*item.node, item.context, message); }
+  [[noreturn]] void fail(const scene::SourceLocation& where, std::string message) const;
+  /// A note or warning at a node.
+  void report(scene::Severity severity, const Node& n, const Context& context, std::string message);
+
+  // ---- Values
+  Value evaluate(const Node& n, const Context& context);
+  Value evaluate(const Item& item);
+  /// The item's value as a number / vector (a number is promoted) / string; `what` completes
+  /// "expected a number ..." ("after 'fov'", "for the sphere's radius").
+  double number(const Item& item, std::string_view what);
+  glm::dvec3 vector(const Item& item, std::string_view what);
+  std::string string(const Item& item, std::string_view what);
+  /// True / false of a condition value.
+  bool truth(const Value& v, const Node& n, const Context& context) const;
+
+  // ---- Names
+  const Value* lookup(const std::string& name) const;
+  const Macro* macro(const std::string& name) const;
+  /// #declare (global unless the name is already local) and #local (innermost scope).
+  void declare(const std::string& name, Value value, bool local);
+  void define_macro(const std::string& name, Macro macro) { macros_[name] = std::move(macro); }
+  void push_scope() { locals_.emplace_back(); }
+  void pop_scope() { locals_.pop_back(); }
+  /// "; did you mean 'box'?" for the nearest known name, or "".
+  std::string suggestion(std::string_view name) const;
+
+  // ---- Files
+  /// Reads and parses a file found relative to `context`'s file, then the include folders. Errors at `at`.
+  const SourceFile* load_include(const std::string& name, const Node& at, const Context& context);
+  /// The path of a file found relative to `context`'s file, then the include folders, or nullopt.
+  std::optional<std::string> find_file(const std::string& name, const Context& context) const;
+  /// Parses a main file's text and keeps it; syntax errors are thrown at `chain`.
+  const SourceFile* add_file(std::string name, std::string text, Chain chain);
+  /// Parses and evaluates a -D value.
+  Value evaluate_define(const std::string& name, const std::string& text);
+
+ private:
+  Value evaluate_macro(const Node& n, const Context& context);
+  Value call_function(const Node& n, const Context& context);
+  Value binary(const Node& n, const Context& context);
+  Value compare(const Node& n, const Context& context);
+  Value member(const Node& n, const Context& context);
+  Value negate(const Node& n, const Context& context);
+  Value variable(const Node& n, const Context& context);
+
+  std::map<std::string, Value> globals_;
+  std::vector<std::map<std::string, Value>> locals_;
+  std::map<std::string, Macro> macros_;
+  std::vector<std::unique_ptr<SourceFile>> files_;
+};
+
+/// Built-in functions (builtins.cpp): evaluates `name(args)`; errors at the call node.
+Value call_builtin(Evaluator& ev, std::string_view name, const std::vector<Value>& args, const Node& call,
+                   const Context& context);
+
+/// Reads a declared object or material (`sphere { ... }`, `material { ... }`) from its word and block.
+Value read_declared_object(Evaluator& ev, const Item& word, const Item& block);
+
+/// Edit distance of two names (insert, delete, substitute, each 1).
+std::size_t edit_distance(std::string_view a, std::string_view b);
+/// Every reserved word of the language, for suggestions.
+const std::vector<std::string_view>& reserved_words();
+
+}  // namespace thrifty::lang

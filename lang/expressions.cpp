@@ -1,0 +1,247 @@
+// Expression values: numbers, vectors, strings, booleans; POV-Ray promotion of a number to a vector.
+#include <cmath>
+#include <numbers>
+
+#include "lang/evaluator.h"
+#include "lang/grammar.h"
+
+namespace thrifty::lang {
+namespace {
+
+namespace g = grammar;
+
+std::string unescape(std::string_view quoted) {
+  std::string out;
+  for (std::size_t i = 1; i + 1 < quoted.size(); ++i) {
+    char c = quoted[i];
+    if (c == '\\') {
+      char e = quoted[++i];
+      out += e == 'n' ? '\n' : e == 't' ? '\t' : e;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+Value constant(std::string_view name) {
+  if (name == "pi") return std::numbers::pi;
+  if (name == "x") return glm::dvec3(1, 0, 0);
+  if (name == "y") return glm::dvec3(0, 1, 0);
+  if (name == "z") return glm::dvec3(0, 0, 1);
+  return name == "true" || name == "on" || name == "yes";
+}
+
+// Booleans count as 1 and 0 in arithmetic, as in POV-Ray.
+const double* as_number(const Value& v, double& scratch) {
+  if (const double* d = std::get_if<double>(&v)) return d;
+  if (const bool* b = std::get_if<bool>(&v)) {
+    scratch = *b ? 1.0 : 0.0;
+    return &scratch;
+  }
+  return nullptr;
+}
+
+bool finite(const Value& v) {
+  if (const double* d = std::get_if<double>(&v)) return std::isfinite(*d);
+  if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v))
+    return std::isfinite(w->x) && std::isfinite(w->y) && std::isfinite(w->z);
+  return true;
+}
+
+}  // namespace
+
+Value Evaluator::evaluate(const Item& item) {
+  switch (kind_of(*item.node)) {
+    case ItemKind::word: fail(item, "expected a value, found '" + std::string(item.node->string_view()) + "'");
+    case ItemKind::block: fail(item, "expected a value, found '{'");
+    case ItemKind::comma: fail(item, "expected a value, found ','");
+    case ItemKind::expression: break;
+  }
+  return evaluate(*item.node, item.context);
+}
+
+Value Evaluator::evaluate(const Node& n, const Context& context) {
+  if (n.is_type<g::number>()) {
+    double v = std::strtod(n.string().c_str(), nullptr);
+    if (!std::isfinite(v)) fail(n, context, "number out of range: " + n.string());
+    return v;
+  }
+  if (n.is_type<g::string_literal>()) return unescape(n.string_view());
+  if (n.is_type<g::constant>()) return constant(n.string_view());
+  if (n.is_type<g::identifier>()) return variable(n, context);
+  if (n.is_type<g::vector_literal>()) {
+    glm::dvec3 v;
+    for (int i = 0; i < 3; ++i) {
+      Item c{n.children[i].get(), context};
+      v[i] = number(c, "for a vector component");
+    }
+    return v;
+  }
+  if (n.is_type<g::colour>()) {
+    Item c{n.children.front().get(), context};
+    return vector(c, "after 'rgb'");
+  }
+  if (n.is_type<g::function_call>()) return call_function(n, context);
+  if (n.is_type<g::macro_call>()) return evaluate_macro(n, context);
+  if (n.is_type<g::postfix>()) return member(n, context);
+  if (n.is_type<g::negation>()) return negate(n, context);
+  if (n.is_type<g::comparison>()) return compare(n, context);
+  if (n.is_type<g::conditional>()) {
+    bool c = truth(evaluate(*n.children[0], context), *n.children[0], context);
+    return evaluate(*n.children[c ? 1 : 2], context);
+  }
+  if (n.is_type<g::conjunction>() || n.is_type<g::disjunction>()) {
+    bool is_and = n.is_type<g::conjunction>();
+    bool result = truth(evaluate(*n.children[0], context), *n.children[0], context);
+    for (std::size_t i = 2; i < n.children.size(); i += 2)
+      if (is_and ? result : !result) result = truth(evaluate(*n.children[i], context), *n.children[i], context);
+    return result;
+  }
+  if (n.is_type<g::sum>() || n.is_type<g::product>()) return binary(n, context);
+  fail(n, context, "expected a value, found '" + std::string(n.has_content() ? n.string_view() : "") + "'");
+}
+
+bool Evaluator::truth(const Value& v, const Node& n, const Context& context) const {
+  double scratch;
+  if (const double* d = as_number(v, scratch)) return *d != 0;
+  fail(n, context, "expected a condition (a number or boolean), found " + type_name(v));
+}
+
+Value Evaluator::variable(const Node& n, const Context& context) {
+  std::string name = n.string();
+  if (const Value* v = lookup(name)) return *v;
+  if (macro(name)) fail(n, context, "macro '" + name + "' needs its arguments: " + name + "(...)");
+  fail(n, context, "unknown identifier '" + name + "'" + suggestion(name));
+}
+
+Value Evaluator::member(const Node& n, const Context& context) {
+  Value v = evaluate(*n.children[0], context);
+  for (std::size_t i = 1; i < n.children.size(); ++i) {
+    const glm::dvec3* w = std::get_if<glm::dvec3>(&v);
+    if (!w) fail(*n.children[i], context, "'.x', '.y' and '.z' need a vector, found " + type_name(v));
+    char axis = n.children[i]->children.front()->string_view().front();
+    v = (*w)[axis - 'x'];
+  }
+  return v;
+}
+
+Value Evaluator::negate(const Node& n, const Context& context) {
+  char op = n.children[0]->string_view().front();
+  Value v = evaluate(*n.children[1], context);
+  double scratch;
+  if (op == '!') return !truth(v, *n.children[1], context);
+  if (const double* d = as_number(v, scratch)) return op == '-' ? -*d : *d;
+  if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v)) return op == '-' ? -*w : *w;
+  fail(n, context, std::string("unary '") + op + "' needs a number or vector, found " + type_name(v));
+}
+
+// Left to right: a + b - c, a * b / c. A number meets a vector as <n, n, n>.
+Value Evaluator::binary(const Node& n, const Context& context) {
+  Value left = evaluate(*n.children[0], context);
+  for (std::size_t i = 1; i + 1 < n.children.size(); i += 2) {
+    const Node& op_node = *n.children[i];
+    char op = op_node.string_view().front();
+    Value right = evaluate(*n.children[i + 1], context);
+    double sa, sb;
+    const double* a = as_number(left, sa);
+    const double* b = as_number(right, sb);
+    const glm::dvec3* va = std::get_if<glm::dvec3>(&left);
+    const glm::dvec3* vb = std::get_if<glm::dvec3>(&right);
+    if (op == '+' && std::holds_alternative<std::string>(left) && std::holds_alternative<std::string>(right)) {
+      left = std::get<std::string>(left) + std::get<std::string>(right);
+      continue;
+    }
+    if (!(a || va) || !(b || vb))
+      fail(op_node, context, std::string("'") + op + "' cannot combine " + type_name(left) + " and " +
+                                 type_name(right));
+    if (op == '/' && ((b && *b == 0) || (vb && (vb->x == 0 || vb->y == 0 || vb->z == 0))))
+      fail(op_node, context, "division by zero");
+    if (a && b) {
+      left = op == '+' ? *a + *b : op == '-' ? *a - *b : op == '*' ? *a * *b : *a / *b;
+    } else {
+      glm::dvec3 x = va ? *va : glm::dvec3(*a);
+      glm::dvec3 y = vb ? *vb : glm::dvec3(*b);
+      left = op == '+' ? x + y : op == '-' ? x - y : op == '*' ? x * y : x / y;
+    }
+    if (!finite(left)) fail(op_node, context, "the result is not a finite number");
+  }
+  return left;
+}
+
+Value Evaluator::compare(const Node& n, const Context& context) {
+  Value left = evaluate(*n.children[0], context);
+  Value right = evaluate(*n.children[2], context);
+  std::string_view op = n.children[1]->string_view();
+  bool equal_test = op == "=" || op == "==" || op == "!=";
+  double sa, sb;
+  const double* a = as_number(left, sa);
+  const double* b = as_number(right, sb);
+  if (a && b) {
+    if (equal_test) return (*a == *b) != (op == "!=");
+    return op == "<" ? *a < *b : op == "<=" ? *a <= *b : op == ">" ? *a > *b : *a >= *b;
+  }
+  if (equal_test && left.index() == right.index() && (left.index() == 2 || left.index() == 3))
+    return (left == right) != (op == "!=");
+  fail(*n.children[1], context, "'" + std::string(op) + "' cannot compare " + type_name(left) + " and " +
+                                    type_name(right));
+}
+
+Value Evaluator::call_function(const Node& n, const Context& context) {
+  std::vector<Value> args;
+  for (std::size_t i = 1; i < n.children.size(); ++i) args.push_back(evaluate(*n.children[i], context));
+  Value v = call_builtin(*this, n.children.front()->string_view(), args, n, context);
+  if (!finite(v)) {
+    std::string text = n.children.front()->string() + "(";
+    for (std::size_t i = 0; i < args.size(); ++i) text += (i ? ", " : "") + value_text(args[i]);
+    fail(n, context, text + ") is not a finite number");
+  }
+  return v;
+}
+
+// A macro used inside an expression: its body must give exactly one value.
+Value Evaluator::evaluate_macro(const Node& n, const Context& context) {
+  std::string name = n.children.front()->string();
+  if (!macro(name)) {
+    if (lookup(name)) fail(n, context, "'" + name + "' is not a macro");
+    fail(n, context, "unknown macro '" + name + "'" + suggestion(name));
+  }
+  Cursor body(*this, location(n, context));
+  body.push_macro(n, context);
+  std::optional<Value> result;
+  while (std::optional<Item> item = body.next()) {
+    if (result) fail(n, context, "macro '" + name + "' gives more than one value where one value is expected");
+    if (kind_of(*item->node) == ItemKind::word) {
+      std::optional<Item> block = body.next();
+      if (!block || kind_of(*block->node) != ItemKind::block)
+        fail(*item, "expected '{' after '" + std::string(word_of(*item)) + "'");
+      result = read_declared_object(*this, *item, *block);
+    } else {
+      result = evaluate(*item);
+    }
+  }
+  if (!result) fail(n, context, "macro '" + name + "' gives no value where a value is expected");
+  return *result;
+}
+
+double Evaluator::number(const Item& item, std::string_view what) {
+  Value v = evaluate(item);
+  double scratch;
+  if (const double* d = as_number(v, scratch)) return *d;
+  fail(item, "expected a number " + std::string(what) + ", found " + type_name(v));
+}
+
+glm::dvec3 Evaluator::vector(const Item& item, std::string_view what) {
+  Value v = evaluate(item);
+  if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v)) return *w;
+  if (const double* d = std::get_if<double>(&v)) return glm::dvec3(*d);
+  fail(item, "expected a vector " + std::string(what) + ", found " + type_name(v));
+}
+
+std::string Evaluator::string(const Item& item, std::string_view what) {
+  Value v = evaluate(item);
+  if (const std::string* s = std::get_if<std::string>(&v)) return *s;
+  fail(item, "expected a string " + std::string(what) + ", found " + type_name(v));
+}
+
+}  // namespace thrifty::lang

@@ -1,0 +1,297 @@
+// Geometry statements -> lang/shapes.h tessellation -> object values, with modifiers applied in written order.
+#include <cmath>
+#include <functional>
+
+#include <glm/vec3.hpp>
+
+#include "lang/statements.h"
+
+namespace thrifty::lang {
+namespace {
+
+constexpr int kDefaultSegments = 32;
+constexpr int kDefaultSubdivisions = 3;
+
+struct Options {
+  int subdivisions = kDefaultSubdivisions;
+  int segments = kDefaultSegments;
+  bool open = false;
+};
+
+/// One modifier as written: applied after tessellation, in order.
+struct Modifier {
+  enum class Kind { translate, rotate, scale, material, double_sided, name } kind;
+  glm::dvec3 v{0.0};
+  MaterialRef material = nullptr;
+  std::string text = {};
+};
+
+using Maker = std::function<ShapeResult(const Options&)>;
+
+glm::vec3 f(glm::dvec3 v) { return glm::vec3(v); }
+
+Maker read_triangle(Evaluator& ev, Cursor& c) {
+  glm::dvec3 a = read_vector(ev, c, "the triangle's first corner");
+  read_comma(ev, c, "the triangle's first corner");
+  glm::dvec3 b = read_vector(ev, c, "the triangle's second corner");
+  read_comma(ev, c, "the triangle's second corner");
+  glm::dvec3 d = read_vector(ev, c, "the triangle's third corner");
+  return [=](const Options&) { return make_triangle(f(a), f(b), f(d)); };
+}
+
+// polygon { <p1>, ..., <pn> }; the POV-Ray form with a leading count (and the first point repeated) works too.
+Maker read_polygon(Evaluator& ev, Cursor& c) {
+  std::vector<glm::vec3> points;
+  std::optional<double> count;
+  Item first = need_item(ev, c, "the polygon's points");
+  Value v = ev.evaluate(first);
+  if (const double* n = std::get_if<double>(&v)) {
+    count = *n;
+    read_comma(ev, c, "the polygon's point count");
+  } else {
+    points.push_back(f(ev.vector(first, "for the polygon's first point")));
+    if (c.peek()) read_comma(ev, c, "a polygon point");
+  }
+  while (c.peek()) {
+    points.push_back(f(read_vector(ev, c, "a polygon point")));
+    if (c.peek() && kind_of(*c.peek()->node) == ItemKind::comma) c.next();
+    else break;
+  }
+  if (count && points.size() > 3 && points.front() == points.back()) points.pop_back();
+  if (count && *count != static_cast<double>(points.size()) && *count != static_cast<double>(points.size() + 1))
+    ev.fail(first, "the polygon's count says " + number_text(*count) + " points but " +
+                       std::to_string(points.size()) + " are listed");
+  if (points.size() < 3)
+    ev.fail(first, "a polygon needs at least 3 points, found " + std::to_string(points.size()));
+  return [points](const Options&) { return make_polygon(points); };
+}
+
+Maker read_box(Evaluator& ev, Cursor& c) {
+  glm::dvec3 a = read_vector(ev, c, "the box's first corner");
+  read_comma(ev, c, "the box's first corner");
+  glm::dvec3 b = read_vector(ev, c, "the box's second corner");
+  return [=](const Options&) { return make_box(f(a), f(b)); };
+}
+
+double read_radius(Evaluator& ev, Cursor& c, std::string_view what) {
+  Item item = need_item(ev, c, what);
+  double r = ev.number(item, "for " + std::string(what));
+  if (!(r > 0)) ev.fail(item, std::string(what) + " must be positive, found " + number_text(r));
+  return r;
+}
+
+Maker read_sphere(Evaluator& ev, Cursor& c) {
+  glm::dvec3 centre = read_vector(ev, c, "the sphere's centre");
+  read_comma(ev, c, "the sphere's centre");
+  double r = read_radius(ev, c, "the sphere's radius");
+  return [=](const Options& o) { return make_sphere(f(centre), static_cast<float>(r), o.subdivisions); };
+}
+
+Maker read_cylinder(Evaluator& ev, Cursor& c) {
+  glm::dvec3 a = read_vector(ev, c, "the cylinder's first end");
+  read_comma(ev, c, "the cylinder's first end");
+  glm::dvec3 b = read_vector(ev, c, "the cylinder's second end");
+  read_comma(ev, c, "the cylinder's second end");
+  double r = read_radius(ev, c, "the cylinder's radius");
+  return [=](const Options& o) { return make_cylinder(f(a), f(b), static_cast<float>(r), o.segments, o.open); };
+}
+
+Maker read_cone(Evaluator& ev, Cursor& c) {
+  glm::dvec3 a = read_vector(ev, c, "the cone's base");
+  read_comma(ev, c, "the cone's base");
+  double ra = read_number(ev, c, "the cone's base radius");
+  read_comma(ev, c, "the cone's base radius");
+  glm::dvec3 b = read_vector(ev, c, "the cone's cap");
+  read_comma(ev, c, "the cone's cap");
+  double rb = read_number(ev, c, "the cone's cap radius");
+  return [=](const Options& o) {
+    return make_cone(f(a), static_cast<float>(ra), f(b), static_cast<float>(rb), o.segments, o.open);
+  };
+}
+
+Maker read_disc(Evaluator& ev, Cursor& c) {
+  glm::dvec3 centre = read_vector(ev, c, "the disc's centre");
+  read_comma(ev, c, "the disc's centre");
+  glm::dvec3 normal = read_vector(ev, c, "the disc's normal");
+  read_comma(ev, c, "the disc's normal");
+  double r = read_radius(ev, c, "the disc's radius");
+  return [=](const Options& o) { return make_disc(f(centre), f(normal), static_cast<float>(r), o.segments); };
+}
+
+// vertex_vectors { n, <..>, ... } or face_indices { m, <i, j, k>, ... }: the listed vectors, count checked.
+std::vector<std::pair<glm::dvec3, Item>> read_vector_list(Evaluator& ev, const Item& word, const Item& block) {
+  std::string list(word_of(word));
+  Cursor c(ev, block);
+  Item count_item = need_item(ev, c, "the " + list + " count");
+  double count = ev.number(count_item, "for the " + list + " count");
+  std::vector<std::pair<glm::dvec3, Item>> out;
+  while (c.peek()) {
+    read_comma(ev, c, out.empty() ? "the " + list + " count" : "a vector of " + list);
+    Item item = need_item(ev, c, "a vector of " + list);
+    out.emplace_back(ev.vector(item, "in " + list), item);
+  }
+  if (count != static_cast<double>(out.size()))
+    ev.fail(count_item, list + " says " + number_text(count) + " but lists " + std::to_string(out.size()));
+  return out;
+}
+
+std::vector<glm::ivec3> face_list(Evaluator& ev, const std::vector<std::pair<glm::dvec3, Item>>& faces,
+                                  std::size_t vertex_count) {
+  std::vector<glm::ivec3> out;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const auto& [v, item] = faces[i];
+    for (int k = 0; k < 3; ++k)
+      if (v[k] != std::floor(v[k]) || v[k] < 0 || v[k] >= static_cast<double>(vertex_count))
+        ev.fail(item, "face " + std::to_string(i) + " has index " + number_text(v[k]) + ", but the vertices are " +
+                          "numbered 0 to " + std::to_string(static_cast<long long>(vertex_count) - 1));
+    out.emplace_back(static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z));
+  }
+  return out;
+}
+
+Maker read_mesh(Evaluator& ev, Cursor& c) {
+  Item first = need_item(ev, c, "vertex_vectors or file");
+  if (word_of(first) == "file") {
+    Item name_item = need_item(ev, c, "the mesh file name");
+    std::string name = ev.string(name_item, "after 'file'");
+    std::optional<std::string> path = ev.find_file(name, name_item.context);
+    if (!path) ev.fail(name_item, "cannot find mesh file '" + name + "'");
+    return [path = *path](const Options&) { return load_mesh_file(path); };
+  }
+  if (word_of(first) != "vertex_vectors") ev.fail(first, "expected 'vertex_vectors' or 'file' in a mesh");
+  auto vertices = read_vector_list(ev, first, expect_block(ev, c, first));
+  Item faces_word = need_item(ev, c, "face_indices");
+  if (word_of(faces_word) != "face_indices") ev.fail(faces_word, "expected 'face_indices' after vertex_vectors");
+  auto faces = face_list(ev, read_vector_list(ev, faces_word, expect_block(ev, c, faces_word)), vertices.size());
+  std::vector<glm::vec3> points;
+  for (const auto& [v, item] : vertices) points.push_back(f(v));
+  return [points, faces](const Options&) { return make_mesh(points, faces); };
+}
+
+// A modifier, or false if the item is none. Reads the modifier's value from the cursor.
+bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modifier>& out) {
+  std::string_view w = word_of(item);
+  using K = Modifier::Kind;
+  if (w == "translate") {
+    out.push_back({K::translate, read_vector(ev, c, "the translation")});
+  } else if (w == "rotate") {
+    out.push_back({K::rotate, read_vector(ev, c, "the rotation (degrees about x, y, z)")});
+  } else if (w == "scale") {
+    Item v = need_item(ev, c, "the scale");
+    glm::dvec3 s = ev.vector(v, "after 'scale'");
+    if (s.x == 0 || s.y == 0 || s.z == 0) ev.fail(v, "scale " + vector_text(s) + " flattens the object");
+    out.push_back({K::scale, s});
+  } else if (w == "material") {
+    out.push_back({K::material, {}, read_material(ev, c, item)});
+  } else if (w == "double_sided") {
+    out.push_back({K::double_sided});
+  } else if (w == "name") {
+    Item v = need_item(ev, c, "the name");
+    out.push_back({K::name, {}, nullptr, ev.string(v, "after 'name'")});
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Modifiers act in written order. `own`: the object's own material and name (else they fill in gaps only).
+void apply(ObjectValue& object, const Modifier& m, bool own) {
+  using K = Modifier::Kind;
+  for (PendingMesh& p : object.meshes) {
+    switch (m.kind) {
+      case K::translate: transform(p.triangles, translate_matrix(f(m.v))); break;
+      case K::rotate: transform(p.triangles, rotate_matrix(f(m.v))); break;
+      case K::scale: transform(p.triangles, scale_matrix(f(m.v))); break;
+      case K::material:
+        if (own || !p.material) p.material = m.material;
+        break;
+      case K::double_sided: p.double_sided = true; break;
+      case K::name:
+        if (own || p.name.empty()) p.name = m.text;
+        break;
+    }
+  }
+}
+
+bool read_option(Evaluator& ev, Cursor& c, std::string_view shape, std::string_view w, Options& o) {
+  bool round = shape == "cylinder" || shape == "cone" || shape == "disc";
+  if (w == "subdivisions" && shape == "sphere") {
+    o.subdivisions = read_integer(ev, c, "subdivisions", 0, 7);
+  } else if (w == "segments" && round) {
+    o.segments = read_integer(ev, c, "segments", 3, 4096);
+  } else if (w == "open" && round && shape != "disc") {
+    o.open = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+const char* kModifiers = "a modifier (material, translate, rotate, scale, double_sided, name)";
+
+ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
+  bool is_union = word_of(word) == "union";
+  auto object = std::make_shared<ObjectValue>();
+  std::vector<Modifier> modifiers;
+  std::string where = is_union ? "in a union" : "in an object";
+  if (!is_union) {
+    Item first = need_item(ev, c, "the object's name");
+    Value v = ev.evaluate(first);
+    const ObjectRef* o = std::get_if<ObjectRef>(&v);
+    if (!o) ev.fail(first, "expected a declared object in 'object { ... }', found " + type_name(v));
+    *object = **o;
+  }
+  while (std::optional<Item> item = c.next()) {
+    std::string_view w = word_of(*item);
+    if (is_union && is_object_word(w)) {
+      ObjectRef child = read_object(ev, *item, expect_block(ev, c, *item));
+      object->meshes.insert(object->meshes.end(), child->meshes.begin(), child->meshes.end());
+    } else if (is_union && kind_of(*item->node) == ItemKind::expression) {
+      Value v = ev.evaluate(*item);
+      const ObjectRef* o = std::get_if<ObjectRef>(&v);
+      if (!o) ev.fail(*item, "expected an object " + where + ", found " + type_name(v));
+      object->meshes.insert(object->meshes.end(), (*o)->meshes.begin(), (*o)->meshes.end());
+    } else if (!read_modifier(ev, c, *item, modifiers)) {
+      misplaced(ev, *item, where, is_union ? "an object or a modifier" : kModifiers);
+    }
+  }
+  for (const Modifier& m : modifiers) apply(*object, m, false);
+  return object;
+}
+
+}  // namespace
+
+ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
+  std::string shape(word_of(word));
+  Cursor c(ev, block);
+  if (shape == "union" || shape == "object") return read_group(ev, word, c);
+  Maker make = shape == "triangle" ? read_triangle(ev, c)
+               : shape == "polygon" ? read_polygon(ev, c)
+               : shape == "box"     ? read_box(ev, c)
+               : shape == "sphere"  ? read_sphere(ev, c)
+               : shape == "cylinder" ? read_cylinder(ev, c)
+               : shape == "cone"    ? read_cone(ev, c)
+               : shape == "disc"    ? read_disc(ev, c)
+                                    : read_mesh(ev, c);
+  Options options;
+  std::vector<Modifier> modifiers;
+  std::string where = "in a " + shape;
+  while (std::optional<Item> item = c.next())
+    if (!read_option(ev, c, shape, word_of(*item), options) && !read_modifier(ev, c, *item, modifiers))
+      misplaced(ev, *item, where, kModifiers);
+  ShapeResult result = make(options);
+  if (result.error) ev.fail(word, *result.error);
+  auto object = std::make_shared<ObjectValue>();
+  object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word)});
+  for (const Modifier& m : modifiers) apply(*object, m, true);
+  return object;
+}
+
+Value read_declared_object(Evaluator& ev, const Item& word, const Item& block) {
+  std::string_view w = word_of(word);
+  if (w == "material") return read_material_block(ev, word, block);
+  if (is_object_word(w)) return read_object(ev, word, block);
+  ev.fail(word, "'" + std::string(w) + "' cannot be declared (only values, materials and objects)");
+}
+
+}  // namespace thrifty::lang

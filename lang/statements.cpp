@@ -1,0 +1,122 @@
+// The top-level scene items, and the small readers every statement shares.
+#include <cmath>
+
+#include "lang/statements.h"
+
+namespace thrifty::lang {
+
+bool is_object_word(std::string_view w) {
+  for (std::string_view o : {"triangle", "polygon", "box", "sphere", "cylinder", "cone", "disc", "mesh", "union",
+                             "object"})
+    if (w == o) return true;
+  return false;
+}
+
+Item expect_block(Evaluator& ev, Cursor& c, const Item& word) {
+  std::optional<Item> block = c.next();
+  if (!block) ev.fail(word, "expected '{' after '" + std::string(word_of(word)) + "'");
+  if (kind_of(*block->node) != ItemKind::block)
+    ev.fail(*block, "expected '{' after '" + std::string(word_of(word)) + "'");
+  return *block;
+}
+
+Item need_item(Evaluator& ev, Cursor& c, std::string_view what) {
+  std::optional<Item> item = c.next();
+  if (!item) ev.fail(c.end(), "missing " + std::string(what) + " before '}'");
+  return *item;
+}
+
+glm::dvec3 read_vector(Evaluator& ev, Cursor& c, std::string_view what) {
+  Item item = need_item(ev, c, what);
+  return ev.vector(item, "for " + std::string(what));
+}
+
+double read_number(Evaluator& ev, Cursor& c, std::string_view what) {
+  Item item = need_item(ev, c, what);
+  return ev.number(item, "for " + std::string(what));
+}
+
+int read_integer(Evaluator& ev, Cursor& c, std::string_view what, int lo, int hi) {
+  Item item = need_item(ev, c, what);
+  double v = ev.number(item, "for " + std::string(what));
+  if (v != std::floor(v) || v < lo || v > hi)
+    ev.fail(item, std::string(what) + " must be a whole number from " + std::to_string(lo) + " to " +
+                      std::to_string(hi) + ", found " + number_text(v));
+  return static_cast<int>(v);
+}
+
+void read_comma(Evaluator& ev, Cursor& c, std::string_view after) {
+  std::optional<Item> item = c.next();
+  if (!item) ev.fail(c.end(), "missing ',' and more after " + std::string(after) + " before '}'");
+  if (kind_of(*item->node) != ItemKind::comma) ev.fail(*item, "missing ',' after " + std::string(after));
+}
+
+void misplaced(Evaluator& ev, const Item& item, std::string_view where, std::string_view expected) {
+  switch (kind_of(*item.node)) {
+    case ItemKind::word:
+      ev.fail(item, "'" + std::string(word_of(item)) + "' is not allowed " + std::string(where));
+    case ItemKind::comma: ev.fail(item, "unexpected ',' " + std::string(where));
+    case ItemKind::block: ev.fail(item, "unexpected '{' " + std::string(where));
+    case ItemKind::expression: break;
+  }
+  Value v = ev.evaluate(item);
+  ev.fail(item, "expected " + std::string(expected) + " " + std::string(where) + ", found " + type_name(v));
+}
+
+void add_object(SceneBuilder& b, const ObjectValue& object) {
+  for (const PendingMesh& p : object.meshes) {
+    scene::Mesh mesh;
+    mesh.name = p.name;
+    mesh.positions = p.triangles.positions;
+    mesh.indices = p.triangles.indices;
+    mesh.double_sided = p.double_sided;
+    mesh.where = p.where;
+    if (!p.material) {
+      if (!b.default_material) {
+        scene::Material grey;
+        grey.name = "default";
+        b.default_material = static_cast<std::uint32_t>(b.scene.materials.size());
+        b.scene.materials.push_back(grey);
+      }
+      mesh.material = *b.default_material;
+    } else if (auto it = b.material_index.find(p.material.get()); it != b.material_index.end()) {
+      mesh.material = it->second;
+    } else {
+      mesh.material = static_cast<std::uint32_t>(b.scene.materials.size());
+      b.scene.materials.push_back(p.material->material);
+      b.material_index[p.material.get()] = mesh.material;
+      b.used_materials.push_back(p.material);
+    }
+    b.scene.meshes.push_back(std::move(mesh));
+  }
+}
+
+void read_scene(Evaluator& ev, Cursor& c, SceneBuilder& b) {
+  constexpr std::string_view kWhere = "at the top of a scene";
+  constexpr std::string_view kExpected = "a scene item (an object, camera, settings or variant)";
+  while (std::optional<Item> item = c.next()) {
+    std::string_view w = word_of(*item);
+    if (w == "camera") {
+      read_camera(ev, c, *item, b);
+    } else if (w == "settings") {
+      read_settings(ev, expect_block(ev, c, *item), "", b.scene.settings, nullptr);
+    } else if (w == "variant") {
+      read_variant(ev, c, *item, b);
+    } else if (is_object_word(w)) {
+      add_object(b, *read_object(ev, *item, expect_block(ev, c, *item)));
+    } else if (w == "material") {
+      ev.fail(*item, "a material belongs inside an object, or in a #declare");
+    } else if (kind_of(*item->node) == ItemKind::expression) {
+      Value v = ev.evaluate(*item);
+      if (const ObjectRef* o = std::get_if<ObjectRef>(&v)) {
+        add_object(b, **o);
+        continue;
+      }
+      ev.fail(*item, "expected " + std::string(kExpected) + ", found " + type_name(v));
+    } else {
+      misplaced(ev, *item, kWhere, kExpected);
+    }
+  }
+}
+
+}  // namespace thrifty::lang

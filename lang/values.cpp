@@ -1,0 +1,36 @@
+#include "lang/values.h"
+
+#include <cstdio>
+
+namespace thrifty::lang {
+
+std::string number_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string vector_text(glm::dvec3 v) {
+  return "<" + number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z) + ">";
+}
+
+std::string type_name(const Value& v) {
+  switch (v.index()) {
+    case 0: return "a number";
+    case 1: return "a boolean";
+    case 2: return "a vector";
+    case 3: return "a string";
+    case 4: return "a material";
+    default: return "an object";
+  }
+}
+
+std::string value_text(const Value& v) {
+  if (const double* d = std::get_if<double>(&v)) return number_text(*d);
+  if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v)) return vector_text(*w);
+  if (const std::string* s = std::get_if<std::string>(&v)) return *s;
+  return type_name(v);
+}
+
+}  // namespace thrifty::lang
