@@ -52,6 +52,9 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
 Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
   if (l.receiver == l.sender) return power_per_form_factor(state, w) > state.threshold ? Action::split_both : Action::keep;
+  // A cluster pushes what it receives to every surface inside; if some of them are hidden from the sender,
+  // that would carry light through walls. So a partly visible cluster receiver is always split.
+  if (l.partial && state.solution.nodes[l.receiver].kind == NodeKind::cluster) return Action::split_receiver;
   double eps = power_per_form_factor(state, w) * (l.partial ? l.Fmax : l.V * (l.Fmax - l.Fmin));
   return eps > state.threshold ? choose_split(state, w) : Action::keep;
 }

@@ -21,7 +21,8 @@ TEST(ClosedBox, EveryLeafHasTheFurnaceRadiosity) {
   // Uniform emission and reflectance in a closed box: every leaf's B is pi L_e / (1 - rho), within 1%.
   InputGeometry g = geometry_of(closed_box(0.5f, 1.0f));
   scene::RadiositySettings settings;
-  settings.min_area = 0.01;
+  settings.min_area = 0.016;
+  settings.error = 1e-5;
   Solution sol = solve_quietly(g, settings);
   const double expected = M_PI * 1.0 / (1.0 - 0.5);
   int leaves = 0;
@@ -40,7 +41,8 @@ TEST(ClosedBox, HoldsForBrightAndScaledBoxes) {
   add_box(add_mesh(s, m), glm::vec3(-5), glm::vec3(5), true);
   InputGeometry g = geometry_of(s);
   scene::RadiositySettings settings;
-  settings.min_area = 1.0;
+  settings.min_area = 1.6;
+  settings.error = 1e-5;
   Solution sol = solve_quietly(g, settings);
   const double expected = M_PI * 2.0 / (1.0 - 0.8);
   for (const Node& n : sol.nodes) {
