@@ -17,13 +17,10 @@ float lab_f(float q) {
   return q / (3.0f * kDelta * kDelta) + 4.0f / 29.0f;
 }
 
-float delta_e_of(glm::vec3 ref, glm::vec3 other, float k) {
-  return delta_e(to_lab(k * ref), to_lab(k * glm::max(other, glm::vec3(0.0f))));
-}
-
 // The worst case of a total variation T around Bref: the darker side, and the brighter side to be safe.
-float worst_delta_e(glm::vec3 Bref, glm::vec3 T, float k) {
-  return std::max(delta_e_of(Bref, Bref - T, k), delta_e_of(Bref, Bref + T, k));
+float worst_delta_e(Lab ref, glm::vec3 Bref, glm::vec3 T, float k) {
+  float darker = delta_e(ref, to_lab(k * glm::max(Bref - T, glm::vec3(0.0f))));
+  return std::max(darker, delta_e(ref, to_lab(k * (Bref + T))));
 }
 
 }  // namespace
@@ -57,7 +54,8 @@ void mark_sampled_entries(std::span<VariationEntry> entries, glm::vec3 Bref, flo
   for (const VariationEntry& e : entries) T += glm::dvec3(glm::max(e.dB, glm::vec3(0.0f)));
   std::size_t next = 0;
   auto has_variation = [](glm::vec3 d) { return d.x > 0.0f || d.y > 0.0f || d.z > 0.0f; };
-  while (next < entries.size() && has_variation(entries[next].dB) && worst_delta_e(Bref, glm::vec3(T), k) > jnd) {
+  const Lab ref = to_lab(k * Bref);
+  while (next < entries.size() && has_variation(entries[next].dB) && worst_delta_e(ref, Bref, glm::vec3(T), k) > jnd) {
     VariationEntry& e = entries[next++];
     e.sampled = true;
     T -= glm::dvec3(glm::max(e.dB, glm::vec3(0.0f)));

@@ -41,11 +41,18 @@ const solver::Node& vertex_material(const solver::Solution& solution, const Vert
   return solution.nodes[solution.leaf_mesh.element[adjacency.around(v)[0]]];
 }
 
-template <class F>
-void for_each_index(std::size_t n, F&& f) {
+// Runs f(i) for i in [0, n) on the TBB pool; `done(k)` is told of each finished block of k items.
+template <class F, class Done>
+void for_each_index(std::size_t n, F&& f, Done&& done) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) f(static_cast<std::uint32_t>(i));
+    done(r.size());
   });
+}
+
+template <class F>
+void for_each_index(std::size_t n, F&& f) {
+  for_each_index(n, std::forward<F>(f), [](std::size_t) {});
 }
 
 }  // namespace
@@ -131,8 +138,7 @@ void FinalGather::Impl::vertex_irradiance(std::vector<VertexSenderList>& lists, 
       list.senders[i].Eu = ts.point.results[i].Eu;
       list.senders[i].V = ts.point.results[i].V_valid ? ts.point.results[i].V : list.link_V[i];
     }
-    progress.advance(1);
-  });
+  }, [&](std::size_t k) { progress.advance(k); });
   progress.end();
   double rays = 0.0;
   for (const SampleCounts& c : counts) rays += c.visibility;

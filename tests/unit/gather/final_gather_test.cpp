@@ -1,8 +1,10 @@
 #include "gather/final_gather.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
@@ -61,6 +63,132 @@ TEST(FinalGather, BruteMatchesAnalyticUnoccluded) {
     EXPECT_NEAR(L.y, 0.5f * F, 1e-4f * std::max(1.0f, F)) << t;
     EXPECT_GT(c.visibility, 0.0);
   }
+}
+
+}  // namespace
+}  // namespace thrifty::gather
+
+namespace thrifty::gather {
+namespace {
+
+// The floor point nearest to (px, py): the leaf triangle and its barycentrics.
+struct FloorPoint {
+  std::uint32_t t;
+  float u, v;
+};
+
+FloorPoint floor_point(const solver::Solution& s, float px, float py) {
+  const auto& m = s.leaf_mesh;
+  for (std::uint32_t t = 0; t < m.triangle_count(); ++t) {
+    glm::vec3 a = m.positions[m.indices[3 * t]], b = m.positions[m.indices[3 * t + 1]],
+              c = m.positions[m.indices[3 * t + 2]];
+    glm::vec2 e1(b - a), e2(c - a), d(px - a.x, py - a.y);
+    float det = e1.x * e2.y - e1.y * e2.x;
+    float u = (d.x * e2.y - d.y * e2.x) / det, v = (e1.x * d.y - e1.y * d.x) / det;
+    if (u >= 0 && v >= 0 && u + v <= 1) return {t, u, v};
+  }
+  return {0, 0, 0};
+}
+
+TEST(FinalGather, ContinuousAcrossEdges) {
+  // A point on the edge a-c shared by triangles (a, b, c) and (a, c, d) gets the same value from both, for
+  // thrifty with mixed classes (an occluder casts a penumbra) and for brute.
+  HandScene hs = one_light(true);
+  for (auto method : {scene::GatherMethod::thrifty, scene::GatherMethod::brute}) {
+    scene::Statistics stats;
+    FinalGather fg(*hs.geometry, hs.solution, gather_settings(method, 1.0), stats, scene::silent_progress());
+    const auto& idx = hs.solution.leaf_mesh.indices;
+    for (std::uint32_t cell : {50u, 60u, 62u, 75u}) {
+      std::uint32_t t1 = 2 * cell, t2 = 2 * cell + 1;  // (a, b, c) and (a, c, d)
+      ASSERT_EQ(idx[3 * t1], idx[3 * t2]);
+      ASSERT_EQ(idx[3 * t1 + 2], idx[3 * t2 + 1]);
+      for (float f : {0.2f, 0.5f, 0.9f}) {
+        SampleCounts c1, c2;
+        glm::vec3 L1 = fg.radiance(t1, 0.0f, f, eye(), c1), L2 = fg.radiance(t2, f, 0.0f, eye(), c2);
+        EXPECT_NEAR(L1.x, L2.x, 1e-4f * std::max(1e-3f, L1.x)) << cell << " " << f;
+        EXPECT_EQ(c1.visibility, c2.visibility);
+      }
+    }
+  }
+}
+
+// Mean relative difference of two methods' radiance over a grid of floor points.
+double mean_relative_difference(const HandScene& hs, const FinalGather& a, const FinalGather& b) {
+  double diff = 0.0, sum = 0.0;
+  for (float y = -0.9f; y < 0.9f; y += 0.07f)
+    for (float x = -0.9f; x < 0.9f; x += 0.07f) {
+      FloorPoint p = floor_point(hs.solution, x, y);
+      SampleCounts c;
+      glm::vec3 La = a.radiance(p.t, p.u, p.v, eye(), c), Lb = b.radiance(p.t, p.u, p.v, eye(), c);
+      diff += std::fabs(La.y - Lb.y);
+      sum += Lb.y;
+    }
+  return diff / sum;
+}
+
+TEST(FinalGather, JndZeroMatchesBrute) {
+  // With JND 0 every varying term is resampled, so thrifty equals brute up to the senders it drops as invisible.
+  HandScene hs = one_light(true);
+  scene::Statistics s1, s2;
+  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 0.0), s1,
+                      scene::silent_progress());
+  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 0.0), s2,
+                    scene::silent_progress());
+  EXPECT_LT(mean_relative_difference(hs, thrifty, brute), 0.01);
+  EXPECT_GT(s1.get("gather.fraction_vis_sampled"), 0.0);
+}
+
+TEST(FinalGather, SmoothLightingIsInterpolated) {
+  // One large light, no occluder: the variations stay below 1 JND, so almost nothing is resampled and the
+  // result still matches brute closely.
+  HandSceneSpec spec;
+  spec.grid = 24;
+  spec.lights.push_back({glm::vec3(0.0f, 0.0f, 3.0f), 2.5f, glm::vec3(1.0f)});
+  HandScene hs = testing::make_hand_scene(spec);
+  scene::Statistics s1, s2;
+  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0), s1,
+                      scene::silent_progress());
+  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 1.0), s2,
+                    scene::silent_progress());
+  EXPECT_LT(s1.get("gather.fraction_vis_sampled", 1.0), 0.1);
+  EXPECT_LT(s1.get("gather.fraction_ff_sampled", 1.0), 0.1);
+  EXPECT_LT(mean_relative_difference(hs, thrifty, brute), 0.01);
+}
+
+TEST(FinalGather, OccluderResamplesVisibilityOnlyNearShadow) {
+  // A small occluder: shadow rays are traced in its penumbra, none far from the shadow; the result matches
+  // brute to within a few percent.
+  HandScene hs = one_light(true);
+  scene::Statistics s1, s2;
+  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0), s1,
+                      scene::silent_progress());
+  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 1.0), s2,
+                    scene::silent_progress());
+  SampleCounts far, near;
+  for (auto [x, y] : {std::pair{-0.85f, -0.8f}, {0.85f, 0.8f}, {-0.8f, 0.85f}}) {
+    FloorPoint p = floor_point(hs.solution, x, y);
+    thrifty.radiance(p.t, p.u, p.v, eye(), far);
+  }
+  FloorPoint p = floor_point(hs.solution, 0.1f + 0.3f, 0.01f);
+  thrifty.radiance(p.t, p.u, p.v, eye(), near);
+  EXPECT_EQ(far.visibility, 0.0);
+  EXPECT_GT(near.visibility, 0.0);
+  double f = s1.get("gather.fraction_vis_sampled", 1.0);
+  EXPECT_GT(f, 0.0);
+  EXPECT_LT(f, 0.6);
+  EXPECT_LT(mean_relative_difference(hs, thrifty, brute), 0.03);
+}
+
+TEST(FinalGather, DeterministicWhateverTheOrder) {
+  // The same point asked twice, before and after other points, gives the bit-identical value.
+  HandScene hs = one_light(true);
+  scene::Statistics stats;
+  FinalGather fg(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0), stats,
+                 scene::silent_progress());
+  SampleCounts c;
+  glm::vec3 first = fg.radiance(70, 0.3f, 0.3f, eye(), c);
+  for (std::uint32_t t = 0; t < 40; ++t) fg.radiance(t, 0.2f, 0.1f, eye(), c);
+  EXPECT_EQ(first, fg.radiance(70, 0.3f, 0.3f, eye(), c));
 }
 
 }  // namespace
