@@ -101,6 +101,8 @@ struct sum;
 struct open_paren : token<p::one<'('>> {};
 struct close_paren : token<p::one<')'>> {};
 struct comma : token<p::one<','>> {};
+/// A separator inside parentheses (not kept in the tree, unlike an item comma).
+struct separator : token<p::one<','>> {};
 struct vector_comma : token<p::one<','>> {};
 struct vector_close : token<p::one<'>'>> {};
 
@@ -108,7 +110,7 @@ struct parenthesised : p::seq<open_paren, p::must<expression>, p::must<close_par
 /// `< a, b, c >`: components are sums, so a comparison inside must be parenthesised (as POV-Ray).
 struct vector_literal : p::seq<token<p::one<'<'>>, p::must<sum>, p::must<vector_comma>, p::must<sum>,
                                p::must<vector_comma>, p::must<sum>, p::must<vector_close>> {};
-struct arguments : p::opt<expression, p::star<comma, p::must<expression>>> {};
+struct arguments : p::opt<expression, p::star<separator, p::must<expression>>> {};
 struct function_call : p::seq<token<function_name>, p::must<open_paren>, arguments, p::must<close_paren>> {};
 struct macro_call : p::seq<token<identifier>, open_paren, arguments, p::must<close_paren>> {};
 struct variable : token<identifier> {};
@@ -137,7 +139,7 @@ struct disjunction : p::seq<conjunction, p::star<token<or_operator>, p::must<con
 struct conditional_colon : token<p::one<':'>> {};
 struct conditional : p::seq<disjunction, p::opt<token<p::one<'?'>>, p::must<expression>, p::must<conditional_colon>,
                                                 p::must<expression>>> {};
-struct expression : conditional {};
+struct expression : p::seq<conditional> {};
 
 // ---- Items and directives ------------------------------------------------------------------------------------
 
@@ -181,14 +183,14 @@ struct if_directive : p::seq<hash_if, p::must<condition>, body, p::star<elseif_b
 struct while_directive : p::seq<hash_while, p::must<condition>, body, p::must<end_directive>> {};
 struct loop_variable : token<identifier> {};
 struct for_open : open_paren {};
-struct for_comma : comma {};
+struct for_comma : separator {};
 struct for_directive
     : p::seq<hash_for, p::must<for_open>, p::must<loop_variable>, p::must<for_comma>, p::must<expression>,
-             p::must<for_comma>, p::must<expression>, p::opt<comma, p::must<expression>>, p::must<close_paren>, body,
-             p::must<end_directive>> {};
+             p::must<for_comma>, p::must<expression>, p::opt<separator, p::must<expression>>,
+             p::must<close_paren>, body, p::must<end_directive>> {};
 struct macro_name : token<identifier> {};
 struct parameter : token<identifier> {};
-struct parameters : p::opt<parameter, p::star<comma, p::must<parameter>>> {};
+struct parameters : p::opt<parameter, p::star<separator, p::must<parameter>>> {};
 struct macro_directive : p::seq<hash_macro, p::must<macro_name>, p::must<open_paren>, parameters,
                                 p::must<close_paren>, body, p::must<end_directive>> {};
 struct message_kind : p::sor<hash_debug, hash_warning, hash_error> {};
