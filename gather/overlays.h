@@ -21,8 +21,8 @@ Image sample_count_image(const std::vector<SampleCounts>& per_pixel, int width, 
 std::vector<float> leaf_depth_buffer(const LeafMeshView& view, const Camera& camera, int width, int height);
 
 /// A copy of `base` with every leaf-mesh edge drawn as a one-pixel line where the depth buffer shows it visible
-/// (within a relative tolerance). The line colour is a saturated red as bright as the image's 99th luminance
-/// percentile, so it stands out at the image's own exposure. Serial; deterministic.
+/// (within a relative tolerance). Lines are black over bright pixels and white (the image's 99th luminance
+/// percentile) over dark ones, so they stand out at the image's own exposure. Serial; deterministic.
 Image draw_leaf_mesh(const Image& base, const LeafMeshView& view, const Camera& camera,
                      const std::vector<float>& depth);
 
