@@ -170,7 +170,7 @@ void FinalGather::Impl::classify(std::vector<VertexSenderList>& lists, scene::St
         ring_lists.emplace_back(lists[u].senders);
         ring_points.push_back(vertex_point(solution, adjacency, u));
       }
-      vertex_oracle_entries(list.senders, m.rho, ring_lists, ring_points, sampler, entries);
+      vertex_oracle_entries(solution, list.senders, m.rho, ring_lists, ring_points, sampler, entries);
       // Algorithm.md 6.11: the vertex radiosity is the reference in vertex mode.
       Bref = m.Be;
       for (const VertexSender& s : list.senders) Bref += m.rho * s.Eu * s.V;

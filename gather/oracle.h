@@ -15,9 +15,11 @@
 namespace thrifty::gather {
 
 /// Paper eq. (1), (2): dV_vs = rho Eu_vs max_u |V_vs - V_us|, dF_vs = rho V_vs max_u |Eu_vs - Eu_us| (RGB, per
-/// channel), over the 1-ring `ring` with their lists `ring_lists` and points `ring_points`. A sender missing at u
-/// counts with V_us = 0 and the analytic Eu_us. Appends one F and one V entry per sender of `own`.
-void vertex_oracle_entries(std::span<const VertexSender> own, glm::vec3 rho,
+/// channel), over the 1-ring with their lists `ring_lists` and points `ring_points`. Senders are matched across
+/// hierarchy levels: if u holds an ancestor a of s, V_us = V_ua; if it holds descendants, V_us is their visible
+/// share of s's unoccluded irradiance; otherwise V_us = 0 (dropped as invisible there). Eu_us of a sender not held
+/// as such by u is the analytic value (a cluster keeps its own Eu). Appends one F and one V entry per sender.
+void vertex_oracle_entries(const solver::Solution& solution, std::span<const VertexSender> own, glm::vec3 rho,
                            std::span<const std::span<const VertexSender>> ring_lists,
                            std::span<const ReceiverPoint> ring_points, const SenderSampler& sampler,
                            std::vector<VariationEntry>& entries);

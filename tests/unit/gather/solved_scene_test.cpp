@@ -45,7 +45,7 @@ Solved solve_scene(const scene::Scene& s) {
   scene::Diagnostics d;
   solver::InputGeometry g = solver::build_input_geometry(s, d);
   scene::RadiositySettings rs;
-  rs.error = 1e-2;
+  rs.error = 1e-3;
   rs.min_area = 2e-3;
   rs.shadow_rays = 16;
   scene::Statistics stats;
