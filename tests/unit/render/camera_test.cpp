@@ -1,8 +1,11 @@
+#include <atomic>
 #include <cmath>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include "gather/camera.h"
 #include "gather/pixel_loop.h"
@@ -77,6 +80,42 @@ TEST(PixelLoop, ShadesEveryPixelOnce) {
   std::vector<int> hits(37 * 21, 0);
   EXPECT_TRUE(for_each_pixel(37, 21, "test", scene::silent_progress(), [&](int x, int y) { ++hits[y * 37 + x]; }));
   for (int h : hits) EXPECT_EQ(h, 1);
+}
+
+
+// Records the phases and units reported, and cancels after `cancel_after` units.
+class RecordingProgress : public scene::Progress {
+ public:
+  explicit RecordingProgress(std::uint64_t cancel_after) : cancel_after_(cancel_after) {}
+  void begin(std::string_view phase, std::uint64_t total) override { phase_ = phase, total_ = total; }
+  void advance(std::uint64_t units) override {
+    if ((done_ += units) >= cancel_after_) cancel();
+  }
+  std::string phase_;
+  std::uint64_t total_ = 0;
+  std::atomic<std::uint64_t> done_{0};
+
+ private:
+  std::uint64_t cancel_after_;
+};
+
+TEST(PixelLoop, ReportsOneUnitPerTile) {
+  // A 40 x 20 image is 3 x 2 tiles of 16 x 16: the phase has 6 units and all 6 are reported.
+  RecordingProgress progress(1000);
+  EXPECT_TRUE(for_each_pixel(40, 20, "gather", progress, [](int, int) {}));
+  EXPECT_EQ(progress.phase_, "gather");
+  EXPECT_EQ(progress.total_, 6u);
+  EXPECT_EQ(progress.done_.load(), 6u);
+}
+
+TEST(PixelLoop, StopsWhenCancelled) {
+  // Once the user cancels, no further tile starts and the loop says it did not finish.
+  RecordingProgress progress(1);
+  std::atomic<int> shaded{0};
+  tbb::task_arena(1).execute([&] {
+    EXPECT_FALSE(for_each_pixel(64, 64, "gather", progress, [&](int, int) { ++shaded; }));
+  });
+  EXPECT_EQ(shaded.load(), 16 * 16);
 }
 
 }  // namespace
