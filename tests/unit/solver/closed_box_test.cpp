@@ -50,6 +50,25 @@ TEST(ClosedBox, HoldsForBrightAndScaledBoxes) {
   }
 }
 
+TEST(ClosedBox, ClusteringOffLinksAllPairsAndAgrees) {
+  // Without clustering every facing pair of the 12 triangles starts linked (10 per triangle: not its coplanar
+  // partner, not itself), and the furnace answer is unchanged.
+  InputGeometry g = geometry_of(closed_box(0.5f, 1.0f));
+  scene::RadiositySettings settings;
+  settings.min_area = 0.016;
+  settings.error = 1e-5;
+  settings.clustering = false;
+  settings.iterations = 1;
+  scene::Statistics stats;
+  Solution sol = solve_quietly(g, settings, &stats);
+  EXPECT_EQ(stats.get("hr.warning.unclustered_pairs"), 132.0);
+  const double expected = M_PI / (1.0 - 0.5);
+  for (const Node& n : sol.nodes) {
+    if (n.kind == NodeKind::surface && n.is_leaf()) ASSERT_NEAR(n.B.x, expected, 0.01 * expected);
+    if (n.kind == NodeKind::cluster) EXPECT_EQ(sol.links_into(static_cast<NodeId>(&n - sol.nodes.data())).size(), 0u);
+  }
+}
+
 TEST(ClosedBox, LinksAreSortedByReceiverWithOffsets) {
   // The published links are grouped by receiver and link_offsets has one entry per node plus one.
   InputGeometry g = geometry_of(closed_box(0.5f, 1.0f));
