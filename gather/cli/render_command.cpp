@@ -1,0 +1,109 @@
+// `thrifty render`: parse -> settings -> checks up front -> input geometry -> per job: solve, gather, write.
+#include <optional>
+#include <set>
+
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include "gather/cli/atomic_file.h"
+#include "gather/cli/commands.h"
+#include "gather/cli/interrupt.h"
+#include "gather/cli/render_job.h"
+#include "gather/cli/render_report.h"
+#include "gather/cli/scene_setup.h"
+#include "solver/input_geometry.h"
+
+namespace thrifty::cli {
+namespace {
+
+std::string variant_prefix(const scene::Variant* v) { return v ? "variant '" + v->name + "': " : std::string(); }
+
+// Resolves every job's settings and output paths, refusing bad ones before any work starts.
+std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const RenderOptions& options,
+                                                std::string& error) {
+  auto variants = select_variants(scene, options.variant, error);
+  if (!variants) return std::nullopt;
+  std::vector<RenderJob> jobs;
+  std::set<std::string> images;
+  for (const scene::Variant* v : *variants) {
+    std::optional<scene::Settings> s = settings_in_force(scene, v, options, error);
+    if (!s) return (error = variant_prefix(v) + error), std::nullopt;
+    if (auto absurd = refuse_absurd(*s)) return (error = variant_prefix(v) + *absurd), std::nullopt;
+    RenderJob job{v, *s, output_paths_for(image_path_for(options.output, *s, v))};
+    if (auto bad = check_output_path(job.paths.image, true)) return (error = variant_prefix(v) + *bad), std::nullopt;
+    if (!images.insert(job.paths.image).second)
+      return (error = variant_prefix(v) + "writes '" + job.paths.image + "' like an earlier render"), std::nullopt;
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+scene::Statistics scene_figures(const scene::Scene& scene, double parse_seconds) {
+  scene::Statistics stats;
+  stats.set("time.parse", parse_seconds);
+  stats.set("scene.objects", static_cast<double>(scene.meshes.size()));
+  stats.set("scene.triangles", static_cast<double>(scene.triangle_count()));
+  stats.set("scene.emitters", static_cast<double>(scene.emitters().size()));
+  stats.set("scene.materials", static_cast<double>(scene.materials.size()));
+  return stats;
+}
+
+int interrupted() {
+  print_error("interrupted");
+  return kExitInterrupted;
+}
+
+solver::InputGeometry input_geometry(const scene::Scene& scene, int threads, ConsoleProgress& progress,
+                                     bool& has_errors) {
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  scene::Diagnostics diagnostics;
+  solver::InputGeometry geometry = solver::build_input_geometry(scene, diagnostics);
+  if (!diagnostics.items.empty()) progress.message(diagnostics.format_all());
+  has_errors = diagnostics.has_errors();
+  return geometry;
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& options) {
+  scene::Stopwatch run_clock;
+  ConsoleProgress progress(options.quiet, ::isatty(STDERR_FILENO) == 1);
+  InterruptGuard guard(progress);
+  double parse_seconds = 0.0;
+  std::optional<lang::ParseResult> parsed = load_scene(options, progress, parse_seconds);
+  if (!parsed) return kExitBadInput;
+  if (progress.cancelled()) return interrupted();
+  const scene::Scene& scene = parsed->scene;
+  if (!scene.camera) {
+    print_error(options.scene_file + ": the scene has no camera; a render needs one");
+    return kExitBadInput;
+  }
+  if (scene.triangle_count() == 0) {
+    print_error(options.scene_file + ": the scene has no triangles to render");
+    return kExitBadInput;
+  }
+  if (scene.emitters().empty())
+    progress.message("thrifty: warning: " + options.scene_file + ": no object emits light; the image will be black\n");
+  std::string error;
+  std::optional<std::vector<RenderJob>> jobs = plan_jobs(scene, options, error);
+  if (!jobs) return print_error(error), kExitBadInput;
+  scene::Statistics shared = scene_figures(scene, parse_seconds);
+  scene::Stopwatch geometry_clock;
+  bool geometry_errors = false;
+  solver::InputGeometry geometry = input_geometry(scene, jobs->front().settings.threads, progress, geometry_errors);
+  if (geometry_errors) return kExitBadInput;
+  shared.set("time.geometry", geometry_clock.seconds());
+  shared.set("input.triangles", static_cast<double>(geometry.triangles.size()));
+  SolutionCache cache;
+  std::vector<JobResult> results;
+  for (const RenderJob& job : *jobs) {
+    results.push_back(run_job(job, scene, geometry, options, shared, run_clock, cache, progress));
+    if (results.back().status == kExitInterrupted) return interrupted();
+    if (results.back().status != kExitOk) return results.back().status;
+  }
+  if (jobs->size() > 1 && !options.quiet) progress.message(variant_table(*jobs, results));
+  return kExitOk;
+}
+
+}  // namespace thrifty::cli

@@ -1,0 +1,117 @@
+#include "gather/cli/render_job.h"
+
+#include <optional>
+
+#include <tbb/global_control.h>
+
+#include "gather/cli/atomic_file.h"
+#include "gather/cli/commands.h"
+#include "gather/cli/render_report.h"
+#include "gather/cli/scene_setup.h"
+#include "gather/render.h"
+
+namespace thrifty::cli {
+namespace {
+
+bool same_radiosity(const scene::RadiositySettings& a, const scene::RadiositySettings& b) {
+  return a.error == b.error && a.min_area == b.min_area && a.shadow_rays == b.shadow_rays &&
+         a.iterations == b.iterations && a.clustering == b.clustering;
+}
+
+// The solution for this job: the cached one if it was solved with the same settings, else a new solve.
+const solver::Solution* solution_for(const RenderJob& job, const solver::InputGeometry& geometry,
+                                     SolutionCache& cache, scene::Statistics& stats, ConsoleProgress& progress) {
+  if (job.settings.gather.method == scene::GatherMethod::path) return nullptr;
+  const scene::Settings& s = job.settings;
+  if (cache.valid && cache.seed == s.seed && same_radiosity(cache.settings, s.radiosity)) {
+    for (const auto& [key, value] : cache.stats.entries()) stats.set(key, value);
+    stats.set("radiosity.reused", 1);
+    return &cache.solution;
+  }
+  cache.valid = false;
+  scene::Statistics solve_stats;
+  scene::Stopwatch clock;
+  progress.begin("radiosity", 0);
+  cache.solution = solver::solve(geometry, s.radiosity, s.seed, solve_stats, progress);
+  progress.end();
+  solve_stats.set("time.radiosity", clock.seconds());
+  solve_stats.set("solution.nodes", static_cast<double>(cache.solution.nodes.size()));
+  solve_stats.set("solution.links", static_cast<double>(cache.solution.links.size()));
+  solve_stats.set("solution.leaf_triangles", static_cast<double>(cache.solution.leaf_mesh.triangle_count()));
+  for (const auto& [key, value] : solve_stats.entries()) stats.set(key, value);
+  if (progress.cancelled()) return &cache.solution;
+  cache.valid = true;
+  cache.settings = s.radiosity;
+  cache.seed = s.seed;
+  cache.stats = std::move(solve_stats);
+  return &cache.solution;
+}
+
+// Mean samples per shading point, from the sample-count image (which holds counts / N).
+void sample_averages(const gather::Image& counts, int N, JobResult& result, scene::Statistics& stats) {
+  if (counts.pixels.empty()) return;
+  double red = 0.0, green = 0.0;
+  for (const glm::vec3& p : counts.pixels) red += p.x, green += p.y;
+  double n = static_cast<double>(counts.pixels.size());
+  result.visibility_per_point = red / n * N;
+  result.form_factor_per_point = green / n * N;
+  stats.set("samples.visibility_per_point", result.visibility_per_point);
+  stats.set("samples.form_factor_per_point", result.form_factor_per_point);
+}
+
+// Writes the image and the files beside it; returns an error message or nullopt.
+std::optional<std::string> write_outputs(const RenderJob& job, const gather::RenderOutput& out,
+                                         const RenderOptions& options, ConsoleProgress& progress) {
+  double exposure = job.settings.image.exposure;
+  if (auto e = write_image_atomically(job.paths.image, out.image, exposure)) return e;
+  if (options.mesh && out.mesh) {
+    if (auto e = write_image_atomically(job.paths.mesh, *out.mesh, exposure)) return e;
+  } else if (options.mesh) {
+    progress.message("thrifty: warning: no mesh image for gather.method " +
+                     std::string(scene::to_string(job.settings.gather.method)) + "\n");
+  }
+  if (options.samples_image && !out.sample_counts.pixels.empty())
+    if (auto e = write_image_atomically(job.paths.samples, out.sample_counts, 1.0)) return e;
+  return std::nullopt;
+}
+
+}  // namespace
+
+JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver::InputGeometry& geometry,
+                  const RenderOptions& options, const scene::Statistics& shared, const scene::Stopwatch& run_clock,
+                  SolutionCache& cache, ConsoleProgress& progress) {
+  JobResult result;
+  scene::Stopwatch clock;
+  scene::Statistics stats = shared;
+  std::optional<tbb::global_control> threads;
+  if (job.settings.threads > 0)
+    threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(job.settings.threads));
+  stats.set("threads", job.settings.threads);
+  const solver::Solution* solution = solution_for(job, geometry, cache, stats, progress);
+  if (progress.cancelled()) return {kExitInterrupted};
+  gather::RenderRequest request{&scene, job.settings, &geometry, solution, options.mesh};
+  scene::Stopwatch gather_clock;
+  progress.begin("gather", 0);
+  gather::RenderOutput out = gather::render(request, stats, progress);
+  progress.end();
+  stats.set("time.gather", gather_clock.seconds());
+  if (progress.cancelled()) return {kExitInterrupted};
+  sample_averages(out.sample_counts, job.settings.gather.samples, result, stats);
+  scene::Stopwatch write_clock;
+  if (auto e = write_outputs(job, out, options, progress)) {
+    print_error(*e);
+    return {kExitInternal};
+  }
+  stats.set("time.write", write_clock.seconds());
+  stats.set("time.job", clock.seconds());
+  stats.set("time.total", run_clock.seconds());
+  if (auto e = write_text_atomically(job.paths.stats, stats.to_json())) {
+    print_error(*e);
+    return {kExitInternal};
+  }
+  result.seconds = clock.seconds();
+  if (!options.quiet) progress.message(summary_paragraph(job, stats));
+  return result;
+}
+
+}  // namespace thrifty::cli

@@ -1,0 +1,69 @@
+#include "gather/cli/scene_setup.h"
+
+#include <cstdint>
+#include <cstdio>
+
+#include "lang/scene/statistics.h"
+
+namespace thrifty::cli {
+
+void print_error(std::string_view message) {
+  std::fprintf(stderr, "thrifty: %.*s\n", static_cast<int>(message.size()), message.data());
+}
+
+std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress,
+                                            double& seconds) {
+  lang::ParseOptions parse_options;
+  parse_options.include_dirs = options.include_dirs;
+  parse_options.defines = options.defines;
+  scene::Stopwatch clock;
+  progress.begin("parse", 0);
+  lang::ParseResult result = lang::parse_file(options.scene_file, parse_options);
+  progress.end();
+  seconds = clock.seconds();
+  if (!result.diagnostics.items.empty()) progress.message(result.diagnostics.format_all());
+  if (!result.ok()) return std::nullopt;
+  return result;
+}
+
+std::optional<std::vector<const scene::Variant*>> select_variants(const scene::Scene& scene,
+                                                                   const std::string& selection, std::string& error) {
+  std::vector<const scene::Variant*> out;
+  if (selection.empty()) return std::vector<const scene::Variant*>{nullptr};
+  if (selection == "all") {
+    out.push_back(nullptr);
+    for (const scene::Variant& v : scene.variants) out.push_back(&v);
+    return out;
+  }
+  if (const scene::Variant* v = scene.find_variant(selection)) return std::vector<const scene::Variant*>{v};
+  std::string names;
+  for (const scene::Variant& v : scene.variants) names += (names.empty() ? "" : ", ") + v.name;
+  error = "unknown variant '" + selection + "'; " +
+          (names.empty() ? std::string("the scene has no variants") : "the scene has: " + names);
+  return std::nullopt;
+}
+
+std::optional<scene::Settings> settings_in_force(const scene::Scene& scene, const scene::Variant* variant,
+                                                 const RenderOptions& options, std::string& error) {
+  scene::Settings s = variant ? scene::resolve(scene.settings, *variant) : scene.settings;
+  for (const auto& [key, text] : options.sets)
+    if (std::optional<std::string> refused = scene::apply_setting(s, key, typed_setting_value(text))) {
+      error = "--set " + key + "=" + text + ": " + *refused;
+      return std::nullopt;
+    }
+  if (options.seed) s.seed = *options.seed;
+  if (options.threads) s.threads = *options.threads;
+  return s;
+}
+
+std::optional<std::string> refuse_absurd(const scene::Settings& s) {
+  constexpr std::uint64_t kMostSamples = std::uint64_t(1) << 31;
+  std::uint64_t aa = static_cast<std::uint64_t>(s.gather.antialias);
+  std::uint64_t samples = static_cast<std::uint64_t>(s.image.width) * static_cast<std::uint64_t>(s.image.height) * aa * aa;
+  if (samples <= kMostSamples) return std::nullopt;
+  return "image.width * image.height * gather.antialias^2 = " + std::to_string(s.image.width) + " * " +
+         std::to_string(s.image.height) + " * " + std::to_string(aa) + "^2 = " + std::to_string(samples) +
+         " camera samples, more than 2^31; lower one of these settings";
+}
+
+}  // namespace thrifty::cli

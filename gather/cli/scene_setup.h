@@ -1,0 +1,37 @@
+#pragma once
+/// What render and check share: reading the scene with -D and -I, printing its diagnostics, picking variants and
+/// resolving the settings in force (base, then the variant, then each --set, then --seed and --threads).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gather/cli/console_progress.h"
+#include "gather/cli/options.h"
+#include "lang/parse.h"
+#include "lang/scene/scene.h"
+
+namespace thrifty::cli {
+
+/// Parses options.scene_file inside a "parse" progress phase and prints every diagnostic to stderr. Returns
+/// nullopt if there were errors (already printed). `seconds` gets the parse time.
+std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress,
+                                            double& seconds);
+
+/// The variants to render for --variant: none ("" selects the base only, returned as a single nullptr), one, or
+/// the base and all ("all"). On an unknown name, returns nullopt and sets `error`, listing the names.
+std::optional<std::vector<const scene::Variant*>> select_variants(const scene::Scene& scene,
+                                                                   const std::string& selection, std::string& error);
+
+/// The settings in force for the base (variant == nullptr) or a variant, with --set, --seed and --threads
+/// applied. Returns nullopt and sets `error` (naming the key) if a --set is refused.
+std::optional<scene::Settings> settings_in_force(const scene::Scene& scene, const scene::Variant* variant,
+                                                 const RenderOptions& options, std::string& error);
+
+/// Refuses settings a render cannot sensibly run with: more than 2^31 camera samples
+/// (image.width * image.height * gather.antialias^2). Returns an error message naming the settings, or nullopt.
+std::optional<std::string> refuse_absurd(const scene::Settings& settings);
+
+/// Prints "thrifty: <message>\n" on stderr.
+void print_error(std::string_view message);
+
+}  // namespace thrifty::cli
