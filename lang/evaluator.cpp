@@ -124,9 +124,8 @@ std::optional<std::string> Evaluator::find_file(const std::string& name, const C
 const SourceFile* Evaluator::load_include(const std::string& name, const Node& at, const Context& context) {
   std::optional<std::string> path = find_file(name, context);
   if (!path) {
-    std::string where = "the including file's folder";
-    if (!options.include_dirs.empty()) where += " and the -I folders";
-    fail(at, context, "cannot find include file '" + name + "' (searched " + where + ")");
+    fail(at, context, "cannot find include file '" + name + "' (searched the including file's folder" +
+                          (options.include_dirs.empty() ? ")" : " and the -I folders)"));
   }
   for (const auto& f : files_)
     if (f->name == *path) return f.get();

@@ -108,8 +108,10 @@ struct vector_close : token<p::one<'>'>> {};
 
 struct parenthesised : p::seq<open_paren, p::must<expression>, p::must<close_paren>> {};
 /// `< a, b, c >`: components are sums, so a comparison inside must be parenthesised (as POV-Ray).
-struct vector_literal : p::seq<token<p::one<'<'>>, p::must<sum>, p::must<vector_comma>, p::must<sum>,
-                               p::must<vector_comma>, p::must<sum>, p::must<vector_close>> {};
+struct vector_component : p::seq<sum> {};
+struct vector_literal
+    : p::seq<token<p::one<'<'>>, p::must<vector_component>, p::must<vector_comma>, p::must<vector_component>,
+             p::must<vector_comma>, p::must<vector_component>, p::must<vector_close>> {};
 struct arguments : p::opt<expression, p::star<separator, p::must<expression>>> {};
 struct function_call : p::seq<token<function_name>, p::must<open_paren>, arguments, p::must<close_paren>> {};
 struct macro_call : p::seq<token<identifier>, open_paren, arguments, p::must<close_paren>> {};
@@ -131,7 +133,9 @@ struct sum_operator : p::one<'+', '-'> {};
 struct sum : p::seq<product, p::star<token<sum_operator>, p::must<product>>> {};
 struct compare_operator : p::sor<p::string<'<', '='>, p::string<'>', '='>, p::string<'=', '='>, p::string<'!', '='>,
                                  p::one<'<'>, p::one<'>'>, p::one<'='>> {};
-struct comparison : p::seq<sum, p::opt<token<compare_operator>, p::must<sum>>> {};
+/// A vector written alone is never the left side of '<' or '>': `<0,0,0> <1,1,1>` is two items.
+struct lone_vector : p::seq<vector_literal, p::not_at<p::one<'+', '-', '*', '/', '.', '=', '!'>>> {};
+struct comparison : p::sor<lone_vector, p::seq<sum, p::opt<token<compare_operator>, p::must<sum>>>> {};
 struct and_operator : p::one<'&'> {};
 struct conjunction : p::seq<comparison, p::star<token<and_operator>, p::must<comparison>>> {};
 struct or_operator : p::one<'|'> {};

@@ -155,7 +155,8 @@ Maker read_mesh(Evaluator& ev, Cursor& c) {
     Item name_item = need_item(ev, c, "the mesh file name");
     std::string name = ev.string(name_item, "after 'file'");
     std::optional<std::string> path = ev.find_file(name, name_item.context);
-    if (!path) ev.fail(name_item, "cannot find mesh file '" + name + "'");
+    if (!path) ev.fail(name_item, "cannot find mesh file '" + name + "' (searched the scene file's folder" +
+                                    (ev.options.include_dirs.empty() ? ")" : " and the -I folders)"));
     return [path = *path](const Options&) { return load_mesh_file(path); };
   }
   if (word_of(first) != "vertex_vectors") ev.fail(first, "expected 'vertex_vectors' or 'file' in a mesh");

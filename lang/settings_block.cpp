@@ -23,6 +23,13 @@ std::string setting_suggestion(const std::string& key) {
 std::string key_of(Evaluator& ev, const Item& item) {
   if (kind_of(*item.node) == ItemKind::word) return std::string(word_of(item));
   if (item.node->is_type<grammar::identifier>()) return item.node->string();
+  const Node& n = *item.node;
+  if (n.is_type<grammar::sum>() && n.children.front()->is_type<grammar::identifier>()) {
+    std::string key = n.children.front()->string();
+    std::string op = n.children[1]->string();
+    ev.fail(item, "'" + key + " " + op + "' reads as a subtraction; put a signed value in parentheses: " + key +
+                      " (" + op + "...)");
+  }
   misplaced(ev, item, "in settings", "a setting name");
 }
 

@@ -21,8 +21,10 @@ constexpr int kMinSegments = 3;
 constexpr int kMaxSegments = 4096;
 /// A triangle whose area is below this fraction of its longest edge squared counts as zero-area.
 constexpr double kMinRelativeArea = 1e-8;
-/// Polygon vertices may lie off the polygon's plane by this fraction of its bounding-box diagonal.
-constexpr double kPlanarTolerance = 1e-3;
+/// Polygon vertices may lie off the polygon's best-fit plane by this fraction of its bounding-box diagonal.
+/// Measured data is not exactly flat: the Cornell box's red wall is twisted by 3.2 mm, so its corners lie
+/// 0.8 mm (1.02e-3 of its 784 mm diagonal) off the best-fit plane.
+constexpr double kPlanarTolerance = 2e-3;
 /// A polygon turning back by less than this sine at a vertex still counts as convex (collinear points).
 constexpr double kConvexTolerance = 1e-4;
 
@@ -58,8 +60,8 @@ ShapeResult checked(TriangleSet set, const char* shape) {
   for (std::size_t t = 0; t < set.indices.size(); t += 3) {
     const glm::vec3& a = set.positions[set.indices[t]];
     if (is_degenerate_triangle(a, set.positions[set.indices[t + 1]], set.positions[set.indices[t + 2]])) {
-      return failure(std::string(shape) + " is too small for its position: triangle " + std::to_string(t / 3) +
-                     " has zero area in single precision");
+      return failure(std::string(shape) + " is too small for its position: its triangles lose their area in " +
+                     "single precision");
     }
   }
   ShapeResult result;

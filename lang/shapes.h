@@ -18,7 +18,8 @@ struct TriangleSet {
   std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
-/// A shape result: triangles, or an error message ("polygon is not planar: vertex 4 lies 0.2 off its plane").
+/// A shape result: triangles, or an error message ("polygon is not planar: vertex 4 lies 2.5 units off the plane
+/// of the others").
 struct ShapeResult {
   TriangleSet triangles;
   std::optional<std::string> error;
@@ -31,8 +32,8 @@ bool is_degenerate_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c);
 
 /// One triangle, winding as given; errors if degenerate.
 ShapeResult make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c);
-/// Planar convex polygon, n >= 3, fanned from the first vertex. Planar within 1e-3 of its bounding-box
-/// diagonal; a repeated closing point and repeated consecutive points are ignored. Vertex numbers in error
+/// Planar convex polygon, n >= 3, fanned from the first vertex. Planar within 2e-3 of its bounding-box
+/// diagonal (off the best-fit plane); a repeated closing point and repeated consecutive points are ignored. Vertex numbers in error
 /// messages count from 1 in the order given.
 ShapeResult make_polygon(const std::vector<glm::vec3>& points);
 /// Axis-aligned box between two opposite corners; 12 triangles facing out.

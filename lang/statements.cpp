@@ -47,7 +47,7 @@ int read_integer(Evaluator& ev, Cursor& c, std::string_view what, int lo, int hi
 
 void read_comma(Evaluator& ev, Cursor& c, std::string_view after) {
   std::optional<Item> item = c.next();
-  if (!item) ev.fail(c.end(), "missing ',' and more after " + std::string(after) + " before '}'");
+  if (!item) ev.fail(c.end(), "missing ',' after " + std::string(after));
   if (kind_of(*item->node) != ItemKind::comma) ev.fail(*item, "missing ',' after " + std::string(after));
 }
 
