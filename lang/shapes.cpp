@@ -202,16 +202,18 @@ std::string non_planar_message(const std::vector<Corner>& corners, double tolera
          " units off the plane of the others";
 }
 
-/// Every turn must go the same way as the winding, and the turns may add up to one full turn only.
+/// Every turn must go the same way as the winding, and the turns may add up to one full turn only. Edges are
+/// projected onto the plane first, so a polygon twisted within the planarity tolerance still turns exactly once.
 std::optional<std::string> convexity_error(const std::vector<Corner>& corners, Vec normal) {
   const std::size_t n = corners.size();
+  const auto in_plane = [&](Vec e) { return e - glm::dot(e, normal) * normal; };
   double turned = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec e1 = corners[i].p - corners[(i + n - 1) % n].p;
-    const Vec e2 = corners[(i + 1) % n].p - corners[i].p;
+    const Vec e1 = in_plane(corners[i].p - corners[(i + n - 1) % n].p);
+    const Vec e2 = in_plane(corners[(i + 1) % n].p - corners[i].p);
     const double sine = glm::dot(glm::cross(e1, e2), normal);
     turned += std::atan2(sine, glm::dot(e1, e2));
-    if (sine < -kConvexTolerance * glm::length(e1) * glm::length(e2) || turned > 2.0 * std::numbers::pi + 1e-6) {
+    if (sine < -kConvexTolerance * glm::length(e1) * glm::length(e2) || turned > 2.0 * std::numbers::pi + 1e-3) {
       return "polygon is not convex at vertex " + std::to_string(corners[i].number);
     }
   }
@@ -367,8 +369,9 @@ ShapeResult make_cylinder(glm::vec3 a, glm::vec3 b, float radius, int segments, 
   if (!(radius > 0.0f)) return failure("cylinder radius must be positive, got " + number(radius));
   if (a == b) return failure("cylinder base and cap points are the same");
   if (auto error = check_segments("cylinder", segments)) return failure(*error);
+  // The parameters are checked above, so the cone can only fail its final single-precision check.
   ShapeResult result = make_cone(a, radius, b, radius, segments, open);
-  if (result.error) result.error->replace(0, 4, "cylinder");
+  if (result.error) result.error = "cylinder" + result.error->substr(4);
   return result;
 }
 

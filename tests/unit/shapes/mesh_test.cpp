@@ -1,0 +1,168 @@
+// mesh2 checks and OBJ / PLY loading through assimp, from small files written into a temporary folder.
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "tests/unit/shapes/measure.h"
+
+namespace thrifty::lang {
+namespace {
+
+using test::triangle_count;
+
+/// A fresh folder per test under the system's temporary folder, removed afterwards.
+class MeshFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    folder_ = std::filesystem::temp_directory_path() / ("thrifty_shapes_" + std::string(info->name()));
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string path = (folder_ / name).string();
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  std::filesystem::path folder_;
+};
+
+constexpr const char* kCubeObj = R"(# unit cube, quads counter-clockwise seen from outside
+o cube
+v 0 0 0
+v 1 0 0
+v 0 1 0
+v 1 1 0
+v 0 0 1
+v 1 0 1
+v 0 1 1
+v 1 1 1
+f 1 5 7 3
+f 2 4 8 6
+f 1 2 6 5
+f 3 7 8 4
+f 1 3 4 2
+f 5 6 8 7
+)";
+
+constexpr const char* kTetrahedronPly = R"(ply
+format ascii 1.0
+comment corner tetrahedron, faces counter-clockwise seen from outside
+element vertex 4
+property float x
+property float y
+property float z
+element face 4
+property list uchar int vertex_indices
+end_header
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+)";
+
+TEST(Mesh2, KeepsFacesAndChecksEveryIndex) {
+  // Expect in-range faces to pass through and the first out-of-range index to be named with the vertex count.
+  const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const ShapeResult ok = make_mesh(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
+  ASSERT_FALSE(ok.error) << *ok.error;
+  EXPECT_EQ(triangle_count(ok.triangles), 4u);
+  EXPECT_NEAR(test::enclosed_volume(ok.triangles), 1.0 / 6.0, 1e-7);
+  std::vector<glm::vec3> nine(9, glm::vec3(0));
+  const std::vector<glm::ivec3> faces = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {0, 9, 1}};
+  EXPECT_EQ(make_mesh(nine, faces).error, "face 3 index 9 is out of range (9 vertices)");
+  EXPECT_EQ(make_mesh(v, {{0, 1, -1}}).error, "face 0 index -1 is out of range (4 vertices)");
+}
+
+TEST(Mesh2, ErrorTextsAndDroppedFaces) {
+  // Expect non-finite vertices and empty meshes refused; zero-area faces dropped with a warning.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(make_mesh({{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, {{0, 1, 2}}).error,
+            "vertex 1 has a non-finite coordinate");
+  EXPECT_EQ(make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {}).error, "mesh has no faces");
+  const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
+  EXPECT_EQ(make_mesh(v, {{0, 1, 3}}).error, "mesh has no faces with non-zero area");
+  const ShapeResult r = make_mesh(v, {{0, 1, 2}, {0, 1, 3}, {1, 1, 2}});
+  ASSERT_FALSE(r.error);
+  EXPECT_EQ(triangle_count(r.triangles), 1u);
+  EXPECT_EQ(r.warnings, std::vector<std::string>{"dropped 2 zero-area faces (first: face 1)"});
+}
+
+TEST_F(MeshFile, ObjQuadsAreTriangulatedIntoAClosedOutwardCube) {
+  // Expect the six quads to become 12 triangles on 8 joined vertices, closed, facing out, volume 1, area 6.
+  const ShapeResult r = load_mesh_file(write("cube.obj", kCubeObj));
+  ASSERT_FALSE(r.error) << *r.error;
+  EXPECT_EQ(triangle_count(r.triangles), 12u);
+  EXPECT_EQ(r.triangles.positions.size(), 8u);
+  EXPECT_TRUE(test::closed_and_consistent(r.triangles));
+  EXPECT_EQ(test::count_facing_inward(r.triangles, {0.5, 0.5, 0.5}), 0u);
+  EXPECT_NEAR(test::enclosed_volume(r.triangles), 1.0, 1e-6);
+  EXPECT_NEAR(test::area(r.triangles), 6.0, 1e-6);
+}
+
+TEST_F(MeshFile, AsciiPlyTetrahedron) {
+  // Expect the corner tetrahedron to load as 4 outward triangles enclosing 1/6.
+  const ShapeResult r = load_mesh_file(write("tetra.ply", kTetrahedronPly));
+  ASSERT_FALSE(r.error) << *r.error;
+  EXPECT_EQ(triangle_count(r.triangles), 4u);
+  EXPECT_TRUE(test::closed_and_consistent(r.triangles));
+  EXPECT_NEAR(test::enclosed_volume(r.triangles), 1.0 / 6.0, 1e-7);
+}
+
+TEST_F(MeshFile, KeepsTheFilesWindingAndMergesAllObjects) {
+  // Expect a clockwise triangle to keep facing -z as written, and two objects in one file to be merged.
+  const std::string text = "o first\nv 0 0 0\nv 0 1 0\nv 1 0 0\nf 1 2 3\no second\nv 0 0 5\nv 1 0 5\nv 0 1 5\nf 4 5 6\n";
+  const ShapeResult r = load_mesh_file(write("two.obj", text));
+  ASSERT_FALSE(r.error) << *r.error;
+  ASSERT_EQ(triangle_count(r.triangles), 2u);
+  double z_first = 0.0, z_second = 0.0;
+  for (std::size_t t = 0; t < 2; ++t) {
+    const glm::dvec3 n = test::area_vector(r.triangles, t);
+    (test::corner(r.triangles, t, 0).z < 1.0 ? z_first : z_second) = n.z;
+  }
+  EXPECT_LT(z_first, 0.0);
+  EXPECT_GT(z_second, 0.0);
+}
+
+TEST_F(MeshFile, MissingFileNamesThePathAndTheReason) {
+  // Expect a missing file to be reported with its path and assimp's reason.
+  const std::string path = (folder_ / "missing.obj").string();
+  EXPECT_EQ(load_mesh_file(path).error, "cannot read mesh file '" + path + "': Unable to open file \"" + path + "\".");
+}
+
+TEST_F(MeshFile, MalformedFilesAreRefusedWithTheirCause) {
+  // Expect bad indices, truncated or headless PLY data, folders and other formats to be refused, not to hang.
+  const std::string obj = write("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  EXPECT_EQ(load_mesh_file(obj).error, "cannot read mesh file '" + obj + "': OBJ: vertex index out of range");
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n";
+  const std::string headless = write("headless.ply", header);
+  EXPECT_EQ(load_mesh_file(headless).error,
+            "cannot read mesh file '" + headless + "': the PLY header has no end_header line");
+  const std::string short_ply = write("short.ply", std::string(kTetrahedronPly).substr(0, 260));
+  EXPECT_EQ(load_mesh_file(short_ply).error,
+            "cannot read mesh file '" + short_ply + "': the PLY data ends before all rows of element 'face'");
+  const std::string binary = write("binary.ply",
+                                   "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                                   "property float y\nproperty float z\nend_header\n\x01\x02");
+  EXPECT_EQ(load_mesh_file(binary).error,
+            "cannot read mesh file '" + binary + "': the PLY data ends before all rows of element 'vertex'");
+  const std::string odd = write("odd.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n");
+  EXPECT_EQ(load_mesh_file(odd).error,
+            "cannot read mesh file '" + odd + "': PLY header line 4 is not understood: 'property half x'");
+  const std::string empty = write("empty.obj", "# a comment and no geometry at all\n");
+  EXPECT_EQ(load_mesh_file(empty).error, "mesh file '" + empty + "' has no triangles");
+  std::filesystem::create_directories(folder_ / "folder.obj");
+  const std::string folder = (folder_ / "folder.obj").string();
+  EXPECT_EQ(load_mesh_file(folder).error, "cannot read mesh file '" + folder + "': it is a directory");
+  EXPECT_EQ(load_mesh_file("x.stl").error, "cannot read mesh file 'x.stl': only .obj and .ply files are read");
+}
+
+}  // namespace
+}  // namespace thrifty::lang
