@@ -17,6 +17,8 @@
 namespace thrifty::gather {
 namespace {
 
+constexpr std::size_t kVertexChunk = 8192;  // vertices whose triangles' leaf links are held at once
+
 struct ThreadState {
   PointScratch point;
   GatherTimers timers;
@@ -79,28 +81,37 @@ struct FinalGather::Impl {
 };
 
 void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progress) {
-  const std::size_t nt = solution.leaf_mesh.triangle_count(), nv = adjacency.vertex_count();
+  const std::size_t nv = adjacency.vertex_count();
   const bool link_oracle = !brute && settings.gather.oracle == scene::Oracle::link;
-  // Paper 2.2: push every link down to the leaf triangles, F recomputed, visibility reused.
-  scene::Stopwatch push_clock;
-  std::vector<std::vector<LeafLink>> links(nt);
-  if (!solution.link_offsets.empty())
-    for_each_index(nt, [&](std::uint32_t t) { links[t] = push_links_to_leaf(solution, t, link_oracle); });
+  // Paper 2.2, 2.4: links pushed to the leaves (F recomputed, visibility reused), then the sender lists and
+  // sample numbers per vertex (brute keeps senders the links call invisible). Chunks of vertices bound the memory
+  // of the pushed links; a triangle on a chunk border is pushed once per chunk it touches.
+  double push_seconds = 0.0;
   std::size_t leaf_links = 0;
-  for (const auto& l : links) leaf_links += l.size();
-  stats.set("time.gather.push", push_clock.seconds());
-  stats.set("gather.leaf_links", static_cast<double>(leaf_links));
-
-  // Paper 2.2, 2.4: sender lists and sample numbers per vertex (brute keeps senders the links call invisible).
   scene::Stopwatch vertex_clock;
   std::vector<VertexSenderList> lists(nv);
-  for_each_index(nv, [&](std::uint32_t v) {
-    lists[v] = collect_vertex_senders(solution, adjacency, links, v, settings.gather.samples, !brute, link_oracle);
-  });
-  links.clear();
-  links.shrink_to_fit();
+  for (std::size_t begin = 0; begin < nv && !progress.cancelled(); begin += kVertexChunk) {
+    const std::size_t end = std::min(nv, begin + kVertexChunk);
+    scene::Stopwatch push_clock;
+    std::vector<std::uint32_t> triangles;
+    for (std::size_t v = begin; v < end; ++v) {
+      std::span<const std::uint32_t> around = adjacency.around(static_cast<std::uint32_t>(v));
+      triangles.insert(triangles.end(), around.begin(), around.end());
+    }
+    std::sort(triangles.begin(), triangles.end());
+    triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
+    LeafLinkTable table = push_links_to_leaves(solution, std::move(triangles), link_oracle);
+    leaf_links += table.link_count();
+    push_seconds += push_clock.seconds();
+    for_each_index(end - begin, [&](std::uint32_t i) {
+      std::uint32_t v = static_cast<std::uint32_t>(begin + i);
+      lists[v] = collect_vertex_senders(solution, adjacency, table, v, settings.gather.samples, !brute, link_oracle);
+    });
+  }
   if (!brute) vertex_irradiance(lists, stats, progress);
-  stats.set("time.gather.vertex", vertex_clock.seconds());
+  stats.set("time.gather.push", push_seconds);
+  stats.set("time.gather.vertex", vertex_clock.seconds() - push_seconds);
+  stats.set("gather.leaf_links", static_cast<double>(leaf_links));
 
   scene::Stopwatch classify_clock;
   if (!brute) classify(lists, stats);
@@ -113,6 +124,7 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
   for (std::size_t v = 0; v < nv; ++v) {
     data.senders.insert(data.senders.end(), lists[v].senders.begin(), lists[v].senders.end());
     data.offsets[v + 1] = static_cast<std::uint32_t>(data.senders.size());
+    lists[v] = VertexSenderList{};  // free as we go: the lists and the flat copy never coexist whole
   }
   stats.set("gather.vertices", static_cast<double>(nv));
   stats.set("gather.senders_per_vertex", nv ? static_cast<double>(total) / nv : 0.0);
@@ -136,7 +148,7 @@ void FinalGather::Impl::vertex_irradiance(std::vector<VertexSenderList>& lists, 
                      counts[v], ts.timers);
     for (std::size_t i = 0; i < list.senders.size(); ++i) {
       list.senders[i].Eu = ts.point.results[i].Eu;
-      list.senders[i].V = ts.point.results[i].V_valid ? ts.point.results[i].V : list.link_V[i];
+      if (ts.point.results[i].V_valid) list.senders[i].V = ts.point.results[i].V;  // else keep the links' V
     }
   }, [&](std::size_t k) { progress.advance(k); });
   progress.end();

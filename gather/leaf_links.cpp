@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 #include "gather/sender_geometry.h"
 
@@ -86,6 +87,30 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
   }
   std::sort(out.begin(), out.end(), [](const LeafLink& p, const LeafLink& q) { return p.sender < q.sender; });
   return out;
+}
+
+std::span<const LeafLink> LeafLinkTable::of(std::uint32_t t) const {
+  auto it = std::lower_bound(triangles.begin(), triangles.end(), t);
+  if (it == triangles.end() || *it != t) return {};
+  return links[static_cast<std::size_t>(it - triangles.begin())];
+}
+
+std::size_t LeafLinkTable::link_count() const {
+  std::size_t n = 0;
+  for (const auto& l : links) n += l.size();
+  return n;
+}
+
+LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
+                                   bool with_bounds) {
+  LeafLinkTable table;
+  table.triangles = std::move(triangles);
+  table.links.resize(table.triangles.size());
+  if (solution.link_offsets.empty()) return table;
+  tbb::parallel_for(std::size_t(0), table.triangles.size(), [&](std::size_t i) {
+    table.links[i] = push_links_to_leaf(solution, table.triangles[i], with_bounds);
+  });
+  return table;
 }
 
 }  // namespace thrifty::gather

@@ -5,6 +5,7 @@
 /// Built per triangle, on the fly; thread-safe (reads the solution only).
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -38,6 +39,21 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 /// a black sender are dropped. With `with_bounds`, F_spread and V_factor are filled too (the link oracle's
 /// needs: seven extra analytic form factors per link).
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds);
+
+/// The pushed links of a set of triangles (a chunk of the mesh, so the whole scene's leaf links never exist at
+/// once; algorithm.md 6.13).
+struct LeafLinkTable {
+  std::vector<std::uint32_t> triangles;       ///< sorted, unique
+  std::vector<std::vector<LeafLink>> links;   ///< links[i] belong to triangles[i]
+
+  /// The links of triangle t; empty if t is not in the table.
+  std::span<const LeafLink> of(std::uint32_t t) const;
+  std::size_t link_count() const;
+};
+
+/// Pushes the links of every triangle in `triangles` (sorted, unique), in parallel (TBB). Deterministic.
+LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
+                                   bool with_bounds);
 
 /// Paper eq. 5: the penumbra width that sender s casts through blocker point `blocker` on a receiver at
 /// `receiver_centre` with normal `receiver_normal`: D_s (cos a_s / cos a_r) (d_br / d_sb), cos a_r >= 0.1.

@@ -59,13 +59,13 @@ VertexAdjacency build_vertex_adjacency(const solver::LeafMesh& mesh) {
 }
 
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
-                                        std::span<const std::vector<LeafLink>> links, std::uint32_t v, int N,
+                                        const LeafLinkTable& links, std::uint32_t v, int N,
                                         bool drop_invisible, bool with_variation) {
   std::span<const std::uint32_t> around = adjacency.around(v);
   // Paper 2.2: the union of the senders of the patches around v.
   std::vector<solver::NodeId> ids;
   for (std::uint32_t t : around)
-    for (const LeafLink& l : links[t]) ids.push_back(l.sender);
+    for (const LeafLink& l : links.of(t)) ids.push_back(l.sender);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   std::vector<std::uint32_t> top = lift_to_topmost(solution, ids);
@@ -79,11 +79,11 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
     const glm::vec3 centroid = leaf_receiver(solution, t).centroid;
     // Paper 2.4 [R-h]: N_ts = N Eu_ts / sum_s' Eu_ts', with the unoccluded irradiance.
     double total = 0.0;
-    for (const LeafLink& l : links[t])
+    for (const LeafLink& l : links.of(t))
       total += luminance(sender_radiosity_towards(solution.nodes[l.sender], centroid)) * l.F;
     if (!(total > 0.0)) continue;
     touched.clear();
-    for (const LeafLink& l : links[t]) {
+    for (const LeafLink& l : links.of(t)) {
       std::uint32_t i = top[std::lower_bound(ids.begin(), ids.end(), l.sender) - ids.begin()];
       glm::vec3 B = sender_radiosity_towards(solution.nodes[l.sender], centroid);
       PatchSums& p = patch[i];
@@ -124,7 +124,6 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
     s.Eu = Eu_sum[i] / count;
     s.V = static_cast<float>(V_seen[i] / V_weight[i]);
     out.senders.push_back(s);
-    out.link_V.push_back(s.V);
     if (with_variation) out.variation.push_back(var[i]);
   }
   return out;

@@ -35,7 +35,7 @@ VertexAdjacency build_vertex_adjacency(const solver::LeafMesh& mesh);
 inline constexpr std::uint8_t kSampleF = 1;
 inline constexpr std::uint8_t kSampleV = 2;
 
-/// One sender of a vertex (28 bytes).
+/// One sender of a vertex (28 bytes). Before the vertex pass, V holds the links' FF-weighted V over P(v).
 struct VertexSender {
   solver::NodeId sender = solver::kNoNode;
   float N = 0.0f;              ///< N_vs: real-valued sample count (paper 2.4)
@@ -54,15 +54,14 @@ struct LinkVariation {
 struct VertexSenderList {
   std::vector<VertexSender> senders;
   std::vector<LinkVariation> variation;  ///< same order; filled only when asked for
-  std::vector<float> link_V;             ///< same order: FF-weighted mean of the link V over P(v)
 };
 
-/// Builds the list of vertex v from the pushed links of its triangles (`links[t]`). Senders present at several
+/// Builds the list of vertex v from the pushed links of its triangles (`links` must hold all of P(v)). Senders present at several
 /// levels are lifted to the topmost one present (so the list never counts a region twice). With
 /// `drop_invisible`, senders with V = 0 on every patch around v are dropped (paper 2.2). Eu and V are left
 /// for the vertex pass. Deterministic.
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
-                                        std::span<const std::vector<LeafLink>> links, std::uint32_t v, int N,
+                                        const LeafLinkTable& links, std::uint32_t v, int N,
                                         bool drop_invisible, bool with_variation);
 
 }  // namespace thrifty::gather

@@ -120,8 +120,9 @@ TEST(Pieces, VertexListLiftsSendersToOneLevel) {
   // N, since the cluster and its children are the only light; a vertex off leaf 3 (b) sees the cluster alone.
   Tiny t = tiny();
   VertexAdjacency adj = build_vertex_adjacency(t.sol.leaf_mesh);
-  std::vector<std::vector<LeafLink>> links;
-  for (std::uint32_t i = 0; i < 4; ++i) links.push_back(push_links_to_leaf(t.sol, i, false));
+  LeafLinkTable links = push_links_to_leaves(t.sol, {0, 1, 2, 3}, false);
+  EXPECT_EQ(links.of(0).size(), 2u);
+  EXPECT_TRUE(links.of(7).empty());
   VertexSenderList ab = collect_vertex_senders(t.sol, adj, links, 3, 100, true, false);
   ASSERT_EQ(ab.senders.size(), 1u);
   EXPECT_EQ(ab.senders[0].sender, 2u);
