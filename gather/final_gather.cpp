@@ -25,14 +25,23 @@ struct ThreadState {
   double rest = 0.0;
 };
 
+constexpr float kVertexNudge = 1e-3f;  // fraction of the way from a vertex towards the centre of its fan
+
 // The receiving point of a vertex: vertices are shared only inside one plane of one mesh, so any triangle
-// around it gives the normal and material.
+// around it gives the normal. The point is nudged a little into its fan: at a contact edge (a floor vertex on
+// a wall) the wall's form factor jumps from its limit inside (about 1/2) to 0 exactly on the wall's plane.
 ReceiverPoint vertex_point(const solver::Solution& solution, const VertexAdjacency& adjacency, std::uint32_t v) {
+  const solver::LeafMesh& mesh = solution.leaf_mesh;
   ReceiverPoint r;
-  r.x = solution.leaf_mesh.positions[v];
+  r.x = mesh.positions[v];
   std::span<const std::uint32_t> around = adjacency.around(v);
   if (around.empty()) return r;
-  const solver::Node& e = solution.nodes[solution.leaf_mesh.element[around[0]]];
+  glm::vec3 centre(0.0f);
+  for (std::uint32_t t : around)
+    for (int k = 0; k < 3; ++k) centre += mesh.positions[mesh.indices[3 * t + k]];
+  centre /= static_cast<float>(3 * around.size());
+  r.x += kVertexNudge * (centre - r.x);
+  const solver::Node& e = solution.nodes[mesh.element[around[0]]];
   r.n = e.normal;
   r.two_sided = e.double_sided;
   return r;
