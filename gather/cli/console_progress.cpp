@@ -43,7 +43,7 @@ void ConsoleProgress::end() {
   if (quiet_) return;
   if (phases_.empty()) {
     clear_live();
-    std::fprintf(out_, "%s: %.2f s\n", p.name.c_str(), p.clock.seconds());
+    std::fprintf(out_, "%s: %.2f s%s\n", p.name.c_str(), p.clock.seconds(), cancelled() ? " (interrupted)" : "");
     std::fflush(out_);
   } else if (terminal_) {
     draw_live();

@@ -22,11 +22,14 @@ struct sigaction g_previous {};
 
 InterruptGuard::InterruptGuard(scene::Progress& progress) {
   g_target.store(&progress);
+  sigaction(SIGINT, nullptr, &g_previous);
+  // A process started with SIGINT ignored (nohup, a background job of a script) keeps ignoring it.
+  if (g_previous.sa_handler == SIG_IGN) return;
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESETHAND;  // a second Ctrl-C gets the default action
-  sigaction(SIGINT, &action, &g_previous);
+  sigaction(SIGINT, &action, nullptr);
 }
 
 InterruptGuard::~InterruptGuard() {
