@@ -1,11 +1,14 @@
 // Triangle meshes given by the scene (mesh2) or read from OBJ / PLY files through assimp. Both end in
 // make_mesh, so a file is checked exactly like a mesh2 written in the scene. assimp 5.2's PLY reader hangs on a
-// header without end_header and crashes on a truncated binary body, so PLY files are checked first (ply_check).
+// header without end_header or on a body shorter than its header says, and crashes on a truncated binary body
+// or a negative face index, so every PLY value is walked first (ply_check) and only a sound file reaches assimp.
 #include "lang/shapes.h"
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -25,6 +28,13 @@ ShapeResult failure(std::string message) {
 }
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+std::string number(double x) {
+  std::ostringstream out;
+  out.precision(10);
+  out << x;
+  return out.str();
+}
 
 std::string vertex_count(std::size_t n) { return std::to_string(n) + (n == 1 ? " vertex" : " vertices"); }
 
@@ -89,10 +99,11 @@ ShapeResult make_mesh(const std::vector<glm::vec3>& vertices, const std::vector<
 
 namespace {
 
-/// One PLY property: a scalar of `size` bytes, or a list (count of `count_size` bytes, then items of `size`).
+/// One PLY property: a scalar of `type`, or a list of `type` items preceded by a count of `count_type`.
 struct PlyProperty {
-  int size = 0;
-  int count_size = 0;
+  std::string name;
+  std::string type;
+  std::string count_type;  ///< empty for a scalar
 };
 
 struct PlyElement {
@@ -107,6 +118,7 @@ struct PlyHeader {
   std::size_t body = 0;  ///< byte offset of the data after end_header
 };
 
+/// Size in bytes of a PLY scalar type; 0 if unknown.
 int ply_type_size(const std::string& type) {
   if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
   if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
@@ -114,6 +126,11 @@ int ply_type_size(const std::string& type) {
   if (type == "float" || type == "float32") return 4;
   if (type == "double" || type == "float64") return 8;
   return 0;
+}
+
+bool is_count(const std::string& word) {
+  return !word.empty() && word.size() <= 18 &&
+         std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 /// Reads one header line's words into the header; false if the line is not understood.
@@ -124,18 +141,17 @@ bool read_header_line(const std::vector<std::string>& words, PlyHeader& header) 
     return header.format == "ascii" || header.format == "binary_little_endian" ||
            header.format == "binary_big_endian";
   }
-  const auto is_count = [](const std::string& w) {
-    return !w.empty() && w.size() <= 18 && std::all_of(w.begin(), w.end(), [](unsigned char c) { return std::isdigit(c); });
-  };
   if (words[0] == "element" && words.size() == 3 && is_count(words[2])) {
     header.elements.push_back({words[1], std::stoull(words[2]), {}});
     return true;
   }
   if (words[0] != "property" || header.elements.empty()) return false;
   PlyProperty property;
-  if (words.size() == 5 && words[1] == "list") property = {ply_type_size(words[3]), ply_type_size(words[2])};
-  else if (words.size() == 3) property.size = ply_type_size(words[1]);
-  if (property.size == 0 || (words[1] == "list" && property.count_size == 0)) return false;
+  if (words.size() == 5 && words[1] == "list") property = {words[4], words[3], words[2]};
+  else if (words.size() == 3) property = {words[2], words[1], ""};
+  else return false;
+  if (ply_type_size(property.type) == 0) return false;
+  if (!property.count_type.empty() && ply_type_size(property.count_type) == 0) return false;
   header.elements.back().properties.push_back(property);
   return true;
 }
@@ -168,63 +184,117 @@ std::optional<std::string> read_ply_header(const std::string& bytes, PlyHeader& 
   return std::nullopt;
 }
 
-/// Walks the ASCII body word by word; false if it ends before the header's rows do.
-bool ascii_body_complete(const std::string& bytes, const PlyHeader& header, std::string& bad_element) {
-  std::istringstream in(bytes.substr(header.body));
-  std::string word;
-  for (const PlyElement& element : header.elements) {
-    bad_element = element.name;
-    for (std::uint64_t row = 0; row < element.rows; ++row) {
-      for (const PlyProperty& property : element.properties) {
-        if (!(in >> word)) return false;
-        if (property.count_size == 0) continue;
-        char* end = nullptr;
-        const long count = std::strtol(word.c_str(), &end, 10);
-        if (*end != '\0' || count < 0) return false;
-        for (long k = 0; k < count; ++k) {
-          if (!(in >> word)) return false;
-        }
-      }
-    }
+/// The values of a PLY body one at a time, from ASCII words or binary scalars of either byte order.
+class PlyValues {
+ public:
+  PlyValues(const std::string& bytes, const PlyHeader& header)
+      : bytes_(bytes), at_(header.body), ascii_(header.format == "ascii"),
+        swap_((header.format == "binary_big_endian") != (std::endian::native == std::endian::big)) {}
+
+  /// The next value read as `type`; false when the data has run out or is not a number.
+  bool next(const std::string& type, double& value) { return ascii_ ? next_word(value) : next_binary(type, value); }
+
+ private:
+  bool next_word(double& value) {
+    while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+    const std::size_t begin = at_;
+    while (at_ < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+    if (begin == at_) return false;
+    const std::string word = bytes_.substr(begin, at_ - begin);
+    char* end = nullptr;
+    value = std::strtod(word.c_str(), &end);
+    return *end == '\0';
   }
-  return true;
+
+  bool next_binary(const std::string& type, double& value) {
+    const int size = ply_type_size(type);
+    if (bytes_.size() - at_ < std::size_t(size)) return false;
+    unsigned char raw[8];
+    std::memcpy(raw, bytes_.data() + at_, size);
+    if (swap_) std::reverse(raw, raw + size);
+    at_ += size;
+    value = decode(type, raw);
+    return true;
+  }
+
+  template <typename T>
+  static double as(const unsigned char* raw) {
+    T x;
+    std::memcpy(&x, raw, sizeof x);
+    return double(x);
+  }
+
+  static double decode(const std::string& t, const unsigned char* raw) {
+    if (t == "char" || t == "int8") return as<std::int8_t>(raw);
+    if (t == "uchar" || t == "uint8") return as<std::uint8_t>(raw);
+    if (t == "short" || t == "int16") return as<std::int16_t>(raw);
+    if (t == "ushort" || t == "uint16") return as<std::uint16_t>(raw);
+    if (t == "int" || t == "int32") return as<std::int32_t>(raw);
+    if (t == "uint" || t == "uint32") return as<std::uint32_t>(raw);
+    if (t == "float" || t == "float32") return as<float>(raw);
+    return as<double>(raw);
+  }
+
+  const std::string& bytes_;
+  std::size_t at_;
+  bool ascii_;
+  bool swap_;
+};
+
+std::uint64_t vertex_rows(const PlyHeader& header) {
+  for (const PlyElement& element : header.elements) {
+    if (element.name == "vertex") return element.rows;
+  }
+  return 0;
 }
 
-/// Walks the binary body by sizes and list counts; false if it ends before the header's rows do.
-bool binary_body_complete(const std::string& bytes, const PlyHeader& header, std::string& bad_element) {
-  const bool big_endian = header.format == "binary_big_endian";
-  std::size_t at = header.body;
+bool is_vertex_index_list(const PlyElement& element, const PlyProperty& property) {
+  return element.name == "face" && (property.name == "vertex_indices" || property.name == "vertex_index");
+}
+
+/// Walks every value the header promises; says where the data ends early or a face index is out of range.
+std::optional<std::string> check_ply_body(const std::string& bytes, const PlyHeader& header) {
+  PlyValues values(bytes, header);
+  const std::uint64_t vertices = vertex_rows(header);
+  const std::string ends_early = "the PLY data ends before all rows of element '";
   for (const PlyElement& element : header.elements) {
-    bad_element = element.name;
     for (std::uint64_t row = 0; row < element.rows; ++row) {
       for (const PlyProperty& property : element.properties) {
-        std::uint64_t count = 1;
-        if (property.count_size > 0) {
-          if (bytes.size() - at < std::size_t(property.count_size)) return false;
-          count = 0;
-          for (int b = 0; b < property.count_size; ++b) {
-            const int index = big_endian ? b : property.count_size - 1 - b;
-            count = (count << 8) | static_cast<unsigned char>(bytes[at + index]);
-          }
-          at += property.count_size;
+        double count = 1.0, value = 0.0;
+        if (!property.count_type.empty() && (!values.next(property.count_type, count) || count < 0.0 ||
+                                             count != std::floor(count))) {
+          return ends_early + element.name + "'";
         }
-        if ((bytes.size() - at) / property.size < count) return false;
-        at += count * property.size;
+        for (double k = 0; k < count; ++k) {
+          if (!values.next(property.type, value)) return ends_early + element.name + "'";
+          if (is_vertex_index_list(element, property) && !(value >= 0.0 && value < double(vertices))) {
+            return "PLY face " + std::to_string(row) + " index " + number(value) + " is out of range (" +
+                   vertex_count(vertices) + ")";
+          }
+        }
       }
     }
   }
-  return true;
+  return std::nullopt;
+}
+
+/// True when the header's vertex element has x, y and z properties.
+bool has_positions(const PlyHeader& header) {
+  for (const PlyElement& element : header.elements) {
+    if (element.name != "vertex") continue;
+    int found = 0;
+    for (const PlyProperty& p : element.properties) found += p.count_type.empty() && (p.name == "x" || p.name == "y" || p.name == "z");
+    return found == 3;
+  }
+  return false;
 }
 
 /// Why assimp must not be given this PLY file, if it must not.
 std::optional<std::string> ply_check(const std::string& bytes) {
   PlyHeader header;
   if (auto error = read_ply_header(bytes, header)) return error;
-  std::string element;
-  const bool complete = header.format == "ascii" ? ascii_body_complete(bytes, header, element)
-                                                 : binary_body_complete(bytes, header, element);
-  if (!complete) return "the PLY data ends before all rows of element '" + element + "'";
-  return std::nullopt;
+  if (!has_positions(header)) return "the PLY file has no vertex element with x, y and z";
+  return check_ply_body(bytes, header);
 }
 
 std::string lowercase_extension(const std::string& path) {

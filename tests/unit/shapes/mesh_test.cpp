@@ -1,4 +1,8 @@
 // mesh2 checks and OBJ / PLY loading through assimp, from small files written into a temporary folder.
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -68,6 +72,25 @@ end_header
 3 1 2 3
 )";
 
+/// The corner tetrahedron as a binary PLY file in the given byte order.
+std::string binary_tetrahedron(bool big_endian) {
+  std::string text = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                     " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                     "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  auto put = [&](auto value) {
+    char raw[sizeof value];
+    std::memcpy(raw, &value, sizeof value);
+    if (big_endian != (std::endian::native == std::endian::big)) std::reverse(raw, raw + sizeof value);
+    text.append(raw, sizeof value);
+  };
+  for (float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}) put(c);
+  for (auto face : {std::array{0, 2, 1}, std::array{0, 1, 3}, std::array{0, 3, 2}, std::array{1, 2, 3}}) {
+    put(std::uint8_t{3});
+    for (int index : face) put(std::int32_t(index));
+  }
+  return text;
+}
+
 TEST(Mesh2, KeepsFacesAndChecksEveryIndex) {
   // Expect in-range faces to pass through and the first out-of-range index to be named with the vertex count.
   const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -114,6 +137,45 @@ TEST_F(MeshFile, AsciiPlyTetrahedron) {
   EXPECT_EQ(triangle_count(r.triangles), 4u);
   EXPECT_TRUE(test::closed_and_consistent(r.triangles));
   EXPECT_NEAR(test::enclosed_volume(r.triangles), 1.0 / 6.0, 1e-7);
+}
+
+TEST_F(MeshFile, BinaryPlyInBothByteOrders) {
+  // Expect the binary tetrahedron, little- and big-endian, to load as 4 outward triangles enclosing 1/6.
+  for (bool big_endian : {false, true}) {
+    const ShapeResult r = load_mesh_file(write("tetra.ply", binary_tetrahedron(big_endian)));
+    ASSERT_FALSE(r.error) << *r.error;
+    EXPECT_EQ(triangle_count(r.triangles), 4u);
+    EXPECT_NEAR(test::enclosed_volume(r.triangles), 1.0 / 6.0, 1e-7) << big_endian;
+  }
+}
+
+TEST_F(MeshFile, EveryTruncatedPlyIsRefusedNeverHangsOrCrashes) {
+  // Expect every prefix of the binary and ASCII tetrahedra to give an error (assimp alone hangs or crashes on
+  // some of them).
+  for (const std::string& full : {binary_tetrahedron(false), std::string(kTetrahedronPly)}) {
+    for (std::size_t length = 0; length + 1 < full.size(); length += 5) {
+      EXPECT_TRUE(load_mesh_file(write("cut.ply", full.substr(0, length))).error) << length;
+    }
+    // And the cut just before the end, where only the last value is missing.
+    EXPECT_TRUE(load_mesh_file(write("cut.ply", full.substr(0, full.size() - 2))).error);
+  }
+}
+
+TEST_F(MeshFile, PlyFaceIndicesAndPositionsAreCheckedBeforeAssimp) {
+  // Expect negative or too large PLY face indices, and a vertex element without x, y, z, to be refused.
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n";
+  const std::string negative = write("negative.ply", head + "3 0 1 -5\n");
+  EXPECT_EQ(load_mesh_file(negative).error,
+            "cannot read mesh file '" + negative + "': PLY face 0 index -5 is out of range (3 vertices)");
+  const std::string large = write("large.ply", head + "3 0 1 3\n");
+  EXPECT_EQ(load_mesh_file(large).error,
+            "cannot read mesh file '" + large + "': PLY face 0 index 3 is out of range (3 vertices)");
+  const std::string flat = write("flat.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                             "property float y\nend_header\n0 0\n");
+  EXPECT_EQ(load_mesh_file(flat).error,
+            "cannot read mesh file '" + flat + "': the PLY file has no vertex element with x, y and z");
 }
 
 TEST_F(MeshFile, KeepsTheFilesWindingAndMergesAllObjects) {
