@@ -16,7 +16,7 @@ namespace {
 
 constexpr float kDepthTolerance = 1e-2f;         ///< relative slack of the edge-versus-surface depth test
 constexpr float kSamplesPerPixelOfEdge = 3.0f;   ///< points stepped per projected pixel of edge length
-constexpr float kDarkFraction = 0.25f;           ///< below this share of the white level a pixel counts as dark
+constexpr float kDarkDisplay = 0.5f;             ///< linear display value below which a pixel counts as dark
 
 // Every edge of the mesh once, as (lower vertex index << 32 | higher), sorted.
 std::vector<std::uint64_t> unique_edges(const solver::LeafMesh& mesh) {
@@ -32,20 +32,9 @@ std::vector<std::uint64_t> unique_edges(const solver::LeafMesh& mesh) {
   return edges;
 }
 
-// The image's 99th-percentile luminance (1 if the image is black): the "white" of its own exposure.
-float white_level(const Image& base) {
-  std::vector<float> lum;
-  lum.reserve(base.pixels.size());
-  for (const glm::vec3& c : base.pixels) lum.push_back(luminance(c));
-  if (lum.empty()) return 1.0f;
-  auto nth = lum.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(lum.size() - 1));
-  std::nth_element(lum.begin(), nth, lum.end());
-  return *nth > 0.0f && std::isfinite(*nth) ? *nth : 1.0f;
-}
-
-// Black over bright surfaces, white over dark ones and the background: contrasting whatever the hue.
-glm::vec3 line_colour(glm::vec3 under, float white) {
-  return luminance(under) > kDarkFraction * white ? glm::vec3(0.0f) : glm::vec3(white);
+// Black over pixels that display brighter than kDarkDisplay, display white over darker ones and the background.
+glm::vec3 line_colour(glm::vec3 under, float exposure) {
+  return luminance(under) * exposure > kDarkDisplay ? glm::vec3(0.0f) : glm::vec3(1.0f / exposure);
 }
 
 // Moves `a` along a -> b onto the plane `near` in front of the eye if it lies behind it; false if both do.
@@ -59,7 +48,7 @@ bool clip_to_near(glm::vec3& a, glm::vec3& b, const Camera& camera, float near) 
 }
 
 void draw_edge(glm::vec3 a, glm::vec3 b, const Camera& camera, const std::vector<float>& depth, const Image& base,
-               float white, Image& out) {
+               float exposure, Image& out) {
   float near = 1e-4f * std::max(1e-3f, glm::length(b - a));
   if (!clip_to_near(a, b, camera, near)) return;
   auto pa = camera.project(a, 0.5f * near), pb = camera.project(b, 0.5f * near);
@@ -75,7 +64,7 @@ void draw_edge(glm::vec3 a, glm::vec3 b, const Camera& camera, const std::vector
     if (x < 0 || y < 0 || x >= out.width || y >= out.height) continue;
     float surface = depth[static_cast<std::size_t>(y) * out.width + x];
     if (glm::length(p - camera.location()) <= surface * (1.0f + kDepthTolerance))
-      out.at(x, y) = line_colour(base.at(x, y), white);
+      out.at(x, y) = line_colour(base.at(x, y), exposure);
   }
 }
 
@@ -102,12 +91,12 @@ std::vector<float> leaf_depth_buffer(const LeafMeshView& view, const Camera& cam
 }
 
 Image draw_leaf_mesh(const Image& base, const LeafMeshView& view, const Camera& camera,
-                     const std::vector<float>& depth) {
+                     const std::vector<float>& depth, float exposure) {
   Image out = base;
-  float white = white_level(base);
+  if (!(exposure > 0.0f) || !std::isfinite(exposure)) exposure = 1.0f;
   const solver::LeafMesh& mesh = view.mesh();
   for (std::uint64_t edge : unique_edges(mesh))
-    draw_edge(mesh.positions[edge >> 32], mesh.positions[edge & 0xffffffffu], camera, depth, base, white, out);
+    draw_edge(mesh.positions[edge >> 32], mesh.positions[edge & 0xffffffffu], camera, depth, base, exposure, out);
   return out;
 }
 

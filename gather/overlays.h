@@ -21,9 +21,10 @@ Image sample_count_image(const std::vector<SampleCounts>& per_pixel, int width, 
 std::vector<float> leaf_depth_buffer(const LeafMeshView& view, const Camera& camera, int width, int height);
 
 /// A copy of `base` with every leaf-mesh edge drawn as a one-pixel line where the depth buffer shows it visible
-/// (within a relative tolerance). Lines are black over bright pixels and white (the image's 99th luminance
-/// percentile) over dark ones, so they stand out at the image's own exposure. Serial; deterministic.
+/// (within a relative tolerance). Lines are black over pixels whose display value (exposure * luminance) exceeds
+/// 0.5 and display white (1 / exposure) over darker ones, so they stand out at the image's exposure.
+/// Serial; deterministic.
 Image draw_leaf_mesh(const Image& base, const LeafMeshView& view, const Camera& camera,
-                     const std::vector<float>& depth);
+                     const std::vector<float>& depth, float exposure = 1.0f);
 
 }  // namespace thrifty::gather

@@ -145,7 +145,8 @@ RenderOutput render(const RenderRequest& request, scene::Statistics& stats, scen
     Image base = settings.gather.method == scene::GatherMethod::radiosity
                      ? out.image
                      : render_radiosity(*view, frame, "mesh", progress);
-    out.mesh = draw_leaf_mesh(base, *view, frame.camera, leaf_depth_buffer(*view, frame.camera, width, height));
+    out.mesh = draw_leaf_mesh(base, *view, frame.camera, leaf_depth_buffer(*view, frame.camera, width, height),
+                              static_cast<float>(settings.image.exposure));
   }
   stats.set("time.gather.total", clock.seconds());
   return out;
