@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include "gather/render.h"
 #include "hand_solution.h"
@@ -66,14 +67,15 @@ TEST(RenderMethods, BruteAgreesWithThePathTracedDirectLight) {
 }
 
 TEST(RenderMethods, ThriftyStaysCloseToBruteAndIsDeterministic) {
-  // The thrifty gather matches brute within a few percent and gives the same image on a second run.
+  // The thrifty gather matches brute within a few percent and gives the same image with 2 threads and with 1.
   ShadowScene s = shadow_scene();
   scene::Settings brute = test::small_settings(scene::GatherMethod::brute, 8);
   scene::Settings thrifty = test::small_settings(scene::GatherMethod::thrifty, 8);
   scene::Statistics a, b, c;
   RenderOutput reference = render_with(s, brute, a);
-  RenderOutput first = render_with(s, thrifty, b);
-  RenderOutput second = render_with(s, thrifty, c);
+  RenderOutput first, second;
+  tbb::task_arena(2).execute([&] { first = render_with(s, thrifty, b); });
+  tbb::task_arena(1).execute([&] { second = render_with(s, thrifty, c); });
   ASSERT_TRUE(first.error.empty()) << first.error;
   float scale = max_x(reference.image);
   for (std::size_t i = 0; i < reference.image.pixels.size(); ++i)
