@@ -192,13 +192,29 @@ class PlyValues {
         swap_((header.format == "binary_big_endian") != (std::endian::native == std::endian::big)) {}
 
   /// The next value read as `type`; false when the data has run out or is not a number.
+  /// In ASCII the value must be on the current row's line.
   bool next(const std::string& type, double& value) { return ascii_ ? next_word(value) : next_binary(type, value); }
 
+  /// Ends a row: in ASCII, nothing but blanks may follow on its line (assimp reads one row per line).
+  bool end_row() {
+    if (!ascii_) return true;
+    skip_blanks();
+    if (at_ == bytes_.size()) return true;
+    return bytes_[at_++] == '\n';
+  }
+
+  bool at_end() const { return at_ >= bytes_.size(); }
+
  private:
+  static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  void skip_blanks() {
+    while (at_ < bytes_.size() && is_blank(bytes_[at_])) ++at_;
+  }
+
   bool next_word(double& value) {
-    while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+    skip_blanks();
     const std::size_t begin = at_;
-    while (at_ < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+    while (at_ < bytes_.size() && !is_blank(bytes_[at_]) && bytes_[at_] != '\n') ++at_;
     if (begin == at_) return false;
     const std::string word = bytes_.substr(begin, at_ - begin);
     char* end = nullptr;
@@ -208,7 +224,10 @@ class PlyValues {
 
   bool next_binary(const std::string& type, double& value) {
     const int size = ply_type_size(type);
-    if (bytes_.size() - at_ < std::size_t(size)) return false;
+    if (bytes_.size() - at_ < std::size_t(size)) {
+      at_ = bytes_.size();  // a partial value is the end of the data
+      return false;
+    }
     unsigned char raw[8];
     std::memcpy(raw, bytes_.data() + at_, size);
     if (swap_) std::reverse(raw, raw + size);
@@ -252,27 +271,40 @@ bool is_vertex_index_list(const PlyElement& element, const PlyProperty& property
   return element.name == "face" && (property.name == "vertex_indices" || property.name == "vertex_index");
 }
 
-/// Walks every value the header promises; says where the data ends early or a face index is out of range.
+std::string ends_early(const PlyElement& element, std::uint64_t row) {
+  return "the PLY data ends early, at element '" + element.name + "' row " + std::to_string(row);
+}
+
+/// Reads one row of `element`; says what is wrong with it, if anything.
+std::optional<std::string> check_ply_row(PlyValues& values, const PlyElement& element, std::uint64_t row,
+                                         std::uint64_t vertices) {
+  const std::string bad_row = "PLY element '" + element.name + "' row " + std::to_string(row);
+  for (const PlyProperty& property : element.properties) {
+    double count = 1.0, value = 0.0;
+    if (!property.count_type.empty() &&
+        (!values.next(property.count_type, count) || count < 0.0 || count != std::floor(count))) {
+      return values.at_end() ? ends_early(element, row) : bad_row + " has no valid list length";
+    }
+    for (double k = 0; k < count; ++k) {
+      if (!values.next(property.type, value)) return values.at_end() ? ends_early(element, row) : bad_row + " has too few values";
+      if (is_vertex_index_list(element, property) && !(value >= 0.0 && value < double(vertices))) {
+        return "PLY face " + std::to_string(row) + " index " + number(value) + " is out of range (" +
+               vertex_count(vertices) + ")";
+      }
+    }
+  }
+  if (!values.end_row()) return bad_row + " has too many values";
+  return std::nullopt;
+}
+
+/// Walks every value the header promises; says where the data ends early or does not fit the header.
 std::optional<std::string> check_ply_body(const std::string& bytes, const PlyHeader& header) {
   PlyValues values(bytes, header);
   const std::uint64_t vertices = vertex_rows(header);
-  const std::string ends_early = "the PLY data ends before all rows of element '";
   for (const PlyElement& element : header.elements) {
     for (std::uint64_t row = 0; row < element.rows; ++row) {
-      for (const PlyProperty& property : element.properties) {
-        double count = 1.0, value = 0.0;
-        if (!property.count_type.empty() && (!values.next(property.count_type, count) || count < 0.0 ||
-                                             count != std::floor(count))) {
-          return ends_early + element.name + "'";
-        }
-        for (double k = 0; k < count; ++k) {
-          if (!values.next(property.type, value)) return ends_early + element.name + "'";
-          if (is_vertex_index_list(element, property) && !(value >= 0.0 && value < double(vertices))) {
-            return "PLY face " + std::to_string(row) + " index " + number(value) + " is out of range (" +
-                   vertex_count(vertices) + ")";
-          }
-        }
-      }
+      if (values.at_end()) return ends_early(element, row);
+      if (auto error = check_ply_row(values, element, row, vertices)) return error;
     }
   }
   return std::nullopt;

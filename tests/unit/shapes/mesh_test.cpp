@@ -162,7 +162,8 @@ TEST_F(MeshFile, EveryTruncatedPlyIsRefusedNeverHangsOrCrashes) {
 }
 
 TEST_F(MeshFile, PlyFaceIndicesAndPositionsAreCheckedBeforeAssimp) {
-  // Expect negative or too large PLY face indices, and a vertex element without x, y, z, to be refused.
+  // Expect negative or too large PLY face indices, ASCII rows not on one line each (assimp reads by line), and a
+  // vertex element without x, y, z, to be refused.
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
                            "0 0 0\n1 0 0\n0 1 0\n";
@@ -172,6 +173,12 @@ TEST_F(MeshFile, PlyFaceIndicesAndPositionsAreCheckedBeforeAssimp) {
   const std::string large = write("large.ply", head + "3 0 1 3\n");
   EXPECT_EQ(load_mesh_file(large).error,
             "cannot read mesh file '" + large + "': PLY face 0 index 3 is out of range (3 vertices)");
+  const std::string split = write("split.ply", head.substr(0, head.size() - 6) + "0\n1 0\n3 0 1 2\n");
+  EXPECT_EQ(load_mesh_file(split).error,
+            "cannot read mesh file '" + split + "': PLY element 'vertex' row 2 has too few values");
+  const std::string extra = write("extra.ply", head + "3 0 1 2 7\n");
+  EXPECT_EQ(load_mesh_file(extra).error,
+            "cannot read mesh file '" + extra + "': PLY element 'face' row 0 has too many values");
   const std::string flat = write("flat.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                                              "property float y\nend_header\n0 0\n");
   EXPECT_EQ(load_mesh_file(flat).error,
@@ -209,12 +216,12 @@ TEST_F(MeshFile, MalformedFilesAreRefusedWithTheirCause) {
             "cannot read mesh file '" + headless + "': the PLY header has no end_header line");
   const std::string short_ply = write("short.ply", std::string(kTetrahedronPly).substr(0, 260));
   EXPECT_EQ(load_mesh_file(short_ply).error,
-            "cannot read mesh file '" + short_ply + "': the PLY data ends before all rows of element 'face'");
+            "cannot read mesh file '" + short_ply + "': the PLY data ends early, at element 'face' row 1");
   const std::string binary = write("binary.ply",
                                    "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
                                    "property float y\nproperty float z\nend_header\n\x01\x02");
   EXPECT_EQ(load_mesh_file(binary).error,
-            "cannot read mesh file '" + binary + "': the PLY data ends before all rows of element 'vertex'");
+            "cannot read mesh file '" + binary + "': the PLY data ends early, at element 'vertex' row 0");
   const std::string odd = write("odd.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n");
   EXPECT_EQ(load_mesh_file(odd).error,
             "cannot read mesh file '" + odd + "': PLY header line 4 is not understood: 'property half x'");
