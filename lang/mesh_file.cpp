@@ -52,8 +52,10 @@ std::optional<std::string> index_error(const std::vector<glm::ivec3>& faces, std
   return std::nullopt;
 }
 
-/// All triangle faces of the scene's meshes, with node transforms already applied by assimp.
-void gather_triangles(const aiScene& scene, std::vector<glm::vec3>& vertices, std::vector<glm::ivec3>& faces) {
+/// All triangle faces of the scene's meshes, with node transforms already applied by assimp; returns how many
+/// point and line primitives were left out.
+std::size_t gather_triangles(const aiScene& scene, std::vector<glm::vec3>& vertices, std::vector<glm::ivec3>& faces) {
+  std::size_t skipped = 0;
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[m];
     const int base = static_cast<int>(vertices.size());
@@ -63,10 +65,14 @@ void gather_triangles(const aiScene& scene, std::vector<glm::vec3>& vertices, st
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       // Points and lines survive triangulation; they have no area to light.
-      if (face.mNumIndices != 3) continue;
+      if (face.mNumIndices != 3) {
+        ++skipped;
+        continue;
+      }
       faces.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2]));
     }
   }
+  return skipped;
 }
 
 }  // namespace
@@ -358,9 +364,10 @@ ShapeResult load_mesh_file(const std::string& path) {
   if (scene == nullptr) return failure("cannot read mesh file '" + path + "': " + importer.GetErrorString());
   std::vector<glm::vec3> vertices;
   std::vector<glm::ivec3> faces;
-  gather_triangles(*scene, vertices, faces);
+  const std::size_t skipped = gather_triangles(*scene, vertices, faces);
   if (faces.empty()) return failure("mesh file '" + path + "' has no triangles");
   ShapeResult result = make_mesh(vertices, faces);
+  if (skipped > 0) result.warnings.push_back("skipped " + std::to_string(skipped) + " point or line primitives");
   if (result.error) result.error = "mesh file '" + path + "': " + *result.error;
   for (std::string& warning : result.warnings) warning = "mesh file '" + path + "': " + warning;
   return result;

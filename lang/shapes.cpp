@@ -57,12 +57,9 @@ std::uint32_t add_vertex(TriangleSet& set, Vec p) {
 
 /// The final guard: a generated shape whose triangles lost their area in float is refused, not passed on.
 ShapeResult checked(TriangleSet set, const char* shape) {
-  for (std::size_t t = 0; t < set.indices.size(); t += 3) {
-    const glm::vec3& a = set.positions[set.indices[t]];
-    if (is_degenerate_triangle(a, set.positions[set.indices[t + 1]], set.positions[set.indices[t + 2]])) {
-      return failure(std::string(shape) + " is too small for its position: its triangles lose their area in " +
-                     "single precision");
-    }
+  if (first_degenerate_triangle(set)) {
+    return failure(std::string(shape) + " is too small for its position: its triangles lose their area in " +
+                   "single precision");
   }
   ShapeResult result;
   result.triangles = std::move(set);
@@ -124,6 +121,14 @@ bool is_degenerate_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   const Vec e1 = Vec(b) - Vec(a), e2 = Vec(c) - Vec(a), e3 = Vec(c) - Vec(b);
   const double longest2 = std::max({glm::dot(e1, e1), glm::dot(e2, e2), glm::dot(e3, e3)});
   return glm::length(glm::cross(e1, e2)) <= kMinRelativeArea * longest2;
+}
+
+std::optional<std::size_t> first_degenerate_triangle(const TriangleSet& set) {
+  for (std::size_t t = 0; t + 2 < set.indices.size(); t += 3) {
+    const auto& p = set.positions;
+    if (is_degenerate_triangle(p[set.indices[t]], p[set.indices[t + 1]], p[set.indices[t + 2]])) return t / 3;
+  }
+  return std::nullopt;
 }
 
 ShapeResult make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {

@@ -29,6 +29,9 @@ struct ShapeResult {
 /// True when the triangle has no usable front normal: its area is zero, or below 1e-8 of its longest edge
 /// squared, or its float cross product vanishes or is not finite. Thread-safe.
 bool is_degenerate_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c);
+/// The index of the first degenerate triangle of `set`, if any: use after transform(), which cannot fail, to
+/// catch a shape shrunk or flattened into zero-area triangles. Thread-safe.
+std::optional<std::size_t> first_degenerate_triangle(const TriangleSet& set);
 
 /// One triangle, winding as given; errors if degenerate.
 ShapeResult make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c);

@@ -198,6 +198,16 @@ TEST_F(MeshFile, KeepsTheFilesWindingAndMergesAllObjects) {
   }
   EXPECT_LT(z_first, 0.0);
   EXPECT_GT(z_second, 0.0);
+  EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST_F(MeshFile, LinesAreSkippedWithAWarning) {
+  // Expect an OBJ line element to be left out of the triangles and reported.
+  const std::string path = write("line.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 2\n");
+  const ShapeResult r = load_mesh_file(path);
+  ASSERT_FALSE(r.error) << *r.error;
+  EXPECT_EQ(triangle_count(r.triangles), 1u);
+  EXPECT_EQ(r.warnings, std::vector<std::string>{"mesh file '" + path + "': skipped 1 point or line primitives"});
 }
 
 TEST_F(MeshFile, MissingFileNamesThePathAndTheReason) {

@@ -66,6 +66,14 @@ TEST(Transform, MirrorFlipsTheWindingSoClosedShapesStillFaceOut) {
   EXPECT_EQ(r.triangles.indices, order);
 }
 
+TEST(Transform, ShrinkingIntoZeroAreaIsFoundAfterTheTransform) {
+  // Expect a box scaled to nothing in single precision to show a degenerate triangle, and an ordinary box none.
+  ShapeResult r = make_box({0, 0, 0}, {1, 1, 1});
+  EXPECT_EQ(first_degenerate_triangle(r.triangles), std::nullopt);
+  transform(r.triangles, scale_matrix({1e-20f, 1e-20f, 1e-20f}));
+  EXPECT_EQ(first_degenerate_triangle(r.triangles), std::size_t{0});
+}
+
 TEST(Transform, CheckRefusesSingularAndNonFiniteMatrices) {
   // Expect a scale by 0 and a non-finite matrix to be refused, and an ordinary mirror to be accepted.
   EXPECT_EQ(check_transform(scale_matrix({1, 0, 1})), "transform is singular (it flattens the shape, e.g. a scale of 0)");
