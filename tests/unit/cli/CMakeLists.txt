@@ -1,5 +1,11 @@
 thrifty_unit_test(cli_test SOURCES options_test.cpp output_names_test.cpp atomic_file_test.cpp image_io_test.cpp
                   compare_test.cpp progress_test.cpp scene_setup_test.cpp LIBS thrifty_cli)
-# Runs the built binary; each case starts thrifty once or a few times.
-thrifty_unit_test(cli_end_to_end_test SOURCES end_to_end_test.cpp LIBS thrifty_cli)
+
+# Runs the built binary, starting thrifty once or a few times per case (each start loads OpenImageIO's ~260 shared
+# libraries, about 0.3 s of CPU): labelled end_to_end rather than unit.
+add_executable(cli_end_to_end_test end_to_end_test.cpp)
+target_link_libraries(cli_end_to_end_test PRIVATE thrifty_cli GTest::gtest GTest::gtest_main)
+target_compile_definitions(cli_end_to_end_test PRIVATE THRIFTY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                       THRIFTY_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(cli_end_to_end_test thrifty)
+gtest_discover_tests(cli_end_to_end_test PROPERTIES LABELS end_to_end DISCOVERY_TIMEOUT 60)
