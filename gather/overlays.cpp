@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "gather/cielab.h"
 #include "gather/pixel_loop.h"
 #include "gather/sampling.h"
 

@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
+#include "gather/cielab.h"
+
 namespace thrifty::gather {
 namespace {
 

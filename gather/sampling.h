@@ -13,27 +13,27 @@
 namespace thrifty::gather {
 
 /// A 64-bit finaliser with full avalanche (the splitmix64 mixing constants). Pure; thread-safe.
-inline std::uint64_t mix64(std::uint64_t z) {
+inline std::uint64_t splitmix_finalise(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
 }
 
 /// Hashes an ordered pair; used to derive independent stream keys. Pure; thread-safe.
-inline std::uint64_t hash_combine(std::uint64_t a, std::uint64_t b) {
-  return mix64(a ^ (mix64(b) + 0x9e3779b97f4a7c15ull + (a << 6) + (a >> 2)));
+inline std::uint64_t stream_key(std::uint64_t a, std::uint64_t b) {
+  return splitmix_finalise(a ^ (splitmix_finalise(b) + 0x9e3779b97f4a7c15ull + (a << 6) + (a >> 2)));
 }
 
-/// A stream of uniform numbers in [0, 1) for one (seed, pixel, sample). Value k is mix64(key + k * golden):
+/// A stream of uniform numbers in [0, 1) for one (seed, pixel, sample). Value k is splitmix_finalise(key + k * golden):
 /// a counter-based generator, cheap to copy, one per sample; not shared between threads.
 class SampleRng {
  public:
   SampleRng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample)
-      : key_(hash_combine(hash_combine(seed, pixel), sample)) {}
+      : key_(stream_key(stream_key(seed, pixel), sample)) {}
 
   /// The next uniform number in [0, 1), 24 bits of precision.
   float next() {
-    std::uint64_t bits = mix64(key_ + (++counter_) * 0x9e3779b97f4a7c15ull);
+    std::uint64_t bits = splitmix_finalise(key_ + (++counter_) * 0x9e3779b97f4a7c15ull);
     return static_cast<float>(bits >> 40) * (1.0f / 16777216.0f);
   }
   glm::vec2 next2() {
@@ -45,9 +45,6 @@ class SampleRng {
   std::uint64_t key_;
   std::uint64_t counter_ = 0;
 };
-
-/// Luminance (Rec. 709 weights) of a linear RGB value.
-inline float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
 
 /// Cosine-weighted direction about unit normal `n` from a uniform point `u` of the unit square; pdf = cos / pi.
 inline glm::vec3 cosine_direction(glm::vec3 n, glm::vec2 u) {
