@@ -114,9 +114,10 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
     push_seconds += push_clock.seconds();
     for_each_index(end - begin, [&](std::uint32_t i) {
       std::uint32_t v = static_cast<std::uint32_t>(begin + i);
-      lists[v] = collect_vertex_senders(solution, adjacency, table, v, settings.gather.samples, !brute, link_oracle);
+      lists[v] = collect_vertex_senders(solution, adjacency, table, v, settings.gather.samples, link_oracle);
     });
   }
+  if (!brute) stats.set("gather.dropped_invisible_senders", static_cast<double>(drop_invisible_senders(adjacency, lists)));
   if (!brute) vertex_irradiance(lists, stats, progress);
   stats.set("time.gather.push", push_seconds);
   stats.set("time.gather.vertex", vertex_clock.seconds() - push_seconds);

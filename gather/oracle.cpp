@@ -54,8 +54,7 @@ void match_neighbour(const solver::Solution& solution, std::span<const VertexSen
   for (std::size_t i = 0; i < own.size(); ++i) {
     NeighbourValue& n = at_u[i];
     if (n.how == 1) continue;
-    bool cluster = solution.nodes[own[i].sender].kind == solver::NodeKind::cluster;
-    n.Eu = cluster ? own[i].Eu : sampler.analytic_irradiance(own[i].sender, p_u);
+    n.Eu = sampler.unoccluded_estimate(own[i].sender, p_u, std::max(1.0f, own[i].N));
     if (n.how == 2) {
       float total = luminance(n.Eu);
       n.V = total > 0.0f ? std::min(1.0f, luminance(n.seen) / total) : 0.0f;

@@ -18,7 +18,8 @@ namespace thrifty::gather {
 /// channel), over the 1-ring with their lists `ring_lists` and points `ring_points`. Senders are matched across
 /// hierarchy levels: if u holds an ancestor a of s, V_us = V_ua; if it holds descendants, V_us is their visible
 /// share of s's unoccluded irradiance; otherwise V_us = 0 (dropped as invisible there). Eu_us of a sender not held
-/// as such by u is the analytic value (a cluster keeps its own Eu). Appends one F and one V entry per sender.
+/// as such by u is estimated at u without rays (analytic, or sampled for a cluster with v's N_vs). Appends one F
+/// and one V entry per sender.
 void vertex_oracle_entries(const solver::Solution& solution, std::span<const VertexSender> own, glm::vec3 rho,
                            std::span<const std::span<const VertexSender>> ring_lists,
                            std::span<const ReceiverPoint> ring_points, const SenderSampler& sampler,

@@ -61,6 +61,13 @@ glm::vec3 SenderSampler::analytic_irradiance(solver::NodeId s, const ReceiverPoi
   return sender_radiosity_towards(node, r.x) * sender_form_factor(node, r.x, r.n, r.two_sided);
 }
 
+glm::vec3 SenderSampler::unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const {
+  if (solution_.nodes[s].kind == solver::NodeKind::surface) return analytic_irradiance(s, r);
+  glm::vec3 sum(0.0f);
+  for (std::uint32_t k = 0, n = sample_count(N); k < n; ++k) sum += sample_weight(k, N) * sample(s, k, r).contribution;
+  return sum / N;
+}
+
 SenderSampler::Sample SenderSampler::sample(solver::NodeId s, std::uint32_t k, const ReceiverPoint& r) const {
   const solver::Node& node = solution_.nodes[s];
   glm::vec2 u = scrambled_sobol_2d(k, hash_combine(seed_, s));
@@ -110,11 +117,8 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
       counts.form_factor += q.N;
       continue;
     }
-    glm::vec3 sum(0.0f);
-    std::uint32_t n = sample_count(q.N);
-    for (std::uint32_t k = 0; k < n; ++k) sum += sample_weight(k, q.N) * sample(q.sender, k, r).contribution;
-    out[i].Eu = sum / q.N;
-    counts.form_factor += n;
+    out[i].Eu = unoccluded_estimate(q.sender, r, q.N);
+    counts.form_factor += sample_count(q.N);
   }
   timers.form_factor += seconds_since(t0);
   // Paper 2.5: one batch of shadow rays for every sender whose visibility is resampled.

@@ -60,6 +60,10 @@ class SenderSampler {
   /// triangle sender, the isotropic formula for a cluster (algorithm.md 1.1, 3.1).
   glm::vec3 analytic_irradiance(solver::NodeId s, const ReceiverPoint& r) const;
 
+  /// Unoccluded irradiance estimate at `r` with N samples: analytic for a triangle, the same power-sampled
+  /// estimate as estimate() for a cluster (no rays). Deterministic.
+  glm::vec3 unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const;
+
   /// Estimates every request at `r`: F^S analytic for triangle senders (counted as N form-factor samples,
   /// algorithm.md 6.3), sampled through the power CDF for clusters; V^S as the ratio sum w G Vis / sum w G over
   /// one batch of shadow rays. `out` has the size of `requests`. Deterministic.

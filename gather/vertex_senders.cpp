@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <glm/common.hpp>
+#include <tbb/parallel_for.h>
 
 #include "gather/cielab.h"
 #include "gather/sender_geometry.h"
@@ -60,7 +61,7 @@ VertexAdjacency build_vertex_adjacency(const solver::LeafMesh& mesh) {
 
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                         const LeafLinkTable& links, std::uint32_t v, int N,
-                                        bool drop_invisible, bool with_variation) {
+                                        bool with_variation) {
   std::span<const std::uint32_t> around = adjacency.around(v);
   // Paper 2.2: the union of the senders of the patches around v.
   std::vector<solver::NodeId> ids;
@@ -117,16 +118,57 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
   const float count = static_cast<float>(std::max<std::size_t>(1, around.size()));
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (top[i] != i || !(V_weight[i] > 0.0)) continue;
-    if (drop_invisible && !(V_seen[i] > 0.0)) continue;  // paper 2.2: V = 0 on every patch around v
     VertexSender s;
     s.sender = ids[i];
     s.N = static_cast<float>(N_sum[i] / count);
     s.Eu = Eu_sum[i] / count;
     s.V = static_cast<float>(V_seen[i] / V_weight[i]);
     out.senders.push_back(s);
+    out.invisible.push_back(V_seen[i] > 0.0 ? 0 : 1);
     if (with_variation) out.variation.push_back(var[i]);
   }
   return out;
+}
+
+std::size_t drop_invisible_senders(const VertexAdjacency& adjacency, std::vector<VertexSenderList>& lists) {
+  auto visible_at = [&](std::uint32_t u, solver::NodeId s) {
+    const VertexSenderList& l = lists[u];
+    auto it = std::lower_bound(l.senders.begin(), l.senders.end(), s,
+                               [](const VertexSender& e, solver::NodeId id) { return e.sender < id; });
+    return it != l.senders.end() && it->sender == s && !l.invisible[it - l.senders.begin()];
+  };
+  std::vector<std::vector<std::uint8_t>> keep(lists.size());
+  tbb::parallel_for(std::size_t(0), lists.size(), [&](std::size_t v) {
+    const VertexSenderList& l = lists[v];
+    keep[v].assign(l.senders.size(), 1);
+    for (std::size_t i = 0; i < l.senders.size(); ++i) {
+      if (!l.invisible[i]) continue;
+      bool seen = false;
+      for (std::uint32_t u : adjacency.ring(static_cast<std::uint32_t>(v))) seen = seen || visible_at(u, l.senders[i].sender);
+      keep[v][i] = seen ? 1 : 0;
+    }
+  });
+  std::vector<std::size_t> dropped(lists.size(), 0);
+  tbb::parallel_for(std::size_t(0), lists.size(), [&](std::size_t v) {
+    VertexSenderList& l = lists[v];
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < l.senders.size(); ++i) {
+      if (!keep[v][i]) continue;
+      l.senders[out] = l.senders[i];
+      if (!l.variation.empty()) {
+        l.variation[out] = l.variation[i];
+        if (l.invisible[i]) l.variation[out].dV = glm::max(l.variation[out].dV, l.senders[i].Eu);
+      }
+      l.invisible[out++] = l.invisible[i];
+    }
+    dropped[v] = l.senders.size() - out;
+    l.senders.resize(out);
+    l.invisible.resize(out);
+    if (!l.variation.empty()) l.variation.resize(out);
+  });
+  std::size_t total = 0;
+  for (std::size_t d : dropped) total += d;
+  return total;
 }
 
 }  // namespace thrifty::gather

@@ -54,14 +54,20 @@ struct LinkVariation {
 struct VertexSenderList {
   std::vector<VertexSender> senders;
   std::vector<LinkVariation> variation;  ///< same order; filled only when asked for
+  std::vector<std::uint8_t> invisible;   ///< same order: 1 if V = 0 on every patch around v
 };
 
 /// Builds the list of vertex v from the pushed links of its triangles (`links` must hold all of P(v)). Senders present at several
-/// levels are lifted to the topmost one present (so the list never counts a region twice). With
-/// `drop_invisible`, senders with V = 0 on every patch around v are dropped (paper 2.2). Eu and V are left
-/// for the vertex pass. Deterministic.
+/// levels are lifted to the topmost one present (so the list never counts a region twice). Senders with V = 0
+/// on every patch around v are kept but flagged `invisible`, for drop_invisible_senders. Eu and V are left for
+/// the vertex pass. Deterministic.
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                         const LeafLinkTable& links, std::uint32_t v, int N,
-                                        bool drop_invisible, bool with_variation);
+                                        bool with_variation);
+
+/// Paper 2.2: drops the senders flagged invisible at v, except those that some 1-ring neighbour holds as
+/// visible: the shadow boundary then runs between v and u, and the oracle must see V change there. A kept
+/// sender gets the full swing as its link visibility variation (eq. 4 with factor 1). Returns the number dropped.
+std::size_t drop_invisible_senders(const VertexAdjacency& adjacency, std::vector<VertexSenderList>& lists);
 
 }  // namespace thrifty::gather

@@ -123,12 +123,12 @@ TEST(Pieces, VertexListLiftsSendersToOneLevel) {
   LeafLinkTable links = push_links_to_leaves(t.sol, {0, 1, 2, 3}, false);
   EXPECT_EQ(links.of(0).size(), 2u);
   EXPECT_TRUE(links.of(7).empty());
-  VertexSenderList ab = collect_vertex_senders(t.sol, adj, links, 3, 100, true, false);
+  VertexSenderList ab = collect_vertex_senders(t.sol, adj, links, 3, 100, false);
   ASSERT_EQ(ab.senders.size(), 1u);
   EXPECT_EQ(ab.senders[0].sender, 2u);
   EXPECT_NEAR(ab.senders[0].N, 100.0f, 1e-3f);
   EXPECT_EQ(adj.ring(3).size(), 4u);  // a, b, bc, ca
-  VertexSenderList b = collect_vertex_senders(t.sol, adj, links, 1, 100, true, false);
+  VertexSenderList b = collect_vertex_senders(t.sol, adj, links, 1, 100, false);
   ASSERT_EQ(b.senders.size(), 1u);
   EXPECT_NEAR(b.senders[0].N, 100.0f, 1e-3f);
 }
