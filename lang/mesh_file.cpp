@@ -1,7 +1,8 @@
 // Triangle meshes given by the scene (mesh2) or read from OBJ / PLY files through assimp. Both end in
 // make_mesh, so a file is checked exactly like a mesh2 written in the scene. assimp 5.2's PLY reader hangs on a
-// header without end_header or on a body shorter than its header says, and crashes on a truncated binary body
-// or a negative face index, so every PLY value is walked first (ply_check) and only a sound file reaches assimp.
+// header without end_header or on a body shorter than its header says, and crashes on a truncated binary body,
+// a negative face index or a face without corners, so every PLY value is walked first (ply_check) and only a
+// sound file reaches assimp.
 #include "lang/shapes.h"
 
 #include <algorithm>
@@ -290,6 +291,10 @@ std::optional<std::string> check_ply_row(PlyValues& values, const PlyElement& el
     if (!property.count_type.empty() &&
         (!values.next(property.count_type, count) || count < 0.0 || count != std::floor(count))) {
       return values.at_end() ? ends_early(element, row) : bad_row + " has no valid list length";
+    }
+    // assimp's triangulation aborts the program on a face without corners.
+    if (is_vertex_index_list(element, property) && count < 3) {
+      return "PLY face " + std::to_string(row) + " has " + number(count) + " corners; a face needs at least 3";
     }
     for (double k = 0; k < count; ++k) {
       if (!values.next(property.type, value)) return values.at_end() ? ends_early(element, row) : bad_row + " has too few values";

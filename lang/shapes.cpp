@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <unordered_map>
@@ -117,7 +118,8 @@ void add_side(TriangleSet& set, const std::vector<std::uint32_t>& bottom, const 
 bool is_degenerate_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   const glm::vec3 single = glm::cross(b - a, c - a);
   const float single_length2 = glm::dot(single, single);
-  if (!std::isfinite(single_length2) || single_length2 < 1e-30f) return true;
+  // A normal computed in float, as the solver will, must be finite: its squared length may not underflow.
+  if (!std::isfinite(single_length2) || single_length2 < std::numeric_limits<float>::min()) return true;
   const Vec e1 = Vec(b) - Vec(a), e2 = Vec(c) - Vec(a), e3 = Vec(c) - Vec(b);
   const double longest2 = std::max({glm::dot(e1, e1), glm::dot(e2, e2), glm::dot(e3, e3)});
   return glm::length(glm::cross(e1, e2)) <= kMinRelativeArea * longest2;
