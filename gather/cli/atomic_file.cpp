@@ -28,7 +28,10 @@ void sync_file(const std::string& path) {
 
 std::string temporary_path_for(const std::string& path) {
   fs::path p(path);
-  std::string name = "." + p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string();
+  std::string name(1, '.');
+  name += p.stem().string();
+  name += ".tmp-" + std::to_string(::getpid());
+  name += p.extension().string();
   return (p.parent_path() / name).string();
 }
 
@@ -82,6 +85,8 @@ std::optional<std::string> check_output_path(const std::string& path, bool image
   if (!folder.empty() && !fs::is_directory(folder, ec))
     return "cannot write '" + path + "': folder '" + folder.string() + "' does not exist";
   if (fs::is_directory(path, ec)) return "cannot write '" + path + "': it is a folder";
+  std::string where = folder.empty() ? std::string(".") : folder.string();
+  if (::access(where.c_str(), W_OK) != 0) return "cannot write '" + path + "': folder '" + where + "' is not writable";
   return std::nullopt;
 }
 
