@@ -199,3 +199,37 @@ TEST(Pieces, SameImageWhateverTheThreadCount) {
 
 }  // namespace
 }  // namespace thrifty::gather
+
+namespace thrifty::gather {
+namespace {
+
+TEST(Pieces, InvisibleSenderKeptOnlyNextToAVertexThatSeesIt) {
+  // One triangle (0, 1, 2): sender 5 is invisible at vertex 0 but visible at 1, so 0 keeps it (with the full
+  // swing as link variation); sender 7 is invisible at 2 and seen by no neighbour, so 2 drops it.
+  solver::LeafMesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh.indices = {0, 1, 2};
+  mesh.element = {0};
+  VertexAdjacency adj = build_vertex_adjacency(mesh);
+  std::vector<VertexSenderList> lists(3);
+  auto add = [&](std::uint32_t v, solver::NodeId s, bool invisible) {
+    VertexSender e;
+    e.sender = s;
+    e.Eu = glm::vec3(0.5f);
+    lists[v].senders.push_back(e);
+    lists[v].invisible.push_back(invisible ? 1 : 0);
+    lists[v].variation.push_back({});
+  };
+  add(0, 5, true);
+  add(1, 5, false);
+  add(2, 5, false);
+  add(2, 7, true);
+  EXPECT_EQ(drop_invisible_senders(adj, lists), 1u);
+  ASSERT_EQ(lists[0].senders.size(), 1u);
+  EXPECT_EQ(lists[0].variation[0].dV, glm::vec3(0.5f));
+  ASSERT_EQ(lists[2].senders.size(), 1u);
+  EXPECT_EQ(lists[2].senders[0].sender, 5u);
+}
+
+}  // namespace
+}  // namespace thrifty::gather
