@@ -8,6 +8,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "gather/cielab.h"
+#include "gather/sample_sequence.h"
 
 namespace thrifty::gather {
 namespace {
@@ -47,22 +48,15 @@ PathTracer::PathTracer(const solver::InputGeometry& geometry, int max_bounces)
   if (!cdf_.empty()) cdf_.back() = 1.0f;
 }
 
-std::uint32_t PathTracer::pick_emitter(float u) const {
-  auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-  std::size_t i = std::min(static_cast<std::size_t>(it - cdf_.begin()), cdf_.size() - 1);
-  return emitters_[i];
-}
-
 // Next-event estimation at x (unit shading normal n), MIS-weighted against the cosine bounce. Returns
 // L_e * cos_x / pdf_solid_angle * w; the caller multiplies by the throughput and rho / pi.
-glm::vec3 PathTracer::direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self, SampleRng& rng) const {
-  float u_pick = rng.next();
-  glm::vec2 u_point = rng.next2();
+glm::vec3 PathTracer::direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self, glm::vec2 u) const {
   if (emitters_.empty()) return glm::vec3(0.0f);
-  std::uint32_t e = pick_emitter(u_pick);
+  // u.x picks the emitter and is rescaled inside its bin, so a stratified u stays stratified on each emitter.
+  std::uint32_t e = emitters_[select_from_cdf(cdf_, u.x)];
   if (e == self) return glm::vec3(0.0f);  // a flat triangle cannot light itself
   const solver::InputTriangle& light = geometry_.triangles[e];
-  glm::vec3 y = uniform_triangle_point(light.p, u_point);
+  glm::vec3 y = uniform_triangle_point(light.p, u);
   glm::vec3 d = y - x;
   float r2 = glm::dot(d, d);
   if (!(r2 > 0.0f)) return glm::vec3(0.0f);
@@ -76,7 +70,7 @@ glm::vec3 PathTracer::direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self,
   return light.Be * glm::one_over_pi<float>() * (cos_x / pdf_light * power_heuristic(pdf_light, pdf_bsdf));
 }
 
-glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng) const {
+glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertexSample* first) const {
   glm::vec3 L(0.0f), beta(1.0f);
   glm::vec3 origin = ray.origin, dir = ray.direction;
   float pdf_bsdf = 0.0f;  // solid-angle density of the bounce that chose `dir`; unused on the primary ray
@@ -101,9 +95,12 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng) const {
     }
     if (max_component(tri.rho) <= 0.0f) break;
     glm::vec3 reflect = beta * tri.rho;
-    L += reflect * glm::one_over_pi<float>() * direct_light(x, n, hit.triangle, rng);
+    bool stratified = first != nullptr && bounce == 0;
+    glm::vec2 u_light = stratified ? first->light : rng.next2();
+    glm::vec2 u_bounce = stratified ? first->bounce : rng.next2();
+    L += reflect * glm::one_over_pi<float>() * direct_light(x, n, hit.triangle, u_light);
     // Cosine-weighted bounce: f * cos / pdf = rho.
-    dir = cosine_direction(n, rng.next2());
+    dir = cosine_direction(n, u_bounce);
     pdf_bsdf = glm::dot(n, dir) * glm::one_over_pi<float>();
     if (!(pdf_bsdf > 0.0f)) break;
     beta = reflect;

@@ -14,6 +14,13 @@
 
 namespace thrifty::gather {
 
+/// The uniform numbers of a path's first diffuse vertex, so that a pixel's samples can be stratified there
+/// (the rest of the path draws from its SampleRng).
+struct FirstVertexSample {
+  glm::vec2 light{0.5f};   ///< x picks the emitter (then rescaled inside its bin), both place the point on it
+  glm::vec2 bounce{0.5f};  ///< the cosine-weighted bounce direction
+};
+
 class PathTracer {
  public:
   /// Builds the emitter distribution over `geometry` (which must outlive the tracer). `max_bounces` >= 1 is the
@@ -21,15 +28,14 @@ class PathTracer {
   PathTracer(const solver::InputGeometry& geometry, int max_bounces);
 
   /// Radiance (W / (m^2 sr) per channel) arriving at ray.origin from -ray.direction; one sample, random numbers
-  /// from `rng`. Thread-safe.
-  glm::vec3 radiance(const Ray& ray, SampleRng& rng) const;
+  /// from `first` at the first hit (from `rng` if null) and from `rng` after it. Thread-safe.
+  glm::vec3 radiance(const Ray& ray, SampleRng& rng, const FirstVertexSample* first = nullptr) const;
 
   /// Number of emitting triangles (Be > 0).
   std::size_t emitter_count() const { return emitters_.size(); }
 
  private:
-  glm::vec3 direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self, SampleRng& rng) const;
-  std::uint32_t pick_emitter(float u) const;
+  glm::vec3 direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self, glm::vec2 u) const;
 
   const solver::InputGeometry& geometry_;
   int max_bounces_;

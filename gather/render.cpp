@@ -10,6 +10,7 @@
 #include "gather/path_tracer.h"
 #include "gather/pixel_loop.h"
 #include "gather/radiosity_view.h"
+#include "gather/sample_sequence.h"
 #include "gather/sampling.h"
 
 namespace thrifty::gather {
@@ -32,9 +33,14 @@ void render_path(const RenderRequest& request, const Frame& frame, RenderOutput&
   for_each_pixel(frame.width, frame.height, "gather", progress, [&](int x, int y) {
     std::uint64_t pixel = pixel_index(x, y, frame.width);
     glm::vec3 sum(0.0f);
+    // The first vertex's light and bounce numbers: scrambled Sobol' points, one sequence per pixel and use.
+    std::uint64_t key = stream_key(frame.seed, pixel);
+    std::uint64_t light_seed = stream_key(key, 1), bounce_seed = stream_key(key, 2);
     for (int k = 0; k < samples; ++k) {
       SampleRng rng(frame.seed, pixel, static_cast<std::uint64_t>(k));
-      sum += tracer.radiance(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng)), rng);
+      auto index = static_cast<std::uint32_t>(k);
+      FirstVertexSample first{scrambled_sobol_2d(index, light_seed), scrambled_sobol_2d(index, bounce_seed)};
+      sum += tracer.radiance(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng)), rng, &first);
     }
     out.image.at(x, y) = sum / static_cast<float>(samples);
   });
