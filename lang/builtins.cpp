@@ -6,7 +6,6 @@
 #include <glm/geometric.hpp>
 
 #include "lang/evaluator.h"
-#include "lang/grammar.h"
 
 namespace thrifty::lang {
 namespace {

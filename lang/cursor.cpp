@@ -3,17 +3,15 @@
 #include <cmath>
 
 #include "lang/evaluator.h"
-#include "lang/grammar.h"
 
 namespace thrifty::lang {
 namespace {
 
-namespace g = grammar;
 
 bool is_directive(const Node& n) {
-  return n.is_type<g::declare>() || n.is_type<g::include>() || n.is_type<g::if_directive>() ||
-         n.is_type<g::while_directive>() || n.is_type<g::for_directive>() || n.is_type<g::macro_directive>() ||
-         n.is_type<g::message_directive>();
+  return n.is(NodeKind::declare) || n.is(NodeKind::include) || n.is(NodeKind::if_directive) ||
+         n.is(NodeKind::while_directive) || n.is(NodeKind::for_directive) || n.is(NodeKind::macro_directive) ||
+         n.is(NodeKind::message_directive);
 }
 
 Chain push_frame(const Chain& chain, scene::SourceFrame frame) {
@@ -81,7 +79,7 @@ std::optional<Item> Cursor::next() {
     Context context = f.context;
     if (is_directive(n)) {
       directive(n, context);
-    } else if (n.is_type<g::macro_call>() && ev_.macro(n.children.front()->string())) {
+    } else if (n.is(NodeKind::macro_call) && ev_.macro(n.children.front()->string())) {
       push_macro(n, context);
     } else {
       return Item{&n, std::move(context)};
@@ -113,12 +111,12 @@ bool Cursor::repeat(Frame& f) {
 }
 
 void Cursor::directive(const Node& n, const Context& context) {
-  if (n.is_type<g::declare>()) return declare(n, context);
-  if (n.is_type<g::include>()) return include(n, context);
-  if (n.is_type<g::if_directive>()) return if_directive(n, context);
-  if (n.is_type<g::for_directive>()) return for_directive(n, context);
-  if (n.is_type<g::message_directive>()) return message(n, context);
-  if (n.is_type<g::while_directive>()) {
+  if (n.is(NodeKind::declare)) return declare(n, context);
+  if (n.is(NodeKind::include)) return include(n, context);
+  if (n.is(NodeKind::if_directive)) return if_directive(n, context);
+  if (n.is(NodeKind::for_directive)) return for_directive(n, context);
+  if (n.is(NodeKind::message_directive)) return message(n, context);
+  if (n.is(NodeKind::while_directive)) {
     const Node& condition = *n.children.front();
     if (ev_.truth(ev_.evaluate(condition, context), condition, context))
       push(*n.children.back(), context, false, Loop::while_loop, &n);
@@ -136,10 +134,10 @@ void Cursor::directive(const Node& n, const Context& context) {
 }
 
 void Cursor::declare(const Node& n, const Context& context) {
-  bool local = n.children[0]->is_type<g::hash_local>();
+  bool local = n.children[0]->is(NodeKind::hash_local);
   std::string name = n.children[1]->string();
   const Node& value = *n.children[2];
-  if (value.is_type<g::declared_object>()) {
+  if (value.is(NodeKind::declared_object)) {
     Item word{value.children[0].get(), context};
     Item block{value.children[1].get(), context};
     Value v = read_declared_object(ev_, word, block);
@@ -151,7 +149,7 @@ void Cursor::declare(const Node& n, const Context& context) {
     ev_.declare(name, std::move(v), local);
     return;
   }
-  if (value.is_type<g::macro_call>() && !ev_.macro(value.children.front()->string()) &&
+  if (value.is(NodeKind::macro_call) && !ev_.macro(value.children.front()->string()) &&
       !ev_.lookup(value.children.front()->string()))
     ev_.fail(value, context, "unknown macro '" + value.children.front()->string() + "'" +
                                  ev_.suggestion(value.children.front()->string()));
@@ -177,7 +175,7 @@ void Cursor::if_directive(const Node& n, const Context& context) {
     return push(*n.children[1], context, false);
   for (std::size_t i = 2; i < n.children.size(); ++i) {
     const Node& branch = *n.children[i];
-    if (branch.is_type<g::else_branch>()) return push(*branch.children.front(), context, false);
+    if (branch.is(NodeKind::else_branch)) return push(*branch.children.front(), context, false);
     const Node& c = *branch.children.front();
     if (ev_.truth(ev_.evaluate(c, context), c, context)) return push(*branch.children.back(), context, false);
   }
@@ -208,8 +206,8 @@ void Cursor::for_directive(const Node& n, const Context& context) {
 void Cursor::message(const Node& n, const Context& context) {
   const Node& kind = *n.children[0];
   std::string text = value_text(ev_.evaluate(*n.children[1], context));
-  if (kind.is_type<g::hash_error>()) ev_.fail(n, context, text);
-  ev_.report(kind.is_type<g::hash_debug>() ? scene::Severity::note : scene::Severity::warning, n, context, text);
+  if (kind.is(NodeKind::hash_error)) ev_.fail(n, context, text);
+  ev_.report(kind.is(NodeKind::hash_debug) ? scene::Severity::note : scene::Severity::warning, n, context, text);
 }
 
 void Cursor::push_macro(const Node& call, const Context& context) {

@@ -1,19 +1,18 @@
 // Names, files and locations of the evaluator (expressions are in expressions.cpp).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "lang/evaluator.h"
-#include "lang/grammar.h"
 
 namespace thrifty::lang {
 
-namespace g = grammar;
 
 ItemKind kind_of(const Node& n) {
-  if (n.is_type<g::word>()) return ItemKind::word;
-  if (n.is_type<g::block>()) return ItemKind::block;
-  if (n.is_type<g::comma>()) return ItemKind::comma;
+  if (n.is(NodeKind::word)) return ItemKind::word;
+  if (n.is(NodeKind::block)) return ItemKind::block;
+  if (n.is(NodeKind::comma)) return ItemKind::comma;
   return ItemKind::expression;
 }
 

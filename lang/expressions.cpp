@@ -3,12 +3,10 @@
 #include <numbers>
 
 #include "lang/evaluator.h"
-#include "lang/grammar.h"
 
 namespace thrifty::lang {
 namespace {
 
-namespace g = grammar;
 
 std::string unescape(std::string_view quoted) {
   std::string out;
@@ -62,15 +60,15 @@ Value Evaluator::evaluate(const Item& item) {
 }
 
 Value Evaluator::evaluate(const Node& n, const Context& context) {
-  if (n.is_type<g::number>()) {
+  if (n.is(NodeKind::number)) {
     double v = std::strtod(n.string().c_str(), nullptr);
     if (!std::isfinite(v)) fail(n, context, "number out of range: " + n.string());
     return v;
   }
-  if (n.is_type<g::string_literal>()) return unescape(n.string_view());
-  if (n.is_type<g::constant>()) return constant(n.string_view());
-  if (n.is_type<g::identifier>()) return variable(n, context);
-  if (n.is_type<g::vector_literal>()) {
+  if (n.is(NodeKind::string_literal)) return unescape(n.string_view());
+  if (n.is(NodeKind::constant)) return constant(n.string_view());
+  if (n.is(NodeKind::identifier)) return variable(n, context);
+  if (n.is(NodeKind::vector_literal)) {
     glm::dvec3 v;
     for (int i = 0; i < 3; ++i) {
       Item c{n.children[i].get(), context};
@@ -78,28 +76,28 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
     }
     return v;
   }
-  if (n.is_type<g::colour>()) {
+  if (n.is(NodeKind::colour)) {
     Item c{n.children.front().get(), context};
     return vector(c, "after 'rgb'");
   }
-  if (n.is_type<g::function_call>()) return call_function(n, context);
-  if (n.is_type<g::macro_call>()) return evaluate_macro(n, context);
-  if (n.is_type<g::postfix>()) return member(n, context);
-  if (n.is_type<g::negation>()) return negate(n, context);
-  if (n.is_type<g::comparison>()) return compare(n, context);
-  if (n.is_type<g::conditional>()) {
+  if (n.is(NodeKind::function_call)) return call_function(n, context);
+  if (n.is(NodeKind::macro_call)) return evaluate_macro(n, context);
+  if (n.is(NodeKind::postfix)) return member(n, context);
+  if (n.is(NodeKind::negation)) return negate(n, context);
+  if (n.is(NodeKind::comparison)) return compare(n, context);
+  if (n.is(NodeKind::conditional)) {
     bool c = truth(evaluate(*n.children[0], context), *n.children[0], context);
     return evaluate(*n.children[c ? 1 : 2], context);
   }
-  if (n.is_type<g::conjunction>() || n.is_type<g::disjunction>()) {
-    bool is_and = n.is_type<g::conjunction>();
+  if (n.is(NodeKind::conjunction) || n.is(NodeKind::disjunction)) {
+    bool is_and = n.is(NodeKind::conjunction);
     bool result = truth(evaluate(*n.children[0], context), *n.children[0], context);
     for (std::size_t i = 2; i < n.children.size(); i += 2)
       if (is_and ? result : !result) result = truth(evaluate(*n.children[i], context), *n.children[i], context);
     return result;
   }
-  if (n.is_type<g::sum>() || n.is_type<g::product>()) return binary(n, context);
-  fail(n, context, "expected a value, found '" + std::string(n.has_content() ? n.string_view() : "") + "'");
+  if (n.is(NodeKind::sum) || n.is(NodeKind::product)) return binary(n, context);
+  fail(n, context, "expected a value, found '" + n.text + "'");
 }
 
 bool Evaluator::truth(const Value& v, const Node& n, const Context& context) const {

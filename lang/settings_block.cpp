@@ -1,6 +1,5 @@
 // settings { group { key value ... } key value } and variant "name" { ... }: keys map to the dotted keys of
 // lang/scene/settings.h; a value's type comes from what is written (number, boolean word, string, bare word).
-#include "lang/grammar.h"
 #include "lang/statements.h"
 
 namespace thrifty::lang {
@@ -22,9 +21,9 @@ std::string setting_suggestion(const std::string& key) {
 // A key is a word or a bare name (not evaluated).
 std::string key_of(Evaluator& ev, const Item& item) {
   if (kind_of(*item.node) == ItemKind::word) return std::string(word_of(item));
-  if (item.node->is_type<grammar::identifier>()) return item.node->string();
+  if (item.node->is(NodeKind::identifier)) return item.node->string();
   const Node& n = *item.node;
-  if (n.is_type<grammar::sum>() && n.children.front()->is_type<grammar::identifier>()) {
+  if (n.is(NodeKind::sum) && n.children.front()->is(NodeKind::identifier)) {
     std::string key = n.children.front()->string();
     std::string op = n.children[1]->string();
     ev.fail(item, "'" + key + " " + op + "' reads as a subtraction; put a signed value in parentheses: " + key +
@@ -35,7 +34,7 @@ std::string key_of(Evaluator& ev, const Item& item) {
 
 scene::SettingValue value_of(Evaluator& ev, const Item& item) {
   if (kind_of(*item.node) == ItemKind::word) return std::string(word_of(item));
-  if (item.node->is_type<grammar::identifier>() && !ev.lookup(item.node->string())) return item.node->string();
+  if (item.node->is(NodeKind::identifier) && !ev.lookup(item.node->string())) return item.node->string();
   Value v = ev.evaluate(item);
   if (const double* d = std::get_if<double>(&v)) return *d;
   if (const bool* b = std::get_if<bool>(&v)) return *b;

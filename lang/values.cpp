@@ -11,7 +11,9 @@ std::string number_text(double v) {
 }
 
 std::string vector_text(glm::dvec3 v) {
-  return "<" + number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z) + ">";
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "<%g, %g, %g>", v.x, v.y, v.z);
+  return buf;
 }
 
 std::string type_name(const Value& v) {

@@ -1,8 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <tao/pegtl/contrib/analyze.hpp>
-
-#include "lang/grammar.h"
 #include "lang/syntax_tree.h"
 
 namespace thrifty::lang {
@@ -15,8 +12,8 @@ std::string syntax_error(const std::string& text) {
   return std::to_string(error.line) + ":" + std::to_string(error.column) + ": " + error.message;
 }
 
-// The grammar has no rule that can loop without consuming input.
-TEST(Grammar, AnalyzeFindsNoProblems) { EXPECT_EQ(tao::pegtl::analyze<grammar::file>(0), 0u); }
+// PEGTL's analyze() finds no rule of the grammar that can loop without consuming input.
+TEST(Grammar, AnalyzeFindsNoProblems) { EXPECT_EQ(grammar_problems(), 0u); }
 
 // Every lexical form of the language is accepted: comments, numbers, strings with escapes, identifiers.
 TEST(Grammar, AcceptsLexicalForms) {

@@ -1,0 +1,474 @@
+// The grammar of the scene language (PEGTL 3.2), its one table of error messages, and the conversion of PEGTL's
+// parse tree into the plain syntax tree of syntax_tree.h. The only file that sees PEGTL.
+//
+// A file is a list of items. An item is a directive, a `{ ... }` block, a reserved statement word (sphere,
+// translate, ...), a comma, or an expression. The grammar only fixes the shape of the text; the evaluator gives
+// the items their meaning (so directives may stand between any two items). Every token swallows the white space
+// and comments after it. Commit points use must<>, whose messages live in one table below.
+#include <cctype>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <tao/pegtl.hpp>
+#include <tao/pegtl/contrib/analyze.hpp>
+#include <tao/pegtl/contrib/parse_tree.hpp>
+
+#include "lang/syntax_tree.h"
+
+namespace thrifty::lang {
+namespace grammar {
+
+namespace p = tao::pegtl;
+
+// ---- Lexical -------------------------------------------------------------------------------------------------
+
+struct line_comment : p::seq<p::two<'/'>, p::until<p::eolf>> {};
+struct comment_rest : p::until<p::string<'*', '/'>> {};
+struct block_comment : p::seq<p::string<'/', '*'>, p::must<comment_rest>> {};
+struct skip : p::star<p::sor<p::plus<p::space>, line_comment, block_comment>> {};
+template <class Rule>
+struct token : p::seq<Rule, skip> {};
+
+struct digits : p::plus<p::digit> {};
+struct exponent : p::seq<p::one<'e', 'E'>, p::opt<p::one<'+', '-'>>, p::must<digits>> {};
+struct number : p::seq<p::sor<p::seq<digits, p::opt<p::one<'.'>, p::star<p::digit>>>, p::seq<p::one<'.'>, digits>>,
+                       p::opt<exponent>> {};
+
+struct escape_code : p::one<'"', '\\', 'n', 't'> {};
+struct escape : p::seq<p::one<'\\'>, p::must<escape_code>> {};
+struct string_rest : p::until<p::one<'"'>, p::sor<escape, p::not_one<'\n', '\r'>>> {};
+struct string_literal : p::seq<p::one<'"'>, p::must<string_rest>> {};
+
+// Reserved words. Statement words stand alone as items; expression words start expressions.
+struct kw_camera : TAO_PEGTL_KEYWORD("camera") {};
+struct kw_location : TAO_PEGTL_KEYWORD("location") {};
+struct kw_look_at : TAO_PEGTL_KEYWORD("look_at") {};
+struct kw_up : TAO_PEGTL_KEYWORD("up") {};
+struct kw_fov : TAO_PEGTL_KEYWORD("fov") {};
+struct kw_angle : TAO_PEGTL_KEYWORD("angle") {};
+struct kw_material : TAO_PEGTL_KEYWORD("material") {};
+struct kw_diffuse : TAO_PEGTL_KEYWORD("diffuse") {};
+struct kw_emission : TAO_PEGTL_KEYWORD("emission") {};
+struct kw_triangle : TAO_PEGTL_KEYWORD("triangle") {};
+struct kw_polygon : TAO_PEGTL_KEYWORD("polygon") {};
+struct kw_box : TAO_PEGTL_KEYWORD("box") {};
+struct kw_sphere : TAO_PEGTL_KEYWORD("sphere") {};
+struct kw_subdivisions : TAO_PEGTL_KEYWORD("subdivisions") {};
+struct kw_cylinder : TAO_PEGTL_KEYWORD("cylinder") {};
+struct kw_segments : TAO_PEGTL_KEYWORD("segments") {};
+struct kw_open : TAO_PEGTL_KEYWORD("open") {};
+struct kw_cone : TAO_PEGTL_KEYWORD("cone") {};
+struct kw_disc : TAO_PEGTL_KEYWORD("disc") {};
+struct kw_mesh : TAO_PEGTL_KEYWORD("mesh") {};
+struct kw_vertex_vectors : TAO_PEGTL_KEYWORD("vertex_vectors") {};
+struct kw_face_indices : TAO_PEGTL_KEYWORD("face_indices") {};
+struct kw_file : TAO_PEGTL_KEYWORD("file") {};
+struct kw_union : TAO_PEGTL_KEYWORD("union") {};
+struct kw_object : TAO_PEGTL_KEYWORD("object") {};
+struct kw_translate : TAO_PEGTL_KEYWORD("translate") {};
+struct kw_rotate : TAO_PEGTL_KEYWORD("rotate") {};
+struct kw_scale : TAO_PEGTL_KEYWORD("scale") {};
+struct kw_double_sided : TAO_PEGTL_KEYWORD("double_sided") {};
+struct kw_name : TAO_PEGTL_KEYWORD("name") {};
+struct kw_settings : TAO_PEGTL_KEYWORD("settings") {};
+struct kw_variant : TAO_PEGTL_KEYWORD("variant") {};
+struct kw_image : TAO_PEGTL_KEYWORD("image") {};
+struct kw_radiosity : TAO_PEGTL_KEYWORD("radiosity") {};
+struct kw_gather : TAO_PEGTL_KEYWORD("gather") {};
+
+/// A reserved statement word, kept as an item (its text says which).
+struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle, kw_material, kw_diffuse,
+                     kw_emission, kw_triangle, kw_polygon, kw_box, kw_sphere, kw_subdivisions, kw_cylinder,
+                     kw_segments, kw_open, kw_cone, kw_disc, kw_mesh, kw_vertex_vectors, kw_face_indices, kw_file,
+                     kw_union, kw_object, kw_translate, kw_rotate, kw_scale, kw_double_sided, kw_name, kw_settings,
+                     kw_variant, kw_image, kw_radiosity, kw_gather> {};
+
+struct kw_rgb : TAO_PEGTL_KEYWORD("rgb") {};
+/// A named constant: pi, the unit vectors x y z, and the boolean words.
+struct constant : p::sor<TAO_PEGTL_KEYWORD("pi"), TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"),
+                         TAO_PEGTL_KEYWORD("z"), TAO_PEGTL_KEYWORD("true"), TAO_PEGTL_KEYWORD("false"),
+                         TAO_PEGTL_KEYWORD("on"), TAO_PEGTL_KEYWORD("off"), TAO_PEGTL_KEYWORD("yes"),
+                         TAO_PEGTL_KEYWORD("no")> {};
+/// A built-in function name (builtins.cpp gives each its meaning).
+struct function_name
+    : p::sor<TAO_PEGTL_KEYWORD("sin"), TAO_PEGTL_KEYWORD("cos"), TAO_PEGTL_KEYWORD("tan"), TAO_PEGTL_KEYWORD("asin"),
+             TAO_PEGTL_KEYWORD("acos"), TAO_PEGTL_KEYWORD("atan2"), TAO_PEGTL_KEYWORD("atan"),
+             TAO_PEGTL_KEYWORD("sqrt"), TAO_PEGTL_KEYWORD("pow"), TAO_PEGTL_KEYWORD("exp"), TAO_PEGTL_KEYWORD("log"),
+             TAO_PEGTL_KEYWORD("abs"), TAO_PEGTL_KEYWORD("min"), TAO_PEGTL_KEYWORD("max"),
+             TAO_PEGTL_KEYWORD("floor"), TAO_PEGTL_KEYWORD("ceil"), TAO_PEGTL_KEYWORD("mod"),
+             TAO_PEGTL_KEYWORD("radians"), TAO_PEGTL_KEYWORD("degrees"), TAO_PEGTL_KEYWORD("vlength"),
+             TAO_PEGTL_KEYWORD("vnormalize"), TAO_PEGTL_KEYWORD("vdot"), TAO_PEGTL_KEYWORD("vcross")> {};
+
+struct reserved : p::sor<word, kw_rgb, constant, function_name> {};
+struct identifier : p::seq<p::not_at<reserved>, p::identifier> {};
+
+// ---- Expressions ---------------------------------------------------------------------------------------------
+
+struct expression;
+struct sum;
+
+struct open_paren : token<p::one<'('>> {};
+struct close_paren : token<p::one<')'>> {};
+struct comma : token<p::one<','>> {};
+/// A separator inside parentheses (not kept in the tree, unlike an item comma).
+struct separator : token<p::one<','>> {};
+struct vector_comma : token<p::one<','>> {};
+struct vector_close : token<p::one<'>'>> {};
+
+struct parenthesised : p::seq<open_paren, p::must<expression>, p::must<close_paren>> {};
+/// `< a, b, c >`: components are sums, so a comparison inside must be parenthesised (as POV-Ray).
+struct vector_component : p::seq<sum> {};
+struct vector_literal
+    : p::seq<token<p::one<'<'>>, p::must<vector_component>, p::must<vector_comma>, p::must<vector_component>,
+             p::must<vector_comma>, p::must<vector_component>, p::must<vector_close>> {};
+struct arguments : p::opt<expression, p::star<separator, p::must<expression>>> {};
+struct function_call : p::seq<token<function_name>, p::must<open_paren>, arguments, p::must<close_paren>> {};
+struct macro_call : p::seq<token<identifier>, open_paren, arguments, p::must<close_paren>> {};
+struct variable : token<identifier> {};
+struct unary;
+struct colour : p::seq<token<kw_rgb>, p::must<unary>> {};
+struct primary : p::sor<token<number>, token<string_literal>, vector_literal, parenthesised, colour, function_call,
+                        token<constant>, macro_call, variable> {};
+struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z")> {};
+struct member : p::seq<token<p::one<'.'>>, p::must<token<component_name>>> {};
+struct postfix : p::seq<primary, p::star<member>> {};
+struct unary_operator : p::one<'-', '+', '!'> {};
+struct negation : p::seq<token<unary_operator>, p::must<unary>> {};
+struct unary : p::sor<negation, postfix> {};
+
+struct product_operator : p::one<'*', '/'> {};
+struct product : p::seq<unary, p::star<token<product_operator>, p::must<unary>>> {};
+struct sum_operator : p::one<'+', '-'> {};
+struct sum : p::seq<product, p::star<token<sum_operator>, p::must<product>>> {};
+struct compare_operator : p::sor<p::string<'<', '='>, p::string<'>', '='>, p::string<'=', '='>, p::string<'!', '='>,
+                                 p::one<'<'>, p::one<'>'>, p::one<'='>> {};
+/// A vector written alone is never the left side of '<' or '>': `<0,0,0> <1,1,1>` is two items.
+struct lone_vector : p::seq<vector_literal, p::not_at<p::one<'+', '-', '*', '/', '.', '=', '!'>>> {};
+struct comparison : p::sor<lone_vector, p::seq<sum, p::opt<token<compare_operator>, p::must<sum>>>> {};
+struct and_operator : p::one<'&'> {};
+struct conjunction : p::seq<comparison, p::star<token<and_operator>, p::must<comparison>>> {};
+struct or_operator : p::one<'|'> {};
+struct disjunction : p::seq<conjunction, p::star<token<or_operator>, p::must<conjunction>>> {};
+struct conditional_colon : token<p::one<':'>> {};
+struct conditional : p::seq<disjunction, p::opt<token<p::one<'?'>>, p::must<expression>, p::must<conditional_colon>,
+                                                p::must<expression>>> {};
+struct expression : p::seq<conditional> {};
+
+// ---- Items and directives ------------------------------------------------------------------------------------
+
+struct item;
+/// The items between an opener and its closer (a block's braces, a directive's #end).
+struct body : p::star<item> {};
+struct close_brace : token<p::one<'}'>> {};
+struct block : p::seq<token<p::one<'{'>>, body, p::must<close_brace>> {};
+
+template <char... Cs>
+struct directive_word : p::seq<p::one<'#'>, p::keyword<Cs...>, skip> {};
+struct hash_declare : directive_word<'d', 'e', 'c', 'l', 'a', 'r', 'e'> {};
+struct hash_local : directive_word<'l', 'o', 'c', 'a', 'l'> {};
+struct hash_include : directive_word<'i', 'n', 'c', 'l', 'u', 'd', 'e'> {};
+struct hash_if : directive_word<'i', 'f'> {};
+struct hash_elseif : directive_word<'e', 'l', 's', 'e', 'i', 'f'> {};
+struct hash_else : directive_word<'e', 'l', 's', 'e'> {};
+struct hash_end : directive_word<'e', 'n', 'd'> {};
+struct hash_while : directive_word<'w', 'h', 'i', 'l', 'e'> {};
+struct hash_for : directive_word<'f', 'o', 'r'> {};
+struct hash_macro : directive_word<'m', 'a', 'c', 'r', 'o'> {};
+struct hash_debug : directive_word<'d', 'e', 'b', 'u', 'g'> {};
+struct hash_warning : directive_word<'w', 'a', 'r', 'n', 'i', 'n', 'g'> {};
+struct hash_error : directive_word<'e', 'r', 'r', 'o', 'r'> {};
+
+struct declared_name : token<identifier> {};
+struct equals : token<p::one<'='>> {};
+struct semicolon : token<p::one<';'>> {};
+/// An object or material written out (`sphere { ... }`), or an expression ended by ';'.
+struct declared_object : p::seq<token<word>, block, p::opt<token<p::one<';'>>>> {};
+struct declared_value : p::sor<declared_object, p::seq<expression, p::must<semicolon>>> {};
+struct declare_kind : p::sor<hash_declare, hash_local> {};
+struct declare : p::seq<declare_kind, p::must<declared_name>, p::must<equals>, p::must<declared_value>> {};
+struct include : p::seq<hash_include, p::must<expression>> {};
+struct condition : p::seq<open_paren, p::must<expression>, p::must<close_paren>> {};
+struct end_directive : hash_end {};
+struct elseif_branch : p::seq<hash_elseif, p::must<condition>, body> {};
+struct else_branch : p::seq<hash_else, body> {};
+struct if_directive : p::seq<hash_if, p::must<condition>, body, p::star<elseif_branch>, p::opt<else_branch>,
+                             p::must<end_directive>> {};
+struct while_directive : p::seq<hash_while, p::must<condition>, body, p::must<end_directive>> {};
+struct loop_variable : token<identifier> {};
+struct for_open : open_paren {};
+struct for_comma : separator {};
+struct for_directive
+    : p::seq<hash_for, p::must<for_open>, p::must<loop_variable>, p::must<for_comma>, p::must<expression>,
+             p::must<for_comma>, p::must<expression>, p::opt<separator, p::must<expression>>,
+             p::must<close_paren>, body, p::must<end_directive>> {};
+struct macro_name : token<identifier> {};
+struct parameter : token<identifier> {};
+struct parameters : p::opt<parameter, p::star<separator, p::must<parameter>>> {};
+struct macro_directive : p::seq<hash_macro, p::must<macro_name>, p::must<open_paren>, parameters,
+                                p::must<close_paren>, body, p::must<end_directive>> {};
+struct message_kind : p::sor<hash_debug, hash_warning, hash_error> {};
+struct message_directive : p::seq<message_kind, p::must<expression>> {};
+struct directive : p::sor<declare, include, if_directive, while_directive, for_directive, macro_directive,
+                          message_directive> {};
+
+struct item : p::sor<directive, block, token<word>, comma, expression> {};
+struct end_of_file : p::eof {};
+/// A whole scene or include file.
+struct file : p::seq<skip, body, p::must<end_of_file>> {};
+/// The value of a -D Name=value definition.
+struct define_value : p::seq<skip, p::must<expression>, p::must<end_of_file>> {};
+
+
+// ---- Error messages -------------------------------------------------------------------------------------------
+
+/// Message raised when a must<Rule> fails. kUnexpected asks for a message describing what was found instead.
+template <class Rule>
+inline constexpr const char* error_message = nullptr;
+
+inline constexpr const char kUnexpected[] = "<unexpected>";
+
+// clang-format off
+template <> inline constexpr const char* error_message<comment_rest> = "unterminated comment";
+template <> inline constexpr const char* error_message<string_rest> = "unterminated string";
+template <> inline constexpr const char* error_message<escape_code> = "unknown escape in string (use \\\" \\\\ \\n or \\t)";
+template <> inline constexpr const char* error_message<digits> = "expected digits after the exponent 'e'";
+template <> inline constexpr const char* error_message<expression> = "expected an expression";
+template <> inline constexpr const char* error_message<vector_component> = "expected a number for the vector component";
+template <> inline constexpr const char* error_message<sum> = "expected a value after the operator";
+template <> inline constexpr const char* error_message<unary> = "expected a value after the operator";
+template <> inline constexpr const char* error_message<product> = "expected a value after the operator";
+template <> inline constexpr const char* error_message<comparison> = "expected a value after the operator";
+template <> inline constexpr const char* error_message<conjunction> = "expected a value after '&'";
+template <> inline constexpr const char* error_message<vector_comma> = "missing ',' between vector components";
+template <> inline constexpr const char* error_message<vector_close> = "missing '>' to close the vector";
+template <> inline constexpr const char* error_message<open_paren> = "expected '('";
+template <> inline constexpr const char* error_message<close_paren> = "missing ')'";
+template <> inline constexpr const char* error_message<conditional_colon> = "missing ':' in 'c ? a : b'";
+template <> inline constexpr const char* error_message<token<component_name>> = "expected x, y or z after '.'";
+template <> inline constexpr const char* error_message<close_brace> = kUnexpected;
+template <> inline constexpr const char* error_message<end_directive> = kUnexpected;
+template <> inline constexpr const char* error_message<end_of_file> = kUnexpected;
+template <> inline constexpr const char* error_message<declared_name> = "expected a name to declare (reserved words cannot be declared)";
+template <> inline constexpr const char* error_message<equals> = "expected '=' after the declared name";
+template <> inline constexpr const char* error_message<declared_value> = "expected a value to declare";
+template <> inline constexpr const char* error_message<semicolon> = "missing ';' after the declared value";
+template <> inline constexpr const char* error_message<condition> = "expected a condition in parentheses";
+template <> inline constexpr const char* error_message<for_open> = "expected '(' after #for";
+template <> inline constexpr const char* error_message<loop_variable> = "expected the loop variable's name";
+template <> inline constexpr const char* error_message<for_comma> = "missing ',' in #for (Name, start, end [, step])";
+template <> inline constexpr const char* error_message<macro_name> = "expected the macro's name";
+template <> inline constexpr const char* error_message<parameter> = "expected a parameter name";
+// clang-format on
+
+/// Where an opener (a '{', a directive with a body, a string or comment) began.
+struct Opener {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+  std::string what;  ///< "{", "#if", ...
+};
+
+/// A syntax error: position and final message.
+struct SyntaxError {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+  std::string message;
+};
+
+/// Parse state: the openers in force, innermost last, and the last string or comment start.
+struct SyntaxState {
+  std::vector<Opener> open;
+  Opener literal;
+};
+
+template <class Rule>
+inline constexpr const char* opener_text = nullptr;
+template <> inline constexpr const char* opener_text<block> = "{";
+template <> inline constexpr const char* opener_text<if_directive> = "#if";
+template <> inline constexpr const char* opener_text<while_directive> = "#while";
+template <> inline constexpr const char* opener_text<for_directive> = "#for";
+template <> inline constexpr const char* opener_text<macro_directive> = "#macro";
+
+/// Describes what stands at `text` where a closer or the end of the file was expected.
+SyntaxError unexpected(const char* text, const char* end, std::uint32_t line, std::uint32_t column,
+                       const SyntaxState& state, bool want_brace, bool want_end) {
+  if (text == end) {
+    if ((want_brace || want_end) && !state.open.empty()) {
+      const Opener& o = state.open.back();
+      return {o.line, o.column, want_brace ? "missing '}' for this '{'" : "missing '#end' for this '" + o.what + "'"};
+    }
+    return {line, column, "unexpected end of file"};
+  }
+  std::string_view rest(text, static_cast<std::size_t>(end - text));
+  if (rest.front() == '#') {
+    std::size_t n = 1;
+    while (n < rest.size() && (std::isalnum(static_cast<unsigned char>(rest[n])) || rest[n] == '_')) ++n;
+    std::string name(rest.substr(0, n));
+    if (name == "#end" || name == "#else" || name == "#elseif") {
+      if (want_brace) return {line, column, "missing '}' before '" + name + "'"};
+      return {line, column, "'" + name + "' without a matching #if, #while, #for or #macro"};
+    }
+    return {line, column, "unknown directive '" + name + "'"};
+  }
+  if (rest.front() == '}') {
+    if (want_end && !state.open.empty())
+      return {line, column, "missing '#end' for the '" + state.open.back().what + "' on line " +
+                                std::to_string(state.open.back().line)};
+    return {line, column, "unexpected '}' with no '{' open"};
+  }
+  const auto c = static_cast<unsigned char>(rest.front());
+  if (c < 0x20 || c >= 0x7f) {
+    char code[8];
+    std::snprintf(code, sizeof code, "0x%02X", c);
+    return {line, column, std::string("unexpected byte ") + code};
+  }
+  return {line, column, std::string("unexpected character '") + static_cast<char>(c) + "'"};
+}
+
+
+template <class Rule>
+struct control : p::normal<Rule> {
+  template <class Input>
+  static Opener here(const Input& in, const char* what) {
+    return {static_cast<std::uint32_t>(in.iterator().line), static_cast<std::uint32_t>(in.iterator().column), what};
+  }
+
+  template <class Input, class... States>
+  static void start(const Input& in, SyntaxState& state, States&&...) {
+    if constexpr (opener_text<Rule> != nullptr) state.open.push_back(here(in, opener_text<Rule>));
+    if constexpr (std::is_same_v<Rule, string_literal> || std::is_same_v<Rule, block_comment>)
+      state.literal = here(in, "");
+  }
+  template <class Input, class... States>
+  static void success(const Input&, SyntaxState& state, States&&...) {
+    if constexpr (opener_text<Rule> != nullptr) state.open.pop_back();
+  }
+  template <class Input, class... States>
+  static void failure(const Input&, SyntaxState& state, States&&...) {
+    if constexpr (opener_text<Rule> != nullptr) state.open.pop_back();
+  }
+
+  template <class Input, class... States>
+  [[noreturn]] static void raise(const Input& in, SyntaxState& state, States&&...) {
+    static_assert(error_message<Rule> != nullptr, "every commit point needs a message in grammar_errors.h");
+    const auto line = static_cast<std::uint32_t>(in.iterator().line);
+    const auto column = static_cast<std::uint32_t>(in.iterator().column);
+    if constexpr (std::is_same_v<Rule, string_rest> || std::is_same_v<Rule, comment_rest>) {
+      throw SyntaxError{state.literal.line, state.literal.column, error_message<Rule>};
+    } else if constexpr (error_message<Rule> == kUnexpected) {
+      throw unexpected(in.current(), in.end(), line, column, state, std::is_same_v<Rule, close_brace>,
+                       std::is_same_v<Rule, end_directive>);
+    } else {
+      throw SyntaxError{line, column, error_message<Rule>};
+    }
+  }
+};
+
+}  // namespace grammar
+
+namespace {
+
+namespace g = grammar;
+namespace pt = tao::pegtl::parse_tree;
+
+// Which rules become nodes: leaves keep their text; operator chains fold away when they hold one operand.
+template <class Rule>
+using selector = pt::selector<
+    Rule,
+    pt::store_content::on<g::number, g::string_literal, g::constant, g::function_name, g::identifier, g::word,
+                          g::unary_operator, g::product_operator, g::sum_operator, g::compare_operator,
+                          g::and_operator, g::or_operator, g::component_name, g::comma, g::close_brace,
+                          g::hash_declare, g::hash_local, g::hash_debug, g::hash_warning, g::hash_error>,
+    pt::remove_content::on<g::body, g::block, g::vector_literal, g::function_call, g::macro_call, g::colour,
+                           g::member, g::negation, g::declare, g::declared_object, g::include, g::if_directive,
+                           g::elseif_branch, g::else_branch, g::while_directive, g::for_directive,
+                           g::macro_directive, g::message_directive>,
+    pt::fold_one::on<g::expression, g::conditional, g::disjunction, g::conjunction, g::comparison, g::sum,
+                     g::product, g::postfix>>;
+
+template <class Rule>
+bool kind_if(const pt::node& n, NodeKind k, NodeKind& out) {
+  if (!n.is_type<Rule>()) return false;
+  out = k;
+  return true;
+}
+
+NodeKind kind_of(const pt::node& n) {
+  using K = NodeKind;
+  K k = K::body;
+  (void)(kind_if<g::body>(n, K::body, k) || kind_if<g::block>(n, K::block, k) ||
+         kind_if<g::close_brace>(n, K::close_brace, k) || kind_if<g::word>(n, K::word, k) ||
+         kind_if<g::comma>(n, K::comma, k) || kind_if<g::number>(n, K::number, k) ||
+         kind_if<g::string_literal>(n, K::string_literal, k) || kind_if<g::constant>(n, K::constant, k) ||
+         kind_if<g::identifier>(n, K::identifier, k) || kind_if<g::vector_literal>(n, K::vector_literal, k) ||
+         kind_if<g::colour>(n, K::colour, k) || kind_if<g::function_call>(n, K::function_call, k) ||
+         kind_if<g::function_name>(n, K::function_name, k) || kind_if<g::macro_call>(n, K::macro_call, k) ||
+         kind_if<g::postfix>(n, K::postfix, k) || kind_if<g::member>(n, K::member, k) ||
+         kind_if<g::component_name>(n, K::component_name, k) || kind_if<g::negation>(n, K::negation, k) ||
+         kind_if<g::unary_operator>(n, K::unary_operator, k) || kind_if<g::product>(n, K::product, k) ||
+         kind_if<g::product_operator>(n, K::product_operator, k) || kind_if<g::sum>(n, K::sum, k) ||
+         kind_if<g::sum_operator>(n, K::sum_operator, k) || kind_if<g::comparison>(n, K::comparison, k) ||
+         kind_if<g::compare_operator>(n, K::compare_operator, k) ||
+         kind_if<g::conjunction>(n, K::conjunction, k) || kind_if<g::and_operator>(n, K::and_operator, k) ||
+         kind_if<g::disjunction>(n, K::disjunction, k) || kind_if<g::or_operator>(n, K::or_operator, k) ||
+         kind_if<g::expression>(n, K::conditional, k) || kind_if<g::conditional>(n, K::conditional, k) ||
+         kind_if<g::declare>(n, K::declare, k) || kind_if<g::hash_declare>(n, K::hash_declare, k) ||
+         kind_if<g::hash_local>(n, K::hash_local, k) || kind_if<g::declared_object>(n, K::declared_object, k) ||
+         kind_if<g::include>(n, K::include, k) || kind_if<g::if_directive>(n, K::if_directive, k) ||
+         kind_if<g::elseif_branch>(n, K::elseif_branch, k) || kind_if<g::else_branch>(n, K::else_branch, k) ||
+         kind_if<g::while_directive>(n, K::while_directive, k) ||
+         kind_if<g::for_directive>(n, K::for_directive, k) ||
+         kind_if<g::macro_directive>(n, K::macro_directive, k) ||
+         kind_if<g::message_directive>(n, K::message_directive, k) ||
+         kind_if<g::hash_debug>(n, K::hash_debug, k) || kind_if<g::hash_warning>(n, K::hash_warning, k) ||
+         kind_if<g::hash_error>(n, K::hash_error, k));
+  return k;
+}
+
+std::unique_ptr<Node> convert(const pt::node& n) {
+  auto out = std::make_unique<Node>();
+  out->kind = kind_of(n);
+  out->line = static_cast<std::uint32_t>(n.m_begin.line);
+  out->column = static_cast<std::uint32_t>(n.m_begin.column);
+  if (n.has_content()) out->text = n.string();
+  for (const auto& c : n.children) out->children.push_back(convert(*c));
+  return out;
+}
+
+template <class Rule>
+std::unique_ptr<SourceFile> parse_as(std::string name, std::string text, SourceError& error) {
+  auto file = std::make_unique<SourceFile>();
+  file->name = std::move(name);
+  file->text = std::move(text);
+  tao::pegtl::memory_input<> input(file->text.data(), file->text.size(), file->name);
+  g::SyntaxState state;
+  std::unique_ptr<pt::node> root;
+  try {
+    root = pt::parse<Rule, selector, tao::pegtl::nothing, g::control>(input, state);
+  } catch (const g::SyntaxError& e) {
+    error = {e.line, e.column, e.message};
+    return nullptr;
+  }
+  if (!root || root->children.size() != 1) {
+    error = {1, 1, "cannot read the file"};
+    return nullptr;
+  }
+  file->root = convert(*root->children.front());
+  return file;
+}
+
+}  // namespace
+
+std::unique_ptr<SourceFile> parse_source(std::string name, std::string text, SourceError& error) {
+  return parse_as<grammar::file>(std::move(name), std::move(text), error);
+}
+
+std::unique_ptr<SourceFile> parse_define(std::string name, std::string text, SourceError& error) {
+  return parse_as<grammar::define_value>(std::move(name), std::move(text), error);
+}
+
+std::size_t grammar_problems() {
+  return tao::pegtl::analyze<grammar::file>(0) + tao::pegtl::analyze<grammar::define_value>(0);
+}
+
+}  // namespace thrifty::lang
