@@ -15,9 +15,9 @@
 #include <iterator>
 #include <sstream>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 namespace thrifty::lang {
 namespace {
@@ -145,8 +145,7 @@ bool read_header_line(const std::vector<std::string>& words, PlyHeader& header) 
   if (words.empty() || words[0] == "comment" || words[0] == "obj_info") return true;
   if (words[0] == "format" && words.size() == 3) {
     header.format = words[1];
-    return header.format == "ascii" || header.format == "binary_little_endian" ||
-           header.format == "binary_big_endian";
+    return header.format == "ascii" || header.format == "binary_little_endian" || header.format == "binary_big_endian";
   }
   if (words[0] == "element" && words.size() == 3 && is_count(words[2])) {
     header.elements.push_back({words[1], std::stoull(words[2]), {}});
@@ -154,9 +153,12 @@ bool read_header_line(const std::vector<std::string>& words, PlyHeader& header) 
   }
   if (words[0] != "property" || header.elements.empty()) return false;
   PlyProperty property;
-  if (words.size() == 5 && words[1] == "list") property = {words[4], words[3], words[2]};
-  else if (words.size() == 3) property = {words[2], words[1], ""};
-  else return false;
+  if (words.size() == 5 && words[1] == "list")
+    property = {words[4], words[3], words[2]};
+  else if (words.size() == 3)
+    property = {words[2], words[1], ""};
+  else
+    return false;
   if (ply_type_size(property.type) == 0) return false;
   if (!property.count_type.empty() && ply_type_size(property.count_type) == 0) return false;
   header.elements.back().properties.push_back(property);
@@ -195,7 +197,9 @@ std::optional<std::string> read_ply_header(const std::string& bytes, PlyHeader& 
 class PlyValues {
  public:
   PlyValues(const std::string& bytes, const PlyHeader& header)
-      : bytes_(bytes), at_(header.body), ascii_(header.format == "ascii"),
+      : bytes_(bytes),
+        at_(header.body),
+        ascii_(header.format == "ascii"),
         swap_((header.format == "binary_big_endian") != (std::endian::native == std::endian::big)) {}
 
   /// The next value read as `type`; false when the data has run out or is not a number.
@@ -297,7 +301,8 @@ std::optional<std::string> check_ply_row(PlyValues& values, const PlyElement& el
       return "PLY face " + std::to_string(row) + " has " + number(count) + " corners; a face needs at least 3";
     }
     for (double k = 0; k < count; ++k) {
-      if (!values.next(property.type, value)) return values.at_end() ? ends_early(element, row) : bad_row + " has too few values";
+      if (!values.next(property.type, value))
+        return values.at_end() ? ends_early(element, row) : bad_row + " has too few values";
       if (is_vertex_index_list(element, property) && !(value >= 0.0 && value < double(vertices))) {
         return "PLY face " + std::to_string(row) + " index " + number(value) + " is out of range (" +
                vertex_count(vertices) + ")";
@@ -326,7 +331,8 @@ bool has_positions(const PlyHeader& header) {
   for (const PlyElement& element : header.elements) {
     if (element.name != "vertex") continue;
     int found = 0;
-    for (const PlyProperty& p : element.properties) found += p.count_type.empty() && (p.name == "x" || p.name == "y" || p.name == "z");
+    for (const PlyProperty& p : element.properties)
+      found += p.count_type.empty() && (p.name == "x" || p.name == "y" || p.name == "z");
     return found == 3;
   }
   return false;

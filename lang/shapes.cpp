@@ -97,8 +97,10 @@ void add_cap(TriangleSet& set, Vec center, const std::vector<std::uint32_t>& rin
   const std::uint32_t c = add_vertex(set, center);
   const std::size_t n = ring.size();
   for (std::size_t k = 0; k < n; ++k) {
-    if (reverse) add(set, c, ring[(k + 1) % n], ring[k]);
-    else add(set, c, ring[k], ring[(k + 1) % n]);
+    if (reverse)
+      add(set, c, ring[(k + 1) % n], ring[k]);
+    else
+      add(set, c, ring[k], ring[(k + 1) % n]);
   }
 }
 
@@ -230,7 +232,8 @@ std::optional<std::string> convexity_error(const std::vector<Corner>& corners, V
 }  // namespace
 
 ShapeResult make_polygon(const std::vector<glm::vec3>& points) {
-  if (points.size() < 3) return failure("polygon has " + std::to_string(points.size()) + " vertices; it needs at least 3");
+  if (points.size() < 3)
+    return failure("polygon has " + std::to_string(points.size()) + " vertices; it needs at least 3");
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!finite(points[i])) return failure("polygon vertex " + std::to_string(i + 1) + " is not finite");
   }
@@ -243,7 +246,8 @@ ShapeResult make_polygon(const std::vector<glm::vec3>& points) {
     return failure("polygon is degenerate (zero area)");
   }
   for (const Corner& c : corners) {
-    if (plane->distance(c.p) > kPlanarTolerance * size) return failure(non_planar_message(corners, kPlanarTolerance * size));
+    if (plane->distance(c.p) > kPlanarTolerance * size)
+      return failure(non_planar_message(corners, kPlanarTolerance * size));
   }
   if (auto error = convexity_error(corners, plane->normal)) return failure(*error);
   ShapeResult result;
@@ -337,8 +341,8 @@ ShapeResult make_sphere(glm::vec3 center, float radius, int subdivisions) {
   if (!finite(center) || !std::isfinite(radius)) return failure("sphere has a non-finite centre or radius");
   if (!(radius > 0.0f)) return failure("sphere radius must be positive, got " + number(radius));
   if (subdivisions < 0 || subdivisions > kMaxSphereSubdivisions) {
-    return failure("sphere subdivisions must be between 0 and " + std::to_string(kMaxSphereSubdivisions) +
-                   ", got " + std::to_string(subdivisions));
+    return failure("sphere subdivisions must be between 0 and " + std::to_string(kMaxSphereSubdivisions) + ", got " +
+                   std::to_string(subdivisions));
   }
   std::vector<Vec> unit = icosahedron_vertices();
   std::vector<std::array<std::uint32_t, 3>> faces = icosahedron_faces(unit);
@@ -372,7 +376,8 @@ ShapeResult make_cone(glm::vec3 a, float ra, glm::vec3 b, float rb, int segments
 }
 
 ShapeResult make_cylinder(glm::vec3 a, glm::vec3 b, float radius, int segments, bool open) {
-  if (!finite(a) || !finite(b) || !std::isfinite(radius)) return failure("cylinder has a non-finite end point or radius");
+  if (!finite(a) || !finite(b) || !std::isfinite(radius))
+    return failure("cylinder has a non-finite end point or radius");
   if (!(radius > 0.0f)) return failure("cylinder radius must be positive, got " + number(radius));
   if (a == b) return failure("cylinder base and cap points are the same");
   if (auto error = check_segments("cylinder", segments)) return failure(*error);

@@ -2,6 +2,7 @@
 /// Tessellation of the language's shapes into triangles, in object space, facing outward (front normal =
 /// normalize(cross(b - a, c - a))). Pure functions on plain data; errors are returned as text for the parser to
 /// place at the right location.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,8 +37,8 @@ std::optional<std::size_t> first_degenerate_triangle(const TriangleSet& set);
 /// One triangle, winding as given; errors if degenerate.
 ShapeResult make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c);
 /// Planar convex polygon, n >= 3, fanned from the first vertex. Planar within 2e-3 of its bounding-box
-/// diagonal (off the best-fit plane); a repeated closing point and repeated consecutive points are ignored. Vertex numbers in error
-/// messages count from 1 in the order given.
+/// diagonal (off the best-fit plane); a repeated closing point and repeated consecutive points are ignored. Vertex
+/// numbers in error messages count from 1 in the order given.
 ShapeResult make_polygon(const std::vector<glm::vec3>& points);
 /// Axis-aligned box between two opposite corners; 12 triangles facing out.
 ShapeResult make_box(glm::vec3 corner1, glm::vec3 corner2);

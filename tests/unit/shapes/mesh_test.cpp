@@ -107,8 +107,7 @@ TEST(Mesh2, KeepsFacesAndChecksEveryIndex) {
 TEST(Mesh2, ErrorTextsAndDroppedFaces) {
   // Expect non-finite vertices and empty meshes refused; zero-area faces dropped with a warning.
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_EQ(make_mesh({{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, {{0, 1, 2}}).error,
-            "vertex 1 has a non-finite coordinate");
+  EXPECT_EQ(make_mesh({{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, {{0, 1, 2}}).error, "vertex 1 has a non-finite coordinate");
   EXPECT_EQ(make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {}).error, "mesh has no faces");
   const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
   EXPECT_EQ(make_mesh(v, {{0, 1, 3}}).error, "mesh has no faces with non-zero area");
@@ -164,9 +163,10 @@ TEST_F(MeshFile, EveryTruncatedPlyIsRefusedNeverHangsOrCrashes) {
 TEST_F(MeshFile, PlyFaceIndicesAndPositionsAreCheckedBeforeAssimp) {
   // Expect negative or too large PLY face indices, ASCII rows not on one line each (assimp reads by line), and a
   // vertex element without x, y, z, to be refused.
-  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                           "0 0 0\n1 0 0\n0 1 0\n";
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";
   const std::string negative = write("negative.ply", head + "3 0 1 -5\n");
   EXPECT_EQ(load_mesh_file(negative).error,
             "cannot read mesh file '" + negative + "': PLY face 0 index -5 is out of range (3 vertices)");
@@ -182,15 +182,17 @@ TEST_F(MeshFile, PlyFaceIndicesAndPositionsAreCheckedBeforeAssimp) {
   const std::string extra = write("extra.ply", head + "3 0 1 2 7\n");
   EXPECT_EQ(load_mesh_file(extra).error,
             "cannot read mesh file '" + extra + "': PLY element 'face' row 0 has too many values");
-  const std::string flat = write("flat.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                             "property float y\nend_header\n0 0\n");
+  const std::string flat = write("flat.ply",
+                                 "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                 "property float y\nend_header\n0 0\n");
   EXPECT_EQ(load_mesh_file(flat).error,
             "cannot read mesh file '" + flat + "': the PLY file has no vertex element with x, y and z");
 }
 
 TEST_F(MeshFile, KeepsTheFilesWindingAndMergesAllObjects) {
   // Expect a clockwise triangle to keep facing -z as written, and two objects in one file to be merged.
-  const std::string text = "o first\nv 0 0 0\nv 0 1 0\nv 1 0 0\nf 1 2 3\no second\nv 0 0 5\nv 1 0 5\nv 0 1 5\nf 4 5 6\n";
+  const std::string text =
+      "o first\nv 0 0 0\nv 0 1 0\nv 1 0 0\nf 1 2 3\no second\nv 0 0 5\nv 1 0 5\nv 0 1 5\nf 4 5 6\n";
   const ShapeResult r = load_mesh_file(write("two.obj", text));
   ASSERT_FALSE(r.error) << *r.error;
   ASSERT_EQ(triangle_count(r.triangles), 2u);

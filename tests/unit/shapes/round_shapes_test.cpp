@@ -95,8 +95,8 @@ TEST(Cylinder, OpenHasOnlyItsSideFacingAwayFromTheAxis) {
   ASSERT_EQ(triangle_count(c.triangles), 2u * n);
   EXPECT_FALSE(test::closed_and_consistent(c.triangles));
   for (std::size_t t = 0; t < triangle_count(c.triangles); ++t) {
-    const glm::dvec3 centroid = (test::corner(c.triangles, t, 0) + test::corner(c.triangles, t, 1) +
-                                 test::corner(c.triangles, t, 2)) / 3.0;
+    const glm::dvec3 centroid =
+        (test::corner(c.triangles, t, 0) + test::corner(c.triangles, t, 1) + test::corner(c.triangles, t, 2)) / 3.0;
     EXPECT_GT(glm::dot(glm::dvec3(centroid.x, 0, centroid.z), test::area_vector(c.triangles, t)), 0.0);
   }
   EXPECT_NEAR(area(c.triangles), n * 2 * 2.0 * std::sin(kPi / n) * 3.0, 1e-4);

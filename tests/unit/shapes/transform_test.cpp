@@ -76,7 +76,8 @@ TEST(Transform, ShrinkingIntoZeroAreaIsFoundAfterTheTransform) {
 
 TEST(Transform, CheckRefusesSingularAndNonFiniteMatrices) {
   // Expect a scale by 0 and a non-finite matrix to be refused, and an ordinary mirror to be accepted.
-  EXPECT_EQ(check_transform(scale_matrix({1, 0, 1})), "transform is singular (it flattens the shape, e.g. a scale of 0)");
+  EXPECT_EQ(check_transform(scale_matrix({1, 0, 1})),
+            "transform is singular (it flattens the shape, e.g. a scale of 0)");
   EXPECT_EQ(check_transform(translate_matrix({NAN, 0, 0})), "transform has a non-finite entry");
   EXPECT_EQ(check_transform(scale_matrix({-1, 1, 1})), std::nullopt);
 }
