@@ -3,7 +3,9 @@
 #include <tbb/task_arena.h>
 
 #include "gather/camera.h"
+#include "gather/path_tracer.h"
 #include "gather/render.h"
+#include "gather/sample_sequence.h"
 #include "solver/form_factor.h"
 #include "test_scenes.h"
 
@@ -122,6 +124,34 @@ TEST(PathTracer, SingleSidedPlaneIsBlackFromBehind) {
   scene::Statistics stats;
   RenderOutput out = render_scene(s, test::small_settings(GatherMethod::path, 8, 16), g, stats);
   for (const glm::vec3& p : out.image.pixels) EXPECT_EQ(p, glm::vec3(0.0f));
+}
+
+TEST(PathTracer, StratifiedFirstVertexLowersTheError) {
+  // Sobol' numbers at the first vertex give a smaller direct-light error than independent ones, same sample count.
+  scene::Scene s = plane_scene(false, false);
+  solver::InputGeometry g = test::geometry_of(s);
+  PathTracer tracer(g, 1);
+  Camera camera(*s.camera, 4, 4);
+  double error[2] = {0.0, 0.0};
+  for (int pixel = 0; pixel < 16; ++pixel) {
+    Ray ray = camera.ray({pixel % 4 + 0.5f, pixel / 4 + 0.5f});
+    glm::vec3 p = ray.origin - ray.origin.y / ray.direction.y * ray.direction;
+    float F = 0.0f;
+    for (int t = 2; t < 4; ++t)
+      F += solver::point_to_triangle_form_factor(p, {0, 1, 0}, g.triangles[t].p[0], g.triangles[t].p[1],
+                                                 g.triangles[t].p[2]);
+    for (int stratified = 0; stratified < 2; ++stratified) {
+      double sum = 0.0;
+      for (std::uint32_t k = 0; k < 256; ++k) {
+        SampleRng rng(1, static_cast<std::uint64_t>(pixel), k);
+        FirstVertexSample first{scrambled_sobol_2d(k, 10 + pixel), scrambled_sobol_2d(k, 90 + pixel)};
+        sum += tracer.radiance(ray, rng, stratified ? &first : nullptr).x;
+      }
+      double e = sum / 256.0 - 0.6 * F;
+      error[stratified] += e * e;
+    }
+  }
+  EXPECT_LT(error[1], 0.25 * error[0]);
 }
 
 TEST(PathTracer, SameImageWithOneAndTwoThreads) {
