@@ -303,10 +303,10 @@ std::optional<std::string> check_ply_row(PlyValues& values, const PlyElement& el
     for (double k = 0; k < count; ++k) {
       if (!values.next(property.type, value))
         return values.at_end() ? ends_early(element, row) : bad_row + " has too few values";
-      if (is_vertex_index_list(element, property) && !(value >= 0.0 && value < double(vertices))) {
-        return "PLY face " + std::to_string(row) + " index " + number(value) + " is out of range (" +
-               vertex_count(vertices) + ")";
-      }
+      if (!is_vertex_index_list(element, property)) continue;
+      const std::string index = "PLY face " + std::to_string(row) + " index " + number(value);
+      if (value != std::floor(value)) return index + " is not a whole number";
+      if (!(value >= 0.0 && value < double(vertices))) return index + " is out of range (" + vertex_count(vertices) + ")";
     }
   }
   if (!values.end_row()) return bad_row + " has too many values";

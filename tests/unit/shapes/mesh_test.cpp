@@ -176,6 +176,9 @@ TEST_F(MeshFile, PlyFaceIndicesAndPositionsAreCheckedBeforeAssimp) {
   const std::string split = write("split.ply", head.substr(0, head.size() - 6) + "0\n1 0\n3 0 1 2\n");
   EXPECT_EQ(load_mesh_file(split).error,
             "cannot read mesh file '" + split + "': PLY element 'vertex' row 2 has too few values");
+  const std::string fraction = write("fraction.ply", head + "3 0 1 1.5\n");
+  EXPECT_EQ(load_mesh_file(fraction).error,
+            "cannot read mesh file '" + fraction + "': PLY face 0 index 1.5 is not a whole number");
   const std::string empty_face = write("empty_face.ply", head + "0\n");
   EXPECT_EQ(load_mesh_file(empty_face).error,
             "cannot read mesh file '" + empty_face + "': PLY face 0 has 0 corners; a face needs at least 3");
