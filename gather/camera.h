@@ -31,6 +31,7 @@ class Camera {
   /// if p lies closer than `near` in front of the eye. Thread-safe.
   std::optional<glm::vec3> project(glm::vec3 p, float near = 1e-6f) const;
 
+  /// The eye and the unit frame vectors, world space.
   glm::vec3 location() const { return location_; }
   glm::vec3 forward() const { return forward_; }
   glm::vec3 right() const { return right_; }

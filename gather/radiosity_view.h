@@ -38,6 +38,7 @@ class LeafMeshView {
   /// the back of a double-sided triangle shows B - Be of its leaf, as emission is front-only). Thread-safe.
   glm::vec3 gouraud_radiance(const LeafHit& hit) const;
 
+  /// The ray tracer over the leaf mesh (triangle i = leaf-mesh triangle i) and the mesh itself.
   const solver::RayTracer& tracer() const { return tracer_; }
   const solver::LeafMesh& mesh() const { return solution_.leaf_mesh; }
 

@@ -36,6 +36,7 @@ class SampleRng {
     std::uint64_t bits = splitmix_finalise(key_ + (++counter_) * 0x9e3779b97f4a7c15ull);
     return static_cast<float>(bits >> 40) * (1.0f / 16777216.0f);
   }
+  /// Two next uniform numbers, in order.
   glm::vec2 next2() {
     float a = next();
     return {a, next()};
