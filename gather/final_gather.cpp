@@ -85,19 +85,20 @@ struct FinalGather::Impl {
         shader(s.leaf_mesh, data, sampler, brute) {}
 
   void prepare(scene::Statistics& stats, scene::Progress& progress);
+  std::vector<VertexSenderList> collect_lists(scene::Statistics& stats, scene::Progress& progress);
+  void flatten(std::vector<VertexSenderList>& lists, scene::Statistics& stats);
   void vertex_irradiance(std::vector<VertexSenderList>& lists, scene::Statistics& stats, scene::Progress& progress);
   void classify(std::vector<VertexSenderList>& lists, scene::Statistics& stats);
 };
 
-void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progress) {
+// Paper 2.2, 2.4: links pushed to the leaves (F recomputed, visibility reused), then the sender lists and sample
+// numbers per vertex. Chunks of vertices bound the memory of the pushed links; a triangle on a chunk border is
+// pushed once per chunk it touches.
+std::vector<VertexSenderList> FinalGather::Impl::collect_lists(scene::Statistics& stats, scene::Progress& progress) {
   const std::size_t nv = adjacency.vertex_count();
   const bool link_oracle = !brute && settings.gather.oracle == scene::Oracle::link;
-  // Paper 2.2, 2.4: links pushed to the leaves (F recomputed, visibility reused), then the sender lists and
-  // sample numbers per vertex (brute keeps senders the links call invisible). Chunks of vertices bound the memory
-  // of the pushed links; a triangle on a chunk border is pushed once per chunk it touches.
   double push_seconds = 0.0;
   std::size_t leaf_links = 0;
-  scene::Stopwatch vertex_clock;
   std::vector<VertexSenderList> lists(nv);
   for (std::size_t begin = 0; begin < nv && !progress.cancelled(); begin += kVertexChunk) {
     const std::size_t end = std::min(nv, begin + kVertexChunk);
@@ -117,16 +118,16 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
       lists[v] = collect_vertex_senders(solution, adjacency, table, v, settings.gather.samples, link_oracle);
     });
   }
-  if (!brute) stats.set("gather.dropped_invisible_senders", static_cast<double>(drop_invisible_senders(adjacency, lists)));
-  if (!brute) vertex_irradiance(lists, stats, progress);
   stats.set("time.gather.push", push_seconds);
-  stats.set("time.gather.vertex", vertex_clock.seconds() - push_seconds);
   stats.set("gather.leaf_links", static_cast<double>(leaf_links));
+  // Brute keeps the senders the links call invisible.
+  if (!brute) stats.set("gather.dropped_invisible_senders", static_cast<double>(drop_invisible_senders(adjacency, lists)));
+  return lists;
+}
 
-  scene::Stopwatch classify_clock;
-  if (!brute) classify(lists, stats);
-  stats.set("time.gather.classify", classify_clock.seconds());
-
+// The lists as one CSR array, each freed once copied so the two never coexist whole.
+void FinalGather::Impl::flatten(std::vector<VertexSenderList>& lists, scene::Statistics& stats) {
+  const std::size_t nv = lists.size();
   std::size_t total = 0;
   for (const VertexSenderList& l : lists) total += l.senders.size();
   data.offsets.assign(nv + 1, 0);
@@ -134,10 +135,21 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
   for (std::size_t v = 0; v < nv; ++v) {
     data.senders.insert(data.senders.end(), lists[v].senders.begin(), lists[v].senders.end());
     data.offsets[v + 1] = static_cast<std::uint32_t>(data.senders.size());
-    lists[v] = VertexSenderList{};  // free as we go: the lists and the flat copy never coexist whole
+    lists[v] = VertexSenderList{};
   }
   stats.set("gather.vertices", static_cast<double>(nv));
   stats.set("gather.senders_per_vertex", nv ? static_cast<double>(total) / nv : 0.0);
+}
+
+void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progress) {
+  scene::Stopwatch vertex_clock;
+  std::vector<VertexSenderList> lists = collect_lists(stats, progress);
+  if (!brute) vertex_irradiance(lists, stats, progress);
+  stats.set("time.gather.vertex", vertex_clock.seconds() - stats.get("time.gather.push"));
+  scene::Stopwatch classify_clock;
+  if (!brute) classify(lists, stats);
+  stats.set("time.gather.classify", classify_clock.seconds());
+  flatten(lists, stats);
 }
 
 // Paper 2.4: the irradiance at each vertex from ceil(N_vs) fixed samples per sender.
