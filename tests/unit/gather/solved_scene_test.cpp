@@ -1,5 +1,7 @@
 // The final gather on real HR solutions from solver::solve.
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -96,6 +98,41 @@ TEST(SolvedScene, ThriftyMatchesBruteWithFewerRays) {
     EXPECT_GT(st.get("gather.fraction_vis_sampled"), 0.0);
     EXPECT_TRUE(st.has("time.gather.push") && st.has("time.gather.vertex") && st.has("time.gather.classify"));
   }
+}
+
+// Barycentrics (u, v) of the point at fraction f along the edge from corner i to corner j of a triangle.
+std::pair<float, float> edge_point(int i, int j, float f) {
+  float l[3] = {0, 0, 0};
+  l[i] = 1 - f, l[j] = f;
+  return {l[1], l[2]};
+}
+
+TEST(SolvedScene, ContinuousAcrossSharedEdgesOfTheLeafMesh) {
+  // Every shared edge of the solver's conforming leaf mesh (sampled) gives the same radiance from both sides.
+  Solved s = solve_scene(shadow_scene());
+  scene::Statistics st;
+  FinalGather fg(s.geometry, s.solution, gather_settings(scene::GatherMethod::thrifty, scene::Oracle::vertex, 1), st,
+                 scene::silent_progress());
+  const auto& idx = s.solution.leaf_mesh.indices;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<std::uint32_t, int>> first;
+  int checked = 0;
+  for (std::uint32_t t = 0; t < s.solution.leaf_mesh.triangle_count() && checked < 200; ++t)
+    for (int e = 0; e < 3; ++e) {
+      std::uint32_t a = idx[3 * t + e], b = idx[3 * t + (e + 1) % 3];
+      auto it = first.find({b, a});  // the neighbour runs the edge the other way
+      if (it == first.end()) {
+        first[{a, b}] = {t, e};
+        continue;
+      }
+      auto [t2, e2] = it->second;
+      auto [u1, v1] = edge_point(e, (e + 1) % 3, 0.3f);
+      auto [u2, v2] = edge_point(e2, (e2 + 1) % 3, 0.7f);
+      SampleCounts c;
+      glm::vec3 L1 = fg.radiance(t, u1, v1, glm::vec3(0, 0, 3), c), L2 = fg.radiance(t2, u2, v2, glm::vec3(0, 0, 3), c);
+      EXPECT_NEAR(L1.y, L2.y, 1e-4f * std::max(1e-2f, L1.y)) << t << " " << t2;
+      ++checked;
+    }
+  EXPECT_GT(checked, 50);
 }
 
 }  // namespace
