@@ -4,6 +4,25 @@
 // cylinders that touch but do not cut through each other, so no face is half inside another object.
 // Lights face one way only (emission is front-only): the panel macros build polygons with their front down or up.
 
+// Placing: rotate <0, 90, 0> turns a piece's front from -z to -x, rotate <0, -90, 0> to +x, 180 to +z.
+
+// Rooms -------------------------------------------------------------------------------------------------------------
+
+// A closed room Width (x) by Depth (z) by Height, its floor at y = 0 and centred on x = z = 0: six polygons, each
+// facing into the room (so light stays in and every wall is lit from inside).
+#macro Room(Width, Depth, Height, FloorMat, WallMat, CeilingMat)
+  #local X = Width / 2;
+  #local Z = Depth / 2;
+  union {
+    polygon { <-X, 0, -Z>, <-X, 0, Z>, <X, 0, Z>, <X, 0, -Z> material FloorMat name "floor" }
+    polygon { <-X, Height, -Z>, <X, Height, -Z>, <X, Height, Z>, <-X, Height, Z> material CeilingMat name "ceiling" }
+    polygon { <-X, 0, -Z>, <-X, Height, -Z>, <-X, Height, Z>, <-X, 0, Z> material WallMat name "left wall" }
+    polygon { <X, 0, -Z>, <X, 0, Z>, <X, Height, Z>, <X, Height, -Z> material WallMat name "right wall" }
+    polygon { <-X, 0, -Z>, <X, 0, -Z>, <X, Height, -Z>, <-X, Height, -Z> material WallMat name "front wall" }
+    polygon { <-X, 0, Z>, <-X, Height, Z>, <X, Height, Z>, <X, 0, Z> material WallMat name "back wall" }
+  }
+#end
+
 // Ceiling and lamp panels ----------------------------------------------------------------------------------------
 
 // A flat rectangular emitter SizeX by SizeZ at height 0, centred on the origin, facing down (-y): its corners run
@@ -119,7 +138,7 @@
 
 // One of eight muted book-cover colours, chosen by N (any whole number).
 #macro BookColour(N)
-  #local K = mod(abs(N), 8);
+  #local K = mod(floor(abs(N)), 8);
   material { diffuse (K = 0) ? rgb <0.55, 0.12, 0.1> : (K = 1) ? rgb <0.12, 0.25, 0.45> :
                      (K = 2) ? rgb <0.18, 0.35, 0.15> : (K = 3) ? rgb <0.7, 0.62, 0.45> :
                      (K = 4) ? rgb <0.35, 0.2, 0.12> : (K = 5) ? rgb <0.6, 0.35, 0.1> :
