@@ -1,0 +1,38 @@
+# Robustness tests. Always: degenerate scenes run through the thrifty binary (label unit) and the regression
+# inputs the fuzzers found, parsed in-process (label unit). With THRIFTY_FUZZ: the libFuzzer targets.
+
+include(GoogleTest)
+
+# Degenerate geometry and absurd settings: each scene in degenerate/ names the exit status and a message
+# fragment it expects in its first lines; the script also checks the image holds no NaN or infinity.
+add_executable(image_finite_check image_finite_check.cpp)
+target_link_libraries(image_finite_check PRIVATE thrifty_gather)
+file(GLOB degenerate_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/degenerate/*.scene)
+foreach(scene ${degenerate_scenes})
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME degenerate.${stem}
+           COMMAND ${CMAKE_COMMAND} -DTHRIFTY=$<TARGET_FILE:thrifty> -DCHECK=$<TARGET_FILE:image_finite_check>
+                   -DSCENE=${scene} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/degenerate/${stem}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_degenerate.cmake)
+  set_tests_properties(degenerate.${stem} PROPERTIES LABELS unit TIMEOUT 60)
+endforeach()
+
+# Every input a fuzzer once crashed or hung on must now give a clean result.
+thrifty_unit_test(fuzz_regression_test SOURCES regression_test.cpp LIBS thrifty_lang)
+
+option(THRIFTY_FUZZ "Build the libFuzzer targets fuzz_scene_parser and fuzz_mesh_file (clang only)" OFF)
+if(THRIFTY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "THRIFTY_FUZZ needs clang: configure with CC=clang CXX=clang++ (see tests/fuzz/run.sh)")
+  endif()
+  if(NOT THRIFTY_SANITIZE OR NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
+    message(FATAL_ERROR "THRIFTY_FUZZ needs -DTHRIFTY_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link, "
+                        "so the libraries under test carry coverage and sanitizer checks (see tests/fuzz/run.sh)")
+  endif()
+  foreach(target fuzz_scene_parser fuzz_mesh_file)
+    add_executable(${target} ${target}.cpp)
+    target_link_libraries(${target} PRIVATE thrifty_lang)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan, coverage on the libraries under test) and runs each for a
+# bounded time, one after the other. Every crash, hang (> 2 s), leak or out-of-memory input is copied into
+# tests/fuzz/regressions/ (named TARGET-KIND-HASH), where fuzz_regression_test replays it in the normal build.
+#
+# Usage: tests/fuzz/run.sh [seconds per target, default 60]
+# Environment: THRIFTY_FUZZ_BUILD (build folder, default build-fuzz next to the sources),
+#              THRIFTY_FUZZ_TARGETS (default "fuzz_scene_parser fuzz_mesh_file").
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+seconds=${1:-60}
+build=${THRIFTY_FUZZ_BUILD:-"$root/build-fuzz"}
+targets=${THRIFTY_FUZZ_TARGETS:-"fuzz_scene_parser fuzz_mesh_file"}
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTHRIFTY_SANITIZE=ON -DTHRIFTY_FUZZ=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link >/dev/null
+fi
+# shellcheck disable=SC2086
+cmake --build "$build" --target $targets
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+found=0
+for target in $targets; do
+  case $target in
+    fuzz_scene_parser) seeds="$here/corpus/scene"; extra=(-dict="$here/scene.dict"); suffix=.scene ;;
+    fuzz_mesh_file)    seeds="$here/corpus/mesh"; extra=(); suffix=.mesh ;;
+    *) echo "run.sh: unknown target $target" >&2; exit 2 ;;
+  esac
+  work="$build/fuzz/$target"
+  mkdir -p "$work/corpus" "$work/artifacts"
+  log="$work/log.txt"
+  : >"$log"
+  # libFuzzer stops at the first finding: start it again until the time is used up.
+  end=$(($(date +%s) + seconds))
+  runs=0
+  while [ "$(date +%s)" -lt "$end" ]; do
+    left=$((end - $(date +%s)))
+    [ "$left" -ge 1 ] || break
+    runs=$((runs + 1))
+    set +e
+    "$build/tests/fuzz/$target" -max_total_time="$left" -timeout=2 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$work/artifacts/" "${extra[@]}" "$work/corpus" "$seeds" >>"$log" 2>&1
+    set -e
+  done
+  for artifact in "$work"/artifacts/*; do
+    [ -f "$artifact" ] || continue
+    kind=${artifact##*/}
+    kind=${kind%%-*}
+    [ "$kind" = slow ] && { rm -f "$artifact"; continue; }
+    hash=$(sha1sum "$artifact" | cut -c1-12)
+    cp "$artifact" "$here/regressions/$target-$kind-$hash$suffix"
+    rm -f "$artifact"
+    found=$((found + 1))
+    echo "run.sh: $target: $kind input saved as tests/fuzz/regressions/$target-$kind-$hash$suffix"
+  done
+  executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | awk '{s += $2} END {print s + 0}')
+  echo "run.sh: $target: $executions executions in $runs run(s) of ${seconds} s in all," \
+       "corpus $(find "$work/corpus" -type f | wc -l) inputs; log $log"
+done
+echo "run.sh: $found new finding(s)"
+[ "$found" -eq 0 ]
