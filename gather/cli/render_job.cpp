@@ -96,6 +96,11 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
   progress.end();
   stats.set("time.gather", gather_clock.seconds());
   if (progress.cancelled()) return {kExitInterrupted};
+  if (!out.error.empty()) {
+    // The scene was validated before; a render that still cannot start is the program's fault.
+    print_error("cannot render: " + out.error);
+    return {kExitInternal};
+  }
   sample_averages(out.sample_counts, job.settings.gather.samples, result, stats);
   scene::Stopwatch write_clock;
   if (auto e = write_outputs(job, out, options, progress)) {
