@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tao/pegtl.hpp>
@@ -223,42 +224,45 @@ struct define_value : p::seq<skip, p::must<expression>, p::must<end_of_file>> {}
 // ---- Error messages -------------------------------------------------------------------------------------------
 
 /// Message raised when a must<Rule> fails. kUnexpected asks for a message describing what was found instead.
+/// (string_view, not pointers: address comparisons are not constant expressions under -fsanitize=undefined.)
 template <class Rule>
-inline constexpr const char* error_message = nullptr;
+inline constexpr std::string_view error_message;
+using Message = std::string_view;
 
-inline constexpr const char kUnexpected[] = "<unexpected>";
+inline constexpr std::string_view kUnexpected = "<unexpected>";
 
 // clang-format off
-template <> inline constexpr const char* error_message<comment_rest> = "unterminated comment";
-template <> inline constexpr const char* error_message<string_rest> = "unterminated string";
-template <> inline constexpr const char* error_message<escape_code> = "unknown escape in string (use \\\" \\\\ \\n or \\t)";
-template <> inline constexpr const char* error_message<digits> = "expected digits after the exponent 'e'";
-template <> inline constexpr const char* error_message<expression> = "expected an expression";
-template <> inline constexpr const char* error_message<vector_component> = "expected a number for the vector component";
-template <> inline constexpr const char* error_message<sum> = "expected a value after the operator";
-template <> inline constexpr const char* error_message<unary> = "expected a value after the operator";
-template <> inline constexpr const char* error_message<product> = "expected a value after the operator";
-template <> inline constexpr const char* error_message<comparison> = "expected a value after the operator";
-template <> inline constexpr const char* error_message<conjunction> = "expected a value after '&'";
-template <> inline constexpr const char* error_message<vector_comma> = "missing ',' between vector components";
-template <> inline constexpr const char* error_message<vector_close> = "missing '>' to close the vector";
-template <> inline constexpr const char* error_message<open_paren> = "expected '('";
-template <> inline constexpr const char* error_message<close_paren> = "missing ')'";
-template <> inline constexpr const char* error_message<conditional_colon> = "missing ':' in 'c ? a : b'";
-template <> inline constexpr const char* error_message<token<component_name>> = "expected x, y or z after '.'";
-template <> inline constexpr const char* error_message<close_brace> = kUnexpected;
-template <> inline constexpr const char* error_message<end_directive> = kUnexpected;
-template <> inline constexpr const char* error_message<end_of_file> = kUnexpected;
-template <> inline constexpr const char* error_message<declared_name> = "expected a name to declare (reserved words cannot be declared)";
-template <> inline constexpr const char* error_message<equals> = "expected '=' after the declared name";
-template <> inline constexpr const char* error_message<declared_value> = "expected a value to declare";
-template <> inline constexpr const char* error_message<semicolon> = "missing ';' after the declared value";
-template <> inline constexpr const char* error_message<condition> = "expected a condition in parentheses";
-template <> inline constexpr const char* error_message<for_open> = "expected '(' after #for";
-template <> inline constexpr const char* error_message<loop_variable> = "expected the loop variable's name";
-template <> inline constexpr const char* error_message<for_comma> = "missing ',' in #for (Name, start, end [, step])";
-template <> inline constexpr const char* error_message<macro_name> = "expected the macro's name";
-template <> inline constexpr const char* error_message<parameter> = "expected a parameter name";
+template <> inline constexpr Message error_message<comment_rest> = "unterminated comment";
+template <> inline constexpr Message error_message<string_rest> = "unterminated string";
+template <> inline constexpr Message error_message<escape_code> = "unknown escape in string (use \\\" \\\\ \\n or \\t)";
+template <> inline constexpr Message error_message<digits> = "expected digits after the exponent 'e'";
+template <> inline constexpr Message error_message<expression> = "expected an expression";
+template <> inline constexpr Message error_message<vector_component> = "expected a number for the vector component";
+template <> inline constexpr Message error_message<sum> = "expected a value after the operator";
+template <> inline constexpr Message error_message<unary> = "expected a value after the operator";
+template <> inline constexpr Message error_message<product> = "expected a value after the operator";
+template <> inline constexpr Message error_message<comparison> = "expected a value after the operator";
+template <> inline constexpr Message error_message<conjunction> = "expected a value after '&'";
+template <> inline constexpr Message error_message<vector_comma> = "missing ',' between vector components";
+template <> inline constexpr Message error_message<vector_close> = "missing '>' to close the vector";
+template <> inline constexpr Message error_message<open_paren> = "expected '('";
+template <> inline constexpr Message error_message<close_paren> = "missing ')'";
+template <> inline constexpr Message error_message<conditional_colon> = "missing ':' in 'c ? a : b'";
+template <> inline constexpr Message error_message<token<component_name>> = "expected x, y or z after '.'";
+template <> inline constexpr Message error_message<close_brace> = kUnexpected;
+template <> inline constexpr Message error_message<end_directive> = kUnexpected;
+template <> inline constexpr Message error_message<end_of_file> = kUnexpected;
+template <> inline constexpr Message error_message<declared_name> =
+    "expected a name to declare (reserved words cannot be declared)";
+template <> inline constexpr Message error_message<equals> = "expected '=' after the declared name";
+template <> inline constexpr Message error_message<declared_value> = "expected a value to declare";
+template <> inline constexpr Message error_message<semicolon> = "missing ';' after the declared value";
+template <> inline constexpr Message error_message<condition> = "expected a condition in parentheses";
+template <> inline constexpr Message error_message<for_open> = "expected '(' after #for";
+template <> inline constexpr Message error_message<loop_variable> = "expected the loop variable's name";
+template <> inline constexpr Message error_message<for_comma> = "missing ',' in #for (Name, start, end [, step])";
+template <> inline constexpr Message error_message<macro_name> = "expected the macro's name";
+template <> inline constexpr Message error_message<parameter> = "expected a parameter name";
 // clang-format on
 
 /// Where an opener (a '{', a directive with a body, a string or comment) began.
@@ -282,12 +286,12 @@ struct SyntaxState {
 };
 
 template <class Rule>
-inline constexpr const char* opener_text = nullptr;
-template <> inline constexpr const char* opener_text<block> = "{";
-template <> inline constexpr const char* opener_text<if_directive> = "#if";
-template <> inline constexpr const char* opener_text<while_directive> = "#while";
-template <> inline constexpr const char* opener_text<for_directive> = "#for";
-template <> inline constexpr const char* opener_text<macro_directive> = "#macro";
+inline constexpr std::string_view opener_text;
+template <> inline constexpr std::string_view opener_text<block> = "{";
+template <> inline constexpr std::string_view opener_text<if_directive> = "#if";
+template <> inline constexpr std::string_view opener_text<while_directive> = "#while";
+template <> inline constexpr std::string_view opener_text<for_directive> = "#for";
+template <> inline constexpr std::string_view opener_text<macro_directive> = "#macro";
 
 /// Describes what stands at `text` where a closer or the end of the file was expected.
 SyntaxError unexpected(const char* text, const char* end, std::uint32_t line, std::uint32_t column,
@@ -329,37 +333,38 @@ SyntaxError unexpected(const char* text, const char* end, std::uint32_t line, st
 template <class Rule>
 struct control : p::normal<Rule> {
   template <class Input>
-  static Opener here(const Input& in, const char* what) {
-    return {static_cast<std::uint32_t>(in.iterator().line), static_cast<std::uint32_t>(in.iterator().column), what};
+  static Opener here(const Input& in, std::string_view what) {
+    const auto& at = in.iterator();
+    return {static_cast<std::uint32_t>(at.line), static_cast<std::uint32_t>(at.column), std::string(what)};
   }
 
   template <class Input, class... States>
   static void start(const Input& in, SyntaxState& state, States&&...) {
-    if constexpr (opener_text<Rule> != nullptr) state.open.push_back(here(in, opener_text<Rule>));
+    if constexpr (!opener_text<Rule>.empty()) state.open.push_back(here(in, opener_text<Rule>));
     if constexpr (std::is_same_v<Rule, string_literal> || std::is_same_v<Rule, block_comment>)
       state.literal = here(in, "");
   }
   template <class Input, class... States>
   static void success(const Input&, SyntaxState& state, States&&...) {
-    if constexpr (opener_text<Rule> != nullptr) state.open.pop_back();
+    if constexpr (!opener_text<Rule>.empty()) state.open.pop_back();
   }
   template <class Input, class... States>
   static void failure(const Input&, SyntaxState& state, States&&...) {
-    if constexpr (opener_text<Rule> != nullptr) state.open.pop_back();
+    if constexpr (!opener_text<Rule>.empty()) state.open.pop_back();
   }
 
   template <class Input, class... States>
   [[noreturn]] static void raise(const Input& in, SyntaxState& state, States&&...) {
-    static_assert(error_message<Rule> != nullptr, "every commit point needs a message in grammar_errors.h");
+    static_assert(!error_message<Rule>.empty(), "every commit point needs a message in the table above");
     const auto line = static_cast<std::uint32_t>(in.iterator().line);
     const auto column = static_cast<std::uint32_t>(in.iterator().column);
     if constexpr (std::is_same_v<Rule, string_rest> || std::is_same_v<Rule, comment_rest>) {
-      throw SyntaxError{state.literal.line, state.literal.column, error_message<Rule>};
+      throw SyntaxError{state.literal.line, state.literal.column, std::string(error_message<Rule>)};
     } else if constexpr (error_message<Rule> == kUnexpected) {
       throw unexpected(in.current(), in.end(), line, column, state, std::is_same_v<Rule, close_brace>,
                        std::is_same_v<Rule, end_directive>);
     } else {
-      throw SyntaxError{line, column, error_message<Rule>};
+      throw SyntaxError{line, column, std::string(error_message<Rule>)};
     }
   }
 };
