@@ -43,6 +43,9 @@ MaterialRef read_material_block(Evaluator& ev, const Item& word, const Item& blo
       glm::dvec3 e = read_colour(ev, c, w, value);
       for (int i = 0; i < 3; ++i)
         if (!(e[i] >= 0)) ev.fail(value, "emission must not be negative, found " + vector_text(e));
+      // Exitance pi * L_e and its sums must stay finite in single precision (float overflows near 3.4e38).
+      for (int i = 0; i < 3; ++i)
+        if (!(e[i] <= 1e30)) ev.fail(value, "emission must be at most 1e30, found " + vector_text(e));
       m->material.emission = glm::vec3(e);
     } else {
       misplaced(ev, *item, "in a material", "'diffuse' or 'emission'");

@@ -282,6 +282,8 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
       misplaced(ev, *item, where, kModifiers);
   ShapeResult result = make(options);
   if (result.error) ev.fail(word, *result.error);
+  for (std::string& warning : result.warnings)
+    ev.report(scene::Severity::warning, *word.node, word.context, std::move(warning));
   auto object = std::make_shared<ObjectValue>();
   object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word)});
   for (const Modifier& m : modifiers) apply(*object, m, true);

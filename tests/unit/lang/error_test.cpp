@@ -383,6 +383,26 @@ box { 0, 1 }
 )txt");
 }
 
+// An emission too large for single precision to sum is refused.
+TEST(Errors, HugeEmission) {
+  EXPECT_EQ(errors_of("sphere { 0, 1 material { emission 1e31 } }"),
+            "t.scene:3:35: error: emission must be at most 1e30, found <1e+31, 1e+31, 1e+31>\n"
+            "  sphere { 0, 1 material { emission 1e31 } }\n"
+            "                                    ^\n");
+}
+
+// A shape's non-fatal note (a dropped zero-area mesh face) is a warning at the object; the parse goes on.
+TEST(Errors, ShapeWarning) {
+  ParseResult r = parse_string(kPrefix + "mesh { vertex_vectors { 3, 0, x, y } face_indices { 2, <0,1,2>, <0,0,1> } }",
+                               "t.scene");
+  EXPECT_TRUE(r.ok());
+  EXPECT_EQ(r.scene.meshes.back().triangle_count(), 1u);
+  EXPECT_EQ(r.diagnostics.format_all(),
+            "t.scene:3:1: warning: dropped 1 zero-area face (first: face 1)\n"
+            "  mesh { vertex_vectors { 3, 0, x, y } face_indices { 2, <0,1,2>, <0,0,1> } }\n"
+            "  ^\n");
+}
+
 // The whole-scene checks: no camera is an error, no emitter a warning, each at the file.
 TEST(Errors, SceneChecks) {
   EXPECT_EQ(parse_string("box { 0, 1 material { emission 1 } }", "t.scene").diagnostics.format_all(),
