@@ -47,6 +47,18 @@ RTCRay make_ray(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far
   return ray;
 }
 
+// The nearest hit of a finished query, or an invalid Hit.
+Hit hit_of(const RTCRayHit& query) {
+  Hit hit;
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  hit.valid = true;
+  hit.t = query.ray.tfar;
+  hit.triangle = query.hit.primID;
+  hit.u = query.hit.u;
+  hit.v = query.hit.v;
+  return hit;
+}
+
 }  // namespace
 
 struct RayTracer::Impl {
@@ -64,6 +76,17 @@ struct RayTracer::Impl {
   void fail_if_error(const char* what) {
     std::lock_guard<std::mutex> lock(errors.mutex);
     if (!errors.first.empty()) throw std::runtime_error(std::string(what) + ": " + errors.first);
+  }
+
+  Hit nearest(const RTCRay& ray) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit query;
+    query.ray = ray;
+    query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, &query);
+    return hit_of(query);
   }
 
   // A segment's ray: direction = to - from, t in (0, 1) trimmed by epsilon at both ends.
@@ -123,23 +146,9 @@ RayTracer::RayTracer(RayTracer&&) noexcept = default;
 RayTracer& RayTracer::operator=(RayTracer&&) noexcept = default;
 
 Hit RayTracer::intersect(glm::vec3 origin, glm::vec3 direction, float t_max) const {
-  Hit result;
   float length = glm::length(direction);
-  if (!(length > 0.0f) || impl_->triangles == 0) return result;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit query;
-  query.ray = make_ray(origin, direction, impl_->epsilon / length, t_max);
-  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &context, &query);
-  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return result;
-  result.valid = true;
-  result.t = query.ray.tfar;
-  result.triangle = query.hit.primID;
-  result.u = query.hit.u;
-  result.v = query.hit.v;
-  return result;
+  if (!(length > 0.0f) || impl_->triangles == 0) return {};
+  return impl_->nearest(make_ray(origin, direction, impl_->epsilon / length, t_max));
 }
 
 bool RayTracer::occluded(glm::vec3 from, glm::vec3 to) const {
@@ -170,23 +179,9 @@ void RayTracer::occluded(std::span<const Segment> segments, std::span<std::uint8
 }
 
 Hit RayTracer::nearest_blocker_to_end(glm::vec3 from, glm::vec3 to) const {
-  Hit result;
   RTCRay ray;
-  if (impl_->triangles == 0 || !impl_->segment_ray(to, from, ray)) return result;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit query;
-  query.ray = ray;
-  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &context, &query);
-  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return result;
-  result.valid = true;
-  result.t = query.ray.tfar;
-  result.triangle = query.hit.primID;
-  result.u = query.hit.u;
-  result.v = query.hit.v;
-  return result;
+  if (impl_->triangles == 0 || !impl_->segment_ray(to, from, ray)) return {};
+  return impl_->nearest(ray);
 }
 
 float RayTracer::epsilon() const { return impl_->epsilon; }
