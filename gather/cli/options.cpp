@@ -95,6 +95,8 @@ std::string render_option(const Word& w, std::string value, Options& o) {
     r.output = value;
   } else if (n == "--variant") {
     r.variant = value;
+  } else if (n == "--reference") {
+    r.reference = value;
   } else if (n == "-D" || n == "--define") {
     auto kv = split_assignment(value);
     if (!kv) return "option '" + n + "' expects Name=value, got '" + value + "'";
@@ -119,7 +121,8 @@ std::string render_option(const Word& w, std::string value, Options& o) {
 
 bool render_takes_value(Command c, const std::string& n) {
   if (n == "-D" || n == "--define" || n == "-I" || n == "--include" || n == "--variant" || n == "--set") return true;
-  return c == Command::render && (n == "-o" || n == "--output" || n == "--threads" || n == "--seed");
+  return c == Command::render &&
+         (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--reference");
 }
 
 bool render_flag(Command c, const std::string& n, RenderOptions& r) {
@@ -208,6 +211,8 @@ ParsedArguments parse_arguments(const std::vector<std::string>& args) {
     if (!out.error.empty()) return out;
   }
   if (!o.help) out.error = missing_positional(o.command, o);
+  if (out.ok() && !o.help && !o.render.reference.empty() && o.render.variant != "all")
+    out.error = "option '--reference' needs '--variant all'";
   return out;
 }
 

@@ -19,6 +19,7 @@ struct RenderOptions {
   std::string scene_file;
   std::string output;                                         ///< -o; empty: settings image.output
   std::string variant;                                        ///< --variant NAME or "all"; empty: the base
+  std::string reference;                                      ///< --reference NAME (with --variant all); empty: the setting
   std::vector<std::pair<std::string, std::string>> defines;   ///< -D Name=value
   std::vector<std::string> include_dirs;                      ///< -I DIR
   std::vector<std::pair<std::string, std::string>> sets;      ///< --set key=value, in order

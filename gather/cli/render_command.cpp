@@ -7,6 +7,7 @@
 
 #include "gather/cli/atomic_file.h"
 #include "gather/cli/commands.h"
+#include "gather/cli/comparison_sheet.h"
 #include "gather/cli/interrupt.h"
 #include "gather/cli/render_job.h"
 #include "gather/cli/render_report.h"
@@ -36,6 +37,23 @@ std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const
     jobs.push_back(std::move(job));
   }
   return jobs;
+}
+
+// The comparison sheet of --variant all: which render is the reference, and the files it writes.
+struct SheetPlan {
+  int reference = -1;
+  SheetPaths paths;
+};
+
+std::optional<SheetPlan> plan_sheet(const std::vector<RenderJob>& jobs, const RenderOptions& options,
+                                    std::string& error) {
+  SheetPlan plan;
+  std::optional<int> reference = reference_index(jobs, options.reference, jobs.front().settings.reference, error);
+  if (!reference) return std::nullopt;
+  plan.reference = *reference;
+  plan.paths = sheet_paths_for(jobs);
+  if (auto clash = sheet_collision(jobs, plan.paths, options)) return (error = *clash), std::nullopt;
+  return plan;
 }
 
 scene::Statistics scene_figures(const scene::Scene& scene, double parse_seconds) {
@@ -88,6 +106,9 @@ int run_render(const RenderOptions& options) {
   std::string error;
   std::optional<std::vector<RenderJob>> jobs = plan_jobs(scene, options, error);
   if (!jobs) return print_error(error), kExitBadInput;
+  std::optional<SheetPlan> sheet;
+  if (options.variant == "all" && !(sheet = plan_sheet(*jobs, options, error)))
+    return print_error(error), kExitBadInput;
   scene::Statistics shared = scene_figures(scene, parse_seconds);
   scene::Stopwatch geometry_clock;
   bool geometry_errors = false;
@@ -103,6 +124,10 @@ int run_render(const RenderOptions& options) {
     if (results.back().status != kExitOk) return results.back().status;
   }
   if (jobs->size() > 1 && !options.quiet) progress.message(variant_table(*jobs, results));
+  if (sheet)
+    if (auto e = write_comparison_sheet(options.scene_file, *jobs, results, sheet->reference, sheet->paths,
+                                        options.quiet, progress))
+      return print_error(*e), kExitInternal;
   return kExitOk;
 }
 

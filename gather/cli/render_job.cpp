@@ -115,6 +115,7 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
     return {kExitInternal};
   }
   result.seconds = clock.seconds();
+  result.image = std::move(out.image);
   if (!options.quiet) progress.message(summary_paragraph(job, stats));
   return result;
 }

@@ -6,6 +6,7 @@
 #include "gather/cli/console_progress.h"
 #include "gather/cli/options.h"
 #include "gather/cli/output_names.h"
+#include "gather/image.h"
 #include "lang/scene/scene.h"
 #include "lang/scene/statistics.h"
 #include "solver/input_geometry.h"
@@ -31,12 +32,13 @@ struct SolutionCache {
   scene::Statistics stats;  ///< the "hr.*" figures and "time.radiosity" of the solve
 };
 
-/// What a finished job reports for the --variant all table.
+/// What a finished job reports for the --variant all table and comparison sheet.
 struct JobResult {
   int status = 0;                       ///< exit status; 0 if every file was written
   double seconds = 0.0;                 ///< radiosity (or its reuse) + gather + writing
   double visibility_per_point = 0.0;    ///< mean shadow rays per shading point
   double form_factor_per_point = 0.0;   ///< mean form-factor evaluations per shading point
+  gather::Image image;                  ///< the rendered radiance, kept for the comparison sheet
 };
 
 /// Runs one job: solve (unless method path, or reused from `cache`), gather, then write the image, the optional

@@ -132,6 +132,52 @@ TEST(EndToEnd, AllVariantsAndCompare) {
   EXPECT_EQ(missing.status, 2);
 }
 
+// kBox at 32 x 24 with two variants and a reference.
+std::string sheet_scene() {
+  std::string scene = kBox;
+  scene.replace(scene.find("width 16 height 12"), 18, "width 32 height 24");
+  return scene + "variant \"exact\" { gather { method brute } }\nsettings { reference \"exact\" }\n";
+}
+
+TEST(EndToEnd, VariantAllWritesAComparisonSheet) {
+  // --variant all with a reference writes the sheet, its JSON naming every render, and the difference images.
+  test::TempDir dir("e2e-sheet");
+  write(dir.file("box.scene"), sheet_scene());
+  Outcome r = run(dir, "render box.scene -o v.png --variant all --threads 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("thrifty: wrote v-sheet.png ("), std::string::npos) << r.err;
+  gather::ReadImageResult sheet = gather::read_image(dir.file("v-sheet.png"));
+  ASSERT_TRUE(sheet.ok()) << sheet.error;
+  EXPECT_GT(sheet.image.width, 3 * 128);
+  EXPECT_GT(sheet.image.height, 2 * 96);
+  std::string json = read_all(dir.file("v-sheet.json"));
+  EXPECT_EQ(json.rfind("{\n  \"scene\": \"box.scene\",\n  \"reference\": \"exact\",\n", 0), 0u) << json;
+  for (const char* name : {"base", "fast", "exact"})
+    EXPECT_NE(json.find("{\"name\": \"" + std::string(name) + "\", \"image\": \"v"), std::string::npos) << name;
+  EXPECT_NE(json.find("\"method\": \"brute\", \"delta_e_mean\": null"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"diff_image\": \"v-fast-diff.png\""), std::string::npos) << json;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("v-base-diff.png")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("v-fast-diff.png")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("v-exact-diff.png")));
+  EXPECT_FALSE(has_temporary(dir));
+}
+
+TEST(EndToEnd, ReferenceOptionOverridesAndChecks) {
+  // --reference picks another render; an unknown one exits 2 before rendering, listing the names.
+  test::TempDir dir("e2e-reference");
+  write(dir.file("box.scene"), sheet_scene());
+  Outcome bad = run(dir, "render box.scene -o v.png --variant all --reference slow --quiet");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err, "thrifty: unknown reference 'slow' (from --reference); the renders are: base, fast, exact\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("v.png")));
+  Outcome base = run(dir, "render box.scene -o v.png --variant all --reference base --quiet --threads 2");
+  ASSERT_EQ(base.status, 0) << base.err;
+  std::string json = read_all(dir.file("v-sheet.json"));
+  EXPECT_NE(json.find("\"reference\": \"base\""), std::string::npos) << json;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("v-exact-diff.png")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("v-base-diff.png")));
+}
+
 TEST(EndToEnd, CheckPrintsSummaryAndSettings) {
   // check lists the counts and every setting, starring the changed ones.
   test::TempDir dir("e2e-check");

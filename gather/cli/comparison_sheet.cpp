@@ -1,0 +1,225 @@
+#include "gather/cli/comparison_sheet.h"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "gather/cli/atomic_file.h"
+#include "gather/cli/output_names.h"
+
+namespace thrifty::cli {
+namespace {
+
+std::string format(const char* pattern, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, pattern, value);
+  return buf;
+}
+
+std::string json_number(double v) { return std::isfinite(v) ? format("%.6g", v) : std::string("null"); }
+
+std::string json_optional_number(const std::optional<gather::ImageDifference>& d, double gather::ImageDifference::*m) {
+  return d ? json_number((*d).*m) : std::string("null");
+}
+
+std::string entry_json(const SheetEntry& e) {
+  using D = gather::ImageDifference;
+  return "{\"name\": " + json_quoted(e.name) + ", \"image\": " + json_quoted(e.image) +
+         ", \"seconds\": " + json_number(e.seconds) + ", \"avg_vis_samples\": " + json_number(e.visibility_per_point) +
+         ", \"avg_ff_samples\": " + json_number(e.form_factor_per_point) + ", \"method\": " + json_quoted(e.method) +
+         ", \"delta_e_mean\": " + json_optional_number(e.difference, &D::mean_delta_e) +
+         ", \"delta_e_p99\": " + json_optional_number(e.difference, &D::p99_delta_e) +
+         ", \"rmse\": " + json_optional_number(e.difference, &D::rmse) +
+         ", \"diff_image\": " + (e.diff_image.empty() ? std::string("null") : json_quoted(e.diff_image)) + "}";
+}
+
+std::string render_names(const std::vector<RenderJob>& jobs) {
+  std::string names;
+  for (const RenderJob& job : jobs) names += (names.empty() ? "" : ", ") + job.label();
+  return names;
+}
+
+// The files every render writes, for the collision check.
+std::set<std::string> render_files(const std::vector<RenderJob>& jobs, const RenderOptions& options) {
+  std::set<std::string> files;
+  for (const RenderJob& job : jobs) {
+    files.insert({job.paths.image, job.paths.stats});
+    if (options.mesh) files.insert(job.paths.mesh);
+    if (options.samples_image) files.insert(job.paths.samples);
+  }
+  return files;
+}
+
+SheetEntry entry_for(const RenderJob& job, const JobResult& result) {
+  SheetEntry e;
+  e.name = job.label();
+  e.image = job.paths.image;
+  e.method = std::string(scene::to_string(job.settings.gather.method));
+  e.seconds = result.seconds;
+  e.visibility_per_point = result.visibility_per_point;
+  e.form_factor_per_point = result.form_factor_per_point;
+  return e;
+}
+
+std::string sheet_title(const std::string& scene_file, const std::vector<RenderJob>& jobs, int reference) {
+  const scene::ImageSettings& image = jobs.front().settings.image;
+  std::string title = scene_file + "  " + std::to_string(image.width) + " x " + std::to_string(image.height);
+  if (reference < 0) return title + "  (no reference: set one with --reference NAME)";
+  return title + "  reference " + jobs[static_cast<std::size_t>(reference)].label() + ", differences x" +
+         format("%.0f", kDifferenceScale);
+}
+
+// Fills `entry` with render i's difference from the reference and writes its x10 difference image; a size
+// mismatch only warns. Returns an error message if the image cannot be written.
+std::optional<std::string> compare_with_reference(const std::vector<RenderJob>& jobs,
+                                                  const std::vector<JobResult>& results, std::size_t i, int reference,
+                                                  const SheetPaths& paths, SheetEntry& entry, gather::Image& diff,
+                                                  ConsoleProgress& progress) {
+  const gather::Image& base = results[static_cast<std::size_t>(reference)].image;
+  std::string error;
+  entry.difference = gather::compare_images(base, results[i].image, error);
+  if (!entry.difference) {
+    progress.message("thrifty: warning: " + entry.name + " is not compared with " +
+                     jobs[static_cast<std::size_t>(reference)].label() + ": " + error + "\n");
+    return std::nullopt;
+  }
+  diff = gather::difference_image(results[i].image, base, kDifferenceScale);
+  if (auto e = write_image_atomically(paths.diffs[i], diff, jobs[i].settings.image.exposure)) return e;
+  entry.diff_image = paths.diffs[i];
+  return std::nullopt;
+}
+
+}  // namespace
+
+SheetPaths sheet_paths_for(const std::vector<RenderJob>& jobs) {
+  SheetPaths paths;
+  if (jobs.empty()) return paths;
+  std::string out = without_extension(jobs.front().paths.image);
+  paths.png = out + "-sheet.png";
+  paths.json = out + "-sheet.json";
+  for (const RenderJob& job : jobs) paths.diffs.push_back(out + "-" + job.label() + "-diff.png");
+  return paths;
+}
+
+std::optional<std::string> sheet_collision(const std::vector<RenderJob>& jobs, const SheetPaths& paths,
+                                           const RenderOptions& options) {
+  std::set<std::string> files = render_files(jobs, options);
+  std::vector<std::string> sheet{paths.png, paths.json};
+  sheet.insert(sheet.end(), paths.diffs.begin(), paths.diffs.end());
+  std::set<std::string> seen;
+  for (const std::string& path : sheet)
+    if (files.count(path) || !seen.insert(path).second)
+      return "the comparison sheet writes '" + path + "', which another output of this run also writes";
+  return std::nullopt;
+}
+
+std::optional<int> reference_index(const std::vector<RenderJob>& jobs, const std::string& cli_reference,
+                                   const std::string& setting_reference, std::string& error) {
+  const std::string& name = cli_reference.empty() ? setting_reference : cli_reference;
+  if (name.empty()) return -1;
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (name == "base" ? jobs[i].variant == nullptr : jobs[i].variant && jobs[i].variant->name == name)
+      return static_cast<int>(i);
+  std::string from = cli_reference.empty() ? "the setting reference" : "--reference";
+  error = "unknown reference '" + name + "' (from " + from + "); the renders are: " + render_names(jobs);
+  return std::nullopt;
+}
+
+std::string json_quoted(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    unsigned char u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string sheet_json(const std::string& scene_file, const std::string& reference,
+                       const std::vector<SheetEntry>& entries) {
+  std::string out = "{\n  \"scene\": " + json_quoted(scene_file) +
+                    ",\n  \"reference\": " + (reference.empty() ? std::string("null") : json_quoted(reference)) +
+                    ",\n  \"variants\": [\n";
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    out += "    " + entry_json(entries[i]) + (i + 1 < entries.size() ? ",\n" : "\n");
+  return out + "  ]\n}\n";
+}
+
+std::vector<std::string> picture_caption(const SheetEntry& e, bool is_reference, bool has_reference) {
+  std::vector<std::string> lines{e.name + (is_reference ? "  (reference)" : ""),
+                                 format("%.2f s  ", e.seconds) + e.method,
+                                 format("vis %.1f", e.visibility_per_point) +
+                                     format(" ff %.1f spp", e.form_factor_per_point)};
+  if (has_reference && !is_reference)
+    lines.push_back(e.difference ? format("dE mean %.2f", e.difference->mean_delta_e)
+                                 : std::string("dE n/a: size differs"));
+  return lines;
+}
+
+std::vector<std::string> difference_caption(const SheetEntry& e, const std::string& reference) {
+  if (!e.difference) return {};
+  return {"|" + e.name + " - " + reference + "| x" + format("%.0f", kDifferenceScale),
+          format("dE p99 %.2f", e.difference->p99_delta_e) + format(" max %.2f", e.difference->max_delta_e),
+          format("rmse %.4g", e.difference->rmse)};
+}
+
+gather::Image sheet_image(const std::string& title, const std::vector<SheetEntry>& entries,
+                          const std::vector<const gather::Image*>& pictures, const std::vector<double>& exposures,
+                          const std::vector<gather::Image>& diffs, int reference) {
+  bool has_reference = reference >= 0 && static_cast<std::size_t>(reference) < entries.size();
+  std::string reference_name = has_reference ? entries[static_cast<std::size_t>(reference)].name : std::string();
+  std::vector<std::vector<gather::SheetCell>> rows;
+  for (std::size_t first = 0; first < entries.size(); first += kSheetColumns) {
+    std::vector<gather::SheetCell> images, differences;
+    for (std::size_t i = first; i < entries.size() && i < first + kSheetColumns; ++i) {
+      bool is_reference = has_reference && static_cast<int>(i) == reference;
+      images.push_back({pictures[i], exposures[i], picture_caption(entries[i], is_reference, has_reference)});
+      if (!has_reference || diffs.size() != entries.size()) continue;
+      const gather::Image* diff = diffs[i].pixels.empty() ? nullptr : &diffs[i];
+      differences.push_back({diff, exposures[i], difference_caption(entries[i], reference_name)});
+    }
+    rows.push_back(std::move(images));
+    if (!differences.empty()) rows.push_back(std::move(differences));
+  }
+  return gather::contact_sheet({title}, rows);
+}
+
+std::optional<std::string> write_comparison_sheet(const std::string& scene_file, const std::vector<RenderJob>& jobs,
+                                                  const std::vector<JobResult>& results, int reference,
+                                                  const SheetPaths& paths, bool quiet, ConsoleProgress& progress) {
+  std::vector<SheetEntry> entries;
+  std::vector<const gather::Image*> pictures;
+  std::vector<double> exposures;
+  std::vector<gather::Image> diffs(reference >= 0 ? jobs.size() : 0);
+  for (std::size_t i = 0; i < jobs.size() && i < results.size(); ++i) {
+    entries.push_back(entry_for(jobs[i], results[i]));
+    pictures.push_back(&results[i].image);
+    exposures.push_back(jobs[i].settings.image.exposure);
+    if (reference < 0 || static_cast<int>(i) == reference) continue;
+    if (auto e = compare_with_reference(jobs, results, i, reference, paths, entries.back(), diffs[i], progress))
+      return e;
+  }
+  gather::Image sheet = sheet_image(sheet_title(scene_file, jobs, reference), entries, pictures, exposures, diffs,
+                                    reference);
+  if (auto e = write_image_atomically(paths.png, sheet, 1.0)) return e;
+  std::string name = reference >= 0 ? jobs[static_cast<std::size_t>(reference)].label() : std::string();
+  if (auto e = write_text_atomically(paths.json, sheet_json(scene_file, name, entries))) return e;
+  if (!quiet)
+    progress.message("thrifty: wrote " + paths.png + " (" + std::to_string(sheet.width) + " x " +
+                     std::to_string(sheet.height) + ") and " + paths.json + "\n");
+  return std::nullopt;
+}
+
+}  // namespace thrifty::cli
