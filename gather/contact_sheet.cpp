@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/common.hpp>
 
 #include "gather/label_font.h"
@@ -10,11 +9,11 @@
 namespace thrifty::gather {
 namespace {
 
-constexpr glm::vec3 kBackground(0.012f);   // linear display value: sRGB 28 of 255
+constexpr glm::vec3 kBackground(0.012f);  // linear display value: sRGB 28 of 255
 constexpr glm::vec3 kTitleInk(1.0f);
 constexpr glm::vec3 kFirstLineInk(0.9f);
-constexpr glm::vec3 kCaptionInk(0.5f);     // sRGB 188 of 255
-constexpr int kCaptionGap = 4;             // pixels between a picture and its caption
+constexpr glm::vec3 kCaptionInk(0.5f);  // sRGB 188 of 255
+constexpr int kCaptionGap = 4;          // pixels between a picture and its caption
 
 struct Weight {
   int source = 0;
@@ -89,7 +88,8 @@ PictureSize fitted_size(int width, int height, const SheetLayout& layout) {
   if (width > layout.max_picture_width || height > layout.max_picture_height) {
     double s = std::min(static_cast<double>(layout.max_picture_width) / width,
                         static_cast<double>(layout.max_picture_height) / height);
-    return {std::max(1, static_cast<int>(std::lround(width * s))), std::max(1, static_cast<int>(std::lround(height * s)))};
+    return {std::max(1, static_cast<int>(std::lround(width * s))),
+            std::max(1, static_cast<int>(std::lround(height * s)))};
   }
   int wanted = (layout.min_picture_width + width - 1) / width;
   int k = std::max(1, std::min({wanted, layout.max_picture_width / width, layout.max_picture_height / height}));

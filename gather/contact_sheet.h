@@ -19,10 +19,10 @@ struct SheetCell {
 
 /// Sizes of the grid, in pixels of the sheet.
 struct SheetLayout {
-  int max_picture_width = 320;   ///< larger pictures are scaled down (area average) to fit
+  int max_picture_width = 320;  ///< larger pictures are scaled down (area average) to fit
   int max_picture_height = 320;
-  int min_picture_width = 128;   ///< smaller pictures are enlarged by a whole factor (pixel copies)
-  int margin = 8;                ///< around the sheet and between cells
+  int min_picture_width = 128;  ///< smaller pictures are enlarged by a whole factor (pixel copies)
+  int margin = 8;               ///< around the sheet and between cells
 };
 
 /// The size a w x h picture is shown at: scaled down to fit the largest size keeping its aspect ratio, or

@@ -3,9 +3,8 @@
 /// one descender row, for ASCII 32..126, advancing 6 pixels. No font files, no dependencies. Pure; thread-safe.
 #include <array>
 #include <cstdint>
-#include <string_view>
-
 #include <glm/vec3.hpp>
+#include <string_view>
 
 #include "gather/image.h"
 

@@ -158,10 +158,9 @@ std::string sheet_json(const std::string& scene_file, const std::string& referen
 }
 
 std::vector<std::string> picture_caption(const SheetEntry& e, bool is_reference, bool has_reference) {
-  std::vector<std::string> lines{e.name + (is_reference ? "  (reference)" : ""),
-                                 format("%.2f s  ", e.seconds) + e.method,
-                                 format("vis %.1f", e.visibility_per_point) +
-                                     format(" ff %.1f spp", e.form_factor_per_point)};
+  std::vector<std::string> lines{
+      e.name + (is_reference ? "  (reference)" : ""), format("%.2f s  ", e.seconds) + e.method,
+      format("vis %.1f", e.visibility_per_point) + format(" ff %.1f spp", e.form_factor_per_point)};
   if (has_reference && !is_reference)
     lines.push_back(e.difference ? format("dE mean %.2f", e.difference->mean_delta_e)
                                  : std::string("dE n/a: size differs"));
@@ -170,7 +169,7 @@ std::vector<std::string> picture_caption(const SheetEntry& e, bool is_reference,
 
 std::vector<std::string> difference_caption(const SheetEntry& e, const std::string& reference) {
   if (!e.difference) return {};
-  return {"|" + e.name + " - " + reference + "| x" + format("%.0f", kDifferenceScale),
+  return {e.name + " - " + reference + ", x" + format("%.0f", kDifferenceScale),
           format("dE p99 %.2f", e.difference->p99_delta_e) + format(" max %.2f", e.difference->max_delta_e),
           format("rmse %.4g", e.difference->rmse)};
 }
@@ -211,8 +210,8 @@ std::optional<std::string> write_comparison_sheet(const std::string& scene_file,
     if (auto e = compare_with_reference(jobs, results, i, reference, paths, entries.back(), diffs[i], progress))
       return e;
   }
-  gather::Image sheet = sheet_image(sheet_title(scene_file, jobs, reference), entries, pictures, exposures, diffs,
-                                    reference);
+  gather::Image sheet =
+      sheet_image(sheet_title(scene_file, jobs, reference), entries, pictures, exposures, diffs, reference);
   if (auto e = write_image_atomically(paths.png, sheet, 1.0)) return e;
   std::string name = reference >= 0 ? jobs[static_cast<std::size_t>(reference)].label() : std::string();
   if (auto e = write_text_atomically(paths.json, sheet_json(scene_file, name, entries))) return e;

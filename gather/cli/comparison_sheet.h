@@ -43,14 +43,14 @@ std::optional<int> reference_index(const std::vector<RenderJob>& jobs, const std
 
 /// One render's figures on the sheet.
 struct SheetEntry {
-  std::string name;            ///< "base" or the variant's name
-  std::string image;           ///< path of its image
-  std::string method;          ///< gather.method
-  double seconds = 0.0;        ///< radiosity (or its reuse) + gather + writing
+  std::string name;      ///< "base" or the variant's name
+  std::string image;     ///< path of its image
+  std::string method;    ///< gather.method
+  double seconds = 0.0;  ///< radiosity (or its reuse) + gather + writing
   double visibility_per_point = 0.0;
   double form_factor_per_point = 0.0;
   std::optional<gather::ImageDifference> difference;  ///< against the reference; none for the reference itself
-  std::string diff_image;      ///< path of the difference image written; empty: none
+  std::string diff_image;                             ///< path of the difference image written; empty: none
 };
 
 /// `text` as a JSON string, quotes included: '"', '\\' and control characters escaped.

@@ -1,6 +1,7 @@
+#include "gather/cli/comparison_sheet.h"
+
 #include <gtest/gtest.h>
 
-#include "gather/cli/comparison_sheet.h"
 #include "gather/cli/options.h"
 
 namespace thrifty::cli {
@@ -117,7 +118,7 @@ TEST(ComparisonSheet, Captions) {
   EXPECT_EQ(picture_caption(entry("fast", false), false, false).size(), 3u);
   EXPECT_EQ(picture_caption(entry("fast", false), false, true).back(), "dE n/a: size differs");
   EXPECT_EQ(difference_caption(fast, "exact"),
-            (std::vector<std::string>{"|fast - exact| x10", "dE p99 2.25 max 3.00", "rmse 0.0125"}));
+            (std::vector<std::string>{"fast - exact, x10", "dE p99 2.25 max 3.00", "rmse 0.0125"}));
 }
 
 TEST(ComparisonSheet, SheetHasADifferenceRowOnlyWithAReference) {

@@ -1,10 +1,11 @@
+#include "gather/contact_sheet.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cmath>
 #include <set>
 
-#include "gather/contact_sheet.h"
 #include "gather/label_font.h"
 
 namespace thrifty::gather {
@@ -62,7 +63,10 @@ TEST(LabelFont, TextIsClippedAtTheEdges) {
 TEST(ContactSheet, FittedSizes) {
   // Large pictures shrink to fit 320 x 320 keeping their aspect; small ones grow by a whole factor to >= 128 wide.
   SheetLayout layout;
-  auto size = [&](int w, int h) { PictureSize s = fitted_size(w, h, layout); return std::make_pair(s.width, s.height); };
+  auto size = [&](int w, int h) {
+    PictureSize s = fitted_size(w, h, layout);
+    return std::make_pair(s.width, s.height);
+  };
   EXPECT_EQ(size(640, 480), std::make_pair(320, 240));
   EXPECT_EQ(size(100, 400), std::make_pair(80, 320));
   EXPECT_EQ(size(32, 24), std::make_pair(128, 96));
