@@ -1,5 +1,6 @@
 #include "gather/cli/comparison_sheet.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -190,7 +191,9 @@ gather::Image sheet_image(const std::string& title, const std::vector<SheetEntry
       differences.push_back({diff, exposures[i], difference_caption(entries[i], reference_name)});
     }
     rows.push_back(std::move(images));
-    if (!differences.empty()) rows.push_back(std::move(differences));
+    bool any = std::any_of(differences.begin(), differences.end(),
+                           [](const gather::SheetCell& c) { return c.image || !c.caption.empty(); });
+    if (any) rows.push_back(std::move(differences));
   }
   return gather::contact_sheet({title}, rows);
 }

@@ -124,6 +124,7 @@ int run_render(const RenderOptions& options) {
     if (results.back().status != kExitOk) return results.back().status;
   }
   if (jobs->size() > 1 && !options.quiet) progress.message(variant_table(*jobs, results));
+  if (sheet && progress.cancelled()) return interrupted();
   if (sheet)
     if (auto e = write_comparison_sheet(options.scene_file, *jobs, results, sheet->reference, sheet->paths,
                                         options.quiet, progress))
