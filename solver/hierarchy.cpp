@@ -68,7 +68,10 @@ class BvhBuilder {
       build_range(0, 0, n, kNoNode);
     }
     state_.extra.resize(sol.nodes.size());
-    for (NodeId id = 0; id < sol.nodes.size(); ++id) set_cone(id);
+    for (NodeId id = 0; id < sol.nodes.size(); ++id) {
+      set_cone(id);
+      set_emitters(id);
+    }
     state_.member_cdf.assign(n + 1, 0.0);
     for (std::size_t i = 0; i < n; ++i)
       state_.member_cdf[i + 1] = state_.member_cdf[i] + tris_[sol.cluster_members[i]].area;
@@ -172,6 +175,28 @@ class BvhBuilder {
     for (std::uint32_t k = 0; k < node.member_count; ++k)
       min_cos = std::min(min_cos, glm::dot(e.cone_axis, tris_[sol.cluster_members[node.first_member + k]].normal));
     e.cone_angle = std::acos(std::clamp(min_cos, -1.0f, 1.0f));
+  }
+
+  // The emitting members of a cluster, for the oracle's bound on a light inside a cluster sender.
+  void set_emitters(NodeId id) {
+    const Node& node = state_.solution.nodes[id];
+    NodeExtra& e = state_.extra[id];
+    if (node.kind != NodeKind::cluster) return;
+    glm::vec3 weighted(0.0f);
+    for (std::uint32_t k = 0; k < node.member_count; ++k) {
+      const InputTriangle& t = tris_[state_.solution.cluster_members[node.first_member + k]];
+      if (!(t.Be.x > 0.0f || t.Be.y > 0.0f || t.Be.z > 0.0f)) continue;
+      e.emitted += t.area * t.Be;
+      e.emitting_area += t.area;
+      weighted += t.area * (t.p[0] + t.p[1] + t.p[2]) / 3.0f;
+    }
+    if (!(e.emitting_area > 0.0f)) return;
+    e.emitter_centre = weighted / e.emitting_area;
+    for (std::uint32_t k = 0; k < node.member_count; ++k) {
+      const InputTriangle& t = tris_[state_.solution.cluster_members[node.first_member + k]];
+      if (!(t.Be.x > 0.0f || t.Be.y > 0.0f || t.Be.z > 0.0f)) continue;
+      for (const glm::vec3& p : t.p) e.emitter_radius = std::max(e.emitter_radius, glm::length(p - e.emitter_centre));
+    }
   }
 
   SolverState& state_;

@@ -4,6 +4,8 @@
 #include <numeric>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 #include <tbb/parallel_for.h>
 
 #include "lang/scene/statistics.h"
@@ -37,6 +39,29 @@ double power_per_form_factor(const SolverState& state, const WorkLink& w) {
   return static_cast<double>(r.area) * luminance(r.rho * B);
 }
 
+// The oracle's bound on what a light inside a cluster sender gives the receiver (W per unit visibility): the
+// isotropic estimate spreads the light's power over the cluster's whole sphere, which is far too little next to
+// the light, and with overlapping bounding spheres Fmax = 1 times the cluster's mean B does not bound it either.
+// The emitting members' own sphere bounds their form factor: A_e / (pi dmin^2), clamped to 1.
+double emitter_error(const SolverState& state, const WorkLink& w) {
+  const Node& s = state.solution.nodes[w.link.sender];
+  const NodeExtra& e = state.extra[w.link.sender];
+  if (s.kind != NodeKind::cluster || !(e.emitting_area > 0.0f)) return 0.0;
+  const Node& r = state.solution.nodes[w.link.receiver];
+  float dmin = glm::length(e.emitter_centre - r.centroid) - e.emitter_radius - r.radius;
+  float F = dmin > 0.0f ? std::min(1.0f, e.emitting_area / (glm::pi<float>() * dmin * dmin)) : 1.0f;
+  return static_cast<double>(r.area) * luminance(r.rho * (e.emitted / e.emitting_area)) * F;
+}
+
+// A cluster receiver whose bounding sphere overlaps the sender's: the isotropic formula has no meaning there (it
+// gave a sphere's bottom 0.94 from the floor beneath it, where the analytic value is 0.63), and the cluster
+// pushes it to every member with its own cosine. Such a link is split while it carries light.
+bool near_cluster_receiver(const SolverState& state, const Link& l) {
+  const Node& r = state.solution.nodes[l.receiver];
+  const Node& s = state.solution.nodes[l.sender];
+  return r.kind == NodeKind::cluster && glm::length(s.centroid - r.centroid) <= r.radius + s.radius;
+}
+
 Action choose_split(const SolverState& state, const WorkLink& w) {
   const std::vector<Node>& nodes = state.solution.nodes;
   NodeId r = w.link.receiver, s = w.link.sender;
@@ -55,7 +80,9 @@ Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   // A cluster pushes what it receives to every surface inside; if some of them are hidden from the sender,
   // that would carry light through walls. So a partly visible cluster receiver is always split.
   if (l.partial && state.solution.nodes[l.receiver].kind == NodeKind::cluster) return Action::split_receiver;
+  if (l.V > 0.0f && near_cluster_receiver(state, l)) return choose_split(state, w);
   double eps = power_per_form_factor(state, w) * (l.partial ? l.Fmax : l.V * (l.Fmax - l.Fmin));
+  eps = std::max(eps, emitter_error(state, w) * (l.partial ? 1.0 : l.V));
   return eps > state.threshold ? choose_split(state, w) : Action::keep;
 }
 
@@ -66,10 +93,11 @@ Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   double power = power_per_form_factor(state, w);
   // A cluster's self-link carries nothing (F = 0) until it is split; it is split once the cluster is bright.
   if (l.receiver == l.sender) return power > state.threshold ? Action::split_both : Action::need_visibility;
-  if (power * l.Fmax <= state.threshold) return Action::need_visibility;
+  const double light = emitter_error(state, w);
+  if (std::max(power * l.Fmax, light) <= state.threshold) return Action::need_visibility;
   Action split = choose_split(state, w);
   if (split == Action::keep) return Action::need_visibility;
-  return power * (l.Fmax - l.Fmin) > state.threshold ? split : Action::need_visibility;
+  return std::max(power * (l.Fmax - l.Fmin), light) > state.threshold ? split : Action::need_visibility;
 }
 
 void trace_links(const SolverState& state, std::vector<WorkLink>& work, const std::vector<Action>& action,

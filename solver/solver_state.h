@@ -20,6 +20,10 @@ struct NodeExtra {
   glm::vec3 cone_axis{0.0f};  ///< mean front normal of the surfaces inside (unit, or zero if undefined)
   float cone_angle = 0.0f;    ///< half-angle of the normal cone about cone_axis, radians (pi: any direction)
   std::uint8_t level = 0;     ///< surface: depth below its input triangle (0 at the quadtree root)
+  glm::vec3 emitted{0.0f};          ///< cluster: sum of A * Be over its emitting members (W per channel)
+  float emitting_area = 0.0f;       ///< cluster: area of its emitting members
+  glm::vec3 emitter_centre{0.0f};   ///< cluster: area-weighted centroid of its emitting members
+  float emitter_radius = 0.0f;      ///< cluster: bounding sphere of its emitting members about emitter_centre
 };
 
 struct SolverState {

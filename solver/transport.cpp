@@ -4,6 +4,10 @@
 #include <cmath>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <tbb/parallel_for.h>
 
 namespace thrifty::solver {
@@ -23,18 +27,122 @@ void gather(std::vector<Node>& nodes, const std::vector<WorkLink>& links, const 
   });
 }
 
-// Paper 2 / algorithm.md 1.3, push-pull: irradiance is pushed down as is (clusters push isotropically), leaves
-// take B = Be + rho * H, parents pull the area-weighted mean. Children always follow their parent in `nodes`.
+// A cluster's incoming light as seen by its members: what link k sends, 4 F V B_s (the cluster's 1/4, the mean
+// cos+ over orientations, taken out again), arriving along the unit direction d from the receiving cluster's
+// centroid to the sender's. A member with normal n receives w cos+(n . d).
+struct Arrival {
+  glm::vec3 d;
+  glm::vec3 w;
+};
+
+enum class Side : std::uint8_t { front, back, both };
+
+// Where a node's surfaces lie towards direction d: all in front (cos >= 0 for every member), all behind, or both.
+Side side_towards(const Node& node, const NodeExtra& extra, glm::vec3 d) {
+  constexpr float kHalfPi = 0.5f * glm::pi<float>();
+  if (node.double_sided || extra.cone_angle >= glm::pi<float>()) return Side::both;
+  glm::vec3 axis = node.kind == NodeKind::surface ? node.normal : extra.cone_axis;
+  float phi = node.kind == NodeKind::surface ? 0.0f : extra.cone_angle;
+  float th = std::acos(std::clamp(glm::dot(axis, d), -1.0f, 1.0f));
+  if (th + phi <= kHalfPi) return Side::front;
+  if (th - phi >= kHalfPi) return Side::back;
+  return Side::both;
+}
+
+// Paper 2 / algorithm.md 1.3, push of a cluster's irradiance to its surfaces. A cluster gathers the mean over its
+// members' orientations; pushing that mean down as is lit a sphere's unlit side and darkened its lit one. So each
+// arrival keeps its direction down the cluster tree and every input triangle takes its own cosine. Arrivals that
+// every surface of a subtree faces are linear in the normal and are summed into one matrix (rows RGB, columns
+// xyz); only those that straddle a subtree's normal cone travel further down one by one.
+class ClusterPush {
+ public:
+  ClusterPush(const SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
+              std::vector<glm::vec3>& received)
+      : nodes_(state.solution.nodes), extra_(state.extra), links_(links), offsets_(offsets), received_(received) {}
+
+  void run(NodeId root) {
+    received_.assign(nodes_.size(), glm::vec3(0.0f));
+    pending_.clear();
+    if (root != kNoNode && nodes_[root].kind == NodeKind::cluster) visit(root, glm::mat3(0.0f), 0);
+  }
+
+ private:
+  // Files arrival `a` at `node`: into the matrix, onto the pending list, or nowhere (every surface faces away).
+  void file(NodeId node, const Arrival& a, glm::mat3& linear) {
+    switch (side_towards(nodes_[node], extra_[node], a.d)) {
+      case Side::front: linear += glm::outerProduct(a.w, a.d); break;
+      case Side::both: pending_.push_back(a); break;
+      case Side::back: break;
+    }
+  }
+
+  // The arrivals of node c's own links; `first` is where c's pending arrivals start in pending_.
+  void add_own_links(NodeId c, glm::mat3& linear) {
+    const Node& node = nodes_[c];
+    for (std::uint32_t k = offsets_[c]; k < offsets_[c + 1]; ++k) {
+      const WorkLink& l = links_[k];
+      const Node& s = nodes_[l.link.sender];
+      glm::vec3 B = l.sender_back ? glm::max(s.B - s.Be, glm::vec3(0.0f)) : s.B;
+      glm::vec3 w = (4.0f * l.link.F * l.link.V) * B;
+      glm::vec3 d = s.centroid - node.centroid;
+      float len = glm::length(d);
+      if (!(len > 0.0f) || !(w.x > 0.0f || w.y > 0.0f || w.z > 0.0f)) continue;
+      file(c, {d / len, w}, linear);
+    }
+  }
+
+  void visit(NodeId c, glm::mat3 linear, std::size_t first) {
+    add_own_links(c, linear);
+    const std::size_t last = pending_.size();
+    const Node& node = nodes_[c];
+    for (std::uint32_t i = 0; i < node.child_count; ++i) {
+      const NodeId child = node.first_child + i;
+      const Node& ch = nodes_[child];
+      if (ch.kind == NodeKind::surface) {
+        received_[child] = at_surface(ch, linear, first, last);
+        continue;
+      }
+      glm::mat3 child_linear = linear;
+      for (std::size_t k = first; k < last; ++k) file(child, pending_[k], child_linear);
+      visit(child, child_linear, last);
+      pending_.resize(last);
+    }
+  }
+
+  glm::vec3 at_surface(const Node& s, const glm::mat3& linear, std::size_t first, std::size_t last) const {
+    glm::vec3 H = linear * s.normal;
+    for (std::size_t k = first; k < last; ++k) {
+      float c = glm::dot(s.normal, pending_[k].d);
+      H += (s.double_sided ? std::fabs(c) : std::max(0.0f, c)) * pending_[k].w;
+    }
+    return glm::max(H, glm::vec3(0.0f));
+  }
+
+  const std::vector<Node>& nodes_;
+  const std::vector<NodeExtra>& extra_;
+  const std::vector<WorkLink>& links_;
+  const std::vector<std::uint32_t>& offsets_;
+  std::vector<glm::vec3>& received_;
+  std::vector<Arrival> pending_;
+};
+
+// Paper 2 / algorithm.md 1.3, push-pull: surfaces push their irradiance down as is, input triangles take what
+// their clusters received along their own normal (ClusterPush), leaves take B = Be + rho * H, parents pull the
+// area-weighted mean. Children always follow their parent in `nodes`.
 // Returns the largest change of a leaf's Y(B) and the largest leaf Y(B).
-std::pair<float, float> push_pull(std::vector<Node>& nodes, std::vector<glm::vec3>& pushed,
+std::pair<float, float> push_pull(SolverState& state, const std::vector<WorkLink>& links,
+                                  const std::vector<std::uint32_t>& offsets, std::vector<glm::vec3>& pushed,
                                   std::vector<glm::vec3>& area_B) {
+  std::vector<Node>& nodes = state.solution.nodes;
   const std::size_t n = nodes.size();
-  pushed.resize(n);
+  ClusterPush(state, links, offsets, pushed).run(state.solution.root);
   area_B.assign(n, glm::vec3(0.0f));
   float change = 0.0f, largest = 0.0f;
   for (std::size_t i = 0; i < n; ++i) {
     Node& node = nodes[i];
-    pushed[i] = node.H + (node.parent == kNoNode ? glm::vec3(0.0f) : pushed[node.parent]);
+    if (node.kind == NodeKind::cluster) continue;
+    const bool under_surface = node.parent != kNoNode && nodes[node.parent].kind == NodeKind::surface;
+    pushed[i] = node.H + (under_surface ? pushed[node.parent] : pushed[i]);
     if (!node.is_leaf()) continue;
     glm::vec3 B = node.Be + node.rho * pushed[i];
     change = std::max(change, std::fabs(luminance(B) - luminance(node.B)));
@@ -67,7 +175,7 @@ int solve_links(SolverState& state, const std::vector<WorkLink>& links, const st
   int sweeps = 0;
   while (sweeps < max_sweeps && !progress.cancelled()) {
     gather(nodes, links, offsets);
-    auto [change, largest] = push_pull(nodes, pushed, area_B);
+    auto [change, largest] = push_pull(state, links, offsets, pushed, area_B);
     ++sweeps;
     if (!(change > tolerance * largest)) break;
   }

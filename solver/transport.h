@@ -16,6 +16,7 @@ void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vect
 
 /// Repeats gather and push-pull until the largest change of a leaf's Y(B) falls below `tolerance` times the
 /// largest leaf Y(B), or `max_sweeps` is reached. Updates Node::H (gathered at each node's level) and Node::B.
+/// A cluster's links reach each input triangle inside with that triangle's own cosine.
 /// Returns the number of sweeps.
 int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
                 double tolerance, int max_sweeps, const scene::Progress& progress);
