@@ -198,30 +198,40 @@ gather::Image sheet_image(const std::string& title, const std::vector<SheetEntry
   return gather::contact_sheet({title}, rows);
 }
 
-std::optional<std::string> write_comparison_sheet(const std::string& scene_file, const std::vector<RenderJob>& jobs,
-                                                  const std::vector<JobResult>& results, int reference,
-                                                  const SheetPaths& paths, bool quiet, ConsoleProgress& progress) {
-  std::vector<SheetEntry> entries;
+std::vector<std::string> delta_e_column(const std::vector<SheetEntry>& entries, int reference) {
+  if (reference < 0) return {};
+  std::vector<std::string> column;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    column.push_back(static_cast<int>(i) == reference ? std::string("ref")
+                     : entries[i].difference          ? format("%.2f", entries[i].difference->mean_delta_e)
+                                                      : std::string("n/a"));
+  return column;
+}
+
+SheetOutcome write_comparison_sheet(const std::string& scene_file, const std::vector<RenderJob>& jobs,
+                                    const std::vector<JobResult>& results, int reference, const SheetPaths& paths,
+                                    ConsoleProgress& progress) {
+  SheetOutcome outcome;
   std::vector<const gather::Image*> pictures;
   std::vector<double> exposures;
   std::vector<gather::Image> diffs(reference >= 0 ? jobs.size() : 0);
   for (std::size_t i = 0; i < jobs.size() && i < results.size(); ++i) {
-    entries.push_back(entry_for(jobs[i], results[i]));
+    outcome.entries.push_back(entry_for(jobs[i], results[i]));
     pictures.push_back(&results[i].image);
     exposures.push_back(jobs[i].settings.image.exposure);
     if (reference < 0 || static_cast<int>(i) == reference) continue;
-    if (auto e = compare_with_reference(jobs, results, i, reference, paths, entries.back(), diffs[i], progress))
-      return e;
+    if (auto e = compare_with_reference(jobs, results, i, reference, paths, outcome.entries.back(), diffs[i], progress))
+      return (outcome.error = *e), outcome;
   }
   gather::Image sheet =
-      sheet_image(sheet_title(scene_file, jobs, reference), entries, pictures, exposures, diffs, reference);
-  if (auto e = write_image_atomically(paths.png, sheet, 1.0)) return e;
+      sheet_image(sheet_title(scene_file, jobs, reference), outcome.entries, pictures, exposures, diffs, reference);
+  if (auto e = write_image_atomically(paths.png, sheet, 1.0)) return (outcome.error = *e), outcome;
   std::string name = reference >= 0 ? jobs[static_cast<std::size_t>(reference)].label() : std::string();
-  if (auto e = write_text_atomically(paths.json, sheet_json(scene_file, name, entries))) return e;
-  if (!quiet)
-    progress.message("thrifty: wrote " + paths.png + " (" + std::to_string(sheet.width) + " x " +
-                     std::to_string(sheet.height) + ") and " + paths.json + "\n");
-  return std::nullopt;
+  if (auto e = write_text_atomically(paths.json, sheet_json(scene_file, name, outcome.entries)))
+    return (outcome.error = *e), outcome;
+  outcome.summary = "thrifty: wrote " + paths.png + " (" + std::to_string(sheet.width) + " x " +
+                    std::to_string(sheet.height) + ") and " + paths.json + "\n";
+  return outcome;
 }
 
 }  // namespace thrifty::cli

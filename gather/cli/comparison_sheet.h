@@ -77,11 +77,22 @@ gather::Image sheet_image(const std::string& title, const std::vector<SheetEntry
                           const std::vector<const gather::Image*>& pictures, const std::vector<double>& exposures,
                           const std::vector<gather::Image>& diffs, int reference);
 
-/// Compares every render with the reference (`reference` index, -1: none), writes the difference images, the
-/// sheet and its JSON, each atomically, and prints a line naming them unless `quiet`. Size mismatches with the
-/// reference only warn. Returns an error message or nullopt.
-std::optional<std::string> write_comparison_sheet(const std::string& scene_file, const std::vector<RenderJob>& jobs,
-                                                  const std::vector<JobResult>& results, int reference,
-                                                  const SheetPaths& paths, bool quiet, ConsoleProgress& progress);
+/// The "dE mean" column of the --variant all table: the mean Delta E of each entry against the reference, "ref"
+/// for the reference itself, "n/a" where the sizes differ; empty without a reference.
+std::vector<std::string> delta_e_column(const std::vector<SheetEntry>& entries, int reference);
+
+/// What write_comparison_sheet did.
+struct SheetOutcome {
+  std::vector<SheetEntry> entries;  ///< one per render, in job order
+  std::string summary;              ///< the line to print: the files written and the sheet's size
+  std::string error;                ///< empty on success
+};
+
+/// Compares every render with the reference (`reference` indexes `jobs`, -1: none), writes the difference
+/// images, the sheet and its JSON, each atomically. A size mismatch with the reference only warns (through
+/// `progress`); a file that cannot be written stops it with `error` set.
+SheetOutcome write_comparison_sheet(const std::string& scene_file, const std::vector<RenderJob>& jobs,
+                                    const std::vector<JobResult>& results, int reference, const SheetPaths& paths,
+                                    ConsoleProgress& progress);
 
 }  // namespace thrifty::cli

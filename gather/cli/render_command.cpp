@@ -123,12 +123,17 @@ int run_render(const RenderOptions& options) {
     if (results.back().status == kExitInterrupted) return interrupted();
     if (results.back().status != kExitOk) return results.back().status;
   }
-  if (jobs->size() > 1 && !options.quiet) progress.message(variant_table(*jobs, results));
   if (sheet && progress.cancelled()) return interrupted();
-  if (sheet)
-    if (auto e = write_comparison_sheet(options.scene_file, *jobs, results, sheet->reference, sheet->paths,
-                                        options.quiet, progress))
-      return print_error(*e), kExitInternal;
+  std::optional<SheetOutcome> written;
+  if (sheet) {
+    written = write_comparison_sheet(options.scene_file, *jobs, results, sheet->reference, sheet->paths, progress);
+    if (!written->error.empty()) return print_error(written->error), kExitInternal;
+  }
+  if (options.quiet) return kExitOk;
+  std::vector<std::string> delta_e =
+      written ? delta_e_column(written->entries, sheet->reference) : std::vector<std::string>();
+  if (jobs->size() > 1) progress.message(variant_table(*jobs, results, delta_e));
+  if (written) progress.message(written->summary);
   return kExitOk;
 }
 

@@ -49,13 +49,21 @@ std::string summary_paragraph(const RenderJob& job, const scene::Statistics& sta
   return out + " Figures in " + job.paths.stats + ".\n";
 }
 
-std::string variant_table(const std::vector<RenderJob>& jobs, const std::vector<JobResult>& results) {
-  std::string out = "variant              seconds   visibility/pt  form-factor/pt  image\n";
+std::string variant_table(const std::vector<RenderJob>& jobs, const std::vector<JobResult>& results,
+                          const std::vector<std::string>& delta_e) {
+  bool with_delta_e = delta_e.size() == jobs.size() && !jobs.empty();
+  std::string out = std::string("variant              seconds   visibility/pt  form-factor/pt  ") +
+                    (with_delta_e ? "dE mean  " : "") + "image\n";
   for (std::size_t i = 0; i < jobs.size() && i < results.size(); ++i) {
     char row[512];
-    std::snprintf(row, sizeof row, "%-20s %7.2f   %13.1f  %14.1f  %s\n", jobs[i].label().c_str(), results[i].seconds,
-                  results[i].visibility_per_point, results[i].form_factor_per_point, jobs[i].paths.image.c_str());
+    std::snprintf(row, sizeof row, "%-20s %7.2f   %13.1f  %14.1f  ", jobs[i].label().c_str(), results[i].seconds,
+                  results[i].visibility_per_point, results[i].form_factor_per_point);
     out += row;
+    if (with_delta_e) {
+      std::snprintf(row, sizeof row, "%7s  ", delta_e[i].c_str());
+      out += row;
+    }
+    out += jobs[i].paths.image + "\n";
   }
   return out;
 }

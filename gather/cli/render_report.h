@@ -11,7 +11,9 @@ namespace thrifty::cli {
 /// Reads the figures run_job put in `stats` ("time.*", "solution.*", "samples.*").
 std::string summary_paragraph(const RenderJob& job, const scene::Statistics& stats);
 
-/// For --variant all: one row per job with its time and sample averages.
-std::string variant_table(const std::vector<RenderJob>& jobs, const std::vector<JobResult>& results);
+/// For --variant all: one row per job with its time and sample averages, and a "dE mean" column of the texts in
+/// `delta_e` (one per job) unless it is empty.
+std::string variant_table(const std::vector<RenderJob>& jobs, const std::vector<JobResult>& results,
+                          const std::vector<std::string>& delta_e = {});
 
 }  // namespace thrifty::cli

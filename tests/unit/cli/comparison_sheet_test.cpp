@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "gather/cli/options.h"
+#include "gather/cli/render_report.h"
 
 namespace thrifty::cli {
 namespace {
@@ -131,6 +132,23 @@ TEST(ComparisonSheet, SheetHasADifferenceRowOnlyWithAReference) {
   gather::Image without = sheet_image("t", entries, pictures, {1.0, 1.0}, {}, -1);
   EXPECT_EQ(with.width, without.width);
   EXPECT_GT(with.height, without.height + 96);
+}
+
+TEST(ComparisonSheet, TableGainsADeltaEColumnWithAReference) {
+  // The --variant all table shows each render's mean Delta E, "ref" for the reference, "n/a" if not compared.
+  Jobs j;
+  std::vector<JobResult> results(3);
+  results[1].seconds = 2.0;
+  std::vector<SheetEntry> entries{entry("base", true), entry("fast", false), entry("exact", false)};
+  std::vector<std::string> column = delta_e_column(entries, 2);
+  EXPECT_EQ(column, (std::vector<std::string>{"0.50", "n/a", "ref"}));
+  EXPECT_TRUE(delta_e_column(entries, -1).empty());
+  EXPECT_EQ(variant_table(j.jobs, results, column),
+            "variant              seconds   visibility/pt  form-factor/pt  dE mean  image\n"
+            "base                    0.00             0.0             0.0     0.50  r/v.png\n"
+            "fast                    2.00             0.0             0.0      n/a  r/v-fast.png\n"
+            "exact                   0.00             0.0             0.0      ref  r/v-exact.png\n");
+  EXPECT_EQ(variant_table(j.jobs, results).find("dE"), std::string::npos);
 }
 
 TEST(ComparisonSheet, ReferenceOptionNeedsVariantAll) {
