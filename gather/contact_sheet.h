@@ -25,12 +25,15 @@ struct SheetLayout {
   int margin = 8;               ///< around the sheet and between cells
 };
 
-/// The size a w x h picture is shown at: scaled down to fit the largest size keeping its aspect ratio, or
-/// enlarged by the largest whole factor that keeps it within both limits. Each side at least 1.
+/// A picture's size on the sheet, in pixels.
 struct PictureSize {
   int width = 0;
   int height = 0;
 };
+
+/// The size a width x height picture is shown at: scaled down to fit the largest size keeping its aspect ratio
+/// (each side at least 1), or enlarged by the smallest whole factor that makes it min_picture_width wide, as far
+/// as the largest size allows. 0 x 0 for an empty picture.
 PictureSize fitted_size(int width, int height, const SheetLayout& layout);
 
 /// `image` as display values (exposure applied, clamped to [0, 1]), resampled to width x height by averaging the
