@@ -5,7 +5,7 @@
 // Prints the sample counts, the time split and the CIELAB Delta E per method, the ratios to brute and the targets;
 // writes the images, the sample-count images and the x10 difference images as PNG into OUT_DIR, and fig4.md there.
 // Run: cmake --build build --target bench_gather && build/tests/bench/bench_gather OUT_DIR [--quick]
-//        [--scene FILE] [--width W] [--height H] [--samples N] [--path-samples S] [--threads T]
+//        [--scene FILE] [--width W] [--height H] [--samples N] [--path-samples S] [--threads T] [--scaling]
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -36,6 +36,7 @@ struct Options {
   std::string scene = THRIFTY_SOURCE_DIR "/tests/bench/paper/fig4.scene";
   int width = 160, height = 120, samples = 400, path_samples = 4096, threads = 2;
   bool quick = false;
+  bool scaling = false;  // also render the fine HR at 2x and 4x the image size (brute, vertex, link)
 };
 
 // One gather method over one HR solution, as rendered.
@@ -69,6 +70,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
     };
     if (a == "--quick") {
       o.quick = true;
+    } else if (a == "--scaling") {
+      o.scaling = true;
     } else if (a == "--scene" && i + 1 < argc) {
       o.scene = argv[++i];
     } else if ((a == "--width" && next(o.width)) || (a == "--height" && next(o.height)) ||
@@ -181,9 +184,11 @@ void print_targets(const std::vector<Run>& runs, const Options& o, std::FILE* f,
     double cpu = r.cpu / b->cpu;
     double de = r.error->mean_delta_e / b->error->mean_delta_e;
     Split p = split_of(r, o.threads);
-    bool ok_rays = rays_all <= 0.30, ok_time = time <= 0.35, ok_de = de <= 1.2, ok_over = p.outside_rays_share < 0.15;
-    std::string verdict = std::string(ok_rays ? "rays ok" : "RAYS MISSED") + ", " + (ok_time ? "time ok" : "TIME MISSED") +
-                          ", " + (ok_de ? "dE ok" : "DE MISSED") + ", " + (ok_over ? "overhead ok" : "OVERHEAD MISSED");
+    // Targets: rays <= 30% (at the points; and with the vertex pass), time <= 35%, dE <= 1.2x, overhead < 15%.
+    auto mark = [](bool ok, const char* what) { return std::string(what) + (ok ? " ok" : " MISSED"); };
+    std::string verdict = mark(rays <= 0.30, "rays") + ", " + mark(rays_all <= 0.30, "rays+vertex") + ", " +
+                          mark(time <= 0.35, "time") + ", " + mark(de <= 1.2, "dE") + ", " +
+                          mark(p.outside_rays_share < 0.15, "overhead");
     const char* fmt = markdown ? "| %s | %.3f | %.3f | %.3f | %.3f | %.2f | %.0f%% | %.0f%% | %s |\n"
                                : "%-14s rays %.3f (with vertex pass %.3f)  wall %.3f  cpu %.3f  dE %.2f  "
                                  "overhead %.0f%%  outside rays %.0f%%  -> %s\n";
@@ -249,13 +254,46 @@ void report(const std::vector<Run>& runs, const std::vector<Solved>& solved, con
   print_targets(runs, o, f, markdown);
 }
 
+// The vertex pass costs the same whatever the image size, the pixel loop grows with it: thrifty against brute on
+// the fine HR at larger images (no reference, so no Delta E).
+void print_scaling(const scene::Scene& s, const solver::InputGeometry& g, const Solved& fine,
+                   const scene::Settings& base, const Options& o, std::FILE* f) {
+  std::fprintf(f, "\nscaling (fine HR): image, method, vis/px at points, with vertex pass, wall s, cpu s, "
+                  "rays/brute, rays+vertex/brute, wall/brute, cpu/brute\n");
+  for (int factor : {2, 4}) {
+    scene::Settings st = base;
+    st.radiosity = fine.settings;
+    st.image.width = o.width * factor;
+    st.image.height = o.height * factor;
+    double px = static_cast<double>(st.image.width) * st.image.height;
+    std::vector<Run> runs;
+    st.gather.method = scene::GatherMethod::brute;
+    runs.push_back(render(s, g, &fine.solution, st, "brute", "fine", "brute", false));
+    st.gather.method = scene::GatherMethod::thrifty;
+    for (scene::Oracle oracle : {scene::Oracle::vertex, scene::Oracle::link}) {
+      st.gather.oracle = oracle;
+      runs.push_back(render(s, g, &fine.solution, st, "thrifty", "fine", std::string(scene::to_string(oracle)), false));
+    }
+    const Run& b = runs[0];
+    double b_rays = b.stats.get("gather.avg_vis_samples");
+    for (const Run& r : runs) {
+      double rays = r.stats.get("gather.avg_vis_samples"), all = rays + r.stats.get("gather.vertex_shadow_rays") / px;
+      std::fprintf(f, "  %4d x %-4d %-7s %8.1f %8.1f %8.2f %8.2f   %.3f %.3f %.3f %.3f\n", st.image.width,
+                   st.image.height, r.method.c_str(), rays, all, r.stats.get("time.gather.total"), r.cpu,
+                   rays / b_rays, all / b_rays, r.stats.get("time.gather.total") / b.stats.get("time.gather.total"),
+                   r.cpu / b.cpu);
+    }
+    if (o.quick) break;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::optional<Options> options = parse_options(argc, argv);
   if (!options) {
     std::fprintf(stderr, "usage: bench_gather OUT_DIR [--quick] [--scene FILE] [--width W] [--height H] "
-                         "[--samples N] [--path-samples S] [--threads T]\n");
+                         "[--samples N] [--path-samples S] [--threads T] [--scaling]\n");
     return 2;
   }
   const Options& o = *options;
@@ -301,5 +339,6 @@ int main(int argc, char** argv) {
     report(runs, solved, o, noise, md, true);
     std::fclose(md);
   }
+  if (o.scaling) print_scaling(s, g, solved[0], base, o, stdout);
   return 0;
 }

@@ -6,9 +6,10 @@
 # Usage: tests/bench/paper/run_paper.sh BUILD_DIR OUT_DIR [DOCS_DIR]
 #   BUILD_DIR holds the thrifty binary; OUT_DIR gets every render (.exr, .stats.json, -samples.exr) and the
 #   assembled results.md; DOCS_DIR (default: docs/ of the source tree) gets results.md and results/*.png.
-# Environment: THREADS (default 2), WIDTH (default 160, image width of the table scenes, height from the scene's
-#   aspect), FIG5_WIDTH (default 200), PATH_SAMPLES (default 4096, the Fig. 5 reference), SCENES (default: the
-#   paper's scenes that exist: office work-and-rest library table, then candle cornell-box).
+# Needs oiiotool (openimageio-tools, installed by cmake/setup.sh) for the PNGs. Environment: THREADS (default 2),
+#   WIDTH (default 160: image width of the Table 1/2 renders, height from the scene's aspect), FIG5_WIDTH (default
+#   200), PATH_SAMPLES (default 4096: the Fig. 5 reference), SCENES (default: those of the paper that exist,
+#   office work-and-rest library table, then candle cornell-box).
 set -euo pipefail
 
 if [ $# -lt 2 ]; then
@@ -55,7 +56,7 @@ render() {
   t0=$(date +%s.%N)
   "$thrifty" render "$scene" -o "$out/$name.exr" --samples-image --quiet --threads "$threads" "$@" >>"$log" 2>&1
   t1=$(date +%s.%N)
-  printf '  %-34s %7.1f s\n' "$name" "$(calc "$t1 - $t0" %.1f)" | tee -a "$log" >&2
+  printf '  %-24s %-40s %7.1f s\n' "$name" "$*" "$(calc "$t1 - $t0" %.1f)" | tee -a "$log" >&2
 }
 
 # delta_e A B DIFF: "mean p99" CIELAB Delta E of B against A; writes |A - B| x 10 to DIFF.
@@ -64,12 +65,9 @@ delta_e() {
     awk '/Delta E mean/ { m = $4 } /Delta E 99th/ { p = $5 } END { printf "%s %s", m, p }'
 }
 
-# to_png EXR PNG [SCALE]: the image as PNG display values (exposure SCALE), via compare against a black image.
+# to_png EXR PNG [EXPOSURE]: the image as 8-bit sRGB display values (exposure, clamped), like thrifty's PNG writer.
 to_png() {
-  local zero=$out/.zero-$(basename "$1")
-  "$thrifty" compare "$1" "$1" --diff "$zero" --scale 0 >/dev/null
-  "$thrifty" compare "$1" "$zero" --diff "$2" --scale "${3:-1}" >/dev/null
-  rm -f "$zero"
+  oiiotool "$1" --mulc "${3:-1}" --colorconvert linear sRGB -d uint8 -o "$2"
 }
 
 # size SCENE WIDTH: "--set image.width=W --set image.height=H" keeping the scene's aspect ratio.
