@@ -1,4 +1,6 @@
-# Tests, one folder per kind: unit/ (label unit, each under a second), golden/ (label golden), bench/ (not run).
+# Tests, one folder per kind: unit/ (label unit, each under a second; end_to_end for cases that run the binary),
+# golden/ (label golden), fuzz/ (degenerate scenes and fuzzer regressions, label unit; the fuzzers themselves only
+# with THRIFTY_FUZZ), bench/ (never run by ctest).
 include(GoogleTest)
 
 # thrifty_unit_test(name SOURCES a.cpp b.cpp LIBS lib...) : one GoogleTest binary, every case a ctest test.
@@ -24,6 +26,7 @@ add_subdirectory(unit)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/golden/CMakeLists.txt)
   add_subdirectory(golden)
 endif()
+add_subdirectory(fuzz)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
