@@ -110,6 +110,13 @@ class BvhBuilder {
       return ca < cb || (ca == cb && a < b);
     });
     std::size_t mid = begin + (end - begin) / 2;
+    // The root's first split puts the lights apart from the rest: a cluster mixing both radiates a light's
+    // one-sided, concentrated emission as its isotropic mean, which is far off for every receiver near it.
+    if (parent == kNoNode) {
+      auto emits = [&](std::uint32_t t) { return tris_[t].Be.x > 0.0f || tris_[t].Be.y > 0.0f || tris_[t].Be.z > 0.0f; };
+      auto split = std::stable_partition(first, last, emits);
+      if (split != first && split != last) mid = static_cast<std::size_t>(split - sol.cluster_members.begin());
+    }
     NodeId child = static_cast<NodeId>(sol.nodes.size());
     sol.nodes[id].first_child = child;
     sol.nodes[id].child_count = 2;
@@ -171,6 +178,7 @@ class BvhBuilder {
       return;
     }
     e.cone_axis = sum / len;
+    e.area_vector = len;
     float min_cos = 1.0f;
     for (std::uint32_t k = 0; k < node.member_count; ++k)
       min_cos = std::min(min_cos, glm::dot(e.cone_axis, tris_[sol.cluster_members[node.first_member + k]].normal));

@@ -91,8 +91,12 @@ LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, con
     return e;
   }
   glm::vec3 dir = d / dist;
-  // Sender: a surface shows A cos+ (|cos| if double-sided); a cluster shows A / 4 on average.
+  // Sender: a surface shows A cos+ (|cos| if double-sided); a cluster shows A / 4 on average, or, when its
+  // normal cone is narrower than a hemisphere (a flat light), its area vector's projection (exact when every
+  // member faces the receiver).
   float sender = 0.25f * s.area;
+  if (s.kind == NodeKind::cluster && es.cone_angle < 0.5f * glm::pi<float>())
+    sender = es.area_vector * std::max(0.0f, -glm::dot(es.cone_axis, dir));
   if (s.kind == NodeKind::surface) {
     float c = -glm::dot(s.normal, dir);
     if (c < 0.0f && s.double_sided) e.sender_back = true;

@@ -94,6 +94,14 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
     progress.advance(1);
     if (counters.splits == splits_before && rounds > 1) break;  // the links are stable: B has converged
   }
+  // The rounds warm-start from the previous B, so light that a coarse link of an early round let through a wall
+  // (a link later split) would only decay, never vanish. One cold solve on the final links removes it.
+  if (rounds > 1 && !progress.cancelled()) {
+    scene::Stopwatch solve_clock;
+    reset_to_emission(state);
+    solve_links(state, links, offsets, kSweepTolerance, kMaxSweeps, progress);
+    solve_seconds += solve_clock.seconds();
+  }
   progress.end();
   const double round_visibility_seconds = counters.visibility_seconds;
   scene::Stopwatch blocker_clock;

@@ -19,6 +19,7 @@ inline float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0
 struct NodeExtra {
   glm::vec3 cone_axis{0.0f};  ///< mean front normal of the surfaces inside (unit, or zero if undefined)
   float cone_angle = 0.0f;    ///< half-angle of the normal cone about cone_axis, radians (pi: any direction)
+  float area_vector = 0.0f;   ///< cluster: |sum of A n| over its members, along cone_axis (0 if undefined)
   std::uint8_t level = 0;     ///< surface: depth below its input triangle (0 at the quadtree root)
   glm::vec3 emitted{0.0f};          ///< cluster: sum of A * Be over its emitting members (W per channel)
   float emitting_area = 0.0f;       ///< cluster: area of its emitting members

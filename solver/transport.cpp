@@ -27,17 +27,23 @@ void gather(std::vector<Node>& nodes, const std::vector<WorkLink>& links, const 
   });
 }
 
-// A cluster's incoming light as seen by its members: what link k sends, 4 F V B_s (the cluster's 1/4, the mean
-// cos+ over orientations, taken out again), arriving along the unit direction d from the receiving cluster's
-// centroid to the sender's. A member with normal n receives w cos+(n . d).
+// A cluster's incoming light as its members see it: link k into cluster c sends w = 4 F V B_s (the cluster's
+// 1/4, the mean cos+ over orientations, taken out again) from the sender's centroid y, F taken at distance
+// |y - c|. A point x with normal n inside takes w cos+(n . (y - x)/|y - x|) |y - c|^2 / |y - x|^2.
 struct Arrival {
-  glm::vec3 d;
-  glm::vec3 w;
+  glm::vec3 y;
+  glm::vec3 w;  ///< already scaled by the squared link distance: W/m^2 times m^2
 };
 
 enum class Side : std::uint8_t { front, back, both };
 
-// Where a node's surfaces lie towards direction d: all in front (cos >= 0 for every member), all behind, or both.
+// A subtree takes an arrival into its matrix only while its bounding radius is below this fraction of the
+// distance to the sender, squared: then direction and distance from its centroid are within about 1 degree and
+// 4% of every member's own.
+constexpr float kLinearRadius2 = 0.02f * 0.02f;
+
+// Where a node's surfaces lie towards unit direction d: all in front (cos >= 0 for every member), all behind, or
+// both.
 Side side_towards(const Node& node, const NodeExtra& extra, glm::vec3 d) {
   constexpr float kHalfPi = 0.5f * glm::pi<float>();
   if (node.double_sided || extra.cone_angle >= glm::pi<float>()) return Side::both;
@@ -51,9 +57,10 @@ Side side_towards(const Node& node, const NodeExtra& extra, glm::vec3 d) {
 
 // Paper 2 / algorithm.md 1.3, push of a cluster's irradiance to its surfaces. A cluster gathers the mean over its
 // members' orientations; pushing that mean down as is lit a sphere's unlit side and darkened its lit one. So each
-// arrival keeps its direction down the cluster tree and every input triangle takes its own cosine. Arrivals that
-// every surface of a subtree faces are linear in the normal and are summed into one matrix (rows RGB, columns
-// xyz); only those that straddle a subtree's normal cone travel further down one by one.
+// arrival travels down the cluster tree and every input triangle takes its own cosine and distance. An arrival
+// that every surface of a small, distant subtree faces is linear in the normal there: it is summed into the
+// subtree's matrix (rows RGB, columns xyz), with the direction and distance from the subtree's centroid. The
+// others travel further down one by one.
 class ClusterPush {
  public:
   ClusterPush(const SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
@@ -67,27 +74,33 @@ class ClusterPush {
   }
 
  private:
-  // Files arrival `a` at `node`: into the matrix, onto the pending list, or nowhere (every surface faces away).
-  void file(NodeId node, const Arrival& a, glm::mat3& linear) {
-    switch (side_towards(nodes_[node], extra_[node], a.d)) {
-      case Side::front: linear += glm::outerProduct(a.w, a.d); break;
+  // Files arrival `a` at cluster `c`: into the matrix, onto the pending list, or nowhere (every surface faces
+  // away).
+  void file(NodeId c, const Arrival& a, glm::mat3& linear) {
+    glm::vec3 d = a.y - nodes_[c].centroid;
+    float d2 = glm::dot(d, d);
+    if (!(d2 > 0.0f)) return;
+    d /= std::sqrt(d2);
+    switch (side_towards(nodes_[c], extra_[c], d)) {
+      case Side::front:
+        if (nodes_[c].radius * nodes_[c].radius <= kLinearRadius2 * d2) linear += glm::outerProduct(a.w / d2, d);
+        else pending_.push_back(a);
+        break;
       case Side::both: pending_.push_back(a); break;
       case Side::back: break;
     }
   }
 
-  // The arrivals of node c's own links; `first` is where c's pending arrivals start in pending_.
   void add_own_links(NodeId c, glm::mat3& linear) {
     const Node& node = nodes_[c];
     for (std::uint32_t k = offsets_[c]; k < offsets_[c + 1]; ++k) {
       const WorkLink& l = links_[k];
       const Node& s = nodes_[l.link.sender];
       glm::vec3 B = l.sender_back ? glm::max(s.B - s.Be, glm::vec3(0.0f)) : s.B;
-      glm::vec3 w = (4.0f * l.link.F * l.link.V) * B;
       glm::vec3 d = s.centroid - node.centroid;
-      float len = glm::length(d);
-      if (!(len > 0.0f) || !(w.x > 0.0f || w.y > 0.0f || w.z > 0.0f)) continue;
-      file(c, {d / len, w}, linear);
+      glm::vec3 w = (4.0f * l.link.F * l.link.V * glm::dot(d, d)) * B;
+      if (!(w.x > 0.0f || w.y > 0.0f || w.z > 0.0f)) continue;
+      file(c, {s.centroid, w}, linear);
     }
   }
 
@@ -112,8 +125,11 @@ class ClusterPush {
   glm::vec3 at_surface(const Node& s, const glm::mat3& linear, std::size_t first, std::size_t last) const {
     glm::vec3 H = linear * s.normal;
     for (std::size_t k = first; k < last; ++k) {
-      float c = glm::dot(s.normal, pending_[k].d);
-      H += (s.double_sided ? std::fabs(c) : std::max(0.0f, c)) * pending_[k].w;
+      glm::vec3 d = pending_[k].y - s.centroid;
+      float d2 = glm::dot(d, d);
+      if (!(d2 > 0.0f)) continue;
+      float c = glm::dot(s.normal, d) / std::sqrt(d2);
+      H += ((s.double_sided ? std::fabs(c) : std::max(0.0f, c)) / d2) * pending_[k].w;
     }
     return glm::max(H, glm::vec3(0.0f));
   }
@@ -166,6 +182,17 @@ void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vect
   offsets.assign(node_count + 1, 0);
   for (const WorkLink& w : links) ++offsets[w.link.receiver + 1];
   for (std::size_t i = 0; i < node_count; ++i) offsets[i + 1] += offsets[i];
+}
+
+void reset_to_emission(SolverState& state) {
+  std::vector<Node>& nodes = state.solution.nodes;
+  std::vector<glm::vec3> area_B(nodes.size(), glm::vec3(0.0f));
+  for (std::size_t i = nodes.size(); i-- > 0;) {
+    Node& node = nodes[i];
+    node.H = glm::vec3(0.0f);
+    node.B = node.is_leaf() ? node.Be : area_B[i] / node.area;
+    if (node.parent != kNoNode) area_B[node.parent] += node.area * node.B;
+  }
 }
 
 int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,

@@ -21,4 +21,8 @@ void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vect
 int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
                 double tolerance, int max_sweeps, const scene::Progress& progress);
 
+/// Sets every leaf's B back to its Be and every parent's to the area-weighted mean, H to 0: the start of a cold
+/// solve. Serial.
+void reset_to_emission(SolverState& state);
+
 }  // namespace thrifty::solver
