@@ -33,8 +33,11 @@ for target in $targets; do
   work="$build/fuzz/$target"
   mkdir -p "$work/corpus" "$work/artifacts"
   # The seeds are copied into the working corpus, where libFuzzer also adds what it finds: a seed that fails is
-  # dropped from there after it is saved, so the next start gets past it.
-  cp -n "$seeds"/* "$work/corpus/"
+  # dropped from there after it is saved, so the next start gets past it, and one saved before is not copied.
+  for seed in "$seeds"/*; do
+    hash=$(sha1sum "$seed" | cut -c1-12)
+    compgen -G "$here/regressions/$target-*-$hash$suffix" >/dev/null || cp -n "$seed" "$work/corpus/"
+  done
   log="$work/log.txt"
   : >"$log"
   # libFuzzer stops at the first finding: start it again until the time is used up.
