@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
@@ -17,16 +18,20 @@ constexpr float kMinCosR = 0.1f;    // algorithm.md 2.4: clamp cos a_r >= 0.1
 bool is_black(glm::vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
 
 // Algorithm.md 6.8: Fmax - Fmin from the form factor at corners, edge midpoints and centroid, widened by 10%.
-float form_factor_spread(const solver::Node& s, const LeafReceiver& r) {
+// A cluster's F may exceed 1 (sender_form_factor weights its parts by their radiosity), so only a triangle's
+// upper end is clamped to 1.
+float form_factor_spread(const solver::Solution& solution, solver::NodeId id, const LeafReceiver& r) {
   const glm::vec3 points[7] = {r.corner[0], r.corner[1], r.corner[2], 0.5f * (r.corner[0] + r.corner[1]),
                                0.5f * (r.corner[1] + r.corner[2]), 0.5f * (r.corner[2] + r.corner[0]), r.centroid};
-  float lo = 1.0f, hi = 0.0f;
+  float lo = std::numeric_limits<float>::max(), hi = 0.0f;
   for (const glm::vec3& p : points) {
-    float f = sender_form_factor(s, p, r.normal, r.two_sided);
+    float f = sender_form_factor(solution, id, p, r.normal, r.two_sided);
     lo = std::min(lo, f);
     hi = std::max(hi, f);
   }
-  return std::max(0.0f, std::min(1.0f, (1.0f + kWiden) * hi) - (1.0f - kWiden) * lo);
+  float top = (1.0f + kWiden) * hi;
+  if (solution.nodes[id].kind == solver::NodeKind::surface) top = std::min(1.0f, top);
+  return std::max(0.0f, top - (1.0f - kWiden) * lo);
 }
 
 // Paper eq. 4: the visibility swing a partial link may cause inside t, cut to h_t / P by a wide penumbra.
@@ -75,11 +80,11 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
       if (is_black(s.B)) continue;
       LeafLink leaf;
       leaf.sender = link.sender;
-      leaf.F = sender_form_factor(s, r.centroid, r.normal, r.two_sided);
+      leaf.F = sender_form_factor(solution, link.sender, r.centroid, r.normal, r.two_sided);
       if (!(leaf.F > 0.0f)) continue;  // algorithm.md 2.1: the sender lies behind t, or t behind it
       leaf.V = link.V;
       if (with_bounds) {
-        leaf.F_spread = form_factor_spread(s, r);
+        leaf.F_spread = form_factor_spread(solution, link.sender, r);
         leaf.V_factor = visibility_factor(link, s, r);
       }
       out.push_back(leaf);

@@ -1,7 +1,8 @@
 #pragma once
 /// Links pushed down to the leaf-mesh triangles (paper 2.2; algorithm.md 2.1): every link into a triangle's HR
 /// leaf or any ancestor (clusters included) becomes a compact leaf link with F recomputed at the triangle
-/// (analytic at the centroid for triangle senders, isotropic for clusters) and visibility reused.
+/// (analytic at the centroid for triangle senders, isotropic for clusters, opened near the triangle; see
+/// sender_form_factor) and visibility reused.
 /// Built per triangle, on the fly; thread-safe (reads the solution only).
 #include <cstdint>
 #include <limits>

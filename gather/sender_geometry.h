@@ -24,6 +24,18 @@ float cluster_form_factor(const solver::Node& c, glm::vec3 x, glm::vec3 n, bool 
 /// Unoccluded form factor of any sender node at x: the triangle or the cluster formula above.
 float sender_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n, bool receiver_two_sided);
 
+/// Unoccluded form factor of sender node `s` of `solution` at x, as its radiosity B_s sees it: analytic for a
+/// triangle; for a cluster, the isotropic formula while x lies at least kClusterOpenRatio bounding radii from the
+/// centroid and the bounding sphere clears x's tangent plane, else the cluster is opened and its parts summed,
+/// weighted by their luminance:
+/// Y(B_s) F = sum_parts Y(B_part F_part) (so a light inside a cluster counts where it is, not at the centroid).
+/// Such an F may exceed 1 (a light brighter than the cluster's mean B); B_s F stays the irradiance.
+float sender_form_factor(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
+                         bool receiver_two_sided);
+
+/// Distance from a cluster's centroid, in bounding radii, below which sender_form_factor opens the cluster.
+inline constexpr float kClusterOpenRatio = 2.0f;
+
 /// The largest diameter of a sender (paper eq. 5: D_s): longest edge of a triangle, box diagonal of a cluster.
 float sender_diameter(const solver::Node& s);
 

@@ -58,7 +58,7 @@ SenderSampler::SenderSampler(const solver::Solution& solution, const solver::Ray
 
 glm::vec3 SenderSampler::analytic_irradiance(solver::NodeId s, const ReceiverPoint& r) const {
   const solver::Node& node = solution_.nodes[s];
-  return sender_radiosity_towards(node, r.x) * sender_form_factor(node, r.x, r.n, r.two_sided);
+  return sender_radiosity_towards(node, r.x) * sender_form_factor(solution_, s, r.x, r.n, r.two_sided);
 }
 
 glm::vec3 SenderSampler::unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const {

@@ -57,7 +57,8 @@ class SenderSampler {
   SenderSampler(const solver::Solution& solution, const solver::RayTracer& tracer, std::uint64_t seed);
 
   /// Unoccluded irradiance from the solution's geometry only: B_s times the analytic form factor for a
-  /// triangle sender, the isotropic formula for a cluster (algorithm.md 1.1, 3.1).
+  /// triangle sender, the isotropic formula for a cluster, opened near x (sender_form_factor; algorithm.md 1.1,
+  /// 3.1).
   glm::vec3 analytic_irradiance(solver::NodeId s, const ReceiverPoint& r) const;
 
   /// Unoccluded irradiance estimate at `r` with N samples: analytic for a triangle, the same power-sampled

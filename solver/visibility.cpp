@@ -76,6 +76,66 @@ bool faces(const SurfacePoint& a, glm::vec3 other) {
   return a.double_sided || glm::dot(a.n, other - a.p) > 0.0f;
 }
 
+// The centroid of the part of triangle c in front of the plane (p, n), if that part has area.
+bool front_centroid(const glm::vec3 (&c)[3], glm::vec3 p, glm::vec3 n, glm::vec3& out) {
+  glm::vec3 poly[4];
+  int count = 0;
+  for (int i = 0; i < 3; ++i) {
+    const glm::vec3 a = c[i], b = c[(i + 1) % 3];
+    const float ha = glm::dot(n, a - p), hb = glm::dot(n, b - p);
+    if (ha > 0.0f) poly[count++] = a;
+    if ((ha > 0.0f) != (hb > 0.0f)) poly[count++] = a + (ha / (ha - hb)) * (b - a);
+  }
+  if (count < 3) return false;
+  out = glm::vec3(0.0f);
+  for (int i = 0; i < count; ++i) out += poly[i];
+  out /= static_cast<float>(count);
+  return true;
+}
+
+// A flat piece of one end of a link.
+struct Facet {
+  glm::vec3 corner[3];
+  glm::vec3 normal;
+  bool double_sided;
+};
+
+// The end itself if it is a surface; for a cluster, the member input triangle that faces `toward` most.
+Facet facing_facet(const SolverState& state, NodeId id, glm::vec3 toward) {
+  const Node& node = state.solution.nodes[id];
+  if (node.kind == NodeKind::surface) return {{node.corner[0], node.corner[1], node.corner[2]}, node.normal, node.double_sided};
+  const InputTriangle* best = nullptr;
+  float best_cos = -2.0f;
+  for (std::uint32_t k = 0; k < node.member_count; ++k) {
+    const InputTriangle& t = state.geometry.triangles[state.solution.cluster_members[node.first_member + k]];
+    glm::vec3 d = toward - (t.p[0] + t.p[1] + t.p[2]) / 3.0f;
+    float len = glm::length(d);
+    float c = len > 0.0f ? glm::dot(t.normal, d) / len : -1.0f;
+    if (t.double_sided) c = std::fabs(c);
+    if (c > best_cos) best_cos = c, best = &t;
+  }
+  return {{best->p[0], best->p[1], best->p[2]}, best->normal, best->double_sided};
+}
+
+// Two ends whose stratified pairs all miss each other's front can still exchange light through the parts that
+// face (a sphere's facets with a light low on their horizon: F > 0, yet V was 0 for want of a pair, and the
+// gather dropped the light there). The pair then joins the centroids of those parts of the two facets that face
+// each other most (a cluster's best-facing member).
+bool fallback_pair(const SolverState& state, NodeId r, NodeId s, Segment& out) {
+  const Node& rn = state.solution.nodes[r];
+  const Node& sn = state.solution.nodes[s];
+  if (rn.kind == NodeKind::cluster && rn.member_count == 0) return false;
+  if (sn.kind == NodeKind::cluster && sn.member_count == 0) return false;
+  const Facet a = facing_facet(state, r, sn.centroid), b = facing_facet(state, s, rn.centroid);
+  glm::vec3 x = (a.corner[0] + a.corner[1] + a.corner[2]) / 3.0f, y = (b.corner[0] + b.corner[1] + b.corner[2]) / 3.0f;
+  if (!b.double_sided && !front_centroid(a.corner, b.corner[0], b.normal, x)) return false;
+  if (!a.double_sided && !front_centroid(b.corner, a.corner[0], a.normal, y)) return false;
+  const SurfacePoint px{x, a.normal, a.double_sided}, py{y, b.normal, b.double_sided};
+  if (!faces(px, y) || !faces(py, x)) return false;
+  out = {x, y};
+  return true;
+}
+
 // The link's sample pairs that face each other, receiver point first. Returns their number.
 int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out) {
   const int n = std::clamp(state.settings.shadow_rays, 1, kMaxShadowRays);
@@ -89,6 +149,7 @@ int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out) {
     SurfacePoint y = sample_node(state, s, us[i], vs[i]);
     if (faces(x, y.p) && faces(y, x.p)) out[count++] = {x.p, y.p};
   }
+  if (count == 0 && fallback_pair(state, r, s, out[0])) count = 1;
   return count;
 }
 

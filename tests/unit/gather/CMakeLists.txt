@@ -1,3 +1,4 @@
 thrifty_unit_test(gather_test
   SOURCES cielab_test.cpp sample_sequence_test.cpp final_gather_test.cpp solved_scene_test.cpp pieces_test.cpp hand_solution.cpp
-  LIBS thrifty_gather)
+          curved_object_test.cpp
+  LIBS thrifty_gather thrifty_lang)
