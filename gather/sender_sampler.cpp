@@ -43,15 +43,24 @@ float sample_weight(std::uint32_t k, float N) {
 std::uint32_t sample_count(float N) { return std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::ceil(N))); }
 
 SenderSampler::SenderSampler(const solver::Solution& solution, const solver::RayTracer& tracer, std::uint64_t seed)
-    : solution_(solution), tracer_(tracer), seed_(seed), member_cdf_(solution.cluster_members.size(), 0.0f) {
-  // Algorithm.md 2.6: a fixed power CDF per cluster, pdf = A_i Y(B_i) / sum_j A_j Y(B_j) over its members.
-  for (const solver::Node& c : solution.nodes) {
+    : solution_(solution), tracer_(tracer), seed_(seed), cdf_offset_(solution.nodes.size(), 0) {
+  // Algorithm.md 2.6: a fixed power CDF per cluster, pdf = A_i Y(B_i) / sum_j A_j Y(B_j) over its members. Nested
+  // clusters share ranges of cluster_members, so each keeps its own prefix (one shared array let every sub-cluster
+  // overwrite its parents' entries, and a cluster's samples could all land on black members).
+  std::size_t total = 0;
+  for (std::size_t id = 0; id < solution.nodes.size(); ++id) {
+    cdf_offset_[id] = total;
+    if (solution.nodes[id].kind == solver::NodeKind::cluster) total += solution.nodes[id].member_count;
+  }
+  member_cdf_.assign(total, 0.0f);
+  for (std::size_t id = 0; id < solution.nodes.size(); ++id) {
+    const solver::Node& c = solution.nodes[id];
     if (c.kind != solver::NodeKind::cluster) continue;
     double sum = 0.0;
     for (std::uint32_t i = 0; i < c.member_count; ++i) {
       const solver::Node& m = solution.nodes[solution.triangle_root[solution.cluster_members[c.first_member + i]]];
       sum += static_cast<double>(m.area) * std::max(0.0f, luminance(m.B));
-      member_cdf_[c.first_member + i] = static_cast<float>(sum);
+      member_cdf_[cdf_offset_[id] + i] = static_cast<float>(sum);
     }
   }
 }
@@ -80,7 +89,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, std::uint32_t k, c
     return out;
   }
   // Algorithm.md 2.6: the first coordinate picks a member by power, its remainder places the point.
-  std::span<const float> cdf(member_cdf_.data() + node.first_member, node.member_count);
+  std::span<const float> cdf(member_cdf_.data() + cdf_offset_[s], node.member_count);
   if (node.member_count == 0 || !(cdf.back() > 0.0f)) return out;
   std::uint32_t i = select_from_cdf(cdf, u.x);
   const solver::Node& m = solution_.nodes[solution_.triangle_root[solution_.cluster_members[node.first_member + i]]];

@@ -83,7 +83,8 @@ class SenderSampler {
   const solver::Solution& solution_;
   const solver::RayTracer& tracer_;
   std::uint64_t seed_;
-  std::vector<float> member_cdf_;  ///< inclusive power prefix per cluster, along solution.cluster_members
+  std::vector<float> member_cdf_;         ///< per cluster, the inclusive power prefix over its members
+  std::vector<std::size_t> cdf_offset_;   ///< per node: where its cluster's prefix starts in member_cdf_
 };
 
 /// Weight of sample k (0-based) of n = ceil(N) samples: 1, except N - (n - 1) for the last (paper 2.5).

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "gather/final_gather.h"
+#include "gather/sender_geometry.h"
+#include "gather/sender_sampler.h"
 #include "lang/scene/scene.h"
 #include "lang/shapes.h"
 #include "solver/form_factor.h"
@@ -114,6 +116,29 @@ TEST(CurvedObject, ThriftyMatchesTheAnalyticDirectLightOnASphere) {
   // The same for the thrifty gather (vertex oracle, JND 1).
   Solved s = solve_default();
   EXPECT_EQ(off_analytic(s.geometry, s.solution, scene::GatherMethod::thrifty), 0);
+}
+
+TEST(CurvedObject, EveryNestedClusterSamplesItsOwnMembers) {
+  // Clusters share ranges of members with their parents: each one's power-sampled irradiance at a point tends to
+  // the sum of its own members' B F (within 10% and 2e-3 with 1024 samples). A shared CDF had sub-clusters
+  // overwrite their parents' entries, and some clusters gave 0 at every point.
+  Solved s = solve_default();
+  SenderSampler sampler(s.solution, s.geometry.tracer, 3);
+  const ReceiverPoint r{glm::vec3(0.3f, 0.8f, -0.35f), glm::normalize(glm::vec3(0.6f, 0.6f, -0.6f)), false};
+  int clusters = 0;
+  for (solver::NodeId id = 0; id < s.solution.nodes.size(); ++id) {
+    const solver::Node& c = s.solution.nodes[id];
+    if (c.kind != solver::NodeKind::cluster || c.member_count < 2) continue;
+    float want = 0.0f;
+    for (std::uint32_t k = 0; k < c.member_count; ++k) {
+      const solver::Node& m = s.solution.nodes[s.solution.triangle_root[s.solution.cluster_members[c.first_member + k]]];
+      want += sender_radiosity_towards(m, r.x).y * triangle_form_factor(m, r.x, r.n, false);
+    }
+    float got = sampler.unoccluded_estimate(id, r, 1024.0f).y;
+    EXPECT_NEAR(got, want, 0.1f * want + 2e-3f) << "cluster " << id << " of " << c.member_count << " members";
+    ++clusters;
+  }
+  EXPECT_GT(clusters, 100);
 }
 
 }  // namespace
