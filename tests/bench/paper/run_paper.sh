@@ -159,7 +159,7 @@ fig5_row "-" coarse brute fig5-brute-coarse fig5-brute-coarse
 # --- pictures and docs/results.md -----------------------------------------------------------------------------
 
 pics=$docs/results
-rm -f "$pics"/*.png
+rm -f "$pics"/fig5-*.png  # the fig4-*.png beside them come from tests/bench/bench_gather
 exposure=$(setting "$fig5_scene" image.exposure)
 to_png "$ref" "$pics/fig5-reference.png" "$exposure"
 for stem in fig5 fig5-link fig5-coarse fig5-exact; do
