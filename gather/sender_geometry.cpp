@@ -45,40 +45,42 @@ constexpr int kOpenBudget = 512;  // nodes one evaluation may open; beyond it, t
 
 float luminance_of(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
 
-// A cluster is opened when x is near it or when its bounding sphere reaches x's tangent plane: the isotropic
-// formula takes the cosine at the centroid, which is 0 for a light straddling the horizon of x.
-bool should_open(const solver::Node& c, glm::vec3 x, glm::vec3 n) {
-  glm::vec3 d = c.centroid - x;
-  return glm::length(d) < kClusterOpenRatio * c.radius || std::fabs(glm::dot(n, d)) < c.radius;
-}
-
-// Y(B F) of node id at x, opening clusters that x is close to (paper 2.2: F recomputed at the receiver; the
-// isotropic formula from the centroid gave 0 at a sphere's flank whose light sat in a cluster centred behind it).
-float weighted_form_factor(const solver::Solution& sol, solver::NodeId id, glm::vec3 x, glm::vec3 n, bool two_sided,
-                           int& budget) {
+// Sum of B F over node id at x, opening clusters that x is close to (paper 2.2: F recomputed at the receiver;
+// the isotropic formula from the centroid gave 0 at a sphere's flank whose light sat in a cluster centred
+// behind it).
+glm::vec3 opened(const solver::Solution& sol, solver::NodeId id, glm::vec3 x, glm::vec3 n, bool two_sided,
+                 int& budget) {
   const solver::Node& s = sol.nodes[id];
-  if (s.kind == solver::NodeKind::surface)
-    return luminance_of(sender_radiosity_towards(s, x)) * triangle_form_factor(s, x, n, two_sided);
-  if (!should_open(s, x, n) || s.child_count == 0 || budget < static_cast<int>(s.child_count))
-    return luminance_of(s.B) * cluster_form_factor(s, x, n, two_sided);
+  if (s.kind == solver::NodeKind::surface) return sender_radiosity_towards(s, x) * triangle_form_factor(s, x, n, two_sided);
+  if (!cluster_opens_at(s, x, n) || s.child_count == 0 || budget < static_cast<int>(s.child_count))
+    return s.B * cluster_form_factor(s, x, n, two_sided);
   budget -= static_cast<int>(s.child_count);
-  float sum = 0.0f;
-  for (std::uint32_t k = 0; k < s.child_count; ++k)
-    sum += weighted_form_factor(sol, s.first_child + k, x, n, two_sided, budget);
+  glm::vec3 sum(0.0f);
+  for (std::uint32_t k = 0; k < s.child_count; ++k) sum += opened(sol, s.first_child + k, x, n, two_sided, budget);
   return sum;
 }
 
 }  // namespace
 
+bool cluster_opens_at(const solver::Node& c, glm::vec3 x, glm::vec3 n) {
+  glm::vec3 d = c.centroid - x;
+  return glm::length(d) < kClusterOpenRatio * c.radius || std::fabs(glm::dot(n, d)) < c.radius;
+}
+
+glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n,
+                            bool receiver_two_sided) {
+  int budget = kOpenBudget;
+  return opened(solution, id, x, n, receiver_two_sided, budget);
+}
+
 float sender_form_factor(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n,
                          bool receiver_two_sided) {
   const solver::Node& s = solution.nodes[id];
   if (s.kind == solver::NodeKind::surface) return triangle_form_factor(s, x, n, receiver_two_sided);
-  if (!should_open(s, x, n)) return cluster_form_factor(s, x, n, receiver_two_sided);
+  if (!cluster_opens_at(s, x, n)) return cluster_form_factor(s, x, n, receiver_two_sided);
   const float Y = luminance_of(s.B);
   if (!(Y > 0.0f)) return cluster_form_factor(s, x, n, receiver_two_sided);
-  int budget = kOpenBudget;
-  return weighted_form_factor(solution, id, x, n, receiver_two_sided, budget) / Y;
+  return luminance_of(opened_irradiance(solution, id, x, n, receiver_two_sided)) / Y;
 }
 
 float sender_diameter(const solver::Node& s) {

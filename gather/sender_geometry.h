@@ -36,6 +36,15 @@ float sender_form_factor(const solver::Solution& solution, solver::NodeId s, glm
 /// Distance from a cluster's centroid, in bounding radii, below which sender_form_factor opens the cluster.
 inline constexpr float kClusterOpenRatio = 2.0f;
 
+/// True if cluster `c` is opened at x (normal n): x lies within kClusterOpenRatio bounding radii of its centroid,
+/// or its bounding sphere reaches x's tangent plane.
+bool cluster_opens_at(const solver::Node& c, glm::vec3 x, glm::vec3 n);
+
+/// Unoccluded irradiance (W/m^2 RGB) of node `s` at x: sum of B F over its parts, clusters opened where
+/// cluster_opens_at (at most a few hundred nodes; beyond that the isotropic formula stands).
+glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
+                            bool receiver_two_sided);
+
 /// The largest diameter of a sender (paper eq. 5: D_s): longest edge of a triangle, box diagonal of a cluster.
 float sender_diameter(const solver::Node& s);
 

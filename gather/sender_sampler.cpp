@@ -67,11 +67,18 @@ SenderSampler::SenderSampler(const solver::Solution& solution, const solver::Ray
 
 glm::vec3 SenderSampler::analytic_irradiance(solver::NodeId s, const ReceiverPoint& r) const {
   const solver::Node& node = solution_.nodes[s];
+  if (node.kind == solver::NodeKind::cluster && cluster_opens_at(node, r.x, r.n))
+    return opened_irradiance(solution_, s, r.x, r.n, r.two_sided);
   return sender_radiosity_towards(node, r.x) * sender_form_factor(solution_, s, r.x, r.n, r.two_sided);
 }
 
+bool SenderSampler::analytic(solver::NodeId s, const ReceiverPoint& r) const {
+  const solver::Node& node = solution_.nodes[s];
+  return node.kind == solver::NodeKind::surface || cluster_opens_at(node, r.x, r.n);
+}
+
 glm::vec3 SenderSampler::unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const {
-  if (solution_.nodes[s].kind == solver::NodeKind::surface) return analytic_irradiance(s, r);
+  if (analytic(s, r)) return analytic_irradiance(s, r);
   glm::vec3 sum(0.0f);
   for (std::uint32_t k = 0, n = sample_count(N); k < n; ++k) sum += sample_weight(k, N) * sample(s, k, r).contribution;
   return sum / N;
@@ -121,7 +128,7 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
     const SenderRequest& q = requests[i];
     out[i] = SenderResult{};
     if (!q.want_F) continue;
-    if (solution_.nodes[q.sender].kind == solver::NodeKind::surface) {
+    if (analytic(q.sender, r)) {
       out[i].Eu = analytic_irradiance(q.sender, r);
       counts.form_factor += q.N;
       continue;

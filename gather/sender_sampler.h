@@ -57,16 +57,20 @@ class SenderSampler {
   SenderSampler(const solver::Solution& solution, const solver::RayTracer& tracer, std::uint64_t seed);
 
   /// Unoccluded irradiance from the solution's geometry only: B_s times the analytic form factor for a
-  /// triangle sender, the isotropic formula for a cluster, opened near x (sender_form_factor; algorithm.md 1.1,
-  /// 3.1).
+  /// triangle sender, the isotropic formula for a cluster, or the sum over its opened parts where it opens at
+  /// r (opened_irradiance; algorithm.md 1.1, 3.1).
   glm::vec3 analytic_irradiance(solver::NodeId s, const ReceiverPoint& r) const;
 
-  /// Unoccluded irradiance estimate at `r` with N samples: analytic for a triangle, the same power-sampled
-  /// estimate as estimate() for a cluster (no rays). Deterministic.
+  /// True if the unoccluded irradiance of `s` at `r` is computed, not sampled: a triangle, or a cluster opened at
+  /// r (cluster_opens_at: near r or across its horizon, where power samples of G / pdf vary too much).
+  bool analytic(solver::NodeId s, const ReceiverPoint& r) const;
+
+  /// Unoccluded irradiance estimate at `r` with N samples: analytic_irradiance where analytic(), else the same
+  /// power-sampled estimate as estimate() for a cluster (no rays). Deterministic.
   glm::vec3 unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const;
 
-  /// Estimates every request at `r`: F^S analytic for triangle senders (counted as N form-factor samples,
-  /// algorithm.md 6.3), sampled through the power CDF for clusters; V^S as the ratio sum w G Vis / sum w G over
+  /// Estimates every request at `r`: F^S analytic where analytic() (counted as N form-factor samples,
+  /// algorithm.md 6.3), else sampled through the power CDF of the cluster; V^S as the ratio sum w G Vis / sum w G over
   /// one batch of shadow rays. `out` has the size of `requests`. Deterministic.
   void estimate(std::span<const SenderRequest> requests, const ReceiverPoint& r, std::span<SenderResult> out,
                 SamplerScratch& scratch, SampleCounts& counts, GatherTimers& timers) const;
