@@ -12,8 +12,8 @@ cmake -S "$root" -B "$build" -G Ninja -DTHRIFTY_SANITIZE=ON -DCMAKE_BUILD_TYPE=R
 cmake --build "$build" --parallel "$(nproc)"
 built=$(date +%s)
 
-# Leaks inside third-party libraries (their own caches and thread pools) are suppressed by tests/lsan.supp,
-# which names only frames outside thrifty.
+# Leaks inside third-party libraries (assimp's OBJ reader on malformed input) are suppressed by tests/lsan.supp,
+# which names third-party libraries only.
 export ASAN_OPTIONS=detect_leaks=1
 export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
