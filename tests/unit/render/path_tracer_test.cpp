@@ -39,6 +39,50 @@ TEST(PathTracer, FurnaceBoxGivesLeOverOneMinusRho) {
   EXPECT_EQ(stats.get("image.width"), 6.0);
 }
 
+// The box [lo, hi] with outward-facing walls, as furniture is modelled.
+void add_solid_box(scene::Scene& s, std::uint32_t material, glm::vec3 lo, glm::vec3 hi) {
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      glm::vec3 corner[4];
+      float du[4] = {0, 1, 1, 0}, dv[4] = {0, 0, 1, 1};
+      for (int k = 0; k < 4; ++k) {
+        corner[k][axis] = side ? hi[axis] : lo[axis];
+        corner[k][u] = du[k] ? hi[u] : lo[u];
+        corner[k][v] = dv[k] ? hi[v] : lo[v];
+      }
+      glm::vec3 outward(0.0f);
+      outward[axis] = side ? 1.0f : -1.0f;
+      test::add_quad(s, material, corner[0], corner[1], corner[2], corner[3], outward);
+    }
+}
+
+TEST(PathTracer, FurnishedFurnaceGivesLeOverOneMinusRho) {
+  // Solid boxes inside the furnace (stacked and touching, against a wall and the floor, interpenetrating, 2 mm
+  // apart) change nothing: every front face still sees only emitting fronts, L = L_e / (1 - rho) everywhere. A
+  // path that slipped through a contact or a crack would end on a back face and darken its pixel.
+  scene::Scene s;
+  glm::vec3 rho(0.6f), Le(1.0f, 0.5f, 2.0f);
+  std::uint32_t m = test::add_material(s, rho, Le);
+  test::add_closed_box(s, m);
+  add_solid_box(s, m, {-0.6f, -1.0f, -0.2f}, {-0.2f, -0.6f, 0.2f});
+  add_solid_box(s, m, {-0.6f, -0.6f, -0.2f}, {-0.2f, -0.2f, 0.2f});
+  add_solid_box(s, m, {-0.4f, -0.8f, -0.1f}, {0.0f, -0.4f, 0.3f});
+  add_solid_box(s, m, {0.6f, -1.0f, -0.3f}, {1.0f, -0.3f, 0.3f});
+  add_solid_box(s, m, {0.1f, -1.0f, 0.4f}, {0.3f, -0.5f, 0.6f});
+  add_solid_box(s, m, {0.302f, -1.0f, 0.4f}, {0.5f, -0.6f, 0.6f});
+  s.camera = test::camera_at({0.0f, 0.3f, -0.9f}, {0.0f, -0.7f, 0.3f}, 70.0);
+  scene::Settings settings = test::small_settings(GatherMethod::path, 6, 1024);
+  settings.gather.path_depth = 40;
+  solver::InputGeometry g = test::geometry_of(s);
+  scene::Statistics stats;
+  RenderOutput out = render_scene(s, settings, g, stats);
+  ASSERT_TRUE(out.error.empty()) << out.error;
+  glm::vec3 expected = Le / (1.0f - rho);
+  for (const glm::vec3& p : out.image.pixels)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], expected[c], 0.03f * expected[c]);
+}
+
 // An emitting quad at z = 2 facing -z, filling the view of a camera at the origin looking along +z (or at z = 4
 // looking back at its rear face).
 scene::Scene emitter_scene(bool from_behind) {
