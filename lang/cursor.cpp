@@ -94,6 +94,9 @@ bool Cursor::repeat(Frame& f) {
   if (++f.rounds >= kMaxLoopRounds)
     ev_.fail(*f.loop_node, f.context,
              "loop ran " + std::to_string(kMaxLoopRounds) + " times; stopping (is its condition ever false?)");
+  if (!ev_.spend_loop_round())
+    ev_.fail(*f.loop_node, f.context,
+             "loops ran " + std::to_string(kMaxTotalLoopRounds) + " rounds in all; stopping (nested loops too large?)");
   if (f.loop == Loop::while_loop) {
     const Node& condition = *f.loop_node->children.front();
     if (!ev_.truth(ev_.evaluate(condition, f.context), condition, f.context)) return false;

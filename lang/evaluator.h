@@ -18,6 +18,11 @@ namespace thrifty::lang {
 /// Deepest include / macro-call nesting, and most #while / #for rounds, before the parse gives up.
 constexpr std::size_t kMaxNesting = 64;
 constexpr std::uint64_t kMaxLoopRounds = 10'000'000;
+/// Parse-wide budgets, so that a few lines cannot run for hours or fill the memory: loop rounds of all loops
+/// together, the length of any string, and the scene's triangles.
+constexpr std::uint64_t kMaxTotalLoopRounds = 20'000'000;
+constexpr std::size_t kMaxStringLength = std::size_t(1) << 24;
+constexpr std::size_t kMaxTriangles = std::size_t(1) << 24;
 
 using Chain = std::shared_ptr<const std::vector<scene::SourceFrame>>;
 
@@ -143,6 +148,8 @@ class Evaluator {
   void define_macro(const std::string& name, Macro macro) { macros_[name] = std::move(macro); }
   void push_scope() { locals_.emplace_back(); }
   void pop_scope() { locals_.pop_back(); }
+  /// Counts one loop round against the parse-wide budget; false once it is spent.
+  bool spend_loop_round() { return ++loop_rounds_ <= kMaxTotalLoopRounds; }
   /// "; did you mean 'box'?" for the nearest known name, or "".
   std::string suggestion(std::string_view name) const;
 
@@ -169,6 +176,7 @@ class Evaluator {
   std::vector<std::map<std::string, Value>> locals_;
   std::map<std::string, Macro> macros_;
   std::vector<std::unique_ptr<SourceFile>> files_;
+  std::uint64_t loop_rounds_ = 0;
 };
 
 /// Built-in functions (builtins.cpp): evaluates `name(args)`; errors at the call node.

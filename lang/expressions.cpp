@@ -147,6 +147,8 @@ Value Evaluator::binary(const Node& n, const Context& context) {
     const glm::dvec3* va = std::get_if<glm::dvec3>(&left);
     const glm::dvec3* vb = std::get_if<glm::dvec3>(&right);
     if (op == '+' && std::holds_alternative<std::string>(left) && std::holds_alternative<std::string>(right)) {
+      if (std::get<std::string>(left).size() + std::get<std::string>(right).size() > kMaxStringLength)
+        fail(op_node, context, "string would be longer than " + std::to_string(kMaxStringLength) + " characters");
       left = std::get<std::string>(left) + std::get<std::string>(right);
       continue;
     }

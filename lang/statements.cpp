@@ -63,7 +63,7 @@ void misplaced(Evaluator& ev, const Item& item, std::string_view where, std::str
   ev.fail(item, "expected " + std::string(expected) + " " + std::string(where) + ", found " + type_name(v));
 }
 
-void add_object(SceneBuilder& b, const ObjectValue& object) {
+void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
   for (const PendingMesh& p : object.meshes) {
     scene::Mesh mesh;
     mesh.name = p.name;
@@ -87,6 +87,10 @@ void add_object(SceneBuilder& b, const ObjectValue& object) {
       b.material_index[p.material.get()] = mesh.material;
       b.used_materials.push_back(p.material);
     }
+    b.triangles += mesh.triangle_count();
+    if (b.triangles > kMaxTriangles)
+      ev.fail(p.where, "the scene has more than " + std::to_string(kMaxTriangles) +
+                           " triangles, the most thrifty reads; lower subdivisions, segments or loop counts");
     b.scene.meshes.push_back(std::move(mesh));
   }
 }
@@ -103,13 +107,13 @@ void read_scene(Evaluator& ev, Cursor& c, SceneBuilder& b) {
     } else if (w == "variant") {
       read_variant(ev, c, *item, b);
     } else if (is_object_word(w)) {
-      add_object(b, *read_object(ev, *item, expect_block(ev, c, *item)));
+      add_object(ev, b, *read_object(ev, *item, expect_block(ev, c, *item)));
     } else if (w == "material") {
       ev.fail(*item, "a material belongs inside an object, or in a #declare");
     } else if (kind_of(*item->node) == ItemKind::expression) {
       Value v = ev.evaluate(*item);
       if (const ObjectRef* o = std::get_if<ObjectRef>(&v)) {
-        add_object(b, **o);
+        add_object(ev, b, **o);
         continue;
       }
       ev.fail(*item, "expected " + std::string(kExpected) + ", found " + type_name(v));

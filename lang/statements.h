@@ -19,6 +19,7 @@ struct SceneBuilder {
   std::vector<MaterialRef> used_materials;  ///< keeps material_index's keys alive
   std::optional<std::uint32_t> default_material;
   std::optional<double> camera_angle;  ///< horizontal degrees from `angle`, turned into fov at the end
+  std::size_t triangles = 0;           ///< in scene.meshes so far, against kMaxTriangles
 };
 
 /// True for the words that start an object: triangle polygon box sphere cylinder cone disc mesh union object.
@@ -55,6 +56,6 @@ void read_camera(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& build
 /// Reads the scene items of a cursor (statements.cpp).
 void read_scene(Evaluator& ev, Cursor& c, SceneBuilder& builder);
 /// Places an object's meshes into the scene.
-void add_object(SceneBuilder& builder, const ObjectValue& object);
+void add_object(Evaluator& ev, SceneBuilder& builder, const ObjectValue& object);
 
 }  // namespace thrifty::lang

@@ -36,3 +36,13 @@ if(THRIFTY_FUZZ)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# Saved inputs that once ran without end (timeouts) must stop at a parse-wide budget with a clear error.
+file(GLOB timeout_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*-timeout-*.scene)
+foreach(scene ${timeout_inputs})
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME fuzz_timeout.${stem}
+           COMMAND ${CMAKE_COMMAND} -DTHRIFTY=$<TARGET_FILE:thrifty> -DSCENE=${scene}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect_error.cmake)
+  set_tests_properties(fuzz_timeout.${stem} PROPERTIES LABELS slow TIMEOUT 120)
+endforeach()

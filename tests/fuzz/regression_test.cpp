@@ -36,7 +36,7 @@ std::vector<fs::path> saved_inputs(const std::string& suffix) {
 }
 
 // Every saved scene-parser input parses without crashing; a failed parse names its error. Inputs saved for a
-// timeout are left out: without a parse-wide work budget some run for minutes (docs/robustness.md).
+// timeout take seconds to reach the parse-wide budgets, so they run as `fuzz_timeout.*` tests (label slow).
 TEST(FuzzRegressions, SavedSceneInputsGiveCleanResults) {
   for (const fs::path& path : saved_inputs(".scene")) {
     if (path.filename().string().find("-timeout-") != std::string::npos) continue;
