@@ -7,15 +7,10 @@
 
 #include "gather/cli/atomic_file.h"
 #include "gather/cli/output_names.h"
+#include "gather/cli/render_report.h"
 
 namespace thrifty::cli {
 namespace {
-
-std::string format(const char* pattern, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, pattern, value);
-  return buf;
-}
 
 std::string json_number(double v) { return std::isfinite(v) ? format("%.6g", v) : std::string("null"); }
 

@@ -5,12 +5,6 @@
 namespace thrifty::cli {
 namespace {
 
-std::string format(const char* pattern, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, pattern, value);
-  return buf;
-}
-
 std::string phase_times(const scene::Statistics& stats) {
   std::string out;
   const char* phases[][2] = {{"time.parse", "parse"},
@@ -33,6 +27,12 @@ std::string sizes(const scene::Statistics& stats) {
 }
 
 }  // namespace
+
+std::string format(const char* pattern, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, pattern, value);
+  return buf;
+}
 
 std::string summary_paragraph(const RenderJob& job, const scene::Statistics& stats) {
   const scene::Settings& s = job.settings;

@@ -7,6 +7,9 @@
 
 namespace thrifty::cli {
 
+/// One number through a printf pattern ("%.2f"), for the report texts and the comparison sheet.
+std::string format(const char* pattern, double value);
+
 /// One paragraph (ending in a newline): what was written, the times per phase, the sizes, the sample averages.
 /// Reads the figures run_job put in `stats` ("time.*", "solution.*", "samples.*").
 std::string summary_paragraph(const RenderJob& job, const scene::Statistics& stats);
