@@ -20,21 +20,25 @@ RenderOutput render_scene(const scene::Scene& s, const scene::Settings& settings
   return render(request, stats, scene::silent_progress());
 }
 
+// Path-traces `s` at 6 x 6 pixels, 1024 samples, depth 40, and expects every pixel within `relative` of `expected`.
+void expect_furnace_radiance(const scene::Scene& s, glm::vec3 expected, float relative, scene::Statistics& stats) {
+  scene::Settings settings = test::small_settings(GatherMethod::path, 6, 1024);
+  settings.gather.path_depth = 40;
+  solver::InputGeometry g = test::geometry_of(s);
+  RenderOutput out = render_scene(s, settings, g, stats);
+  ASSERT_TRUE(out.error.empty()) << out.error;
+  for (const glm::vec3& p : out.image.pixels)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], expected[c], relative * expected[c]);
+}
+
 TEST(PathTracer, FurnaceBoxGivesLeOverOneMinusRho) {
   // A closed box of reflectance rho whose walls all emit L_e has radiance L_e / (1 - rho) everywhere.
   scene::Scene s;
   glm::vec3 rho(0.5f, 0.3f, 0.4f), Le(1.0f, 2.0f, 0.5f);
   test::add_closed_box(s, test::add_material(s, rho, Le));
   s.camera = test::camera_at({0.1f, -0.2f, 0.05f}, {0.5f, 0.3f, 1.0f}, 100.0);
-  scene::Settings settings = test::small_settings(GatherMethod::path, 6, 1024);
-  settings.gather.path_depth = 40;
-  solver::InputGeometry g = test::geometry_of(s);
   scene::Statistics stats;
-  RenderOutput out = render_scene(s, settings, g, stats);
-  ASSERT_TRUE(out.error.empty()) << out.error;
-  glm::vec3 expected = Le / (1.0f - rho);
-  for (const glm::vec3& p : out.image.pixels)
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], expected[c], 0.02f * expected[c]);
+  expect_furnace_radiance(s, Le / (1.0f - rho), 0.02f, stats);
   EXPECT_EQ(stats.get("path.samples"), 36.0 * 1024.0);
   EXPECT_EQ(stats.get("image.width"), 6.0);
 }
@@ -72,15 +76,8 @@ TEST(PathTracer, FurnishedFurnaceGivesLeOverOneMinusRho) {
   add_solid_box(s, m, {0.1f, -1.0f, 0.4f}, {0.3f, -0.5f, 0.6f});
   add_solid_box(s, m, {0.302f, -1.0f, 0.4f}, {0.5f, -0.6f, 0.6f});
   s.camera = test::camera_at({0.0f, 0.3f, -0.9f}, {0.0f, -0.7f, 0.3f}, 70.0);
-  scene::Settings settings = test::small_settings(GatherMethod::path, 6, 1024);
-  settings.gather.path_depth = 40;
-  solver::InputGeometry g = test::geometry_of(s);
   scene::Statistics stats;
-  RenderOutput out = render_scene(s, settings, g, stats);
-  ASSERT_TRUE(out.error.empty()) << out.error;
-  glm::vec3 expected = Le / (1.0f - rho);
-  for (const glm::vec3& p : out.image.pixels)
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], expected[c], 0.03f * expected[c]);
+  expect_furnace_radiance(s, Le / (1.0f - rho), 0.03f, stats);
 }
 
 // An emitting quad at z = 2 facing -z, filling the view of a camera at the origin looking along +z (or at z = 4
