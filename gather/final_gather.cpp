@@ -120,8 +120,6 @@ std::vector<VertexSenderList> FinalGather::Impl::collect_lists(scene::Statistics
   }
   stats.set("time.gather.push", push_seconds);
   stats.set("gather.leaf_links", static_cast<double>(leaf_links));
-  // Brute keeps the senders the links call invisible.
-  if (!brute) stats.set("gather.dropped_invisible_senders", static_cast<double>(drop_invisible_senders(adjacency, lists)));
   return lists;
 }
 
@@ -144,7 +142,11 @@ void FinalGather::Impl::flatten(std::vector<VertexSenderList>& lists, scene::Sta
 void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progress) {
   scene::Stopwatch vertex_clock;
   std::vector<VertexSenderList> lists = collect_lists(stats, progress);
-  if (!brute) vertex_irradiance(lists, stats, progress);
+  if (!brute) {
+    vertex_irradiance(lists, stats, progress);
+    // Paper 2.2 drops senders of zero visibility; here on the vertex pass's rays, not the links' (docs/gather.md).
+    stats.set("gather.dropped_invisible_senders", static_cast<double>(drop_invisible_senders(adjacency, lists)));
+  }
   stats.set("time.gather.vertex", vertex_clock.seconds() - stats.get("time.gather.push"));
   scene::Stopwatch classify_clock;
   if (!brute) classify(lists, stats);
@@ -170,7 +172,10 @@ void FinalGather::Impl::vertex_irradiance(std::vector<VertexSenderList>& lists, 
                      counts[v], ts.timers);
     for (std::size_t i = 0; i < list.senders.size(); ++i) {
       list.senders[i].Eu = ts.point.results[i].Eu;
-      if (ts.point.results[i].V_valid) list.senders[i].V = ts.point.results[i].V;  // else keep the links' V
+      if (ts.point.results[i].V_valid) {
+        list.senders[i].V = ts.point.results[i].V;
+        list.invisible[i] = list.senders[i].V > 0.0f ? 0 : 1;
+      }  // else keep the links' V and flag
     }
   }, [&](std::size_t k) { progress.advance(k); });
   progress.end();

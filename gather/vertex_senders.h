@@ -54,7 +54,7 @@ struct LinkVariation {
 struct VertexSenderList {
   std::vector<VertexSender> senders;
   std::vector<LinkVariation> variation;  ///< same order; filled only when asked for
-  std::vector<std::uint8_t> invisible;   ///< same order: 1 if V = 0 on every patch around v
+  std::vector<std::uint8_t> invisible;   ///< same order: 1 if V = 0 at v (links' V, then the vertex pass's)
 };
 
 /// Builds the list of vertex v from the pushed links of its triangles (`links` must hold all of P(v)). Senders present at several
@@ -68,6 +68,8 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
 /// Paper 2.2: drops the senders flagged invisible at v, except those that some 1-ring neighbour holds as
 /// visible: the shadow boundary then runs between v and u, and the oracle must see V change there. A kept
 /// sender gets the full swing as its link visibility variation (eq. 4 with factor 1). Returns the number dropped.
+/// The final gather calls it after the vertex pass has re-set the flags from its own shadow rays: an HR link
+/// whose few rays were all blocked says V = 0 where the receiver sees part of the sender.
 std::size_t drop_invisible_senders(const VertexAdjacency& adjacency, std::vector<VertexSenderList>& lists);
 
 }  // namespace thrifty::gather

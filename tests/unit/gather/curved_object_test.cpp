@@ -118,6 +118,15 @@ TEST(CurvedObject, ThriftyMatchesTheAnalyticDirectLightOnASphere) {
   EXPECT_EQ(off_analytic(s.geometry, s.solution, scene::GatherMethod::thrifty), 0);
 }
 
+TEST(CurvedObject, ThriftyDoesNotTrustTheLinksZeroVisibility) {
+  // A link whose HR shadow rays were all blocked says V = 0 even where the receiver sees part of the sender (a
+  // cluster behind a table edge). Here every link is told V = 0: the gather must still find the light with its
+  // own rays and match the analytic direct light, not drop every sender (which left the whole sphere black).
+  Solved s = solve_default();
+  for (solver::Link& l : s.solution.links) l.V = 0.0f, l.partial = false;
+  EXPECT_EQ(off_analytic(s.geometry, s.solution, scene::GatherMethod::thrifty), 0);
+}
+
 TEST(CurvedObject, EveryNestedClusterSamplesItsOwnMembers) {
   // Clusters share ranges of members with their parents: each one's power-sampled irradiance at a point tends to
   // the sum of its own members' B F (within 10% and 2e-3 with 1024 samples). A shared CDF had sub-clusters
