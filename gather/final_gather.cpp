@@ -19,6 +19,10 @@ namespace {
 
 constexpr std::size_t kVertexChunk = 8192;  // vertices whose triangles' leaf links are held at once
 
+// What a vertex needs, by how the pixels use it: nothing; its list and vertex irradiance (a 1-ring neighbour the
+// vertex oracle compares with); or all of it, classification included (a corner of a seen triangle).
+enum VertexRole : std::uint8_t { kUnused = 0, kCompared = 1, kShaded = 2 };
+
 struct ThreadState {
   PointScratch point;
   GatherTimers timers;
@@ -77,6 +81,9 @@ struct FinalGather::Impl {
   SenderSampler sampler;
   VertexData data;
   PointShader shader;
+  std::vector<std::uint8_t> role;      // VertexRole per leaf-mesh vertex
+  std::vector<std::uint32_t> active;   // the vertices whose role is not kUnused, ascending
+  std::vector<std::uint8_t> prepared;  // per leaf-mesh triangle: its corners are kShaded
   mutable tbb::enumerable_thread_specific<ThreadState> threads;
 
   Impl(const solver::InputGeometry& g, const solver::Solution& s, const scene::Settings& st)
@@ -84,6 +91,7 @@ struct FinalGather::Impl {
         adjacency(build_vertex_adjacency(s.leaf_mesh)), sampler(s, g.tracer, st.seed),
         shader(s.leaf_mesh, data, sampler, brute) {}
 
+  void assign_roles(std::span<const std::uint8_t> seen, scene::Statistics& stats);
   void prepare(scene::Statistics& stats, scene::Progress& progress);
   std::vector<VertexSenderList> collect_lists(scene::Statistics& stats, scene::Progress& progress);
   void flatten(std::vector<VertexSenderList>& lists, scene::Statistics& stats);
@@ -91,21 +99,43 @@ struct FinalGather::Impl {
   void classify(std::vector<VertexSenderList>& lists, scene::Statistics& stats);
 };
 
+// Only what the pixels use is prepared: the corners of the seen triangles, and for the vertex oracle their 1-ring
+// (eq. 1, 2 compare a vertex with its neighbours). Most of a mesh is behind the camera or hidden in a view.
+void FinalGather::Impl::assign_roles(std::span<const std::uint8_t> seen, scene::Statistics& stats) {
+  const solver::LeafMesh& mesh = solution.leaf_mesh;
+  const std::size_t nt = mesh.triangle_count(), nv = adjacency.vertex_count();
+  prepared.assign(nt, seen.empty() ? 1 : 0);
+  for (std::size_t t = 0; t < std::min(nt, seen.size()); ++t) prepared[t] = seen[t] ? 1 : 0;
+  role.assign(nv, kUnused);
+  for (std::size_t t = 0; t < nt; ++t)
+    if (prepared[t])
+      for (int k = 0; k < 3; ++k) role[mesh.indices[3 * t + k]] = kShaded;
+  if (!brute && settings.gather.oracle == scene::Oracle::vertex)
+    for (std::uint32_t v = 0; v < nv; ++v)
+      if (role[v] == kShaded)
+        for (std::uint32_t u : adjacency.ring(v)) role[u] = std::max<std::uint8_t>(role[u], kCompared);
+  active.clear();
+  for (std::uint32_t v = 0; v < nv; ++v)
+    if (role[v] != kUnused) active.push_back(v);
+  stats.set("gather.vertices", static_cast<double>(nv));
+  stats.set("gather.vertices_prepared", static_cast<double>(active.size()));
+}
+
 // Paper 2.2, 2.4: links pushed to the leaves (F recomputed, visibility reused), then the sender lists and sample
 // numbers per vertex. Chunks of vertices bound the memory of the pushed links; a triangle on a chunk border is
 // pushed once per chunk it touches.
 std::vector<VertexSenderList> FinalGather::Impl::collect_lists(scene::Statistics& stats, scene::Progress& progress) {
-  const std::size_t nv = adjacency.vertex_count();
+  const std::size_t na = active.size();
   const bool link_oracle = !brute && settings.gather.oracle == scene::Oracle::link;
   double push_seconds = 0.0;
   std::size_t leaf_links = 0;
-  std::vector<VertexSenderList> lists(nv);
-  for (std::size_t begin = 0; begin < nv && !progress.cancelled(); begin += kVertexChunk) {
-    const std::size_t end = std::min(nv, begin + kVertexChunk);
+  std::vector<VertexSenderList> lists(adjacency.vertex_count());
+  for (std::size_t begin = 0; begin < na && !progress.cancelled(); begin += kVertexChunk) {
+    const std::size_t end = std::min(na, begin + kVertexChunk);
     scene::Stopwatch push_clock;
     std::vector<std::uint32_t> triangles;
-    for (std::size_t v = begin; v < end; ++v) {
-      std::span<const std::uint32_t> around = adjacency.around(static_cast<std::uint32_t>(v));
+    for (std::size_t i = begin; i < end; ++i) {
+      std::span<const std::uint32_t> around = adjacency.around(active[i]);
       triangles.insert(triangles.end(), around.begin(), around.end());
     }
     std::sort(triangles.begin(), triangles.end());
@@ -114,7 +144,7 @@ std::vector<VertexSenderList> FinalGather::Impl::collect_lists(scene::Statistics
     leaf_links += table.link_count();
     push_seconds += push_clock.seconds();
     for_each_index(end - begin, [&](std::uint32_t i) {
-      std::uint32_t v = static_cast<std::uint32_t>(begin + i);
+      std::uint32_t v = active[begin + i];
       lists[v] = collect_vertex_senders(solution, adjacency, table, v, settings.gather.samples, link_oracle);
     });
   }
@@ -135,8 +165,8 @@ void FinalGather::Impl::flatten(std::vector<VertexSenderList>& lists, scene::Sta
     data.offsets[v + 1] = static_cast<std::uint32_t>(data.senders.size());
     lists[v] = VertexSenderList{};
   }
-  stats.set("gather.vertices", static_cast<double>(nv));
-  stats.set("gather.senders_per_vertex", nv ? static_cast<double>(total) / nv : 0.0);
+  const std::size_t na = active.size();
+  stats.set("gather.senders_per_vertex", na ? static_cast<double>(total) / na : 0.0);
 }
 
 void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progress) {
@@ -145,7 +175,8 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
   if (!brute) {
     vertex_irradiance(lists, stats, progress);
     // Paper 2.2 drops senders of zero visibility; here on the vertex pass's rays, not the links' (docs/gather.md).
-    stats.set("gather.dropped_invisible_senders", static_cast<double>(drop_invisible_senders(adjacency, lists)));
+    std::size_t dropped = drop_invisible_senders(adjacency, lists, role);
+    stats.set("gather.dropped_invisible_senders", static_cast<double>(dropped));
   }
   stats.set("time.gather.vertex", vertex_clock.seconds() - stats.get("time.gather.push"));
   scene::Stopwatch classify_clock;
@@ -157,19 +188,20 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
 // Paper 2.4: the irradiance at each vertex from ceil(N_vs) fixed samples per sender.
 void FinalGather::Impl::vertex_irradiance(std::vector<VertexSenderList>& lists, scene::Statistics& stats,
                                           scene::Progress& progress) {
-  const std::size_t nv = lists.size();
-  std::vector<SampleCounts> counts(nv);
+  const std::size_t na = active.size();
+  std::vector<SampleCounts> counts(na);
   tbb::enumerable_thread_specific<ThreadState> local;
-  progress.begin("gather vertices", nv);
-  for_each_index(nv, [&](std::uint32_t v) {
+  progress.begin("gather vertices", na);
+  for_each_index(na, [&](std::uint32_t i) {
     if (progress.cancelled()) return;
+    const std::uint32_t v = active[i];
     VertexSenderList& list = lists[v];
     ThreadState& ts = local.local();
     ts.point.requests.clear();
     for (const VertexSender& s : list.senders) ts.point.requests.push_back({s.sender, std::max(1.0f, s.N), true, true});
     ts.point.results.resize(list.senders.size());
     sampler.estimate(ts.point.requests, vertex_point(solution, adjacency, v), ts.point.results, ts.point.sampler,
-                     counts[v], ts.timers);
+                     counts[i], ts.timers);
     for (std::size_t i = 0; i < list.senders.size(); ++i) {
       list.senders[i].Eu = ts.point.results[i].Eu;
       if (ts.point.results[i].V_valid) {
@@ -182,6 +214,10 @@ void FinalGather::Impl::vertex_irradiance(std::vector<VertexSenderList>& lists, 
   double rays = 0.0;
   for (const SampleCounts& c : counts) rays += c.visibility;
   stats.set("gather.vertex_shadow_rays", rays);
+  GatherTimers spent;
+  for (const ThreadState& ts : local) spent.visibility += ts.timers.visibility, spent.form_factor += ts.timers.form_factor;
+  stats.set("time.gather.vertex_vis", spent.visibility);
+  stats.set("time.gather.vertex_ff", spent.form_factor);
 }
 
 // Paper 2.3: both oracles, then the colour test per vertex.
@@ -193,7 +229,7 @@ void FinalGather::Impl::classify(std::vector<VertexSenderList>& lists, scene::St
   std::vector<std::vector<std::uint8_t>> classes(nv);
   for_each_index(nv, [&](std::uint32_t v) {
     const VertexSenderList& list = lists[v];
-    if (list.senders.empty()) return;
+    if (role[v] != kShaded || list.senders.empty()) return;
     const solver::Node& m = vertex_material(solution, adjacency, v);
     std::vector<VariationEntry> entries;
     glm::vec3 Bref;
@@ -235,8 +271,10 @@ void FinalGather::Impl::classify(std::vector<VertexSenderList>& lists, scene::St
 }
 
 FinalGather::FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
-                         const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress)
+                         const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress,
+                         std::span<const std::uint8_t> seen)
     : impl_(std::make_unique<Impl>(geometry, solution, settings)) {
+  impl_->assign_roles(seen, stats);
   impl_->prepare(stats, progress);
 }
 
@@ -249,6 +287,7 @@ glm::vec3 FinalGather::radiance(std::uint32_t triangle, float u, float v, glm::v
   const glm::vec3 l(1.0f - u - v, u, v);
   const solver::LeafMesh& mesh = s.leaf_mesh;
   const solver::Node& e = s.nodes[mesh.element[triangle]];
+  if (!impl_->prepared[triangle]) return e.B / glm::pi<float>();
   ReceiverPoint r;
   for (int i = 0; i < 3; ++i) r.x += l[i] * mesh.positions[mesh.indices[3 * triangle + i]];
   r.n = e.normal;

@@ -4,6 +4,7 @@
 /// points of the leaf mesh from any number of threads.
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include <glm/vec3.hpp>
 
@@ -26,14 +27,18 @@ class FinalGather {
   /// Prepares the gather: pushes links to the leaves (paper 2.2), builds per-vertex sender lists, sample numbers
   /// (2.4) and, for method thrifty, the classification (2.3). Fills "time.gather.push", ".classify", ".vertex"
   /// and counts in `stats`. `settings.gather.method` must be thrifty or brute.
+  /// `seen` (one flag per leaf-mesh triangle, or empty for all) names the triangles radiance() will be asked
+  /// about: only their corners are prepared, plus the 1-ring the vertex oracle compares them with.
   FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
-              const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress);
+              const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress,
+              std::span<const std::uint8_t> seen = {});
   ~FinalGather();
   FinalGather(const FinalGather&) = delete;
   FinalGather& operator=(const FinalGather&) = delete;
 
   /// Outgoing radiance (B / pi) at the point of leaf-mesh triangle `triangle` with barycentrics (u, v)
-  /// (p = (1-u-v) v0 + u v1 + v v2), seen from `eye`. Thread-safe; deterministic for the same arguments.
+  /// (p = (1-u-v) v0 + u v1 + v v2), seen from `eye`. `triangle` must be one of the `seen` ones; any other
+  /// gets its HR radiosity (B / pi of its leaf). Thread-safe; deterministic for the same arguments.
   glm::vec3 radiance(std::uint32_t triangle, float u, float v, glm::vec3 eye, SampleCounts& counts) const;
 
   /// Adds the per-point timings (visibility, form factor, rest) accumulated by radiance() into `stats`.

@@ -1,6 +1,7 @@
 #include "gather/render.h"
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -82,19 +83,41 @@ void report_counts(const std::vector<SampleCounts>& counts, scene::Statistics& s
   stats.set("gather.avg_ff_samples", ff / pixels);
 }
 
+// The leaf hit of sample k of pixel (x, y): the same ray in every pass.
+LeafHit primary_hit(const LeafMeshView& view, const Frame& frame, int x, int y, int k) {
+  SampleRng rng(frame.seed, pixel_index(x, y, frame.width), static_cast<std::uint64_t>(k));
+  return view.intersect(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng)));
+}
+
+// One flag per leaf triangle that some pixel sample sees and shades: the final gather prepares only their vertices.
+std::vector<std::uint8_t> seen_triangles(const LeafMeshView& view, const Frame& frame, scene::Progress& progress) {
+  std::vector<std::atomic<std::uint8_t>> flags(view.mesh().triangle_count());
+  int samples = frame.antialias * frame.antialias;
+  for_each_pixel(frame.width, frame.height, "visible", progress, [&](int x, int y) {
+    for (int k = 0; k < samples; ++k) {
+      LeafHit hit = primary_hit(view, frame, x, y, k);
+      if (hit.shaded()) flags[hit.triangle].store(1, std::memory_order_relaxed);
+    }
+  });
+  std::vector<std::uint8_t> seen(flags.size());
+  for (std::size_t t = 0; t < flags.size(); ++t) seen[t] = flags[t].load(std::memory_order_relaxed);
+  return seen;
+}
+
 // Methods thrifty and brute: primary rays against the leaf mesh, then the final gather at each hit (paper 2.5).
 void render_final_gather(const RenderRequest& request, const LeafMeshView& view, const Frame& frame,
                          RenderOutput& out, scene::Statistics& stats, scene::Progress& progress) {
-  FinalGather gather(*request.geometry, *request.solution, request.settings, stats, progress);
+  scene::Stopwatch visible_clock;
+  std::vector<std::uint8_t> seen = seen_triangles(view, frame, progress);
+  stats.set("time.gather.visible", visible_clock.seconds());
+  FinalGather gather(*request.geometry, *request.solution, request.settings, stats, progress, seen);
   int samples = frame.antialias * frame.antialias;
   std::vector<SampleCounts> counts(static_cast<std::size_t>(frame.width) * frame.height);
   for_each_pixel(frame.width, frame.height, "gather", progress, [&](int x, int y) {
-    std::uint64_t pixel = pixel_index(x, y, frame.width);
     glm::vec3 sum(0.0f);
     SampleCounts& cost = counts[index_of(x, y, frame.width)];
     for (int k = 0; k < samples; ++k) {
-      SampleRng rng(frame.seed, pixel, static_cast<std::uint64_t>(k));
-      LeafHit hit = view.intersect(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng)));
+      LeafHit hit = primary_hit(view, frame, x, y, k);
       if (hit.shaded()) sum += gather.radiance(hit.triangle, hit.u, hit.v, frame.camera.location(), cost);
     }
     out.image.at(x, y) = sum / static_cast<float>(samples);

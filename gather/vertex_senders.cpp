@@ -130,8 +130,10 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
   return out;
 }
 
-std::size_t drop_invisible_senders(const VertexAdjacency& adjacency, std::vector<VertexSenderList>& lists) {
+std::size_t drop_invisible_senders(const VertexAdjacency& adjacency, std::vector<VertexSenderList>& lists,
+                                   std::span<const std::uint8_t> known) {
   auto visible_at = [&](std::uint32_t u, solver::NodeId s) {
+    if (!known.empty() && !known[u]) return true;
     const VertexSenderList& l = lists[u];
     auto it = std::lower_bound(l.senders.begin(), l.senders.end(), s,
                                [](const VertexSender& e, solver::NodeId id) { return e.sender < id; });

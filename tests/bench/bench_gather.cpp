@@ -129,10 +129,12 @@ Split split_of(const Run& r, int threads) {
   double total = s.get("time.gather.total");
   double loop = (p.vis + p.ff + p.rest) / threads;
   p.other = total - p.push - p.vertex - p.classify - loop;
+  // The vertex pass samples too: its shadow rays and form factors count with the points'.
+  double vis = p.vis + s.get("time.gather.vertex_vis"), ff = p.ff + s.get("time.gather.vertex_ff");
   // Overhead: everything but the exact sampling (visibility and form factor), as the paper counts it.
-  p.overhead_share = total > 0 ? 1.0 - (p.vis + p.ff) / threads / total : 0.0;
-  // Outside ray casting: everything but the shadow-ray batches.
-  p.outside_rays_share = total > 0 ? 1.0 - p.vis / threads / total : 0.0;
+  p.overhead_share = total > 0 ? 1.0 - (vis + ff) / threads / total : 0.0;
+  // Outside ray casting: everything but the shadow-ray batches and the primary rays of the visible-triangle pass.
+  p.outside_rays_share = total > 0 ? 1.0 - (vis / threads + s.get("time.gather.visible")) / total : 0.0;
   return p;
 }
 
@@ -188,7 +190,8 @@ void print_targets(const std::vector<Run>& runs, const Options& o, std::FILE* f,
     auto mark = [](bool ok, const char* what) { return std::string(what) + (ok ? " ok" : " MISSED"); };
     std::string verdict = mark(rays <= 0.30, "rays") + ", " + mark(rays_all <= 0.30, "rays+vertex") + ", " +
                           mark(time <= 0.35, "time") + ", " + mark(de <= 1.2, "dE") + ", " +
-                          mark(p.outside_rays_share < 0.15, "overhead");
+                          mark(p.overhead_share < 0.15, "overhead") + ", " +
+                          mark(p.outside_rays_share < 0.15, "outside rays");
     const char* fmt = markdown ? "| %s | %.3f | %.3f | %.3f | %.3f | %.2f | %.0f%% | %.0f%% | %s |\n"
                                : "%-14s rays %.3f (with vertex pass %.3f)  wall %.3f  cpu %.3f  dE %.2f  "
                                  "overhead %.0f%%  outside rays %.0f%%  -> %s\n";

@@ -193,3 +193,42 @@ TEST(FinalGather, DeterministicWhateverTheOrder) {
 
 }  // namespace
 }  // namespace thrifty::gather
+
+namespace thrifty::gather {
+namespace {
+
+TEST(FinalGather, PreparesOnlyTheSeenTrianglesAndGivesTheSameValuesThere) {
+  // Told which triangles the pixels see (one row of cells across the floor), the gather prepares only their
+  // corners and, for the vertex oracle, the 1-ring; there it gives what the fully prepared gather gives (brute
+  // bit for bit, thrifty up to the few neighbours whose own neighbours are unknown), and an unseen triangle
+  // falls back to its HR radiosity.
+  HandScene hs = one_light(true);
+  const solver::Solution& sol = hs.solution;
+  std::vector<std::uint8_t> seen(sol.leaf_mesh.triangle_count(), 0);
+  for (std::uint32_t cell = 60; cell < 72; ++cell) seen[2 * cell] = seen[2 * cell + 1] = 1;
+  for (auto method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
+    scene::Statistics s_all, s_seen;
+    scene::Settings st = gather_settings(method, 1.0);
+    FinalGather all(*hs.geometry, sol, st, s_all, scene::silent_progress());
+    FinalGather some(*hs.geometry, sol, st, s_seen, scene::silent_progress(), seen);
+    EXPECT_EQ(s_all.get("gather.vertices_prepared"), s_all.get("gather.vertices"));
+    EXPECT_LT(s_seen.get("gather.vertices_prepared"), 0.5 * s_all.get("gather.vertices"));
+    EXPECT_LT(s_seen.get("gather.vertex_shadow_rays"), 0.5 * s_all.get("gather.vertex_shadow_rays") + 1.0);
+    for (std::uint32_t t = 120; t < 144; ++t) {
+      SampleCounts c1, c2;
+      glm::vec3 a = all.radiance(t, 0.3f, 0.3f, eye(), c1), b = some.radiance(t, 0.3f, 0.3f, eye(), c2);
+      if (method == scene::GatherMethod::brute)
+        EXPECT_EQ(a, b) << t;
+      else
+        EXPECT_NEAR(a.y, b.y, 0.01f * a.y + 1e-5f) << t;
+    }
+    SampleCounts c;
+    const std::uint32_t unseen = 10;
+    ASSERT_FALSE(seen[unseen]);
+    EXPECT_EQ(some.radiance(unseen, 0.3f, 0.3f, eye(), c), sol.nodes[sol.leaf_mesh.element[unseen]].B / glm::pi<float>());
+    EXPECT_EQ(c.visibility, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace thrifty::gather
