@@ -20,10 +20,12 @@ bool is_black(glm::vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
 // Algorithm.md 6.8: Fmax - Fmin from the form factor at corners, edge midpoints and centroid, widened by 10%.
 // A cluster's F may exceed 1 (sender_form_factor weights its parts by their radiosity), so only a triangle's
 // upper end is clamped to 1.
-float form_factor_spread(const solver::Solution& solution, solver::NodeId id, const LeafReceiver& r) {
-  const glm::vec3 points[7] = {r.corner[0], r.corner[1], r.corner[2], 0.5f * (r.corner[0] + r.corner[1]),
-                               0.5f * (r.corner[1] + r.corner[2]), 0.5f * (r.corner[2] + r.corner[0]), r.centroid};
-  float lo = std::numeric_limits<float>::max(), hi = 0.0f;
+// `at_centroid` is the form factor already computed at the centroid.
+float form_factor_spread(const solver::Solution& solution, solver::NodeId id, const LeafReceiver& r,
+                         float at_centroid) {
+  const glm::vec3 points[6] = {r.corner[0], r.corner[1], r.corner[2], 0.5f * (r.corner[0] + r.corner[1]),
+                               0.5f * (r.corner[1] + r.corner[2]), 0.5f * (r.corner[2] + r.corner[0])};
+  float lo = at_centroid, hi = at_centroid;
   for (const glm::vec3& p : points) {
     float f = sender_form_factor(solution, id, p, r.normal, r.two_sided);
     lo = std::min(lo, f);
@@ -83,8 +85,9 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
       leaf.F = sender_form_factor(solution, link.sender, r.centroid, r.normal, r.two_sided);
       if (!(leaf.F > 0.0f)) continue;  // algorithm.md 2.1: the sender lies behind t, or t behind it
       leaf.V = link.V;
-      if (with_bounds) {
-        leaf.F_spread = form_factor_spread(solution, link.sender, r);
+      // The link oracle weights the spread by V (eq. 3): a link the HR found blocked needs none.
+      if (with_bounds && link.V > 0.0f) {
+        leaf.F_spread = form_factor_spread(solution, link.sender, r, leaf.F);
         leaf.V_factor = visibility_factor(link, s, r);
       }
       out.push_back(leaf);
