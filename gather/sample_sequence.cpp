@@ -53,14 +53,22 @@ glm::vec2 sobol_2d(std::uint32_t index) {
   return {to_unit(reverse_bits(index)), to_unit(sobol_dimension_1(index))};
 }
 
-glm::vec2 scrambled_sobol_2d(std::uint32_t index, std::uint64_t seed) {
+ScrambledSobol::ScrambledSobol(std::uint64_t seed) {
   std::uint64_t h = hash_combine(seed, 0x5bd1e995u);
-  auto s0 = static_cast<std::uint32_t>(h), s1 = static_cast<std::uint32_t>(h >> 32);
+  scramble0_ = static_cast<std::uint32_t>(h);
+  scramble1_ = static_cast<std::uint32_t>(h >> 32);
+  shuffle_ = static_cast<std::uint32_t>(hash_combine(h, 0x2545f491u));
+}
+
+glm::vec2 ScrambledSobol::point(std::uint32_t index) const {
   // Shuffle the order inside every aligned block of 2^k indices, so that two senders do not pair up the same
   // sequence points (one top-level flip of the scramble would correlate them); prefixes keep their point sets.
-  index = nested_scramble(index, static_cast<std::uint32_t>(hash_combine(h, 0x2545f491u)));
-  return {to_unit(nested_scramble(reverse_bits(index), s0)), to_unit(nested_scramble(sobol_dimension_1(index), s1))};
+  index = nested_scramble(index, shuffle_);
+  return {to_unit(nested_scramble(reverse_bits(index), scramble0_)),
+          to_unit(nested_scramble(sobol_dimension_1(index), scramble1_))};
 }
+
+glm::vec2 scrambled_sobol_2d(std::uint32_t index, std::uint64_t seed) { return ScrambledSobol(seed).point(index); }
 
 glm::vec2 heitz_triangle_map(glm::vec2 u) {
   if (u.y > u.x) return {0.5f * u.x, u.y - 0.5f * u.x};

@@ -20,6 +20,17 @@ glm::vec2 sobol_2d(std::uint32_t index);
 /// prefix of 2^k points keeps one point per elementary interval of area 2^-k. Fixed for a given seed.
 glm::vec2 scrambled_sobol_2d(std::uint32_t index, std::uint64_t seed);
 
+/// The same sequence with its seed's hashes taken once: point(k) == scrambled_sobol_2d(k, seed), for loops over
+/// the samples of one sender. Plain value; thread-safe.
+class ScrambledSobol {
+ public:
+  explicit ScrambledSobol(std::uint64_t seed);
+  glm::vec2 point(std::uint32_t index) const;
+
+ private:
+  std::uint32_t shuffle_, scramble0_, scramble1_;
+};
+
 /// Heitz (2019) low-distortion map of the unit square to barycentrics (b1, b2) of a triangle: the point is
 /// p0 + b1 (p1 - p0) + b2 (p2 - p0). Area-uniform.
 glm::vec2 heitz_triangle_map(glm::vec2 u);

@@ -80,13 +80,16 @@ bool SenderSampler::analytic(solver::NodeId s, const ReceiverPoint& r) const {
 glm::vec3 SenderSampler::unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const {
   if (analytic(s, r)) return analytic_irradiance(s, r);
   glm::vec3 sum(0.0f);
-  for (std::uint32_t k = 0, n = sample_count(N); k < n; ++k) sum += sample_weight(k, N) * sample(s, k, r).contribution;
+  const ScrambledSobol sequence = sequence_of(s);
+  for (std::uint32_t k = 0, n = sample_count(N); k < n; ++k)
+    sum += sample_weight(k, N) * sample(s, sequence, k, r).contribution;
   return sum / N;
 }
 
-SenderSampler::Sample SenderSampler::sample(solver::NodeId s, std::uint32_t k, const ReceiverPoint& r) const {
+SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k,
+                                            const ReceiverPoint& r) const {
   const solver::Node& node = solution_.nodes[s];
-  glm::vec2 u = scrambled_sobol_2d(k, hash_combine(seed_, s));
+  glm::vec2 u = sequence.point(k);
   Sample out{};
   if (node.kind == solver::NodeKind::surface) {
     out.y = point_on_triangle(u, node.corner[0], node.corner[1], node.corner[2]);
@@ -111,8 +114,9 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, std::uint32_t k, c
 
 void SenderSampler::add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const {
   float eps = tracer_.epsilon();
+  const ScrambledSobol sequence = sequence_of(q.sender);
   for (std::uint32_t k = 0, n = sample_count(q.N); k < n; ++k) {
-    Sample smp = sample(q.sender, k, r);
+    Sample smp = sample(q.sender, sequence, k, r);
     glm::vec3 from = r.x + eps * facing(r, smp.y);
     scratch.segments.push_back({from, from + kShadowLength * (smp.y - from)});
     scratch.weights.push_back(sample_weight(k, q.N) * smp.weight);

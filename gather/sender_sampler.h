@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "gather/final_gather.h"
+#include "gather/sample_sequence.h"
 #include "solver/ray_tracer.h"
 #include "solver/solution.h"
 
@@ -81,7 +82,8 @@ class SenderSampler {
     glm::vec3 contribution;  ///< B(y) G(x, y) / pdf(y) (W/m^2 RGB per unit weight)
     float weight;            ///< its luminance share, the weight of the visibility ratio
   };
-  Sample sample(solver::NodeId s, std::uint32_t k, const ReceiverPoint& r) const;
+  Sample sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k, const ReceiverPoint& r) const;
+  ScrambledSobol sequence_of(solver::NodeId s) const { return ScrambledSobol(hash_combine(seed_, s)); }
   void add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const;
 
   const solver::Solution& solution_;
