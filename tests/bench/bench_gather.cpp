@@ -262,7 +262,7 @@ void report(const std::vector<Run>& runs, const std::vector<Solved>& solved, con
 void print_scaling(const scene::Scene& s, const solver::InputGeometry& g, const Solved& fine,
                    const scene::Settings& base, const Options& o, std::FILE* f) {
   std::fprintf(f, "\nscaling (fine HR): image, method, vis/px at points, with vertex pass, wall s, cpu s, "
-                  "rays/brute, rays+vertex/brute, wall/brute, cpu/brute\n");
+                  "rays/brute, rays+vertex/brute, wall/brute, cpu/brute, overhead (not vis, ff), outside ray casting\n");
   for (int factor : {2, 4}) {
     scene::Settings st = base;
     st.radiosity = fine.settings;
@@ -281,10 +281,12 @@ void print_scaling(const scene::Scene& s, const solver::InputGeometry& g, const 
     double b_rays = b.stats.get("gather.avg_vis_samples");
     for (const Run& r : runs) {
       double rays = r.stats.get("gather.avg_vis_samples"), all = rays + r.stats.get("gather.vertex_shadow_rays") / px;
-      std::fprintf(f, "  %4d x %-4d %-7s %8.1f %8.1f %8.2f %8.2f   %.3f %.3f %.3f %.3f\n", st.image.width,
-                   st.image.height, r.method.c_str(), rays, all, r.stats.get("time.gather.total"), r.cpu,
-                   rays / b_rays, all / b_rays, r.stats.get("time.gather.total") / b.stats.get("time.gather.total"),
-                   r.cpu / b.cpu);
+      Split p = split_of(r, o.threads);
+      std::fprintf(f, "  %4d x %-4d %-7s %8.1f %8.1f %8.2f %8.2f   %.3f %.3f %.3f %.3f   %3.0f%% %3.0f%%\n",
+                   st.image.width, st.image.height, r.method.c_str(), rays, all, r.stats.get("time.gather.total"),
+                   r.cpu, rays / b_rays, all / b_rays,
+                   r.stats.get("time.gather.total") / b.stats.get("time.gather.total"), r.cpu / b.cpu,
+                   100.0 * p.overhead_share, 100.0 * p.outside_rays_share);
     }
     if (o.quick) break;
   }
