@@ -192,16 +192,16 @@ void FinalGather::Impl::vertex_irradiance(std::vector<VertexSenderList>& lists, 
   std::vector<SampleCounts> counts(na);
   tbb::enumerable_thread_specific<ThreadState> local;
   progress.begin("gather vertices", na);
-  for_each_index(na, [&](std::uint32_t i) {
+  for_each_index(na, [&](std::uint32_t slot) {
     if (progress.cancelled()) return;
-    const std::uint32_t v = active[i];
+    const std::uint32_t v = active[slot];
     VertexSenderList& list = lists[v];
     ThreadState& ts = local.local();
     ts.point.requests.clear();
     for (const VertexSender& s : list.senders) ts.point.requests.push_back({s.sender, std::max(1.0f, s.N), true, true});
     ts.point.results.resize(list.senders.size());
     sampler.estimate(ts.point.requests, vertex_point(solution, adjacency, v), ts.point.results, ts.point.sampler,
-                     counts[i], ts.timers);
+                     counts[slot], ts.timers);
     for (std::size_t i = 0; i < list.senders.size(); ++i) {
       list.senders[i].Eu = ts.point.results[i].Eu;
       if (ts.point.results[i].V_valid) {

@@ -38,7 +38,7 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 
 /// Pushes every link into t's element and its ancestors down to t, sorted by sender id. Links with F = 0 or with
 /// a black sender are dropped. With `with_bounds`, F_spread and V_factor are filled too (the link oracle's
-/// needs: seven extra analytic form factors per link).
+/// needs: six more analytic form factors per link, the centroid's being F; none for a link with V = 0).
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds);
 
 /// The pushed links of a set of triangles (a chunk of the mesh, so the whole scene's leaf links never exist at
