@@ -19,9 +19,13 @@ namespace {
 
 constexpr std::size_t kVertexChunk = 8192;  // vertices whose triangles' leaf links are held at once
 
-// What a vertex needs, by how the pixels use it: nothing; its list and vertex irradiance (a 1-ring neighbour the
-// vertex oracle compares with); or all of it, classification included (a corner of a seen triangle).
-enum VertexRole : std::uint8_t { kUnused = 0, kCompared = 1, kShaded = 2 };
+// What a vertex needs (bits), by how the pixels use it: a sender list (every corner of a seen triangle), the vertex
+// pass (a corner that many samples share, and the 1-ring the vertex oracle compares it with), a classification.
+enum VertexNeeds : std::uint8_t { kList = 1, kValues = 2, kClasses = 4, kCorner = 8 };
+
+// A corner earns the vertex pass (about N + |S| shadow rays, one brute point's worth) only if at least this many
+// pixel samples share it (a sample on a triangle counts 1/3 for each corner); below, its senders are all resampled.
+constexpr float kMinVertexSamples = 2.0f;
 
 struct ThreadState {
   PointScratch point;
@@ -81,9 +85,11 @@ struct FinalGather::Impl {
   SenderSampler sampler;
   VertexData data;
   PointShader shader;
-  std::vector<std::uint8_t> role;      // VertexRole per leaf-mesh vertex
-  std::vector<std::uint32_t> active;   // the vertices whose role is not kUnused, ascending
-  std::vector<std::uint8_t> prepared;  // per leaf-mesh triangle: its corners are kShaded
+  std::vector<std::uint8_t> needs;       // VertexNeeds bits per leaf-mesh vertex
+  std::vector<std::uint8_t> evaluated;   // per vertex: 1 if it gets the vertex pass (needs & kValues)
+  std::vector<std::uint32_t> listed;     // the vertices that need a list, ascending
+  std::vector<std::uint32_t> valued;     // the vertices that get the vertex pass, ascending
+  std::vector<std::uint8_t> prepared;    // per leaf-mesh triangle: its corners have lists
   mutable tbb::enumerable_thread_specific<ThreadState> threads;
 
   Impl(const solver::InputGeometry& g, const solver::Solution& s, const scene::Settings& st)
@@ -91,7 +97,7 @@ struct FinalGather::Impl {
         adjacency(build_vertex_adjacency(s.leaf_mesh)), sampler(s, g.tracer, st.seed),
         shader(s.leaf_mesh, data, sampler, brute) {}
 
-  void assign_roles(std::span<const std::uint8_t> seen, scene::Statistics& stats);
+  void assign_needs(std::span<const std::uint32_t> samples, scene::Statistics& stats);
   void prepare(scene::Statistics& stats, scene::Progress& progress);
   std::vector<VertexSenderList> collect_lists(scene::Statistics& stats, scene::Progress& progress);
   void flatten(std::vector<VertexSenderList>& lists, scene::Statistics& stats);
@@ -99,33 +105,53 @@ struct FinalGather::Impl {
   void classify(std::vector<VertexSenderList>& lists, scene::Statistics& stats);
 };
 
-// Only what the pixels use is prepared: the corners of the seen triangles, and for the vertex oracle their 1-ring
-// (eq. 1, 2 compare a vertex with its neighbours). Most of a mesh is behind the camera or hidden in a view.
-void FinalGather::Impl::assign_roles(std::span<const std::uint8_t> seen, scene::Statistics& stats) {
+// Only what the pixels use is prepared: lists at the corners of the seen triangles; the vertex pass and the
+// classification where enough samples share a corner to repay it, plus the 1-ring for the vertex oracle (eq. 1, 2
+// compare a vertex with its neighbours). A corner without a classification resamples every sender, like brute;
+// the blend of paper 2.5 stays continuous across its edges.
+void FinalGather::Impl::assign_needs(std::span<const std::uint32_t> samples, scene::Statistics& stats) {
   const solver::LeafMesh& mesh = solution.leaf_mesh;
   const std::size_t nt = mesh.triangle_count(), nv = adjacency.vertex_count();
-  prepared.assign(nt, seen.empty() ? 1 : 0);
-  for (std::size_t t = 0; t < std::min(nt, seen.size()); ++t) prepared[t] = seen[t] ? 1 : 0;
-  role.assign(nv, kUnused);
-  for (std::size_t t = 0; t < nt; ++t)
-    if (prepared[t])
-      for (int k = 0; k < 3; ++k) role[mesh.indices[3 * t + k]] = kShaded;
+  const bool all = samples.size() != nt;
+  prepared.assign(nt, all ? 1 : 0);
+  std::vector<float> shared(nv, all ? kMinVertexSamples : 0.0f);
+  for (std::size_t t = 0; t < nt && !all; ++t) {
+    prepared[t] = samples[t] > 0 ? 1 : 0;
+    for (int k = 0; k < 3; ++k) shared[mesh.indices[3 * t + k]] += static_cast<float>(samples[t]) / 3.0f;
+  }
+  needs.assign(nv, 0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (!prepared[t]) continue;
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t v = mesh.indices[3 * t + k];
+      needs[v] |= kList | kCorner;
+      if (!brute && shared[v] >= kMinVertexSamples) needs[v] |= kValues | kClasses;
+    }
+  }
   if (!brute && settings.gather.oracle == scene::Oracle::vertex)
     for (std::uint32_t v = 0; v < nv; ++v)
-      if (role[v] == kShaded)
-        for (std::uint32_t u : adjacency.ring(v)) role[u] = std::max<std::uint8_t>(role[u], kCompared);
-  active.clear();
-  for (std::uint32_t v = 0; v < nv; ++v)
-    if (role[v] != kUnused) active.push_back(v);
+      if (needs[v] & kClasses)
+        for (std::uint32_t u : adjacency.ring(v)) needs[u] |= kList | kValues;
+  evaluated.assign(nv, 0);
+  listed.clear();
+  valued.clear();
+  std::size_t resampled = 0;
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (needs[v] & kList) listed.push_back(v);
+    if (needs[v] & kValues) valued.push_back(v), evaluated[v] = 1;
+    if (!brute && (needs[v] & kCorner) && !(needs[v] & kClasses)) ++resampled;
+  }
   stats.set("gather.vertices", static_cast<double>(nv));
-  stats.set("gather.vertices_prepared", static_cast<double>(active.size()));
+  stats.set("gather.vertices_listed", static_cast<double>(listed.size()));
+  stats.set("gather.vertices_prepared", static_cast<double>(valued.size()));
+  stats.set("gather.vertices_resampled", static_cast<double>(resampled));
 }
 
 // Paper 2.2, 2.4: links pushed to the leaves (F recomputed, visibility reused), then the sender lists and sample
 // numbers per vertex. Chunks of vertices bound the memory of the pushed links; a triangle on a chunk border is
 // pushed once per chunk it touches.
 std::vector<VertexSenderList> FinalGather::Impl::collect_lists(scene::Statistics& stats, scene::Progress& progress) {
-  const std::size_t na = active.size();
+  const std::size_t na = listed.size();
   const bool link_oracle = !brute && settings.gather.oracle == scene::Oracle::link;
   double push_seconds = 0.0;
   std::size_t leaf_links = 0;
@@ -135,7 +161,7 @@ std::vector<VertexSenderList> FinalGather::Impl::collect_lists(scene::Statistics
     scene::Stopwatch push_clock;
     std::vector<std::uint32_t> triangles;
     for (std::size_t i = begin; i < end; ++i) {
-      std::span<const std::uint32_t> around = adjacency.around(active[i]);
+      std::span<const std::uint32_t> around = adjacency.around(listed[i]);
       triangles.insert(triangles.end(), around.begin(), around.end());
     }
     std::sort(triangles.begin(), triangles.end());
@@ -144,7 +170,7 @@ std::vector<VertexSenderList> FinalGather::Impl::collect_lists(scene::Statistics
     leaf_links += table.link_count();
     push_seconds += push_clock.seconds();
     for_each_index(end - begin, [&](std::uint32_t i) {
-      std::uint32_t v = active[begin + i];
+      std::uint32_t v = listed[begin + i];
       lists[v] = collect_vertex_senders(solution, adjacency, table, v, settings.gather.samples, link_oracle);
     });
   }
@@ -165,7 +191,7 @@ void FinalGather::Impl::flatten(std::vector<VertexSenderList>& lists, scene::Sta
     data.offsets[v + 1] = static_cast<std::uint32_t>(data.senders.size());
     lists[v] = VertexSenderList{};
   }
-  const std::size_t na = active.size();
+  const std::size_t na = listed.size();
   stats.set("gather.senders_per_vertex", na ? static_cast<double>(total) / na : 0.0);
 }
 
@@ -175,7 +201,7 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
   if (!brute) {
     vertex_irradiance(lists, stats, progress);
     // Paper 2.2 drops senders of zero visibility; here on the vertex pass's rays, not the links' (docs/gather.md).
-    std::size_t dropped = drop_invisible_senders(adjacency, lists, role);
+    std::size_t dropped = drop_invisible_senders(adjacency, lists, evaluated);
     stats.set("gather.dropped_invisible_senders", static_cast<double>(dropped));
   }
   stats.set("time.gather.vertex", vertex_clock.seconds() - stats.get("time.gather.push"));
@@ -188,13 +214,13 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
 // Paper 2.4: the irradiance at each vertex from ceil(N_vs) fixed samples per sender.
 void FinalGather::Impl::vertex_irradiance(std::vector<VertexSenderList>& lists, scene::Statistics& stats,
                                           scene::Progress& progress) {
-  const std::size_t na = active.size();
+  const std::size_t na = valued.size();
   std::vector<SampleCounts> counts(na);
   tbb::enumerable_thread_specific<ThreadState> local;
   progress.begin("gather vertices", na);
   for_each_index(na, [&](std::uint32_t slot) {
     if (progress.cancelled()) return;
-    const std::uint32_t v = active[slot];
+    const std::uint32_t v = valued[slot];
     VertexSenderList& list = lists[v];
     ThreadState& ts = local.local();
     ts.point.requests.clear();
@@ -229,7 +255,7 @@ void FinalGather::Impl::classify(std::vector<VertexSenderList>& lists, scene::St
   std::vector<std::vector<std::uint8_t>> classes(nv);
   for_each_index(nv, [&](std::uint32_t v) {
     const VertexSenderList& list = lists[v];
-    if (role[v] != kShaded || list.senders.empty()) return;
+    if (!(needs[v] & kClasses) || list.senders.empty()) return;
     const solver::Node& m = vertex_material(solution, adjacency, v);
     std::vector<VariationEntry> entries;
     glm::vec3 Bref;
@@ -256,10 +282,11 @@ void FinalGather::Impl::classify(std::vector<VertexSenderList>& lists, scene::St
     for (std::size_t i = 0; i < copy.size(); ++i) classes[v][i] = copy[i].classes;
   });
   double n_all = 0, n_F = 0, n_V = 0, pairs = 0, pairs_F = 0, pairs_V = 0;
+  // The shader reads corners only; a corner without a classification resamples every sender.
   for (std::size_t v = 0; v < nv; ++v)
-    for (std::size_t i = 0; i < classes[v].size(); ++i) {
+    for (std::size_t i = 0; (needs[v] & kCorner) && i < lists[v].senders.size(); ++i) {
       VertexSender& s = lists[v].senders[i];
-      s.classes = classes[v][i];
+      s.classes = (needs[v] & kClasses) ? classes[v][i] : kSampleF | kSampleV;
       n_all += s.N, pairs += 1;
       if (s.classes & kSampleF) n_F += s.N, pairs_F += 1;
       if (s.classes & kSampleV) n_V += s.N, pairs_V += 1;
@@ -272,9 +299,9 @@ void FinalGather::Impl::classify(std::vector<VertexSenderList>& lists, scene::St
 
 FinalGather::FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
                          const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress,
-                         std::span<const std::uint8_t> seen)
+                         std::span<const std::uint32_t> samples)
     : impl_(std::make_unique<Impl>(geometry, solution, settings)) {
-  impl_->assign_roles(seen, stats);
+  impl_->assign_needs(samples, stats);
   impl_->prepare(stats, progress);
 }
 

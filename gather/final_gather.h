@@ -27,17 +27,19 @@ class FinalGather {
   /// Prepares the gather: pushes links to the leaves (paper 2.2), builds per-vertex sender lists, sample numbers
   /// (2.4) and, for method thrifty, the classification (2.3). Fills "time.gather.push", ".classify", ".vertex"
   /// and counts in `stats`. `settings.gather.method` must be thrifty or brute.
-  /// `seen` (one flag per leaf-mesh triangle, or empty for all) names the triangles radiance() will be asked
-  /// about: only their corners are prepared, plus the 1-ring the vertex oracle compares them with.
+  /// `samples` (per leaf-mesh triangle, the number of pixel samples that shade it; empty: every triangle, each
+  /// as if seen by many) says what radiance() will be asked about: only the corners of triangles with samples get
+  /// sender lists, and the vertex pass and classification only where enough samples share a corner to repay
+  /// them (plus the 1-ring the vertex oracle compares with); other corners resample every sender, as brute does.
   FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
               const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress,
-              std::span<const std::uint8_t> seen = {});
+              std::span<const std::uint32_t> samples = {});
   ~FinalGather();
   FinalGather(const FinalGather&) = delete;
   FinalGather& operator=(const FinalGather&) = delete;
 
   /// Outgoing radiance (B / pi) at the point of leaf-mesh triangle `triangle` with barycentrics (u, v)
-  /// (p = (1-u-v) v0 + u v1 + v v2), seen from `eye`. `triangle` must be one of the `seen` ones; any other
+  /// (p = (1-u-v) v0 + u v1 + v v2), seen from `eye`. `triangle` must be one with samples; any other
   /// gets its HR radiosity (B / pi of its leaf). Thread-safe; deterministic for the same arguments.
   glm::vec3 radiance(std::uint32_t triangle, float u, float v, glm::vec3 eye, SampleCounts& counts) const;
 

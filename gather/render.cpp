@@ -89,26 +89,28 @@ LeafHit primary_hit(const LeafMeshView& view, const Frame& frame, int x, int y, 
   return view.intersect(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng)));
 }
 
-// One flag per leaf triangle that some pixel sample sees and shades: the final gather prepares only their vertices.
-std::vector<std::uint8_t> seen_triangles(const LeafMeshView& view, const Frame& frame, scene::Progress& progress) {
-  std::vector<std::atomic<std::uint8_t>> flags(view.mesh().triangle_count());
+// How many pixel samples see and shade each leaf triangle: the final gather prepares only what they use. Integer
+// counts, so the result does not depend on the order the threads add them in.
+std::vector<std::uint32_t> samples_per_triangle(const LeafMeshView& view, const Frame& frame,
+                                                scene::Progress& progress) {
+  std::vector<std::atomic<std::uint32_t>> counts(view.mesh().triangle_count());
   int samples = frame.antialias * frame.antialias;
   for_each_pixel(frame.width, frame.height, "visible", progress, [&](int x, int y) {
     for (int k = 0; k < samples; ++k) {
       LeafHit hit = primary_hit(view, frame, x, y, k);
-      if (hit.shaded()) flags[hit.triangle].store(1, std::memory_order_relaxed);
+      if (hit.shaded()) counts[hit.triangle].fetch_add(1, std::memory_order_relaxed);
     }
   });
-  std::vector<std::uint8_t> seen(flags.size());
-  for (std::size_t t = 0; t < flags.size(); ++t) seen[t] = flags[t].load(std::memory_order_relaxed);
-  return seen;
+  std::vector<std::uint32_t> out(counts.size());
+  for (std::size_t t = 0; t < counts.size(); ++t) out[t] = counts[t].load(std::memory_order_relaxed);
+  return out;
 }
 
 // Methods thrifty and brute: primary rays against the leaf mesh, then the final gather at each hit (paper 2.5).
 void render_final_gather(const RenderRequest& request, const LeafMeshView& view, const Frame& frame,
                          RenderOutput& out, scene::Statistics& stats, scene::Progress& progress) {
   scene::Stopwatch visible_clock;
-  std::vector<std::uint8_t> seen = seen_triangles(view, frame, progress);
+  std::vector<std::uint32_t> seen = samples_per_triangle(view, frame, progress);
   stats.set("time.gather.visible", visible_clock.seconds());
   FinalGather gather(*request.geometry, *request.solution, request.settings, stats, progress, seen);
   int samples = frame.antialias * frame.antialias;

@@ -143,6 +143,7 @@ std::size_t drop_invisible_senders(const VertexAdjacency& adjacency, std::vector
   tbb::parallel_for(std::size_t(0), lists.size(), [&](std::size_t v) {
     const VertexSenderList& l = lists[v];
     keep[v].assign(l.senders.size(), 1);
+    if (!known.empty() && !known[v]) return;
     for (std::size_t i = 0; i < l.senders.size(); ++i) {
       if (!l.invisible[i]) continue;
       bool seen = false;

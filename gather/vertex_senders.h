@@ -70,7 +70,8 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
 /// sender gets the full swing as its link visibility variation (eq. 4 with factor 1). Returns the number dropped.
 /// The final gather calls it after the vertex pass has re-set the flags from its own shadow rays: an HR link
 /// whose few rays were all blocked says V = 0 where the receiver sees part of the sender. `known` (one flag per
-/// vertex, or empty for all): a neighbour whose flag is 0 has no list, and counts as seeing every sender.
+/// vertex, or empty for all): the vertices whose flags that pass set. Nothing is dropped at any other vertex,
+/// and as a neighbour it counts as seeing every sender.
 std::size_t drop_invisible_senders(const VertexAdjacency& adjacency, std::vector<VertexSenderList>& lists,
                                    std::span<const std::uint8_t> known = {});
 

@@ -204,29 +204,60 @@ TEST(FinalGather, PreparesOnlyTheSeenTrianglesAndGivesTheSameValuesThere) {
   // falls back to its HR radiosity.
   HandScene hs = one_light(true);
   const solver::Solution& sol = hs.solution;
-  std::vector<std::uint8_t> seen(sol.leaf_mesh.triangle_count(), 0);
-  for (std::uint32_t cell = 60; cell < 72; ++cell) seen[2 * cell] = seen[2 * cell + 1] = 1;
+  std::vector<std::uint32_t> seen(sol.leaf_mesh.triangle_count(), 0);
+  for (std::uint32_t cell = 60; cell < 72; ++cell) seen[2 * cell] = seen[2 * cell + 1] = 100;
   for (auto method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
     scene::Statistics s_all, s_seen;
     scene::Settings st = gather_settings(method, 1.0);
     FinalGather all(*hs.geometry, sol, st, s_all, scene::silent_progress());
     FinalGather some(*hs.geometry, sol, st, s_seen, scene::silent_progress(), seen);
-    EXPECT_EQ(s_all.get("gather.vertices_prepared"), s_all.get("gather.vertices"));
-    EXPECT_LT(s_seen.get("gather.vertices_prepared"), 0.5 * s_all.get("gather.vertices"));
+    if (method == scene::GatherMethod::thrifty) {
+      EXPECT_EQ(s_all.get("gather.vertices_prepared"), s_all.get("gather.vertices"));
+    }
+    EXPECT_LT(s_seen.get("gather.vertices_listed"), 0.5 * s_all.get("gather.vertices"));
     EXPECT_LT(s_seen.get("gather.vertex_shadow_rays"), 0.5 * s_all.get("gather.vertex_shadow_rays") + 1.0);
     for (std::uint32_t t = 120; t < 144; ++t) {
       SampleCounts c1, c2;
       glm::vec3 a = all.radiance(t, 0.3f, 0.3f, eye(), c1), b = some.radiance(t, 0.3f, 0.3f, eye(), c2);
-      if (method == scene::GatherMethod::brute)
+      if (method == scene::GatherMethod::brute) {
         EXPECT_EQ(a, b) << t;
-      else
+      } else {
         EXPECT_NEAR(a.y, b.y, 0.01f * a.y + 1e-5f) << t;
+      }
     }
     SampleCounts c;
     const std::uint32_t unseen = 10;
     ASSERT_FALSE(seen[unseen]);
     EXPECT_EQ(some.radiance(unseen, 0.3f, 0.3f, eye(), c), sol.nodes[sol.leaf_mesh.element[unseen]].B / glm::pi<float>());
     EXPECT_EQ(c.visibility, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace thrifty::gather
+
+namespace thrifty::gather {
+namespace {
+
+TEST(FinalGather, CornersSharedByFewSamplesResampleEverySenderAsBruteDoes) {
+  // A row of triangles seen by one pixel sample each: no corner is shared by enough samples to repay the vertex
+  // pass, so thrifty traces no vertex rays and resamples every sender there, with brute's samples and rays.
+  HandScene hs = one_light(true);
+  const solver::Solution& sol = hs.solution;
+  std::vector<std::uint32_t> few(sol.leaf_mesh.triangle_count(), 0);
+  for (std::uint32_t cell = 60; cell < 72; ++cell) few[2 * cell] = few[2 * cell + 1] = 1;
+  scene::Statistics s_thrifty, s_brute;
+  FinalGather thrifty(*hs.geometry, sol, gather_settings(scene::GatherMethod::thrifty, 1.0), s_thrifty,
+                      scene::silent_progress(), few);
+  FinalGather brute(*hs.geometry, sol, gather_settings(scene::GatherMethod::brute, 1.0), s_brute,
+                    scene::silent_progress(), few);
+  EXPECT_EQ(s_thrifty.get("gather.vertex_shadow_rays"), 0.0);
+  EXPECT_GT(s_thrifty.get("gather.vertices_resampled"), 0.0);
+  for (std::uint32_t t = 120; t < 144; ++t) {
+    SampleCounts c1, c2;
+    glm::vec3 a = thrifty.radiance(t, 0.3f, 0.3f, eye(), c1), b = brute.radiance(t, 0.3f, 0.3f, eye(), c2);
+    EXPECT_NEAR(a.y, b.y, 1e-6f * b.y) << t;  // the same samples, summed per corner instead of once
+    EXPECT_EQ(c1.visibility, c2.visibility);
   }
 }
 
