@@ -79,11 +79,8 @@ bool SenderSampler::analytic(solver::NodeId s, const ReceiverPoint& r) const {
 
 glm::vec3 SenderSampler::unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const {
   if (analytic(s, r)) return analytic_irradiance(s, r);
-  glm::vec3 sum(0.0f);
-  const ScrambledSobol sequence = sequence_of(s);
-  for (std::uint32_t k = 0, n = sample_count(N); k < n; ++k)
-    sum += sample_weight(k, N) * sample(s, sequence, k, r).contribution;
-  return sum / N;
+  SamplerScratch unused;  // no shadow rays asked for: nothing is kept
+  return sampled_irradiance({s, N, true, false}, r, unused);
 }
 
 SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k,
@@ -112,15 +109,33 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   return out;
 }
 
+void SenderSampler::add_shadow_ray(glm::vec3 y, float weight, const ReceiverPoint& r, SamplerScratch& scratch) const {
+  glm::vec3 from = r.x + tracer_.epsilon() * facing(r, y);
+  scratch.segments.push_back({from, from + kShadowLength * (y - from)});
+  scratch.weights.push_back(weight);
+}
+
 void SenderSampler::add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const {
-  float eps = tracer_.epsilon();
   const ScrambledSobol sequence = sequence_of(q.sender);
   for (std::uint32_t k = 0, n = sample_count(q.N); k < n; ++k) {
     Sample smp = sample(q.sender, sequence, k, r);
-    glm::vec3 from = r.x + eps * facing(r, smp.y);
-    scratch.segments.push_back({from, from + kShadowLength * (smp.y - from)});
-    scratch.weights.push_back(sample_weight(k, q.N) * smp.weight);
+    add_shadow_ray(smp.y, sample_weight(k, q.N) * smp.weight, r, scratch);
   }
+}
+
+// The power-sampled unoccluded irradiance of a cluster; with want_V the points are kept for the shadow rays, so a
+// request that resamples both terms draws its samples once.
+glm::vec3 SenderSampler::sampled_irradiance(const SenderRequest& q, const ReceiverPoint& r,
+                                            SamplerScratch& scratch) const {
+  glm::vec3 sum(0.0f);
+  const ScrambledSobol sequence = sequence_of(q.sender);
+  for (std::uint32_t k = 0, n = sample_count(q.N); k < n; ++k) {
+    Sample smp = sample(q.sender, sequence, k, r);
+    float w = sample_weight(k, q.N);
+    sum += w * smp.contribution;
+    if (q.want_V) scratch.points.push_back(smp.y), scratch.point_weights.push_back(w * smp.weight);
+  }
+  return sum / q.N;
 }
 
 void SenderSampler::estimate(std::span<const SenderRequest> requests, const ReceiverPoint& r,
@@ -128,18 +143,23 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
                              GatherTimers& timers) const {
   // Paper 2.4: the form-factor term, analytic for triangles, sampled for clusters.
   auto t0 = std::chrono::steady_clock::now();
+  scratch.points.clear();
+  scratch.point_weights.clear();
+  scratch.kept.assign(requests.size() + 1, 0);
   for (std::size_t i = 0; i < requests.size(); ++i) {
     const SenderRequest& q = requests[i];
     out[i] = SenderResult{};
+    scratch.kept[i] = static_cast<std::uint32_t>(scratch.points.size());
     if (!q.want_F) continue;
     if (analytic(q.sender, r)) {
       out[i].Eu = analytic_irradiance(q.sender, r);
       counts.form_factor += q.N;
       continue;
     }
-    out[i].Eu = unoccluded_estimate(q.sender, r, q.N);
+    out[i].Eu = sampled_irradiance(q, r, scratch);
     counts.form_factor += sample_count(q.N);
   }
+  scratch.kept[requests.size()] = static_cast<std::uint32_t>(scratch.points.size());
   timers.form_factor += seconds_since(t0);
   // Paper 2.5: one batch of shadow rays for every sender whose visibility is resampled.
   t0 = std::chrono::steady_clock::now();
@@ -148,7 +168,13 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
   scratch.first.assign(requests.size() + 1, 0);
   for (std::size_t i = 0; i < requests.size(); ++i) {
     scratch.first[i] = static_cast<std::uint32_t>(scratch.segments.size());
-    if (requests[i].want_V) add_shadow_rays(requests[i], r, scratch);
+    if (!requests[i].want_V) continue;
+    if (scratch.kept[i] == scratch.kept[i + 1]) {
+      add_shadow_rays(requests[i], r, scratch);
+      continue;
+    }
+    for (std::uint32_t k = scratch.kept[i]; k < scratch.kept[i + 1]; ++k)
+      add_shadow_ray(scratch.points[k], scratch.point_weights[k], r, scratch);
   }
   scratch.first[requests.size()] = static_cast<std::uint32_t>(scratch.segments.size());
   scratch.blocked.assign(scratch.segments.size(), 0);

@@ -50,6 +50,9 @@ struct SamplerScratch {
   std::vector<float> weights;
   std::vector<std::uint8_t> blocked;
   std::vector<std::uint32_t> first;
+  std::vector<glm::vec3> points;         ///< sample points kept from the F estimate for the shadow rays
+  std::vector<float> point_weights;      ///<   and their visibility weights
+  std::vector<std::uint32_t> kept;       ///< request i's kept points are [kept[i], kept[i + 1])
 };
 
 class SenderSampler {
@@ -85,6 +88,8 @@ class SenderSampler {
   Sample sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k, const ReceiverPoint& r) const;
   ScrambledSobol sequence_of(solver::NodeId s) const { return ScrambledSobol(hash_combine(seed_, s)); }
   void add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const;
+  void add_shadow_ray(glm::vec3 y, float weight, const ReceiverPoint& r, SamplerScratch& scratch) const;
+  glm::vec3 sampled_irradiance(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const;
 
   const solver::Solution& solution_;
   const solver::RayTracer& tracer_;
