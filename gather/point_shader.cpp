@@ -9,12 +9,12 @@ PointShader::PointShader(const solver::LeafMesh& mesh, const VertexData& data, c
                          bool brute)
     : mesh_(mesh), data_(data), sampler_(sampler), brute_(brute) {}
 
-// Paper 2.5: the union of the three sorted vertex lists; a vertex whose weight is 0 does not take part.
-void PointShader::merge_senders(std::uint32_t triangle, glm::vec3 l, PointScratch& scratch) const {
+// Paper 2.5: the union of the three sorted vertex lists of a triangle.
+void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) const {
   std::span<const VertexSender> list[3];
   std::size_t pos[3] = {0, 0, 0};
-  for (int i = 0; i < 3; ++i)
-    if (l[i] > 0.0f) list[i] = data_.at(mesh_.indices[3 * triangle + i]);
+  for (int i = 0; i < 3; ++i) list[i] = data_.at(mesh_.indices[3 * triangle + i]);
+  scratch.merged = triangle;
   scratch.entries.clear();
   for (;;) {
     solver::NodeId next = std::numeric_limits<solver::NodeId>::max();
@@ -28,17 +28,17 @@ void PointShader::merge_senders(std::uint32_t triangle, glm::vec3 l, PointScratc
   }
 }
 
-glm::vec3 PointShader::combine(const PointScratch::Entry& e, glm::vec3 l, const SenderResult* result) const {
+glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result) const {
   float V_interp = 0.0f, present = 0.0f;
   for (int i = 0; i < 3; ++i)
-    if (e.at[i]) V_interp += l[i] * e.at[i]->V, present += l[i];
+    if (at[i]) V_interp += l[i] * at[i]->V, present += l[i];
   V_interp = present > 0.0f ? V_interp / present : 0.0f;
   float V_sampled = result && result->V_valid ? result->V : V_interp;
   if (brute_) return present * result->Eu * V_sampled;
   // Algorithm.md 2.5 "Mixed classes": each vertex's class picks the sampled or its own interpolated term.
   glm::vec3 E(0.0f);
   for (int i = 0; i < 3; ++i) {
-    const VertexSender* s = e.at[i];
+    const VertexSender* s = at[i];
     if (!s) continue;
     glm::vec3 Eu = (s->classes & kSampleF) ? result->Eu : s->Eu;
     float V = (s->classes & kSampleV) ? V_sampled : s->V;
@@ -49,13 +49,22 @@ glm::vec3 PointShader::combine(const PointScratch::Entry& e, glm::vec3 l, const 
 
 glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const ReceiverPoint& r, SampleCounts& counts,
                                   GatherTimers& timers, PointScratch& scratch) const {
-  merge_senders(triangle, l, scratch);
+  if (scratch.merged != triangle) merge_senders(triangle, scratch);
+  // A corner whose weight is 0 does not take part: its senders are not asked for at this point.
+  auto taking_part = [&](const PointScratch::Entry& e, const VertexSender* at[3]) {
+    bool any = false;
+    for (int i = 0; i < 3; ++i) at[i] = l[i] > 0.0f ? e.at[i] : nullptr, any = any || at[i];
+    return any;
+  };
   scratch.requests.clear();
   for (PointScratch::Entry& e : scratch.entries) {
+    e.request = -1;
+    const VertexSender* at[3];
+    if (!taking_part(e, at)) continue;
     float N = 0.0f;
     std::uint8_t classes = 0;
     for (int i = 0; i < 3; ++i)
-      if (e.at[i]) N += l[i] * e.at[i]->N, classes |= e.at[i]->classes;
+      if (at[i]) N += l[i] * at[i]->N, classes |= at[i]->classes;
     if (brute_) classes = kSampleF | kSampleV;
     if (classes == 0) continue;
     // Paper 2.5: real-valued count, N_min = 1; shadow rays only if some vertex samples V.
@@ -65,8 +74,10 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
   scratch.results.resize(scratch.requests.size());
   sampler_.estimate(scratch.requests, r, scratch.results, scratch.sampler, counts, timers);
   glm::vec3 E(0.0f);
-  for (const PointScratch::Entry& e : scratch.entries)
-    E += combine(e, l, e.request >= 0 ? &scratch.results[e.request] : nullptr);
+  for (const PointScratch::Entry& e : scratch.entries) {
+    const VertexSender* at[3];
+    if (taking_part(e, at)) E += combine(at, l, e.request >= 0 ? &scratch.results[e.request] : nullptr);
+  }
   return E;
 }
 

@@ -33,7 +33,8 @@ struct PointScratch {
     const VertexSender* at[3];
     std::int32_t request;
   };
-  std::vector<Entry> entries;
+  std::vector<Entry> entries;     ///< the union of the three corner lists of `merged`
+  std::uint32_t merged = ~0u;     ///< the triangle `entries` belong to (consecutive pixels often share one)
   std::vector<SenderRequest> requests;
   std::vector<SenderResult> results;
   SamplerScratch sampler;
@@ -50,8 +51,8 @@ class PointShader {
                        GatherTimers& timers, PointScratch& scratch) const;
 
  private:
-  void merge_senders(std::uint32_t triangle, glm::vec3 l, PointScratch& scratch) const;
-  glm::vec3 combine(const PointScratch::Entry& e, glm::vec3 l, const SenderResult* result) const;
+  void merge_senders(std::uint32_t triangle, PointScratch& scratch) const;
+  glm::vec3 combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result) const;
 
   const solver::LeafMesh& mesh_;
   const VertexData& data_;
