@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gather/camera.h"
+#include "gather/coherence_map.h"
 #include "gather/final_gather.h"
 #include "gather/overlays.h"
 #include "gather/path_tracer.h"
@@ -83,21 +84,26 @@ void report_counts(const std::vector<SampleCounts>& counts, scene::Statistics& s
   stats.set("gather.avg_ff_samples", ff / pixels);
 }
 
-// The leaf hit of sample k of pixel (x, y): the same ray in every pass.
-LeafHit primary_hit(const LeafMeshView& view, const Frame& frame, int x, int y, int k) {
+// The leaf hit of sample k of pixel (x, y): the same ray in every pass. With image-space coherence the samples
+// sit on the regular subsample grid (stratum centres), without jitter.
+LeafHit primary_hit(const LeafMeshView& view, const Frame& frame, int x, int y, int k, bool coherent) {
+  if (coherent) {
+    int n = frame.antialias;
+    return view.intersect(frame.camera.ray(subsample_position(x * n + k % n, y * n + k / n, n)));
+  }
   SampleRng rng(frame.seed, pixel_index(x, y, frame.width), static_cast<std::uint64_t>(k));
   return view.intersect(frame.camera.ray(sample_position(x, y, k, frame.antialias, rng)));
 }
 
 // How many pixel samples see and shade each leaf triangle: the final gather prepares only what they use. Integer
 // counts, so the result does not depend on the order the threads add them in.
-std::vector<std::uint32_t> samples_per_triangle(const LeafMeshView& view, const Frame& frame,
+std::vector<std::uint32_t> samples_per_triangle(const LeafMeshView& view, const Frame& frame, bool coherent,
                                                 scene::Progress& progress) {
   std::vector<std::atomic<std::uint32_t>> counts(view.mesh().triangle_count());
   int samples = frame.antialias * frame.antialias;
   for_each_pixel(frame.width, frame.height, "visible", progress, [&](int x, int y) {
     for (int k = 0; k < samples; ++k) {
-      LeafHit hit = primary_hit(view, frame, x, y, k);
+      LeafHit hit = primary_hit(view, frame, x, y, k, coherent);
       if (hit.shaded()) counts[hit.triangle].fetch_add(1, std::memory_order_relaxed);
     }
   });
@@ -106,24 +112,56 @@ std::vector<std::uint32_t> samples_per_triangle(const LeafMeshView& view, const 
   return out;
 }
 
+// Image-space coherence (gather/coherence_map.h): the gather on a lattice, interpolated inside coherent blocks.
+void render_coherent_gather(const RenderRequest& request, const LeafMeshView& view, const Frame& frame,
+                            const FinalGather& gather, RenderOutput& out, std::vector<SampleCounts>& counts,
+                            scene::Statistics& stats, scene::Progress& progress) {
+  const solver::Solution& solution = *request.solution;
+  CoherenceInput in;
+  in.width = frame.width;
+  in.height = frame.height;
+  in.antialias = frame.antialias;
+  in.block = request.settings.gather.coherence;
+  in.jnd = static_cast<float>(request.settings.gather.jnd);
+  in.exposure = static_cast<float>(request.settings.image.exposure);
+  in.surface = [&](glm::vec2 position) {
+    SurfaceSample s{view.intersect(frame.camera.ray(position)), glm::vec3(0.0f)};
+    if (s.hit.valid) s.normal = solution.nodes[solution.leaf_mesh.element[s.hit.triangle]].normal;
+    return s;
+  };
+  in.shade = [&](const SurfaceSample& s, SampleCounts& cost) {
+    return gather.radiance(s.hit.triangle, s.hit.u, s.hit.v, frame.camera.location(), cost);
+  };
+  CoherenceReport report = render_coherent(in, out.image, counts, progress);
+  stats.set("gather.coherence_blocks", report.blocks);
+  stats.set("gather.coherence_coherent_blocks", report.coherent_blocks);
+  stats.set("gather.coherence_evaluated_fraction", report.subsamples > 0 ? report.evaluated / report.subsamples : 0.0);
+}
+
 // Methods thrifty and brute: primary rays against the leaf mesh, then the final gather at each hit (paper 2.5).
 void render_final_gather(const RenderRequest& request, const LeafMeshView& view, const Frame& frame,
                          RenderOutput& out, scene::Statistics& stats, scene::Progress& progress) {
+  const scene::GatherSettings& settings = request.settings.gather;
+  const bool coherent = settings.coherence > 0;
   scene::Stopwatch visible_clock;
-  std::vector<std::uint32_t> seen = samples_per_triangle(view, frame, progress);
+  std::vector<std::uint32_t> seen = samples_per_triangle(view, frame, coherent, progress);
   stats.set("time.gather.visible", visible_clock.seconds());
   FinalGather gather(*request.geometry, *request.solution, request.settings, stats, progress, seen);
   int samples = frame.antialias * frame.antialias;
   std::vector<SampleCounts> counts(static_cast<std::size_t>(frame.width) * frame.height);
-  for_each_pixel(frame.width, frame.height, "gather", progress, [&](int x, int y) {
-    glm::vec3 sum(0.0f);
-    SampleCounts& cost = counts[index_of(x, y, frame.width)];
-    for (int k = 0; k < samples; ++k) {
-      LeafHit hit = primary_hit(view, frame, x, y, k);
-      if (hit.shaded()) sum += gather.radiance(hit.triangle, hit.u, hit.v, frame.camera.location(), cost);
-    }
-    out.image.at(x, y) = sum / static_cast<float>(samples);
-  });
+  if (coherent) {
+    render_coherent_gather(request, view, frame, gather, out, counts, stats, progress);
+  } else {
+    for_each_pixel(frame.width, frame.height, "gather", progress, [&](int x, int y) {
+      glm::vec3 sum(0.0f);
+      SampleCounts& cost = counts[index_of(x, y, frame.width)];
+      for (int k = 0; k < samples; ++k) {
+        LeafHit hit = primary_hit(view, frame, x, y, k, false);
+        if (hit.shaded()) sum += gather.radiance(hit.triangle, hit.u, hit.v, frame.camera.location(), cost);
+      }
+      out.image.at(x, y) = sum / static_cast<float>(samples);
+    });
+  }
   gather.report(stats);
   out.sample_counts = sample_count_image(counts, frame.width, frame.height, samples, request.settings.gather.samples);
   report_counts(counts, stats);

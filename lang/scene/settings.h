@@ -37,6 +37,7 @@ struct GatherSettings {
   double jnd = 1.0;   ///< CIELAB Delta E threshold of the classification (paper 2.3)
   Oracle oracle = Oracle::vertex;
   int antialias = 1;          ///< n x n stratified samples per pixel
+  int coherence = 0;          ///< image-space coherence block edge in pixels, thrifty and brute (0: off)
   int path_samples = 1024;    ///< samples per pixel for method path
   int path_depth = 16;        ///< longest path for method path
 };

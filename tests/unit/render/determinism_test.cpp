@@ -41,10 +41,11 @@ Image render_in_arena(int threads, const scene::Scene& s, const scene::Settings&
   return image;
 }
 
-void expect_thread_count_independent(scene::GatherMethod method, scene::Oracle oracle) {
+void expect_thread_count_independent(scene::GatherMethod method, scene::Oracle oracle, int coherence = 0) {
   scene::Scene s = shadowed_room();
   scene::Settings settings = test::small_settings(method, 12, 8);
   settings.gather.oracle = oracle;
+  settings.gather.coherence = coherence;
   settings.gather.samples = 64;
   settings.gather.antialias = 2;
   settings.seed = 7;
@@ -61,6 +62,9 @@ TEST(Determinism, ThriftyVertexOracle) {
 }
 TEST(Determinism, ThriftyLinkOracle) {
   expect_thread_count_independent(scene::GatherMethod::thrifty, scene::Oracle::link);
+}
+TEST(Determinism, ThriftyWithImageSpaceCoherence) {
+  expect_thread_count_independent(scene::GatherMethod::thrifty, scene::Oracle::vertex, 3);
 }
 TEST(Determinism, Brute) { expect_thread_count_independent(scene::GatherMethod::brute, scene::Oracle::vertex); }
 TEST(Determinism, Radiosity) { expect_thread_count_independent(scene::GatherMethod::radiosity, scene::Oracle::vertex); }
