@@ -186,7 +186,11 @@ void FinalGather::Impl::flatten(std::vector<VertexSenderList>& lists, scene::Sta
   for (const VertexSenderList& l : lists) total += l.senders.size();
   data.offsets.assign(nv + 1, 0);
   data.senders.reserve(total);
+  data.interpolated.assign(nv, glm::vec3(0.0f));
   for (std::size_t v = 0; v < nv; ++v) {
+    if (!brute)
+      for (const VertexSender& s : lists[v].senders)
+        if (s.classes == 0) data.interpolated[v] += s.Eu * s.V;
     data.senders.insert(data.senders.end(), lists[v].senders.begin(), lists[v].senders.end());
     data.offsets[v + 1] = static_cast<std::uint32_t>(data.senders.size());
     lists[v] = VertexSenderList{};

@@ -9,7 +9,8 @@ PointShader::PointShader(const solver::LeafMesh& mesh, const VertexData& data, c
                          bool brute)
     : mesh_(mesh), data_(data), sampler_(sampler), brute_(brute) {}
 
-// Paper 2.5: the union of the three sorted vertex lists of a triangle.
+// Paper 2.5: the union of the three sorted vertex lists of a triangle. A sender that no corner resamples adds
+// only interpolated terms, which the corners' sums `interpolated` already hold, so it is left out.
 void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) const {
   std::span<const VertexSender> list[3];
   std::size_t pos[3] = {0, 0, 0};
@@ -24,7 +25,10 @@ void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) c
     PointScratch::Entry e{next, {nullptr, nullptr, nullptr}, -1};
     for (int i = 0; i < 3; ++i)
       if (pos[i] < list[i].size() && list[i][pos[i]].sender == next) e.at[i] = &list[i][pos[i]++];
-    scratch.entries.push_back(e);
+    std::uint8_t classes = 0;
+    for (int i = 0; i < 3; ++i)
+      if (e.at[i]) classes |= e.at[i]->classes;
+    if (brute_ || classes != 0) scratch.entries.push_back(e);
   }
 }
 
@@ -35,11 +39,12 @@ glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, con
   V_interp = present > 0.0f ? V_interp / present : 0.0f;
   float V_sampled = result && result->V_valid ? result->V : V_interp;
   if (brute_) return present * result->Eu * V_sampled;
-  // Algorithm.md 2.5 "Mixed classes": each vertex's class picks the sampled or its own interpolated term.
+  // Algorithm.md 2.5 "Mixed classes": each vertex's class picks the sampled or its own interpolated term; a
+  // vertex's wholly interpolated terms are in its `interpolated` sum.
   glm::vec3 E(0.0f);
   for (int i = 0; i < 3; ++i) {
     const VertexSender* s = at[i];
-    if (!s) continue;
+    if (!s || s->classes == 0) continue;
     glm::vec3 Eu = (s->classes & kSampleF) ? result->Eu : s->Eu;
     float V = (s->classes & kSampleV) ? V_sampled : s->V;
     E += l[i] * Eu * V;
@@ -74,9 +79,12 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
   scratch.results.resize(scratch.requests.size());
   sampler_.estimate(scratch.requests, r, scratch.results, scratch.sampler, counts, timers);
   glm::vec3 E(0.0f);
+  if (!brute_)
+    for (int i = 0; i < 3; ++i)
+      if (l[i] > 0.0f) E += l[i] * data_.interpolated[mesh_.indices[3 * triangle + i]];
   for (const PointScratch::Entry& e : scratch.entries) {
     const VertexSender* at[3];
-    if (taking_part(e, at)) E += combine(at, l, e.request >= 0 ? &scratch.results[e.request] : nullptr);
+    if (taking_part(e, at) && e.request >= 0) E += combine(at, l, &scratch.results[e.request]);
   }
   return E;
 }

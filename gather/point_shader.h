@@ -20,6 +20,7 @@ namespace thrifty::gather {
 struct VertexData {
   std::vector<std::uint32_t> offsets{0};
   std::vector<VertexSender> senders;
+  std::vector<glm::vec3> interpolated;  ///< per vertex, sum of Eu V over its senders with no class bit (thrifty)
 
   std::span<const VertexSender> at(std::uint32_t v) const {
     return {senders.data() + offsets[v], senders.data() + offsets[v + 1]};
@@ -33,7 +34,7 @@ struct PointScratch {
     const VertexSender* at[3];
     std::int32_t request;
   };
-  std::vector<Entry> entries;     ///< the union of the three corner lists of `merged`
+  std::vector<Entry> entries;     ///< the senders of the three corner lists of `merged` that some corner resamples
   std::uint32_t merged = ~0u;     ///< the triangle `entries` belong to (consecutive pixels often share one)
   std::vector<SenderRequest> requests;
   std::vector<SenderResult> results;
