@@ -202,8 +202,11 @@ void FinalGather::Impl::flatten(std::vector<VertexSenderList>& lists, scene::Sta
 void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progress) {
   scene::Stopwatch vertex_clock;
   std::vector<VertexSenderList> lists = collect_lists(stats, progress);
+  stats.set("time.gather.lists", vertex_clock.seconds() - stats.get("time.gather.push"));
   if (!brute) {
+    scene::Stopwatch pass_clock;
     vertex_irradiance(lists, stats, progress);
+    stats.set("time.gather.vertex_pass", pass_clock.seconds());
     // Paper 2.2 drops senders of zero visibility; here on the vertex pass's rays, not the links' (docs/gather.md).
     std::size_t dropped = drop_invisible_senders(adjacency, lists, evaluated);
     stats.set("gather.dropped_invisible_senders", static_cast<double>(dropped));
