@@ -197,6 +197,14 @@ TEST(FinalGather, DeterministicWhateverTheOrder) {
 namespace thrifty::gather {
 namespace {
 
+// Pixel samples per leaf triangle as the visible-triangle pass counts them: `per_triangle` on the two triangles
+// of each cell of one row across the floor (cells 60 to 71), none elsewhere.
+std::vector<std::uint32_t> one_row_seen(const solver::Solution& sol, std::uint32_t per_triangle) {
+  std::vector<std::uint32_t> seen(sol.leaf_mesh.triangle_count(), 0);
+  for (std::uint32_t cell = 60; cell < 72; ++cell) seen[2 * cell] = seen[2 * cell + 1] = per_triangle;
+  return seen;
+}
+
 TEST(FinalGather, PreparesOnlyTheSeenTrianglesAndGivesTheSameValuesThere) {
   // Told which triangles the pixels see (one row of cells across the floor), the gather prepares only their
   // corners and, for the vertex oracle, the 1-ring; there it gives what the fully prepared gather gives (brute
@@ -204,8 +212,7 @@ TEST(FinalGather, PreparesOnlyTheSeenTrianglesAndGivesTheSameValuesThere) {
   // falls back to its HR radiosity.
   HandScene hs = one_light(true);
   const solver::Solution& sol = hs.solution;
-  std::vector<std::uint32_t> seen(sol.leaf_mesh.triangle_count(), 0);
-  for (std::uint32_t cell = 60; cell < 72; ++cell) seen[2 * cell] = seen[2 * cell + 1] = 100;
+  const std::vector<std::uint32_t> seen = one_row_seen(sol, 100);
   for (auto method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
     scene::Statistics s_all, s_seen;
     scene::Settings st = gather_settings(method, 1.0);
@@ -233,19 +240,12 @@ TEST(FinalGather, PreparesOnlyTheSeenTrianglesAndGivesTheSameValuesThere) {
   }
 }
 
-}  // namespace
-}  // namespace thrifty::gather
-
-namespace thrifty::gather {
-namespace {
-
 TEST(FinalGather, CornersSharedByFewSamplesResampleEverySenderAsBruteDoes) {
   // A row of triangles seen by one pixel sample each: no corner is shared by enough samples to repay the vertex
   // pass, so thrifty traces no vertex rays and resamples every sender there, with brute's samples and rays.
   HandScene hs = one_light(true);
   const solver::Solution& sol = hs.solution;
-  std::vector<std::uint32_t> few(sol.leaf_mesh.triangle_count(), 0);
-  for (std::uint32_t cell = 60; cell < 72; ++cell) few[2 * cell] = few[2 * cell + 1] = 1;
+  const std::vector<std::uint32_t> few = one_row_seen(sol, 1);
   scene::Statistics s_thrifty, s_brute;
   FinalGather thrifty(*hs.geometry, sol, gather_settings(scene::GatherMethod::thrifty, 1.0), s_thrifty,
                       scene::silent_progress(), few);
