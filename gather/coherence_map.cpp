@@ -14,6 +14,7 @@ namespace {
 
 constexpr float kSameNormal = 0.999f;     // cosine between the normals of one plane's hits
 constexpr float kPlaneDistance = 1e-3f;   // off-plane distance allowed, relative to the distance from the eye
+constexpr float kCornerSpread = 4.0f;     // JNDs a block's corners may differ by, if its centre confirms the fit
 
 // The subsample coordinate of lattice index a along an axis of `pixels` pixels: a block of `block` pixels apart,
 // the last one clamped to the last subsample (so every block has two corners, the last maybe a narrow one).
@@ -64,15 +65,22 @@ Lattice evaluate_lattice(const CoherenceInput& in, scene::Progress& progress) {
   return l;
 }
 
-// The four corners within `jnd` of each other on the display (CIELAB through the exposure).
-bool corners_agree(const glm::vec3 (&c)[4], float exposure, float jnd) {
+// The four corners within `spread` Delta E of each other on the display (CIELAB through the exposure).
+bool corners_agree(const glm::vec3 (&c)[4], float exposure, float spread) {
   Lab lab[4];
   for (int i = 0; i < 4; ++i) lab[i] = to_lab(exposure * c[i]);
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j)
-      if (delta_e(lab[i], lab[j]) > jnd) return false;
+      if (delta_e(lab[i], lab[j]) > spread) return false;
   return true;
 }
+
+// Bilinear interpolation of the corners (0: x0 y0, 1: x1 y0, 2: x0 y1, 3: x1 y1).
+glm::vec3 bilinear(const glm::vec3 (&c)[4], float tx, float ty) {
+  return (1.0f - ty) * ((1.0f - tx) * c[0] + tx * c[1]) + ty * ((1.0f - tx) * c[2] + tx * c[3]);
+}
+
+float fraction(int i, int i0, int i1) { return i1 > i0 ? static_cast<float>(i - i0) / static_cast<float>(i1 - i0) : 0.0f; }
 
 // What one block did.
 struct BlockResult {
@@ -88,7 +96,7 @@ BlockResult render_block(const CoherenceInput& in, const Lattice& l, std::size_t
   const int x0 = l.xs[bx], x1 = l.xs[bx + 1], y0 = l.ys[by], y1 = l.ys[by + 1];
   const std::size_t corner[4] = {l.index(bx, by), l.index(bx + 1, by), l.index(bx, by + 1), l.index(bx + 1, by + 1)};
   const glm::vec3 value[4] = {l.values[corner[0]], l.values[corner[1]], l.values[corner[2]], l.values[corner[3]]};
-  bool coherent = in.jnd > 0.0f && corners_agree(value, in.exposure, in.jnd);
+  bool coherent = in.jnd > 0.0f && corners_agree(value, in.exposure, kCornerSpread * in.jnd);
   for (int k = 1; k < 4 && coherent; ++k) coherent = same_surface(l.hits[corner[0]], l.hits[corner[k]]);
   // The block's own subsamples: pixels [px0, px1) x [py0, py1).
   const int px0 = static_cast<int>(bx) * in.block, px1 = std::min(in.width, px0 + in.block);
@@ -101,9 +109,23 @@ BlockResult render_block(const CoherenceInput& in, const Lattice& l, std::size_t
       s = in.surface(subsample_position(sx0 + i, sy0 + j, n));
       coherent = coherent && same_surface(l.hits[corner[0]], s);
     }
+  BlockResult result{false, 0};
+  // The centre subsample is evaluated and must match the corners' bilinear fit within the JND: a gradient passes,
+  // a highlight or shadow that no corner sees does not.
+  const int ci = (x0 + x1) / 2, cj = (y0 + y1) / 2;
+  const bool has_centre = ci > x0 && ci < x1 && cj > y0 && cj < y1;
+  glm::vec3 centre(0.0f);
+  const bool centre_done = coherent && has_centre;
+  if (centre_done) {
+    const SurfaceSample& s = hits[static_cast<std::size_t>(cj - sy0) * sw + (ci - sx0)];
+    centre = in.shade(s, costs[static_cast<std::size_t>(cj / n) * in.width + ci / n]);
+    ++result.exact;
+    glm::vec3 fit = bilinear(value, fraction(ci, x0, x1), fraction(cj, y0, y1));
+    coherent = delta_e(to_lab(in.exposure * centre), to_lab(in.exposure * fit)) <= in.jnd;
+  }
+  result.coherent = coherent;
   for (int py = py0; py < py1; ++py)
     for (int px = px0; px < px1; ++px) image.at(px, py) = glm::vec3(0.0f);
-  BlockResult result{coherent, 0};
   for (int j = 0; j < sh; ++j)
     for (int i = 0; i < sw; ++i) {
       const int si = sx0 + i, sj = sy0 + j;
@@ -112,10 +134,10 @@ BlockResult render_block(const CoherenceInput& in, const Lattice& l, std::size_t
       glm::vec3 v(0.0f);
       if (on_x && on_y) {
         v = l.values[l.index(si == x0 ? bx : bx + 1, sj == y0 ? by : by + 1)];
+      } else if (centre_done && si == ci && sj == cj) {
+        v = centre;  // evaluated above
       } else if (coherent) {
-        float tx = x1 > x0 ? static_cast<float>(si - x0) / static_cast<float>(x1 - x0) : 0.0f;
-        float ty = y1 > y0 ? static_cast<float>(sj - y0) / static_cast<float>(y1 - y0) : 0.0f;
-        v = (1.0f - ty) * ((1.0f - tx) * value[0] + tx * value[1]) + ty * ((1.0f - tx) * value[2] + tx * value[3]);
+        v = bilinear(value, fraction(si, x0, x1), fraction(sj, y0, y1));
       } else {
         const SurfaceSample& s = hits[static_cast<std::size_t>(j) * sw + i];
         if (s.hit.shaded()) v = in.shade(s, costs[static_cast<std::size_t>(py) * in.width + px]);

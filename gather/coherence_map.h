@@ -3,8 +3,9 @@
 /// for its 36x oversampled images; the oriented interpolation along edges is left out). The n x n subsamples of
 /// every pixel sit on a regular grid (stratum centres). The gather is evaluated exactly on a lattice every
 /// `block` pixels; inside a block of block x block pixels the subsamples are interpolated bilinearly from the four
-/// lattice corners where the block is coherent (every primary hit on one plane, the corners within the JND of
-/// each other), and evaluated exactly where it is not. Deterministic whatever the thread count: each block writes
+/// lattice corners where the block is coherent (every primary hit on one plane, the corners within 4 JNDs of
+/// each other, and the block's centre, evaluated, within 1 JND of the corners' bilinear fit), and evaluated
+/// exactly where it is not. Deterministic whatever the thread count: each block writes
 /// only its own pixels and reads only the lattice.
 #include <cstdint>
 #include <functional>
@@ -31,7 +32,7 @@ struct CoherenceInput {
   int width = 0, height = 0;    ///< image size in pixels
   int antialias = 1;            ///< n: n x n subsamples per pixel
   int block = 4;                ///< block edge in pixels (>= 1)
-  float jnd = 1.0f;             ///< CIELAB Delta E the four corners of a block may differ by (0: never interpolate)
+  float jnd = 1.0f;             ///< CIELAB Delta E of the centre test (corners: 4 x; 0: never interpolate)
   float exposure = 1.0f;        ///< display value = exposure x radiance, for the colour test
   std::function<SurfaceSample(glm::vec2 pixel_position)> surface;                  ///< the primary hit there
   std::function<glm::vec3(const SurfaceSample&, SampleCounts& cost)> shade;       ///< its exact radiance

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -72,19 +73,37 @@ Image exact(int width, int height, int n, Radiance radiance) {
 }
 
 TEST(CoherenceMap, LinearShadingOnOnePlaneIsInterpolatedExactlyFromTheLattice) {
-  // Radiance linear in the image position: bilinear interpolation is exact, and only the lattice is evaluated
-  // (one point per 4 x 4 pixels of 3 x 3 subsamples, plus the border row and column).
+  // Radiance linear in the image position: bilinear interpolation is exact, and only the lattice (one point per
+  // 4 x 4 pixels of 3 x 3 subsamples, plus the border row and column) and each block's centre are evaluated.
   auto linear = [](glm::vec2 p) { return glm::vec3(0.2f + 0.001f * p.x, 0.3f + 0.0005f * p.y, 0.25f); };
   Rendered r = run(40, 24, 3, 4, 1.0f, 0.0f, linear);
   Image want = exact(40, 24, 3, linear);
   for (std::size_t i = 0; i < want.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(r.image.pixels[i][c], want.pixels[i][c], 1e-5f) << i;
   EXPECT_EQ(r.report.coherent_blocks, r.report.blocks);
-  EXPECT_EQ(r.shaded, 11 * 7);
-  EXPECT_DOUBLE_EQ(r.report.evaluated, 11.0 * 7.0);
+  EXPECT_EQ(r.shaded, 11 * 7 + 10 * 6);
+  EXPECT_DOUBLE_EQ(r.report.evaluated, 11.0 * 7.0 + 10.0 * 6.0);
   double spent = 0.0;
   for (const SampleCounts& c : r.costs) spent += c.visibility;
-  EXPECT_DOUBLE_EQ(spent, 11.0 * 7.0);
+  EXPECT_DOUBLE_EQ(spent, 11.0 * 7.0 + 10.0 * 6.0);
+}
+
+TEST(CoherenceMap, ASteepGradientIsInterpolatedButASpotNoCornerSeesIsNot) {
+  // A gradient of about 2 JNDs per block still fits the corners' bilinear interpolation, so it is interpolated;
+  // a bright spot at one block's centre, which none of its corners sees, fails the centre test, and that block
+  // is evaluated (the spot appears in the image at its exact value).
+  auto steep = [](glm::vec2 p) { return glm::vec3(0.05f + 0.002f * p.x); };
+  Rendered gradient = run(40, 24, 2, 4, 1.0f, 0.0f, steep);
+  EXPECT_EQ(gradient.report.coherent_blocks, gradient.report.blocks);
+  auto spot = [](glm::vec2 p) {
+    glm::vec2 d = p - glm::vec2(22.25f, 10.25f);  // the centre subsample of block (5, 2)
+    return glm::vec3(glm::dot(d, d) < 1.0f ? 0.8f : 0.2f);
+  };
+  Rendered r = run(40, 24, 2, 4, 1.0f, 0.0f, spot);
+  Image want = exact(40, 24, 2, spot);
+  EXPECT_EQ(r.report.coherent_blocks, r.report.blocks - 1);
+  EXPECT_NEAR(r.image.at(22, 10).x, want.at(22, 10).x, 1e-6f);
+  EXPECT_GT(want.at(22, 10).x, 0.3f);
 }
 
 TEST(CoherenceMap, BlocksAcrossAColourStepAreEvaluatedExactly) {
