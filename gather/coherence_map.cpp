@@ -118,7 +118,7 @@ BlockResult render_block(const CoherenceInput& in, const Lattice& l, std::size_t
   const bool centre_done = coherent && has_centre;
   if (centre_done) {
     const SurfaceSample& s = hits[static_cast<std::size_t>(cj - sy0) * sw + (ci - sx0)];
-    centre = in.shade(s, costs[static_cast<std::size_t>(cj / n) * in.width + ci / n]);
+    if (s.hit.shaded()) centre = in.shade(s, costs[static_cast<std::size_t>(cj / n) * in.width + ci / n]);
     ++result.exact;
     glm::vec3 fit = bilinear(value, fraction(ci, x0, x1), fraction(cj, y0, y1));
     coherent = delta_e(to_lab(in.exposure * centre), to_lab(in.exposure * fit)) <= in.jnd;

@@ -26,6 +26,13 @@ SurfaceSample plane_at(glm::vec2 p, float edge_x) {
   return s;
 }
 
+// The same plane, but the scene is missed (background) left of `sky_x`.
+SurfaceSample plane_or_sky(glm::vec2 p, float sky_x) {
+  SurfaceSample s = plane_at(p, 0.0f);
+  if (p.x < sky_x) s.hit.valid = false;
+  return s;
+}
+
 struct Rendered {
   Image image;
   std::vector<SampleCounts> costs;
@@ -126,6 +133,32 @@ TEST(CoherenceMap, ADepthEdgeIsNeverInterpolatedOverEvenWhenColoursAgree) {
   EXPECT_LT(with_edge.report.coherent_blocks, without.report.coherent_blocks);
   EXPECT_GT(with_edge.shaded, without.shaded);
   for (const glm::vec3& p : with_edge.image.pixels) ASSERT_NEAR(p.x, 0.3f, 1e-6f);
+}
+
+TEST(CoherenceMap, BackgroundIsBlackAndNeverShaded) {
+  // Left of x = 13 the rays miss the scene: those samples are black and the shading is never asked about them,
+  // not even for a block's centre; the blocks there are coherent (all missing).
+  CoherenceInput in;
+  in.width = 30;
+  in.height = 12;
+  in.antialias = 2;
+  in.block = 3;
+  in.surface = [](glm::vec2 p) { return plane_or_sky(p, 13.0f); };
+  std::atomic<int> misses{0};
+  in.shade = [&](const SurfaceSample& s, SampleCounts&) {
+    if (!s.hit.shaded()) ++misses;
+    return glm::vec3(0.4f);
+  };
+  Image image(30, 12);
+  std::vector<SampleCounts> costs(30 * 12);
+  CoherenceReport report = render_coherent(in, image, costs, scene::silent_progress());
+  EXPECT_EQ(misses.load(), 0);
+  for (int y = 0; y < 12; ++y) {
+    EXPECT_EQ(image.at(0, y), glm::vec3(0.0f)) << y;
+    EXPECT_EQ(image.at(11, y), glm::vec3(0.0f)) << y;
+    EXPECT_NEAR(image.at(20, y).x, 0.4f, 1e-6f) << y;
+  }
+  EXPECT_GT(report.coherent_blocks, 0.0);
 }
 
 TEST(CoherenceMap, JndZeroEvaluatesEverySubsample) {
