@@ -46,6 +46,9 @@ std::string summary_paragraph(const RenderJob& job, const scene::Statistics& sta
     out += format(" Per shading point: %.1f visibility", vis) + format(" and %.1f form-factor samples", ff) +
            format(" (%.3f N", vis / N) + format(", %.3f N", ff / N) + format(", N = %.0f).", N);
   }
+  if (s.gather.coherence > 0 && stats.get("gather.coherence_blocks") > 0)
+    out += format(" Image-space coherence gathered %.1f%% of the samples.",
+                  100.0 * stats.get("gather.coherence_evaluated_fraction"));
   return out + " Figures in " + job.paths.stats + ".\n";
 }
 

@@ -92,5 +92,19 @@ TEST(RenderReport, SummaryNamesTheFilesAndTimes) {
             "N = 100). Figures in out.stats.json.\n");
 }
 
+TEST(RenderReport, SummarySaysHowMuchCoherenceGathered) {
+  // With gather.coherence on, the paragraph gives the share of the samples the gather evaluated.
+  RenderJob job;
+  job.settings.gather.coherence = 2;
+  job.paths = output_paths_for("out.exr");
+  scene::Statistics stats;
+  stats.set("time.total", 1.0);
+  stats.set("gather.coherence_blocks", 100);
+  stats.set("gather.coherence_evaluated_fraction", 0.153);
+  EXPECT_NE(summary_paragraph(job, stats).find(" Image-space coherence gathered 15.3% of the samples. Figures in"),
+            std::string::npos)
+      << summary_paragraph(job, stats);
+}
+
 }  // namespace
 }  // namespace thrifty::cli
