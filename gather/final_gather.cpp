@@ -86,7 +86,6 @@ struct FinalGather::Impl {
   VertexData data;
   PointShader shader;
   std::vector<std::uint8_t> needs;       // VertexNeeds bits per leaf-mesh vertex
-  std::vector<std::uint8_t> evaluated;   // per vertex: 1 if it gets the vertex pass (needs & kValues)
   std::vector<std::uint32_t> listed;     // the vertices that need a list, ascending
   std::vector<std::uint32_t> valued;     // the vertices that get the vertex pass, ascending
   std::vector<std::uint8_t> prepared;    // per leaf-mesh triangle: its corners have lists
@@ -132,13 +131,12 @@ void FinalGather::Impl::assign_needs(std::span<const std::uint32_t> samples, sce
     for (std::uint32_t v = 0; v < nv; ++v)
       if (needs[v] & kClasses)
         for (std::uint32_t u : adjacency.ring(v)) needs[u] |= kList | kValues;
-  evaluated.assign(nv, 0);
   listed.clear();
   valued.clear();
   std::size_t resampled = 0;
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (needs[v] & kList) listed.push_back(v);
-    if (needs[v] & kValues) valued.push_back(v), evaluated[v] = 1;
+    if (needs[v] & kValues) valued.push_back(v);
     if (!brute && (needs[v] & kCorner) && !(needs[v] & kClasses)) ++resampled;
   }
   stats.set("gather.vertices", static_cast<double>(nv));
@@ -208,7 +206,9 @@ void FinalGather::Impl::prepare(scene::Statistics& stats, scene::Progress& progr
     vertex_irradiance(lists, stats, progress);
     stats.set("time.gather.vertex_pass", pass_clock.seconds());
     // Paper 2.2 drops senders of zero visibility; here on the vertex pass's rays, not the links' (docs/gather.md).
-    std::size_t dropped = drop_invisible_senders(adjacency, lists, evaluated);
+    std::vector<std::uint8_t> measured(needs.size());
+    for (std::size_t v = 0; v < needs.size(); ++v) measured[v] = (needs[v] & kValues) ? 1 : 0;
+    std::size_t dropped = drop_invisible_senders(adjacency, lists, measured);
     stats.set("gather.dropped_invisible_senders", static_cast<double>(dropped));
   }
   stats.set("time.gather.vertex", vertex_clock.seconds() - stats.get("time.gather.push"));
