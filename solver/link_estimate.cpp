@@ -26,7 +26,56 @@ bool hidden_behind(const Node& surface, const Node& other) {
   return box_behind_plane(other.box_lo, other.box_hi, surface.corner[0], surface.normal);
 }
 
-// Paper 2 / algorithm.md 1.2 [D]: seven analytic point-to-triangle form factors over the receiver.
+// The seven points of the degree-3 rule on a triangle (corners, edge midpoints, centroid) and their weights.
+constexpr float kWeight[7] = {1.0f / 20, 1.0f / 20, 1.0f / 20, 2.0f / 15, 2.0f / 15, 2.0f / 15, 9.0f / 20};
+constexpr int kMaxQuadratureDepth = 4;     // at most 4^4 pieces of the receiver
+constexpr float kQuadratureTolerance = 2e-3f;  // spread of F over a piece, times its share of the receiver
+
+// The form factor from sender q at points of the receiver triangle c (with normal n), integrated over c.
+struct ReceiverQuadrature {
+  const glm::vec3* q;
+  glm::vec3 n;
+  glm::vec3 centroid;  ///< of the whole receiver: boundary points are pulled towards it
+  bool on_boundary[3];
+  float lo = 1.0f, hi = 0.0f;
+
+  // The form factor jumps to 0 exactly on the sender's plane (a shared edge); its limit from inside the
+  // receiver is what the quadrature needs, so points on the receiver's boundary are pulled a hair inside.
+  float at(glm::vec3 p, bool boundary) {
+    if (boundary) p += kInset * (centroid - p);
+    float f = point_to_triangle_form_factor(p, n, q[0], q[1], q[2]);
+    lo = std::min(lo, f);
+    hi = std::max(hi, f);
+    return f;
+  }
+
+  // Mean F over triangle (a, b, c), `share` its fraction of the receiver's area; `edge[i]` says whether edge
+  // (i, i+1) lies on the receiver's boundary. Pieces whose seven values spread widely are split in four: the
+  // seven-point rule alone gave two faces 2 mm apart F = 0.69 where the truth is 0.98 (F is about 1 inside and
+  // falls to 1/4 at the corners within a few gaps of the edge).
+  float mean(const glm::vec3 (&t)[3], const bool (&edge)[3], float share, int depth) {
+    const glm::vec3 m[3] = {0.5f * (t[0] + t[1]), 0.5f * (t[1] + t[2]), 0.5f * (t[2] + t[0])};
+    const float f[7] = {at(t[0], edge[2] || edge[0]), at(t[1], edge[0] || edge[1]), at(t[2], edge[1] || edge[2]),
+                        at(m[0], edge[0]),           at(m[1], edge[1]),           at(m[2], edge[2]),
+                        at((t[0] + t[1] + t[2]) / 3.0f, false)};
+    float spread = *std::max_element(f, f + 7) - *std::min_element(f, f + 7);
+    if (depth >= kMaxQuadratureDepth || spread * share <= kQuadratureTolerance) {
+      float sum = 0.0f;
+      for (int i = 0; i < 7; ++i) sum += kWeight[i] * f[i];
+      return sum;
+    }
+    // The midpoint split of hierarchy.cpp: three corner children and the centre one.
+    const glm::vec3 c0[3] = {t[0], m[0], m[2]}, c1[3] = {m[0], t[1], m[1]}, c2[3] = {m[2], m[1], t[2]},
+                    c3[3] = {m[1], m[2], m[0]};
+    const bool e0[3] = {edge[0], false, edge[2]}, e1[3] = {edge[0], edge[1], false},
+               e2[3] = {false, edge[1], edge[2]}, e3[3] = {false, false, false};
+    const float s = 0.25f * share;
+    return 0.25f * (mean(c0, e0, s, depth + 1) + mean(c1, e1, s, depth + 1) + mean(c2, e2, s, depth + 1) +
+                    mean(c3, e3, s, depth + 1));
+  }
+};
+
+// Paper 2 / docs/solver.md "Links": the analytic point-to-triangle form factor integrated over the receiver.
 LinkEstimate surface_to_surface(const Node& r, const Node& s) {
   LinkEstimate e;
   glm::vec3 q[3] = {s.corner[0], s.corner[1], s.corner[2]};
@@ -34,29 +83,12 @@ LinkEstimate surface_to_surface(const Node& r, const Node& s) {
     std::swap(q[1], q[2]);  // the sender's back faces the receiver
     e.sender_back = true;
   }
-  const glm::vec3 n = facing_normal(r, s.centroid);
-  // The form factor jumps to 0 exactly on the sender's plane (a shared edge); its limit from inside the
-  // receiver is what the quadrature needs, so the boundary points are pulled a hair towards the centroid.
-  const glm::vec3 c = r.centroid;
-  auto inside = [c](glm::vec3 p) { return p + kInset * (c - p); };
-  const glm::vec3 points[7] = {inside(r.corner[0]),
-                               inside(r.corner[1]),
-                               inside(r.corner[2]),
-                               inside(0.5f * (r.corner[0] + r.corner[1])),
-                               inside(0.5f * (r.corner[1] + r.corner[2])),
-                               inside(0.5f * (r.corner[2] + r.corner[0])),
-                               c};
-  constexpr float kWeight[7] = {1.0f / 20, 1.0f / 20, 1.0f / 20, 2.0f / 15, 2.0f / 15, 2.0f / 15, 9.0f / 20};
-  float lo = 1.0f, hi = 0.0f, mean = 0.0f;
-  for (int i = 0; i < 7; ++i) {
-    float f = point_to_triangle_form_factor(points[i], n, q[0], q[1], q[2]);
-    lo = std::min(lo, f);
-    hi = std::max(hi, f);
-    mean += kWeight[i] * f;
-  }
-  e.F = std::clamp(mean, 0.0f, 1.0f);
-  e.Fmin = (1.0f - kWiden) * lo;
-  e.Fmax = std::min(1.0f, (1.0f + kWiden) * hi);
+  ReceiverQuadrature quadrature{q, facing_normal(r, s.centroid), r.centroid, {true, true, true}};
+  const glm::vec3 t[3] = {r.corner[0], r.corner[1], r.corner[2]};
+  const bool edge[3] = {true, true, true};
+  e.F = std::clamp(quadrature.mean(t, edge, 1.0f, 0), 0.0f, 1.0f);
+  e.Fmin = (1.0f - kWiden) * quadrature.lo;
+  e.Fmax = std::min(1.0f, (1.0f + kWiden) * quadrature.hi);
   return e;
 }
 

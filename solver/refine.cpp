@@ -53,13 +53,17 @@ double emitter_error(const SolverState& state, const WorkLink& w) {
   return static_cast<double>(r.area) * luminance(r.rho * (e.emitted / e.emitting_area)) * F;
 }
 
-// A cluster receiver whose bounding sphere overlaps the sender's: the isotropic formula has no meaning there (it
-// gave a sphere's bottom 0.94 from the floor beneath it, where the analytic value is 0.63), and the cluster
-// pushes it to every member with its own cosine. Such a link is split while it carries light.
-bool near_cluster_receiver(const SolverState& state, const Link& l) {
+// A link with a cluster at either end whose bounding spheres overlap: the isotropic formula has no meaning
+// there. As a receiver it gave a sphere's bottom 0.94 from the floor beneath it, where the analytic value is 0.63;
+// as a sender, a bookcase seen from one of its books 2 mm from the next gave a form factor of a third of the
+// truth, and its uniform sample pairs, which land mostly on faces the book cannot see, V = 0 where the book sees
+// its neighbour over half its hemisphere. Such a link is split whatever its power and visibility, until neither
+// end is a cluster or the two no longer overlap.
+bool near_cluster_link(const SolverState& state, const Link& l) {
   const Node& r = state.solution.nodes[l.receiver];
   const Node& s = state.solution.nodes[l.sender];
-  return r.kind == NodeKind::cluster && glm::length(s.centroid - r.centroid) <= r.radius + s.radius;
+  if (r.kind != NodeKind::cluster && s.kind != NodeKind::cluster) return false;
+  return glm::length(s.centroid - r.centroid) <= r.radius + s.radius;
 }
 
 Action choose_split(const SolverState& state, const WorkLink& w) {
@@ -80,7 +84,7 @@ Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   // A cluster pushes what it receives to every surface inside; if some of them are hidden from the sender,
   // that would carry light through walls. So a partly visible cluster receiver is always split.
   if (l.partial && state.solution.nodes[l.receiver].kind == NodeKind::cluster) return Action::split_receiver;
-  if (l.V > 0.0f && near_cluster_receiver(state, l)) return choose_split(state, w);
+  if (near_cluster_link(state, l)) return choose_split(state, w);
   double eps = power_per_form_factor(state, w) * (l.partial ? l.Fmax : l.V * (l.Fmax - l.Fmin));
   eps = std::max(eps, emitter_error(state, w) * (l.partial ? 1.0 : l.V));
   return eps > state.threshold ? choose_split(state, w) : Action::keep;
@@ -93,6 +97,10 @@ Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   double power = power_per_form_factor(state, w);
   // A cluster's self-link carries nothing (F = 0) until it is split; it is split once the cluster is bright.
   if (l.receiver == l.sender) return power > state.threshold ? Action::split_both : Action::need_visibility;
+  if (near_cluster_link(state, l)) {
+    Action split = choose_split(state, w);
+    if (split != Action::keep) return split;
+  }
   const double light = emitter_error(state, w);
   if (std::max(power * l.Fmax, light) <= state.threshold) return Action::need_visibility;
   Action split = choose_split(state, w);

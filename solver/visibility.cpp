@@ -136,8 +136,19 @@ bool fallback_pair(const SolverState& state, NodeId r, NodeId s, Segment& out) {
   return true;
 }
 
-// The link's sample pairs that face each other, receiver point first. Returns their number.
-int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out) {
+// The point-to-point form-factor kernel cos cos / d^2 of a facing pair (without the 1 / pi), the weight of the
+// pair in the visibility estimate.
+float kernel(const SurfacePoint& x, const SurfacePoint& y) {
+  glm::vec3 d = y.p - x.p;
+  float d2 = glm::dot(d, d);
+  if (!(d2 > 0.0f)) return 0.0f;
+  float c = std::fabs(glm::dot(x.n, d) * glm::dot(y.n, d));
+  return c / (d2 * d2);
+}
+
+// The link's sample pairs that face each other, receiver point first, with each pair's kernel. Returns their
+// number.
+int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out, float* weight) {
   const int n = std::clamp(state.settings.shadow_rays, 1, kMaxShadowRays);
   Stream stream(mix(mix(state.seed) ^ (static_cast<std::uint64_t>(r) << 32 | s)));
   float ur[kMaxShadowRays], vr[kMaxShadowRays], us[kMaxShadowRays], vs[kMaxShadowRays];
@@ -147,9 +158,11 @@ int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out) {
   for (int i = 0; i < n; ++i) {
     SurfacePoint x = sample_node(state, r, ur[i], vr[i]);
     SurfacePoint y = sample_node(state, s, us[i], vs[i]);
-    if (faces(x, y.p) && faces(y, x.p)) out[count++] = {x.p, y.p};
+    if (!faces(x, y.p) || !faces(y, x.p)) continue;
+    weight[count] = kernel(x, y);
+    out[count++] = {x.p, y.p};
   }
-  if (count == 0 && fallback_pair(state, r, s, out[0])) count = 1;
+  if (count == 0 && fallback_pair(state, r, s, out[0])) weight[count++] = 1.0f;
   return count;
 }
 
@@ -158,13 +171,23 @@ int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out) {
 VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeId s) {
   Segment segments[kMaxShadowRays];
   std::uint8_t blocked[kMaxShadowRays];
+  float weight[kMaxShadowRays];
   VisibilityEstimate e;
-  int count = facing_pairs(state, r, s, segments);
+  int count = facing_pairs(state, r, s, segments, weight);
   if (count == 0) return e;
   state.geometry.tracer.occluded(std::span<const Segment>(segments, count), std::span<std::uint8_t>(blocked, count));
+  // Paper eq. (6): V weighted by the form-factor kernel of each pair, so that the pairs that carry the light
+  // decide. The plain fraction of open pairs gave a bookcase's back 1 mm from the wall V = 0.035 from the whole
+  // wall: the few pairs that see each other are the ones at 1 mm, which carry nearly all of F.
   int open = 0;
-  for (int i = 0; i < count; ++i) open += blocked[i] ? 0 : 1;
-  e.V = static_cast<float>(open) / static_cast<float>(count);
+  double open_weight = 0.0, all_weight = 0.0;
+  for (int i = 0; i < count; ++i) {
+    open += blocked[i] ? 0 : 1;
+    all_weight += weight[i];
+    open_weight += blocked[i] ? 0.0 : weight[i];
+  }
+  e.V = all_weight > 0.0 ? static_cast<float>(open_weight / all_weight)
+                         : static_cast<float>(open) / static_cast<float>(count);
   e.partial = open > 0 && open < count;
   e.rays = static_cast<std::uint32_t>(count);
   return e;
@@ -172,8 +195,9 @@ VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeI
 
 BlockerEstimate nearest_blocker(const SolverState& state, NodeId r, NodeId s) {
   Segment segments[kMaxShadowRays];
+  float weight[kMaxShadowRays];
   BlockerEstimate e;
-  int count = facing_pairs(state, r, s, segments);
+  int count = facing_pairs(state, r, s, segments, weight);
   float best = std::numeric_limits<float>::infinity();
   for (int i = 0; i < count; ++i) {
     // The segment runs receiver -> sender; the tracer starts at its `to` end, so pass the sender as `from`.

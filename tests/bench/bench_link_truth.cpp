@@ -1,0 +1,149 @@
+// Where the radiosity solution loses light: every link into a surface receiver is compared with the truth of
+// its transport, the area-averaged form factor times visibility of the sender's surfaces as seen from the
+// receiver, measured with cosine-weighted rays from stratified points on the receiver. The deficit
+// A_r (F V - truth) B_s is summed by kind of link, so the kind of link that loses (or spreads) light shows.
+// Run: cmake --build build --target bench_link_truth && build/tests/bench/bench_link_truth SCENE [--set k=v]...
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+
+#include "lang/parse.h"
+#include "lang/scene/progress.h"
+#include "solver/input_geometry.h"
+#include "solver/solution.h"
+
+using namespace thrifty;
+using solver::Node;
+using solver::NodeId;
+using solver::NodeKind;
+
+namespace {
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+float uniform(std::uint64_t& state) { return static_cast<float>(mix(state++) >> 40) * 0x1.0p-24f; }
+
+// True if p (in the input triangle's plane) lies inside surface node s.
+bool inside(const Node& s, glm::vec3 p) {
+  glm::vec3 n = glm::cross(s.corner[1] - s.corner[0], s.corner[2] - s.corner[0]);
+  for (int i = 0; i < 3; ++i) {
+    glm::vec3 e = s.corner[(i + 1) % 3] - s.corner[i];
+    if (glm::dot(glm::cross(e, p - s.corner[i]), n) < -1e-7f * glm::dot(n, n)) return false;
+  }
+  return true;
+}
+
+struct Owner {
+  const solver::Solution& sol;
+  std::vector<NodeId> cluster_of;  // per input triangle: position in cluster_members
+  bool holds(NodeId s, std::uint32_t triangle, glm::vec3 p) const {
+    const Node& n = sol.nodes[s];
+    if (n.kind == NodeKind::surface) return n.input_triangle == triangle && inside(n, p);
+    std::uint32_t k = cluster_of[triangle];
+    return k >= n.first_member && k < n.first_member + n.member_count;
+  }
+};
+
+struct Tally {
+  double count = 0, area_fv = 0, area_truth = 0, power_deficit = 0;
+};
+
+std::string kind_of(const solver::Solution& sol, const solver::Link& l, const Node& r) {
+  const Node& s = sol.nodes[l.sender];
+  std::string k = s.kind == NodeKind::cluster ? "surf<-clus" : "surf<-surf";
+  k += l.partial ? " partial" : (l.V > 0 ? " visible" : " blocked");
+  float d = glm::length(s.centroid - r.centroid);
+  float size = std::max(r.radius, s.radius);
+  k += d < 2 * size ? " near" : " far";
+  return k;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_link_truth SCENE [--rays N] [--error E] [--min-area A]\n");
+    return 2;
+  }
+  int rays = 256;
+  lang::ParseResult parsed = lang::parse_file(argv[1]);
+  if (!parsed.ok()) {
+    std::fprintf(stderr, "parse failed\n");
+    return 2;
+  }
+  scene::RadiositySettings settings = parsed.scene.settings.radiosity;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--rays")) rays = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--error")) settings.error = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--min-area")) settings.min_area = std::atof(argv[i + 1]);
+  }
+  scene::Diagnostics diagnostics;
+  solver::InputGeometry geometry = solver::build_input_geometry(parsed.scene, diagnostics);
+  scene::Statistics stats;
+  scene::Progress progress;
+  solver::Solution sol = solver::solve(geometry, settings, 1, stats, progress);
+  Owner owner{sol, std::vector<NodeId>(geometry.triangles.size(), 0)};
+  for (std::uint32_t k = 0; k < sol.cluster_members.size(); ++k) owner.cluster_of[sol.cluster_members[k]] = k;
+
+  std::map<std::string, Tally> tallies;
+  const float eps = geometry.tracer.epsilon();
+  std::uint64_t rng = 12345;
+  for (NodeId r = 0; r < sol.nodes.size(); ++r) {
+    const Node& rn = sol.nodes[r];
+    auto links = sol.links_into(r);
+    if (links.empty()) continue;
+    if (rn.kind != NodeKind::surface) {
+      Tally& tally = tallies["clus<-any (not checked)"];
+      for (const solver::Link& link : links) tally.count += 1, tally.area_fv += rn.area * link.F * link.V;
+      continue;
+    }
+    std::vector<int> hits(links.size(), 0);
+    glm::vec3 n = rn.normal;
+    glm::vec3 t = std::fabs(n.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    glm::vec3 u = glm::normalize(glm::cross(t, n)), v = glm::cross(n, u);
+    for (int k = 0; k < rays; ++k) {
+      float a = uniform(rng), b = uniform(rng);
+      if (a + b > 1) a = 1 - a, b = 1 - b;
+      glm::vec3 x = rn.corner[0] + a * (rn.corner[1] - rn.corner[0]) + b * (rn.corner[2] - rn.corner[0]);
+      float r1 = uniform(rng), phi = 2 * glm::pi<float>() * uniform(rng), sr = std::sqrt(r1);
+      glm::vec3 d = sr * std::cos(phi) * u + sr * std::sin(phi) * v + std::sqrt(1 - r1) * n;
+      solver::Hit hit = geometry.tracer.intersect(x + eps * n, d);
+      if (!hit.valid) continue;
+      const solver::InputTriangle& tri = geometry.triangles[hit.triangle];
+      if (glm::dot(tri.normal, d) > 0 && !tri.double_sided) continue;  // a back face: it sends nothing
+      glm::vec3 p = x + eps * n + hit.t * d;
+      for (std::size_t l = 0; l < links.size(); ++l)
+        if (owner.holds(links[l].sender, hit.triangle, p)) ++hits[l];
+    }
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      const solver::Link& link = links[l];
+      double truth = static_cast<double>(hits[l]) / rays;
+      double fv = static_cast<double>(link.F) * link.V;
+      const Node& s = sol.nodes[link.sender];
+      double Y = 0.2126 * s.B.x + 0.7152 * s.B.y + 0.0722 * s.B.z;
+      Tally& tally = tallies[kind_of(sol, link, rn)];
+      tally.count += 1;
+      tally.area_fv += rn.area * fv;
+      tally.area_truth += rn.area * truth;
+      tally.power_deficit += rn.area * (fv - truth) * Y;
+    }
+  }
+  double total_area = 0;
+  for (const auto& t : geometry.triangles) total_area += t.area;
+  std::printf("%s: %zu links, total area %.3f\n", argv[1], sol.links.size(), total_area);
+  std::printf("%-30s %9s %12s %12s %14s\n", "kind", "links", "sum A F V", "sum A truth", "power excess");
+  for (const auto& [k, t] : tallies)
+    std::printf("%-30s %9.0f %12.5f %12.5f %14.5f\n", k.c_str(), t.count, t.area_fv, t.area_truth, t.power_deficit);
+  return 0;
+}
