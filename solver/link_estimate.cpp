@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/gtc/constants.hpp>
 
 #include "solver/form_factor.h"
@@ -75,6 +76,65 @@ struct ReceiverQuadrature {
   }
 };
 
+// Two facing, parallel triangles closer than this fraction of the smaller one's radius: a back panel 1 mm from
+// the wall, two books 2 mm apart.
+constexpr float kFacingGap = 0.05f;
+constexpr float kParallel = 0.9999f;
+
+// Area of the part of convex polygon `poly` (2D, counter-clockwise) on the left of the directed line a -> b.
+int clip_left(const glm::vec2* in, int n, glm::vec2 a, glm::vec2 b, glm::vec2* out) {
+  auto side = [a, b](glm::vec2 p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); };
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    glm::vec2 p = in[i], q = in[(i + 1) % n];
+    float sp = side(p), sq = side(q);
+    if (sp >= 0.0f) out[count++] = p;
+    if ((sp >= 0.0f) != (sq >= 0.0f)) out[count++] = p + (sp / (sp - sq)) * (q - p);
+  }
+  return count;
+}
+
+float polygon_area(const glm::vec2* p, int n) {
+  float twice = 0.0f;
+  for (int i = 0; i < n; ++i) twice += p[i].x * p[(i + 1) % n].y - p[(i + 1) % n].x * p[i].y;
+  return 0.5f * std::fabs(twice);
+}
+
+// The area-averaged form factor between two facing parallel triangles a gap g apart, g small against both: the
+// share of the receiver that the sender covers, seen along the normal. Over a straight sender edge the point form
+// factor runs 1/2 (1 + delta / sqrt(delta^2 + g^2)) across it (delta the offset from the edge), odd about 1/2, so
+// its integral across the edge is that of a step at the edge: the covered share is exact up to terms in g^2 at
+// the corners. Point samples cannot find it: with g = 1 mm they all lie over the sender or all beside it.
+bool facing_parallel(const Node& r, const glm::vec3 (&q)[3], LinkEstimate& e) {
+  const glm::vec3 n = r.normal;
+  glm::vec3 ns = glm::cross(q[1] - q[0], q[2] - q[0]);
+  float len = glm::length(ns);
+  if (!(len > 0.0f) || glm::dot(n, ns) / len > -kParallel) return false;
+  float gap = 0.0f;
+  for (const glm::vec3& p : q) gap = std::max(gap, std::fabs(glm::dot(n, p - r.corner[0])));
+  const float sender_radius = std::max({glm::length(q[0] - q[1]), glm::length(q[1] - q[2]), glm::length(q[2] - q[0])});
+  const float receiver_radius = std::max({glm::length(r.corner[0] - r.corner[1]), glm::length(r.corner[1] - r.corner[2]),
+                                          glm::length(r.corner[2] - r.corner[0])});
+  if (!(gap < kFacingGap * 0.5f * std::min(sender_radius, receiver_radius))) return false;
+  // A frame in the receiver's plane, in which its corners run counter-clockwise.
+  const glm::vec3 u = glm::normalize(r.corner[1] - r.corner[0]), v = glm::cross(n, u);
+  auto flat = [&](glm::vec3 p) { return glm::vec2(glm::dot(p - r.corner[0], u), glm::dot(p - r.corner[0], v)); };
+  glm::vec2 poly[12], next[12], s2[3] = {flat(q[0]), flat(q[1]), flat(q[2])};
+  int count = 3;
+  for (int i = 0; i < 3; ++i) poly[i] = flat(r.corner[i]);
+  // The sender faces the other way, so its projected corners run clockwise: clip on the right of its edges.
+  for (int i = 0; i < 3 && count > 0; ++i) {
+    count = clip_left(poly, count, s2[(i + 1) % 3], s2[i], next);
+    std::copy(next, next + count, poly);
+  }
+  const float share = count >= 3 ? polygon_area(poly, count) / r.area : 0.0f;
+  e.F = std::clamp(share, 0.0f, 1.0f);
+  // Where the cover is partial, the point form factor runs from 0 to 1 over the receiver.
+  e.Fmin = e.F >= 1.0f - 1e-4f ? (1.0f - kWiden) * e.F : 0.0f;
+  e.Fmax = e.F > 0.0f ? 1.0f : 0.0f;
+  return true;
+}
+
 // Paper 2 / docs/solver.md "Links": the analytic point-to-triangle form factor integrated over the receiver.
 LinkEstimate surface_to_surface(const Node& r, const Node& s) {
   LinkEstimate e;
@@ -83,6 +143,7 @@ LinkEstimate surface_to_surface(const Node& r, const Node& s) {
     std::swap(q[1], q[2]);  // the sender's back faces the receiver
     e.sender_back = true;
   }
+  if (!r.double_sided && !s.double_sided && facing_parallel(r, q, e)) return e;
   ReceiverQuadrature quadrature{q, facing_normal(r, s.centroid), r.centroid, {true, true, true}};
   const glm::vec3 t[3] = {r.corner[0], r.corner[1], r.corner[2]};
   const bool edge[3] = {true, true, true};

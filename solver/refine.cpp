@@ -80,7 +80,7 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
 // The oracle with the visibility known (algorithm.md 1.3): a partial link may vary over [0, Fmax].
 Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
-  if (l.receiver == l.sender) return power_per_form_factor(state, w) > state.threshold ? Action::split_both : Action::keep;
+  if (l.receiver == l.sender) return power_per_form_factor(state, w) > 0.0 ? Action::split_both : Action::keep;
   // A cluster pushes what it receives to every surface inside; if some of them are hidden from the sender,
   // that would carry light through walls. So a partly visible cluster receiver is always split.
   if (l.partial && state.solution.nodes[l.receiver].kind == NodeKind::cluster) return Action::split_receiver;
@@ -95,8 +95,10 @@ Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
 Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
   double power = power_per_form_factor(state, w);
-  // A cluster's self-link carries nothing (F = 0) until it is split; it is split once the cluster is bright.
-  if (l.receiver == l.sender) return power > state.threshold ? Action::split_both : Action::need_visibility;
+  // A cluster's self-link carries nothing (F = 0) until it is split, so whatever its members exchange is lost
+  // while it stands, however small the cluster: a book's side 2 mm from the next book received nothing at all
+  // from it (B at 0.4 of the exact value in a furnace). It is split as soon as the cluster holds any light.
+  if (l.receiver == l.sender) return power > 0.0 ? Action::split_both : Action::need_visibility;
   if (near_cluster_link(state, l)) {
     Action split = choose_split(state, w);
     if (split != Action::keep) return split;

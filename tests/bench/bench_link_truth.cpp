@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <map>
 #include <string>
 
@@ -15,6 +16,7 @@
 
 #include "lang/parse.h"
 #include "lang/scene/progress.h"
+#include "solver/form_factor.h"
 #include "solver/input_geometry.h"
 #include "solver/solution.h"
 
@@ -145,5 +147,85 @@ int main(int argc, char** argv) {
   std::printf("%-30s %9s %12s %12s %14s\n", "kind", "links", "sum A F V", "sum A truth", "power excess");
   for (const auto& [k, t] : tallies)
     std::printf("%-30s %9.0f %12.5f %12.5f %14.5f\n", k.c_str(), t.count, t.area_fv, t.area_truth, t.power_deficit);
+  // For a furnace (one material everywhere): the leaves' B against the exact Be / (1 - rho).
+  std::vector<std::pair<double, double>> leaves;  // (B / exact, area)
+  std::vector<std::pair<double, NodeId>> darkest;
+  double sum_area = 0, sum_ratio = 0;
+  for (const Node& n : sol.nodes) {
+    if (n.kind != NodeKind::surface || !n.is_leaf() || !(n.rho.y < 1.0f)) continue;
+    double exact = (0.2126 * n.Be.x + 0.7152 * n.Be.y + 0.0722 * n.Be.z) / (1.0 - n.rho.y);
+    double Y = 0.2126 * n.B.x + 0.7152 * n.B.y + 0.0722 * n.B.z;
+    if (!(exact > 0)) continue;
+    // A face pressed against another (a board's bottom on the floor) exchanges nothing and is never seen: a ray
+    // along its normal leaves the closed room or meets a back face at once.
+    solver::Hit probe = geometry.tracer.intersect(n.centroid + eps * n.normal, n.normal);
+    if (!probe.valid || probe.t < 10 * eps ||
+        (glm::dot(geometry.triangles[probe.triangle].normal, n.normal) > 0 &&
+         !geometry.triangles[probe.triangle].double_sided))
+      continue;
+    leaves.push_back({Y / exact, n.area});
+    darkest.push_back({Y / exact, static_cast<NodeId>(&n - sol.nodes.data())});
+    sum_area += n.area;
+    sum_ratio += n.area * Y / exact;
+  }
+  std::sort(leaves.begin(), leaves.end());
+  double acc = 0, p1 = 0, p5 = 0;
+  for (auto [ratio, area] : leaves) {
+    acc += area;
+    if (p1 == 0 && acc >= 0.01 * sum_area) p1 = ratio;
+    if (p5 == 0 && acc >= 0.05 * sum_area) { p5 = ratio; break; }
+  }
+  std::sort(darkest.begin(), darkest.end());
+  for (std::size_t k = 0; k < std::min<std::size_t>(darkest.size(), 8); ++k) {
+    NodeId id = darkest[k].second;
+    const Node& n = sol.nodes[id];
+    double surface_fv = 0, cluster_fv = 0;
+    int surface_links = 0, cluster_links = 0;
+    for (NodeId a = id; a != solver::kNoNode; a = sol.nodes[a].parent)
+      for (const solver::Link& l : sol.links_into(a)) {
+        if (sol.nodes[a].kind == NodeKind::surface) surface_fv += l.F * l.V, ++surface_links;
+        else cluster_fv += l.F * l.V, ++cluster_links;
+      }
+    std::printf("  B/exact %.3f area %.2e at (%.3f %.3f %.3f) n (%.2f %.2f %.2f) tri %u: %d surface links F V %.3f, "
+                "%d cluster links F V %.3f\n", darkest[k].first, n.area, n.centroid.x, n.centroid.y, n.centroid.z,
+                n.normal.x, n.normal.y, n.normal.z, n.input_triangle, surface_links, surface_fv, cluster_links,
+                cluster_fv);
+    if (std::getenv("DUMP") && k == std::size_t(std::atoi(std::getenv("DUMP")))) {
+      glm::vec3 nn = n.normal;
+      glm::vec3 tt = std::fabs(nn.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+      glm::vec3 uu = glm::normalize(glm::cross(tt, nn)), vv = glm::cross(nn, uu);
+      int covered = 0, uncovered = 0;
+      for (int q = 0; q < 64; ++q) {
+        float r1 = uniform(rng), phi = 2 * glm::pi<float>() * uniform(rng), sr = std::sqrt(r1);
+        glm::vec3 d = sr * std::cos(phi) * uu + sr * std::sin(phi) * vv + std::sqrt(1 - r1) * nn;
+        glm::vec3 x = n.centroid + eps * nn;
+        solver::Hit hit = geometry.tracer.intersect(x, d);
+        if (!hit.valid) { std::printf("    ray %d: miss\n", q); continue; }
+        glm::vec3 p = x + hit.t * d;
+        bool found = false;
+        for (NodeId a = id; a != solver::kNoNode && !found; a = sol.nodes[a].parent)
+          for (const solver::Link& l : sol.links_into(a))
+            if (owner.holds(l.sender, hit.triangle, p)) { found = true; if (q == 0) { const Node& A = sol.nodes[a]; const Node& S = sol.nodes[l.sender];
+              auto pr = [](const char* w, const Node& N) { std::printf("      %s: (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f) n (%.3f %.3f %.3f) ds %d\n", w, N.corner[0].x, N.corner[0].y, N.corner[0].z, N.corner[1].x, N.corner[1].y, N.corner[1].z, N.corner[2].x, N.corner[2].y, N.corner[2].z, N.normal.x, N.normal.y, N.normal.z, int(N.double_sided)); };
+              pr("receiver", A); pr("sender", S);
+              std::printf("      F at centroid %.5f\n", solver::point_to_triangle_form_factor(A.centroid, A.normal, S.corner[0], S.corner[1], S.corner[2])); }
+              if (q < 6) std::printf("    ray %d: tri %u at (%.4f %.4f %.4f) by link %u <- %u F %.4f V %.3f\n", q, hit.triangle, p.x, p.y, p.z, a, l.sender, l.F, l.V); break; }
+        if (found) ++covered; else { ++uncovered; if (uncovered < 6) std::printf("    ray %d: tri %u at (%.4f %.4f %.4f) t %.4f NOT COVERED\n", q, hit.triangle, p.x, p.y, p.z, hit.t); }
+      }
+      std::printf("    covered %d uncovered %d\n", covered, uncovered);
+    }
+    if (std::getenv("DUMP") && k == std::size_t(std::atoi(std::getenv("DUMP"))))
+      for (NodeId a = id; a != solver::kNoNode; a = sol.nodes[a].parent)
+        for (const solver::Link& l : sol.links_into(a)) {
+          const Node& sn = sol.nodes[l.sender];
+          std::printf("    at %u (%s, area %.2e) <- %u %s tri %u area %.2e c (%.3f %.3f %.3f) r %.3f: F %.4f [%.4f %.4f] V %.3f%s\n",
+                      a, sol.nodes[a].kind == NodeKind::surface ? "surf" : "clus", sol.nodes[a].area, l.sender,
+                      sn.kind == NodeKind::surface ? "surf" : "clus", sn.input_triangle, sn.area, sn.centroid.x,
+                      sn.centroid.y, sn.centroid.z, sn.radius, l.F, l.Fmin, l.Fmax, l.V, l.partial ? " partial" : "");
+        }
+  }
+  if (sum_area > 0)
+    std::printf("furnace leaves: area-weighted B / exact %.4f, darkest 1%% of area %.4f, 5%% %.4f\n",
+                sum_ratio / sum_area, p1, p5);
   return 0;
 }
