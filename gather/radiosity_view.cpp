@@ -19,7 +19,7 @@ std::vector<glm::vec3> leaf_corners(const solver::LeafMesh& mesh) {
 }  // namespace
 
 LeafMeshView::LeafMeshView(const solver::Solution& solution)
-    : solution_(solution), tracer_(leaf_corners(solution.leaf_mesh)) {}
+    : solution_(solution), tracer_(leaf_corners(solution.leaf_mesh), solution.leaf_mesh.front_only) {}
 
 LeafHit LeafMeshView::intersect(const Ray& ray) const {
   LeafHit result;

@@ -40,8 +40,19 @@ std::size_t append_mesh(const scene::Scene& scene, std::uint32_t mesh_index, std
     tri.Be = glm::pi<float>() * material.emission;
     tri.mesh = mesh_index;
     tri.material = mesh.material;
-    tri.double_sided = mesh.double_sided;
+    if (!mesh.double_sided) {
+      out.push_back(tri);
+      continue;
+    }
+    // The back side: reverse winding, no emission (emission is front-only).
+    InputTriangle back = tri;
+    std::swap(back.p[1], back.p[2]);
+    back.normal = -tri.normal;
+    back.Be = glm::vec3(0.0f);
+    tri.twin = static_cast<std::uint32_t>(out.size() + 1);
+    back.twin = static_cast<std::uint32_t>(out.size());
     out.push_back(tri);
+    out.push_back(back);
   }
   return dropped;
 }
@@ -65,13 +76,15 @@ InputGeometry build_input_geometry(const scene::Scene& scene, scene::Diagnostics
                                                      " degenerate or non-finite triangle(s); they are ignored");
   }
   std::vector<glm::vec3> corners = corners_of(triangles);
+  std::vector<std::uint8_t> front_only(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) front_only[t] = triangles[t].twin != kNoTwin ? 1 : 0;
   glm::vec3 lo(0.0f), hi(0.0f);
   if (!corners.empty()) lo = hi = corners[0];
   for (const glm::vec3& p : corners) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  return InputGeometry{std::move(triangles), RayTracer(corners), lo, hi};
+  return InputGeometry{std::move(triangles), RayTracer(corners, front_only), lo, hi};
 }
 
 }  // namespace thrifty::solver

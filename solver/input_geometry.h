@@ -12,7 +12,11 @@
 
 namespace thrifty::solver {
 
-/// One input triangle in world space.
+inline constexpr std::uint32_t kNoTwin = 0xFFFFFFFFu;
+
+/// One input triangle in world space. A double-sided surface is two input triangles at the same place, one per
+/// side, each the other's `twin`: the back copy has the reverse winding and no emission. Each side so receives
+/// only from its own half-space and has its own radiosity (docs/solver.md, "Double-sided surfaces").
 struct InputTriangle {
   glm::vec3 p[3];
   glm::vec3 normal;           ///< front normal, normalize(cross(p1 - p0, p2 - p0))
@@ -21,12 +25,13 @@ struct InputTriangle {
   glm::vec3 Be{0.0f};         ///< emitted exitance, pi * L_e (front side only)
   std::uint32_t mesh = 0;     ///< index into Scene::meshes
   std::uint32_t material = 0; ///< index into Scene::materials
-  bool double_sided = false;
+  std::uint32_t twin = kNoTwin;  ///< the other side of a double-sided surface, or kNoTwin
+  bool double_sided = false;     ///< always false: kept for the gather until its special cases go
 };
 
 struct InputGeometry {
   std::vector<InputTriangle> triangles;
-  RayTracer tracer;           ///< over `triangles`, same order
+  RayTracer tracer;           ///< over `triangles`, same order; a ray meets the side of a twin pair facing it
   glm::vec3 box_lo{0.0f}, box_hi{0.0f};
 };
 

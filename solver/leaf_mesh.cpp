@@ -104,6 +104,7 @@ struct Builder {
       weight[v] += area;
     }
     mesh.element.push_back(leaf);
+    mesh.front_only.push_back(state.geometry.triangles[n.input_triangle].twin != kNoTwin ? 1 : 0);
   }
 
   // algorithm.md 2.0 step 2: red-green closure of a leaf with hanging midpoints on some of its edges.

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -47,16 +48,22 @@ RTCRay make_ray(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far
   return ray;
 }
 
-// The nearest hit of a finished query, or an invalid Hit.
-Hit hit_of(const RTCRayHit& query) {
-  Hit hit;
-  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-  hit.valid = true;
-  hit.t = query.ray.tfar;
-  hit.triangle = query.hit.primID;
-  hit.u = query.hit.u;
-  hit.v = query.hit.v;
-  return hit;
+// The triangles of one Embree geometry: their indices in the soup, and (for the front-only ones) their normals.
+struct TriangleSet {
+  std::vector<std::uint32_t> index;
+  std::vector<glm::vec3> normal;
+};
+
+// Embree's intersect filter for front-only triangles: a hit on the back is ignored, so the ray goes on to the
+// coincident triangle that faces it.
+void front_only_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* set = static_cast<const TriangleSet*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const glm::vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                      RTCRayN_dir_z(args->ray, args->N, i));
+    if (glm::dot(set->normal[RTCHitN_primID(args->hit, args->N, i)], d) > 0.0f) args->valid[i] = 0;
+  }
 }
 
 }  // namespace
@@ -67,6 +74,7 @@ struct RayTracer::Impl {
   RTCScene scene = nullptr;
   float epsilon = 1e-6f;
   std::uint32_t triangles = 0;
+  TriangleSet sets[2];  ///< geometry 0: the ordinary triangles, geometry 1: the front-only ones
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -78,7 +86,25 @@ struct RayTracer::Impl {
     if (!errors.first.empty()) throw std::runtime_error(std::string(what) + ": " + errors.first);
   }
 
-  Hit nearest(const RTCRay& ray) const {
+  void attach(std::span<const glm::vec3> corners, TriangleSet& set, unsigned id);
+  Hit hit_of(const RTCRayHit& query) const;
+  Hit nearest(const RTCRay& ray) const;
+  bool segment_ray(glm::vec3 from, glm::vec3 to, RTCRay& ray) const;
+};
+
+// The nearest hit of a finished query, or an invalid Hit.
+Hit RayTracer::Impl::hit_of(const RTCRayHit& query) const {
+  Hit hit;
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  hit.valid = true;
+  hit.t = query.ray.tfar;
+  hit.triangle = sets[query.hit.geomID].index[query.hit.primID];
+  hit.u = query.hit.u;
+  hit.v = query.hit.v;
+  return hit;
+}
+
+Hit RayTracer::Impl::nearest(const RTCRay& ray) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit query;
@@ -87,20 +113,50 @@ struct RayTracer::Impl {
     query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene, &context, &query);
     return hit_of(query);
-  }
+}
 
-  // A segment's ray: direction = to - from, t in (0, 1) trimmed by epsilon at both ends.
-  bool segment_ray(glm::vec3 from, glm::vec3 to, RTCRay& ray) const {
+// A segment's ray: direction = to - from, t in (0, 1) trimmed by epsilon at both ends.
+bool RayTracer::Impl::segment_ray(glm::vec3 from, glm::vec3 to, RTCRay& ray) const {
     glm::vec3 d = to - from;
     float length = glm::length(d);
     if (!(length > 2.0f * epsilon)) return false;
     float trim = epsilon / length;
     ray = make_ray(from, d, trim, 1.0f - trim);
     return true;
-  }
-};
+}
 
-RayTracer::RayTracer(std::span<const glm::vec3> corners) : impl_(std::make_unique<Impl>()) {
+// Attaches the triangles of `set` as Embree geometry `id`; id 1 holds the front-only ones.
+void RayTracer::Impl::attach(std::span<const glm::vec3> corners, TriangleSet& set, unsigned id) {
+  const bool front_only = id == 1;
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  const std::size_t count = set.index.size();
+  // rtcSetNewGeometryBuffer pads the vertex buffer as Embree's SSE loads require.
+  auto* vertices = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * count));
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), count));
+  fail_if_error("cannot allocate the ray-tracing buffers");
+  for (std::size_t t = 0; t < count; ++t) {
+    const glm::vec3* c = &corners[3 * static_cast<std::size_t>(set.index[t])];
+    for (int k = 0; k < 3; ++k) {
+      vertices[9 * t + 3 * k + 0] = c[k].x;
+      vertices[9 * t + 3 * k + 1] = c[k].y;
+      vertices[9 * t + 3 * k + 2] = c[k].z;
+      indices[3 * t + k] = static_cast<unsigned>(3 * t + k);
+    }
+    if (front_only) set.normal.push_back(glm::cross(c[1] - c[0], c[2] - c[0]));
+  }
+  if (front_only) {
+    rtcSetGeometryUserData(geometry, &set);
+    rtcSetGeometryIntersectFilterFunction(geometry, front_only_filter);
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometryByID(scene, geometry, id);
+  rtcReleaseGeometry(geometry);
+}
+
+RayTracer::RayTracer(std::span<const glm::vec3> corners, std::span<const std::uint8_t> front_only)
+    : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw std::runtime_error("cannot create the Embree device (error " +
@@ -119,24 +175,10 @@ RayTracer::RayTracer(std::span<const glm::vec3> corners) : impl_(std::make_uniqu
   }
   m.epsilon = std::max(kRelativeEpsilon * glm::length(hi - lo), 1e-7f);
 
-  if (m.triangles > 0) {
-    RTCGeometry geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // rtcSetNewGeometryBuffer pads the vertex buffer as Embree's SSE loads require.
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                                 RTC_FORMAT_FLOAT3, 3 * sizeof(float), corners.size()));
-    auto* indices = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangles));
-    m.fail_if_error("cannot allocate the ray-tracing buffers");
-    for (std::size_t i = 0; i < corners.size(); ++i) {
-      vertices[3 * i + 0] = corners[i].x;
-      vertices[3 * i + 1] = corners[i].y;
-      vertices[3 * i + 2] = corners[i].z;
-      indices[i] = static_cast<unsigned>(i);
-    }
-    rtcCommitGeometry(geometry);
-    rtcAttachGeometry(m.scene, geometry);
-    rtcReleaseGeometry(geometry);
-  }
+  for (std::uint32_t t = 0; t < m.triangles; ++t) m.sets[t < front_only.size() && front_only[t] ? 1 : 0].index.push_back(t);
+  // Geometry id 0 holds the ordinary triangles, 1 the front-only ones.
+  for (unsigned g = 0; g < 2; ++g)
+    if (!m.sets[g].index.empty()) m.attach(corners, m.sets[g], g);
   rtcCommitScene(m.scene);
   m.fail_if_error("cannot build the ray-tracing scene");
 }

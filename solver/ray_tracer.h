@@ -27,9 +27,12 @@ struct Hit {
 
 class RayTracer {
  public:
-  /// Builds a robust Embree scene over `corners` (three per triangle, world space). Throws std::runtime_error
-  /// naming the cause if the device or the scene cannot be made.
-  explicit RayTracer(std::span<const glm::vec3> corners);
+  /// Builds a robust Embree scene over `corners` (three per triangle, world space). Triangle i with
+  /// `front_only[i] != 0` (the span may be empty: none) is one side of a double-sided surface whose other side is a
+  /// coincident triangle of opposite winding: intersect() and nearest_blocker_to_end() never report its back, so a
+  /// ray meets the side that faces it; it blocks segments from either side. Throws std::runtime_error naming the
+  /// cause if the device or the scene cannot be made.
+  explicit RayTracer(std::span<const glm::vec3> corners, std::span<const std::uint8_t> front_only = {});
   ~RayTracer();
   RayTracer(RayTracer&&) noexcept;
   RayTracer& operator=(RayTracer&&) noexcept;

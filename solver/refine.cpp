@@ -18,6 +18,11 @@ namespace {
 
 enum class Action : std::uint8_t { keep, need_visibility, split_receiver, split_sender, split_both };
 
+// A cluster's self-link, and a link whose cluster end overlaps the other end, have no usable estimate at all: they
+// are split while the light they could carry (their power per unit form factor, at F = 1) exceeds this share of
+// the refinement threshold.
+constexpr double kUnboundedShare = 1e-2;
+
 WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable) {
   LinkEstimate e = estimate_link(state, r, s);
   WorkLink w;
@@ -57,8 +62,8 @@ double emitter_error(const SolverState& state, const WorkLink& w) {
 // there. As a receiver it gave a sphere's bottom 0.94 from the floor beneath it, where the analytic value is 0.63;
 // as a sender, a bookcase seen from one of its books 2 mm from the next gave a form factor of a third of the
 // truth, and its uniform sample pairs, which land mostly on faces the book cannot see, V = 0 where the book sees
-// its neighbour over half its hemisphere. Such a link is split whatever its power and visibility, until neither
-// end is a cluster or the two no longer overlap.
+// its neighbour over half its hemisphere. Such a link is split whatever its visibility, and well below the
+// threshold (kUnboundedShare), until neither end is a cluster or the two no longer overlap.
 bool near_cluster_link(const SolverState& state, const Link& l) {
   const Node& r = state.solution.nodes[l.receiver];
   const Node& s = state.solution.nodes[l.sender];
@@ -80,11 +85,12 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
 // The oracle with the visibility known (algorithm.md 1.3): a partial link may vary over [0, Fmax].
 Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
-  if (l.receiver == l.sender) return power_per_form_factor(state, w) > 0.0 ? Action::split_both : Action::keep;
+  const double unbounded = kUnboundedShare * state.threshold;
+  if (l.receiver == l.sender) return power_per_form_factor(state, w) > unbounded ? Action::split_both : Action::keep;
   // A cluster pushes what it receives to every surface inside; if some of them are hidden from the sender,
   // that would carry light through walls. So a partly visible cluster receiver is always split.
   if (l.partial && state.solution.nodes[l.receiver].kind == NodeKind::cluster) return Action::split_receiver;
-  if (near_cluster_link(state, l)) return choose_split(state, w);
+  if (near_cluster_link(state, l) && power_per_form_factor(state, w) > unbounded) return choose_split(state, w);
   double eps = power_per_form_factor(state, w) * (l.partial ? l.Fmax : l.V * (l.Fmax - l.Fmin));
   eps = std::max(eps, emitter_error(state, w) * (l.partial ? 1.0 : l.V));
   return eps > state.threshold ? choose_split(state, w) : Action::keep;
@@ -97,9 +103,10 @@ Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   double power = power_per_form_factor(state, w);
   // A cluster's self-link carries nothing (F = 0) until it is split, so whatever its members exchange is lost
   // while it stands, however small the cluster: a book's side 2 mm from the next book received nothing at all
-  // from it (B at 0.4 of the exact value in a furnace). It is split as soon as the cluster holds any light.
-  if (l.receiver == l.sender) return power > 0.0 ? Action::split_both : Action::need_visibility;
-  if (near_cluster_link(state, l)) {
+  // from it (B at 0.4 of the exact value in a furnace). It is split well below the threshold (kUnboundedShare).
+  const double unbounded = kUnboundedShare * state.threshold;
+  if (l.receiver == l.sender) return power > unbounded ? Action::split_both : Action::need_visibility;
+  if (near_cluster_link(state, l) && power > unbounded) {
     Action split = choose_split(state, w);
     if (split != Action::keep) return split;
   }

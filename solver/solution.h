@@ -65,6 +65,8 @@ struct LeafMesh {
   std::vector<glm::vec3> vertex_B;          ///< area-weighted mean of the leaf B around each vertex
   std::vector<std::uint32_t> indices;       ///< three per triangle, same winding as the input
   std::vector<NodeId> element;              ///< per triangle: the leaf Node it lies in
+  std::vector<std::uint8_t> front_only;     ///< per triangle: 1 if it is one side of a double-sided surface, whose
+                                            ///< other side is a coincident triangle of its own (RayTracer)
 
   std::size_t triangle_count() const { return element.size(); }
 };
