@@ -7,8 +7,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
-#include "gather/cielab.h"
-#include "gather/sample_sequence.h"
+#include "gather/final_gather/sobol_sequence.h"
+#include "gather/image/cielab.h"
 
 namespace thrifty::gather {
 namespace {

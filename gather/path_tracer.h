@@ -8,8 +8,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "gather/camera.h"
-#include "gather/sampling.h"
+#include "gather/screen/camera.h"
+#include "gather/screen/pixel_sampling.h"
 #include "solver/input_geometry.h"
 
 namespace thrifty::gather {

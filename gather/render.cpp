@@ -5,15 +5,15 @@
 #include <memory>
 #include <vector>
 
-#include "gather/camera.h"
-#include "gather/coherence_map.h"
-#include "gather/final_gather.h"
-#include "gather/overlays.h"
+#include "gather/final_gather/final_gather.h"
+#include "gather/final_gather/sobol_sequence.h"
 #include "gather/path_tracer.h"
-#include "gather/pixel_loop.h"
-#include "gather/radiosity_view.h"
-#include "gather/sample_sequence.h"
-#include "gather/sampling.h"
+#include "gather/screen/camera.h"
+#include "gather/screen/coherence_map.h"
+#include "gather/screen/leaf_mesh_view.h"
+#include "gather/screen/overlays.h"
+#include "gather/screen/pixel_loop.h"
+#include "gather/screen/pixel_sampling.h"
 
 namespace thrifty::gather {
 namespace {
@@ -112,7 +112,7 @@ std::vector<std::uint32_t> samples_per_triangle(const LeafMeshView& view, const 
   return out;
 }
 
-// Image-space coherence (gather/coherence_map.h): the gather on a lattice, interpolated inside coherent blocks.
+// Image-space coherence (gather/screen/coherence_map.h): the gather on a lattice, interpolated inside coherent blocks.
 void render_coherent_gather(const RenderRequest& request, const LeafMeshView& view, const Frame& frame,
                             const FinalGather& gather, RenderOutput& out, std::vector<SampleCounts>& counts,
                             scene::Statistics& stats, scene::Progress& progress) {

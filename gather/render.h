@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "gather/image.h"
+#include "gather/image/image.h"
 #include "lang/scene/progress.h"
 #include "lang/scene/scene.h"
 #include "lang/scene/statistics.h"

@@ -9,7 +9,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "gather/image_io.h"
+#include "gather/image/image_io.h"
 
 namespace thrifty::cli {
 namespace {

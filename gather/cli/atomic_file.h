@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "gather/image.h"
+#include "gather/image/image.h"
 
 namespace thrifty::cli {
 

@@ -4,8 +4,8 @@
 #include "gather/cli/atomic_file.h"
 #include "gather/cli/commands.h"
 #include "gather/cli/scene_setup.h"
-#include "gather/compare.h"
-#include "gather/image_io.h"
+#include "gather/image/compare.h"
+#include "gather/image/image_io.h"
 
 namespace thrifty::cli {
 

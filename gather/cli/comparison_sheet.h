@@ -10,8 +10,8 @@
 
 #include "gather/cli/console_progress.h"
 #include "gather/cli/render_job.h"
-#include "gather/compare.h"
-#include "gather/contact_sheet.h"
+#include "gather/image/compare.h"
+#include "gather/image/contact_sheet.h"
 
 namespace thrifty::cli {
 

@@ -6,7 +6,7 @@
 #include "gather/cli/console_progress.h"
 #include "gather/cli/options.h"
 #include "gather/cli/output_names.h"
-#include "gather/image.h"
+#include "gather/image/image.h"
 #include "lang/scene/scene.h"
 #include "lang/scene/statistics.h"
 #include "solver/input_geometry.h"

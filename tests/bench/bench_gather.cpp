@@ -17,9 +17,9 @@
 
 #include <tbb/global_control.h>
 
-#include "gather/compare.h"
-#include "gather/image.h"
-#include "gather/image_io.h"
+#include "gather/image/compare.h"
+#include "gather/image/image.h"
+#include "gather/image/image_io.h"
 #include "gather/render.h"
 #include "lang/parse.h"
 #include "lang/scene/scene.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "gather/image_io.h"
+#include "gather/image/image_io.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

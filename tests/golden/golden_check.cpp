@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "gather/cielab.h"
-#include "gather/compare.h"
-#include "gather/image_io.h"
+#include "gather/image/cielab.h"
+#include "gather/image/compare.h"
+#include "gather/image/image_io.h"
 
 namespace fs = std::filesystem;
 using thrifty::gather::Image;

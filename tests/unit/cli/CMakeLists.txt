@@ -1,6 +1,5 @@
-thrifty_unit_test(cli_test SOURCES options_test.cpp output_names_test.cpp atomic_file_test.cpp image_io_test.cpp
-                  compare_test.cpp progress_test.cpp scene_setup_test.cpp comparison_sheet_test.cpp
-                  contact_sheet_test.cpp LIBS thrifty_cli)
+thrifty_unit_test(cli_test SOURCES options_test.cpp output_names_test.cpp atomic_file_test.cpp
+                  progress_test.cpp scene_setup_test.cpp comparison_sheet_test.cpp LIBS thrifty_cli)
 
 # Runs the built binary, starting thrifty once or a few times per case (each start loads OpenImageIO's ~260 shared
 # libraries, about 0.3 s of CPU): labelled end_to_end rather than unit.

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "gather/cli/atomic_file.h"
-#include "temp_dir.h"
+#include "tests/unit/temp_dir.h"
 
 namespace thrifty::cli {
 namespace {

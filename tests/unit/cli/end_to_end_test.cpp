@@ -12,8 +12,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
-#include "gather/image_io.h"
-#include "temp_dir.h"
+#include "gather/image/image_io.h"
+#include "tests/unit/temp_dir.h"
 
 extern char** environ;
 

@@ -1,6 +1,6 @@
 // Image-space coherence on synthetic images: a plane whose radiance is known at every point, so the interpolated
 // image can be checked against the exact one, and the evaluations counted.
-#include "gather/coherence_map.h"
+#include "gather/screen/coherence_map.h"
 
 #include <atomic>
 #include <cmath>

@@ -1,0 +1,92 @@
+#include "gather/final_gather/point_shader.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace thrifty::gather {
+
+PointShader::PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler,
+                         bool brute)
+    : mesh_(mesh), data_(data), sampler_(sampler), brute_(brute) {}
+
+// Paper 2.5: the union of the three sorted vertex lists of a triangle. A sender that no corner resamples adds
+// only interpolated terms, which the corners' sums `interpolated` already hold, so it is left out.
+void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) const {
+  std::span<const VertexSender> list[3];
+  std::size_t pos[3] = {0, 0, 0};
+  for (int i = 0; i < 3; ++i) list[i] = data_.at(mesh_.indices[3 * triangle + i]);
+  scratch.merged = triangle;
+  scratch.entries.clear();
+  for (;;) {
+    solver::NodeId next = std::numeric_limits<solver::NodeId>::max();
+    for (int i = 0; i < 3; ++i)
+      if (pos[i] < list[i].size()) next = std::min(next, list[i][pos[i]].sender);
+    if (next == std::numeric_limits<solver::NodeId>::max()) break;
+    PointScratch::Entry e{next, {nullptr, nullptr, nullptr}, -1};
+    for (int i = 0; i < 3; ++i)
+      if (pos[i] < list[i].size() && list[i][pos[i]].sender == next) e.at[i] = &list[i][pos[i]++];
+    std::uint8_t classes = 0;
+    for (int i = 0; i < 3; ++i)
+      if (e.at[i]) classes |= e.at[i]->classes;
+    if (brute_ || classes != 0) scratch.entries.push_back(e);
+  }
+}
+
+glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result) const {
+  float V_interp = 0.0f, present = 0.0f;
+  for (int i = 0; i < 3; ++i)
+    if (at[i]) V_interp += l[i] * at[i]->V, present += l[i];
+  V_interp = present > 0.0f ? V_interp / present : 0.0f;
+  float V_sampled = result && result->V_valid ? result->V : V_interp;
+  if (brute_) return present * result->Eu * V_sampled;
+  // Algorithm.md 2.5 "Mixed classes": each vertex's class picks the sampled or its own interpolated term; a
+  // vertex's wholly interpolated terms are in its `interpolated` sum.
+  glm::vec3 E(0.0f);
+  for (int i = 0; i < 3; ++i) {
+    const VertexSender* s = at[i];
+    if (!s || s->classes == 0) continue;
+    glm::vec3 Eu = (s->classes & kSampleF) ? result->Eu : s->Eu;
+    float V = (s->classes & kSampleV) ? V_sampled : s->V;
+    E += l[i] * Eu * V;
+  }
+  return E;
+}
+
+glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const ReceiverPoint& r, SampleCounts& counts,
+                                  GatherTimers& timers, PointScratch& scratch) const {
+  if (scratch.merged != triangle) merge_senders(triangle, scratch);
+  // A corner whose weight is 0 does not take part: its senders are not asked for at this point.
+  auto taking_part = [&](const PointScratch::Entry& e, const VertexSender* at[3]) {
+    bool any = false;
+    for (int i = 0; i < 3; ++i) at[i] = l[i] > 0.0f ? e.at[i] : nullptr, any = any || at[i];
+    return any;
+  };
+  scratch.requests.clear();
+  for (PointScratch::Entry& e : scratch.entries) {
+    e.request = -1;
+    const VertexSender* at[3];
+    if (!taking_part(e, at)) continue;
+    float N = 0.0f;
+    std::uint8_t classes = 0;
+    for (int i = 0; i < 3; ++i)
+      if (at[i]) N += l[i] * at[i]->N, classes |= at[i]->classes;
+    if (brute_) classes = kSampleF | kSampleV;
+    if (classes == 0) continue;
+    // Paper 2.5: real-valued count, N_min = 1; shadow rays only if some vertex samples V.
+    e.request = static_cast<std::int32_t>(scratch.requests.size());
+    scratch.requests.push_back({e.sender, std::max(1.0f, N), (classes & kSampleF) != 0, (classes & kSampleV) != 0});
+  }
+  scratch.results.resize(scratch.requests.size());
+  sampler_.estimate(scratch.requests, r, scratch.results, scratch.sampler, counts, timers);
+  glm::vec3 E(0.0f);
+  if (!brute_)
+    for (int i = 0; i < 3; ++i)
+      if (l[i] > 0.0f) E += l[i] * data_.interpolated[mesh_.indices[3 * triangle + i]];
+  for (const PointScratch::Entry& e : scratch.entries) {
+    const VertexSender* at[3];
+    if (taking_part(e, at) && e.request >= 0) E += combine(at, l, &scratch.results[e.request]);
+  }
+  return E;
+}
+
+}  // namespace thrifty::gather

@@ -1,0 +1,195 @@
+#include "gather/final_gather/sender_sampler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+
+#include "gather/final_gather/sender_geometry.h"
+#include "gather/final_gather/sobol_sequence.h"
+#include "gather/image/cielab.h"
+#include "solver/form_factor.h"
+
+namespace thrifty::gather {
+namespace {
+
+constexpr float kShadowLength = 1.0f - 1e-4f;  // algorithm.md 2.6: t_max = (1 - 1e-4) |y - x|
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The receiver's normal on the side that faces `y` (a one-sided receiver keeps its front).
+glm::vec3 facing(const ReceiverPoint& r, glm::vec3 y) {
+  if (r.two_sided && glm::dot(r.n, y - r.x) < 0.0f) return -r.n;
+  return r.n;
+}
+
+// A surface's normal towards `x`: a double-sided surface shows the side facing x.
+glm::vec3 sender_normal(const solver::Node& s, glm::vec3 x, glm::vec3 y) {
+  if (s.double_sided && glm::dot(s.normal, x - y) < 0.0f) return -s.normal;
+  return s.normal;
+}
+
+}  // namespace
+
+float sample_weight(std::uint32_t k, float N) {
+  std::uint32_t n = sample_count(N);
+  return k + 1 < n ? 1.0f : N - static_cast<float>(n - 1);
+}
+
+std::uint32_t sample_count(float N) { return std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::ceil(N))); }
+
+SenderSampler::SenderSampler(const solver::Solution& solution, const solver::RayTracer& tracer, std::uint64_t seed)
+    : solution_(solution), tracer_(tracer), seed_(seed), cdf_offset_(solution.nodes.size(), 0) {
+  // Algorithm.md 2.6: a fixed power CDF per cluster, pdf = A_i Y(B_i) / sum_j A_j Y(B_j) over its members. Nested
+  // clusters share ranges of cluster_members, so each keeps its own prefix (one shared array let every sub-cluster
+  // overwrite its parents' entries, and a cluster's samples could all land on black members).
+  std::size_t total = 0;
+  for (std::size_t id = 0; id < solution.nodes.size(); ++id) {
+    cdf_offset_[id] = total;
+    if (solution.nodes[id].kind == solver::NodeKind::cluster) total += solution.nodes[id].member_count;
+  }
+  member_cdf_.assign(total, 0.0f);
+  for (std::size_t id = 0; id < solution.nodes.size(); ++id) {
+    const solver::Node& c = solution.nodes[id];
+    if (c.kind != solver::NodeKind::cluster) continue;
+    double sum = 0.0;
+    for (std::uint32_t i = 0; i < c.member_count; ++i) {
+      const solver::Node& m = solution.nodes[solution.triangle_root[solution.cluster_members[c.first_member + i]]];
+      sum += static_cast<double>(m.area) * std::max(0.0f, luminance(m.B));
+      member_cdf_[cdf_offset_[id] + i] = static_cast<float>(sum);
+    }
+  }
+}
+
+glm::vec3 SenderSampler::analytic_irradiance(solver::NodeId s, const ReceiverPoint& r) const {
+  const solver::Node& node = solution_.nodes[s];
+  if (node.kind == solver::NodeKind::cluster && cluster_opens_at(node, r.x, r.n))
+    return opened_irradiance(solution_, s, r.x, r.n, r.two_sided);
+  return sender_radiosity_towards(node, r.x) * sender_form_factor(solution_, s, r.x, r.n, r.two_sided);
+}
+
+bool SenderSampler::analytic(solver::NodeId s, const ReceiverPoint& r) const {
+  const solver::Node& node = solution_.nodes[s];
+  return node.kind == solver::NodeKind::surface || cluster_opens_at(node, r.x, r.n);
+}
+
+glm::vec3 SenderSampler::unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const {
+  if (analytic(s, r)) return analytic_irradiance(s, r);
+  SamplerScratch unused;  // no shadow rays asked for: nothing is kept
+  return sampled_irradiance({s, N, true, false}, r, unused);
+}
+
+SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k,
+                                            const ReceiverPoint& r) const {
+  const solver::Node& node = solution_.nodes[s];
+  glm::vec2 u = sequence.point(k);
+  Sample out{};
+  if (node.kind == solver::NodeKind::surface) {
+    out.y = point_on_triangle(u, node.corner[0], node.corner[1], node.corner[2]);
+    float G = solver::point_to_point_kernel(r.x, facing(r, out.y), out.y, sender_normal(node, r.x, out.y));
+    out.contribution = sender_radiosity_towards(node, r.x) * (G * node.area);
+    out.weight = G;
+    return out;
+  }
+  // Algorithm.md 2.6: the first coordinate picks a member by power, its remainder places the point.
+  std::span<const float> cdf(member_cdf_.data() + cdf_offset_[s], node.member_count);
+  if (node.member_count == 0 || !(cdf.back() > 0.0f)) return out;
+  std::uint32_t i = select_from_cdf(cdf, u.x);
+  const solver::Node& m = solution_.nodes[solution_.triangle_root[solution_.cluster_members[node.first_member + i]]];
+  float lo = i == 0 ? 0.0f : cdf[i - 1];
+  float pdf = (cdf[i] - lo) / cdf.back() / m.area;
+  out.y = point_on_triangle(u, m.corner[0], m.corner[1], m.corner[2]);
+  float G = solver::point_to_point_kernel(r.x, facing(r, out.y), out.y, sender_normal(m, r.x, out.y));
+  out.contribution = pdf > 0.0f ? sender_radiosity_towards(m, r.x) * (G / pdf) : glm::vec3(0.0f);
+  out.weight = luminance(out.contribution);
+  return out;
+}
+
+void SenderSampler::add_shadow_ray(glm::vec3 y, float weight, const ReceiverPoint& r, SamplerScratch& scratch) const {
+  glm::vec3 from = r.x + tracer_.epsilon() * facing(r, y);
+  scratch.segments.push_back({from, from + kShadowLength * (y - from)});
+  scratch.weights.push_back(weight);
+}
+
+void SenderSampler::add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const {
+  const ScrambledSobol sequence = sequence_of(q.sender);
+  for (std::uint32_t k = 0, n = sample_count(q.N); k < n; ++k) {
+    Sample smp = sample(q.sender, sequence, k, r);
+    add_shadow_ray(smp.y, sample_weight(k, q.N) * smp.weight, r, scratch);
+  }
+}
+
+// The power-sampled unoccluded irradiance of a cluster; with want_V the points are kept for the shadow rays, so a
+// request that resamples both terms draws its samples once.
+glm::vec3 SenderSampler::sampled_irradiance(const SenderRequest& q, const ReceiverPoint& r,
+                                            SamplerScratch& scratch) const {
+  glm::vec3 sum(0.0f);
+  const ScrambledSobol sequence = sequence_of(q.sender);
+  for (std::uint32_t k = 0, n = sample_count(q.N); k < n; ++k) {
+    Sample smp = sample(q.sender, sequence, k, r);
+    float w = sample_weight(k, q.N);
+    sum += w * smp.contribution;
+    if (q.want_V) scratch.points.push_back(smp.y), scratch.point_weights.push_back(w * smp.weight);
+  }
+  return sum / q.N;
+}
+
+void SenderSampler::estimate(std::span<const SenderRequest> requests, const ReceiverPoint& r,
+                             std::span<SenderResult> out, SamplerScratch& scratch, SampleCounts& counts,
+                             GatherTimers& timers) const {
+  // Paper 2.4: the form-factor term, analytic for triangles, sampled for clusters.
+  auto t0 = std::chrono::steady_clock::now();
+  scratch.points.clear();
+  scratch.point_weights.clear();
+  scratch.kept.assign(requests.size() + 1, 0);
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const SenderRequest& q = requests[i];
+    out[i] = SenderResult{};
+    scratch.kept[i] = static_cast<std::uint32_t>(scratch.points.size());
+    if (!q.want_F) continue;
+    if (analytic(q.sender, r)) {
+      out[i].Eu = analytic_irradiance(q.sender, r);
+      counts.form_factor += q.N;
+      continue;
+    }
+    out[i].Eu = sampled_irradiance(q, r, scratch);
+    counts.form_factor += sample_count(q.N);
+  }
+  scratch.kept[requests.size()] = static_cast<std::uint32_t>(scratch.points.size());
+  timers.form_factor += seconds_since(t0);
+  // Paper 2.5: one batch of shadow rays for every sender whose visibility is resampled.
+  t0 = std::chrono::steady_clock::now();
+  scratch.segments.clear();
+  scratch.weights.clear();
+  scratch.first.assign(requests.size() + 1, 0);
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    scratch.first[i] = static_cast<std::uint32_t>(scratch.segments.size());
+    if (!requests[i].want_V) continue;
+    if (scratch.kept[i] == scratch.kept[i + 1]) {
+      add_shadow_rays(requests[i], r, scratch);
+      continue;
+    }
+    for (std::uint32_t k = scratch.kept[i]; k < scratch.kept[i + 1]; ++k)
+      add_shadow_ray(scratch.points[k], scratch.point_weights[k], r, scratch);
+  }
+  scratch.first[requests.size()] = static_cast<std::uint32_t>(scratch.segments.size());
+  scratch.blocked.assign(scratch.segments.size(), 0);
+  if (!scratch.segments.empty()) tracer_.occluded(scratch.segments, scratch.blocked);
+  counts.visibility += static_cast<double>(scratch.segments.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    double all = 0.0, seen = 0.0;
+    for (std::uint32_t k = scratch.first[i]; k < scratch.first[i + 1]; ++k) {
+      all += scratch.weights[k];
+      if (!scratch.blocked[k]) seen += scratch.weights[k];
+    }
+    out[i].V_valid = all > 0.0;
+    out[i].V = out[i].V_valid ? static_cast<float>(seen / all) : 0.0f;
+  }
+  timers.visibility += seconds_since(t0);
+}
+
+}  // namespace thrifty::gather

@@ -1,0 +1,139 @@
+// The final gather on real HR solutions from solver::solve.
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "gather/final_gather/final_gather.h"
+#include "lang/scene/scene.h"
+#include "solver/input_geometry.h"
+#include "solver/solution.h"
+
+namespace thrifty::gather {
+namespace {
+
+void add_quad(scene::Mesh& m, glm::vec3 o, glm::vec3 u, glm::vec3 v, glm::vec3 front) {
+  if (glm::dot(glm::cross(u, v), front) < 0.0f) std::swap(u, v);
+  auto base = static_cast<std::uint32_t>(m.positions.size());
+  m.positions.insert(m.positions.end(), {o, o + u, o + u + v, o + v});
+  m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+}
+
+scene::Mesh& add_mesh(scene::Scene& s, glm::vec3 diffuse, glm::vec3 emission) {
+  s.materials.push_back({"", diffuse, emission, {}});
+  s.meshes.emplace_back();
+  s.meshes.back().material = static_cast<std::uint32_t>(s.materials.size() - 1);
+  return s.meshes.back();
+}
+
+// A grey floor [-1, 1]^2 (z = 0), a square light of edge 0.6 at z = 1 facing down, and a grey square occluder
+// of edge 0.3 at z = 0.4 facing up.
+scene::Scene shadow_scene() {
+  scene::Scene s;
+  add_quad(add_mesh(s, glm::vec3(0.6f), glm::vec3(0)), {-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 1});
+  add_quad(add_mesh(s, glm::vec3(0.0f), glm::vec3(2.0f)), {-0.3f, -0.3f, 1}, {0.6f, 0, 0}, {0, 0.6f, 0}, {0, 0, -1});
+  add_quad(add_mesh(s, glm::vec3(0.5f), glm::vec3(0)), {-0.15f, -0.15f, 0.4f}, {0.3f, 0, 0}, {0, 0.3f, 0}, {0, 0, 1});
+  return s;
+}
+
+struct Solved {
+  solver::InputGeometry geometry;
+  solver::Solution solution;
+};
+
+Solved solve_scene(const scene::Scene& s) {
+  scene::Diagnostics d;
+  solver::InputGeometry g = solver::build_input_geometry(s, d);
+  scene::RadiositySettings rs;
+  rs.error = 1e-3;
+  rs.min_area = 2e-3;
+  rs.shadow_rays = 16;
+  scene::Statistics stats;
+  solver::Solution sol = solver::solve(g, rs, 1, stats, scene::silent_progress());
+  return {std::move(g), std::move(sol)};
+}
+
+scene::Settings gather_settings(scene::GatherMethod m, scene::Oracle o, double jnd) {
+  scene::Settings s;
+  s.gather.method = m;
+  s.gather.oracle = o;
+  s.gather.jnd = jnd;
+  s.gather.samples = 64;
+  return s;
+}
+
+// Mean relative difference of the floor's radiance (leaf-mesh triangles facing up at z = 0), at centroids.
+double floor_difference(const solver::Solution& sol, const FinalGather& a, const FinalGather& b, double& rays_a,
+                        double& rays_b) {
+  double diff = 0, sum = 0, n = 0;
+  SampleCounts ca, cb;
+  for (std::uint32_t t = 0; t < sol.leaf_mesh.triangle_count(); t += 3) {
+    const solver::Node& e = sol.nodes[sol.leaf_mesh.element[t]];
+    if (e.normal.z < 0.9f || std::fabs(e.centroid.z) > 1e-4f) continue;
+    glm::vec3 La = a.radiance(t, 1.0f / 3, 1.0f / 3, glm::vec3(0, 0, 3), ca);
+    glm::vec3 Lb = b.radiance(t, 1.0f / 3, 1.0f / 3, glm::vec3(0, 0, 3), cb);
+    diff += std::fabs(La.y - Lb.y), sum += Lb.y, n += 1;
+  }
+  rays_a = ca.visibility / n, rays_b = cb.visibility / n;
+  return diff / sum;
+}
+
+TEST(SolvedScene, ThriftyMatchesBruteWithFewerRays) {
+  // On a solved shadow scene both oracles stay within 3% of brute on the floor while tracing far fewer rays.
+  Solved s = solve_scene(shadow_scene());
+  ASSERT_GT(s.solution.leaf_mesh.triangle_count(), 0u);
+  scene::Statistics sb;
+  FinalGather brute(s.geometry, s.solution, gather_settings(scene::GatherMethod::brute, scene::Oracle::vertex, 1), sb,
+                    scene::silent_progress());
+  for (auto oracle : {scene::Oracle::vertex, scene::Oracle::link}) {
+    scene::Statistics st;
+    FinalGather thrifty(s.geometry, s.solution, gather_settings(scene::GatherMethod::thrifty, oracle, 1), st,
+                        scene::silent_progress());
+    double rays_t, rays_b;
+    double d = floor_difference(s.solution, thrifty, brute, rays_t, rays_b);
+    EXPECT_LT(d, 0.03) << scene::to_string(oracle);
+    EXPECT_LT(rays_t, 0.5 * rays_b) << scene::to_string(oracle);
+    EXPECT_GT(st.get("gather.fraction_vis_sampled"), 0.0);
+    EXPECT_TRUE(st.has("time.gather.push") && st.has("time.gather.vertex") && st.has("time.gather.classify"));
+  }
+}
+
+// Barycentrics (u, v) of the point at fraction f along the edge from corner i to corner j of a triangle.
+std::pair<float, float> edge_point(int i, int j, float f) {
+  float l[3] = {0, 0, 0};
+  l[i] = 1 - f, l[j] = f;
+  return {l[1], l[2]};
+}
+
+TEST(SolvedScene, ContinuousAcrossSharedEdgesOfTheLeafMesh) {
+  // Every shared edge of the solver's conforming leaf mesh (sampled) gives the same radiance from both sides.
+  Solved s = solve_scene(shadow_scene());
+  scene::Statistics st;
+  FinalGather fg(s.geometry, s.solution, gather_settings(scene::GatherMethod::thrifty, scene::Oracle::vertex, 1), st,
+                 scene::silent_progress());
+  const auto& idx = s.solution.leaf_mesh.indices;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<std::uint32_t, int>> first;
+  int checked = 0;
+  for (std::uint32_t t = 0; t < s.solution.leaf_mesh.triangle_count() && checked < 200; ++t)
+    for (int e = 0; e < 3; ++e) {
+      std::uint32_t a = idx[3 * t + e], b = idx[3 * t + (e + 1) % 3];
+      auto it = first.find({b, a});  // the neighbour runs the edge the other way
+      if (it == first.end()) {
+        first[{a, b}] = {t, e};
+        continue;
+      }
+      auto [t2, e2] = it->second;
+      auto [u1, v1] = edge_point(e, (e + 1) % 3, 0.3f);
+      auto [u2, v2] = edge_point(e2, (e2 + 1) % 3, 0.7f);
+      SampleCounts c;
+      glm::vec3 L1 = fg.radiance(t, u1, v1, glm::vec3(0, 0, 3), c), L2 = fg.radiance(t2, u2, v2, glm::vec3(0, 0, 3), c);
+      EXPECT_NEAR(L1.y, L2.y, 1e-4f * std::max(1e-2f, L1.y)) << t << " " << t2;
+      ++checked;
+    }
+  EXPECT_GT(checked, 50);
+}
+
+}  // namespace
+}  // namespace thrifty::gather
