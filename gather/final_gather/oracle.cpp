@@ -5,6 +5,8 @@
 
 #include <glm/common.hpp>
 
+#include "gather/image/cielab.h"
+
 namespace thrifty::gather {
 namespace {
 

@@ -9,8 +9,8 @@
 #include <glm/vec3.hpp>
 
 #include "gather/final_gather/sender_sampler.h"
+#include "gather/final_gather/sender_variations.h"
 #include "gather/final_gather/vertex_senders.h"
-#include "gather/image/cielab.h"
 
 namespace thrifty::gather {
 

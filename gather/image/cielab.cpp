@@ -1,6 +1,5 @@
 #include "gather/image/cielab.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include <glm/common.hpp>
@@ -15,12 +14,6 @@ constexpr float kDelta = 6.0f / 29.0f;
 float lab_f(float q) {
   if (q > kDelta * kDelta * kDelta) return std::cbrt(q);
   return q / (3.0f * kDelta * kDelta) + 4.0f / 29.0f;
-}
-
-// The worst case of a total variation T around Bref: the darker side, and the brighter side to be safe.
-float worst_delta_e(Lab ref, glm::vec3 Bref, glm::vec3 T, float k) {
-  float darker = delta_e(ref, to_lab(k * glm::max(Bref - T, glm::vec3(0.0f))));
-  return std::max(darker, delta_e(ref, to_lab(k * (Bref + T))));
 }
 
 }  // namespace
@@ -39,29 +32,6 @@ Lab to_lab(glm::vec3 rgb) {
 float delta_e(Lab p, Lab q) {
   float dL = p.L - q.L, da = p.a - q.a, db = p.b - q.b;
   return std::sqrt(dL * dL + da * da + db * db);
-}
-
-void mark_sampled_entries(std::span<VariationEntry> entries, glm::vec3 Bref, float k, float jnd) {
-  std::sort(entries.begin(), entries.end(), [](const VariationEntry& p, const VariationEntry& q) {
-    float yp = luminance(p.dB), yq = luminance(q.dB);
-    if (yp != yq) return yp > yq;
-    if (p.sender != q.sender) return p.sender < q.sender;
-    return p.term < q.term;
-  });
-  // Paper 2.3: the total is summed in the sorted order and reduced from the largest, so the result does not
-  // depend on the order the entries arrived in.
-  glm::dvec3 T(0.0);
-  for (const VariationEntry& e : entries) T += glm::dvec3(glm::max(e.dB, glm::vec3(0.0f)));
-  std::size_t next = 0;
-  auto has_variation = [](glm::vec3 d) { return d.x > 0.0f || d.y > 0.0f || d.z > 0.0f; };
-  const Lab ref = to_lab(k * Bref);
-  while (next < entries.size() && has_variation(entries[next].dB) && worst_delta_e(ref, Bref, glm::vec3(T), k) > jnd) {
-    VariationEntry& e = entries[next++];
-    e.sampled = true;
-    T -= glm::dvec3(glm::max(e.dB, glm::vec3(0.0f)));
-    T = glm::max(T, glm::dvec3(0.0));
-  }
-  for (std::size_t i = next; i < entries.size(); ++i) entries[i].sampled = false;
 }
 
 }  // namespace thrifty::gather
