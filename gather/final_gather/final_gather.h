@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "gather/final_gather/costs.h"
 #include "lang/scene/progress.h"
 #include "lang/scene/settings.h"
 #include "lang/scene/statistics.h"
@@ -15,12 +16,6 @@
 #include "solver/solution.h"
 
 namespace thrifty::gather {
-
-/// What one shading point cost, as the paper counts it (Table 1).
-struct SampleCounts {
-  double visibility = 0.0;   ///< shadow rays traced
-  double form_factor = 0.0;  ///< form-factor kernel or analytic evaluations
-};
 
 class FinalGather {
  public:

@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "gather/final_gather/final_gather.h"
+#include "gather/final_gather/costs.h"
 #include "gather/final_gather/sender_sampler.h"
 #include "gather/final_gather/vertex_senders.h"
 

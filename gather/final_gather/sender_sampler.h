@@ -9,19 +9,12 @@
 
 #include <glm/vec3.hpp>
 
-#include "gather/final_gather/final_gather.h"
+#include "gather/final_gather/costs.h"
 #include "gather/final_gather/sobol_sequence.h"
 #include "solver/ray_tracer.h"
 #include "solver/solution.h"
 
 namespace thrifty::gather {
-
-/// A receiving point.
-struct ReceiverPoint {
-  glm::vec3 x{0.0f};
-  glm::vec3 n{0.0f, 0.0f, 1.0f};  ///< front normal
-  bool two_sided = false;          ///< receives on both sides
-};
 
 /// What to estimate for one sender at a point.
 struct SenderRequest {
@@ -36,12 +29,6 @@ struct SenderResult {
   glm::vec3 Eu{0.0f};    ///< unoccluded irradiance B_s F^S (W/m^2 RGB), if asked for
   float V = 0.0f;        ///< form-factor-weighted visible fraction, if asked for and V_valid
   bool V_valid = false;  ///< false if no sample had any weight (then the caller interpolates V)
-};
-
-/// Seconds spent, per thread.
-struct GatherTimers {
-  double visibility = 0.0;
-  double form_factor = 0.0;
 };
 
 /// Reusable buffers of one thread.

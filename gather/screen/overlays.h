@@ -5,7 +5,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "gather/final_gather/final_gather.h"
+#include "gather/final_gather/costs.h"
 #include "gather/image/image.h"
 #include "gather/screen/camera.h"
 #include "gather/screen/leaf_mesh_view.h"
