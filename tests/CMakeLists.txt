@@ -17,10 +17,25 @@ endfunction()
 add_test(NAME include_edges COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
                                     ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(include_edges PROPERTIES LABELS unit)
-# The checker itself must reject a tree that crosses an edge.
-add_test(NAME include_edges_rejects_violation COMMAND ${CMAKE_COMMAND}
-              -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/unit/include_violation -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
-set_tests_properties(include_edges_rejects_violation PROPERTIES LABELS unit WILL_FAIL TRUE)
+# The checker itself must reject a tree that crosses an edge: one small tree per rule under unit/include_violation/,
+# each holding one bad file; the test passes only if the checker names that file and its include.
+set(include_violations
+    "solver_includes_gather|solver/bad.cpp: #include <gather/render.h>"
+    "numerics_includes_scene|lang/numerics/bad.h: #include <lang/scene/scene.h>"
+    "cli_includes_final_gather|gather/cli/bad.cpp: #include <gather/final_gather/final_gather.h>"
+    "screen_includes_facade|gather/screen/bad.h: #include <gather/final_gather/final_gather.h>"
+    "image_includes_screen|gather/image/bad.cpp: #include <gather/screen/camera.h>"
+    "final_gather_includes_screen|gather/final_gather/bad.cpp: #include <gather/screen/leaf_mesh_view.h>"
+    "openimageio_outside_image|gather/screen/bad.cpp: #include <OpenImageIO/imageio.h>")
+foreach(v ${include_violations})
+  string(REPLACE "|" ";" v "${v}")
+  list(GET v 0 case)
+  list(GET v 1 expected)
+  add_test(NAME include_edges_rejects_${case} COMMAND ${CMAKE_COMMAND}
+                -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/unit/include_violation/${case} -P
+                ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+  set_tests_properties(include_edges_rejects_${case} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()
 
 add_subdirectory(unit)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/golden/CMakeLists.txt)

@@ -1,11 +1,17 @@
 # Fails if an #include crosses a forbidden edge of the one-way flow lang -> solver -> gather -> cli.
 # Each library publishes a few headers; everything else in its folder is internal to it.
-#   lang/scene : std and GLM only (and lang/scene itself)
-#   lang       : never solver/ or gather/; its public headers never name PEGTL or assimp
-#   solver     : from lang only lang/scene/; never gather/; its public headers never name Embree
-#   gather     : from lang only lang/scene/; from solver only its public headers; never Embree, PEGTL, assimp;
-#                its headers never name OpenImageIO
-#   gather/cli : lang and solver through their public headers only; never Embree, PEGTL, assimp, OpenImageIO
+#   lang/numerics : std and GLM only (and lang/numerics itself): the numerics kernel below every stage
+#   lang/scene    : std and GLM only (and lang/scene itself)
+#   lang          : never solver/ or gather/; its public headers never name PEGTL or assimp
+#   solver        : from lang only lang/scene/ and lang/numerics/; never gather/; its public headers never name Embree
+#   gather        : from lang only lang/scene/ and lang/numerics/; from solver only its public headers; never
+#                   Embree, PEGTL, assimp; OpenImageIO only in gather/image/*.cpp. Inside gather the rooms include
+#                   downwards only:
+#     gather/image/        nothing else of gather (and of lang only lang/numerics/; nothing of solver)
+#     gather/final_gather/ of gather only final_gather/ and image/
+#     gather/screen/       of gather only screen/, image/ and final_gather/costs.h
+#     gather/ (top)        render.h and the path tracer: any room but cli/
+#     gather/cli/          of gather only render.h and image/; lang and solver through their public headers only
 # Usage: cmake -DROOT=<source dir> -P check_includes.cmake
 if(NOT ROOT)
   message(FATAL_ERROR "set -DROOT")
@@ -14,29 +20,34 @@ set(bad 0)
 
 set(lang_public "^lang/(parse|shapes)\\.h$|^lang/scene/")
 set(solver_public "^solver/(solution|input_geometry|ray_tracer|form_factor)\\.h$")
-set(lang_any "^lang/")
-set(solver_any "^solver/")
+set(below_stages "^lang/(scene|numerics)/")
+set(private_deps "^(tao/|embree|assimp/)")
+set(private_deps_oiio "^(tao/|embree|assimp/|OpenImageIO/)")
 
-# check(dir skip_regex forbidden_regex header_forbidden_regex [allowed_lang] [allowed_solver])
-function(check dir skip forbidden header_forbidden allowed_lang allowed_solver)
-  file(GLOB_RECURSE files ${ROOT}/${dir}/*.h ${ROOT}/${dir}/*.cpp)
+# check(DIR dir [SKIP regex] FORBIDDEN regex [HEADER_FORBIDDEN regex] LANG allowed SOLVER allowed [GATHER allowed])
+# An include of lang/, solver/ or gather/ must match the allowed regex of its stage (GATHER unset: any of gather/).
+function(check)
+  cmake_parse_arguments(C "" "DIR;SKIP;FORBIDDEN;HEADER_FORBIDDEN;LANG;SOLVER;GATHER" "" ${ARGN})
+  file(GLOB_RECURSE files ${ROOT}/${C_DIR}/*.h ${ROOT}/${C_DIR}/*.cpp)
   foreach(f ${files})
     file(RELATIVE_PATH rel ${ROOT} ${f})
-    if(NOT "${skip}" STREQUAL "" AND rel MATCHES "${skip}")
+    if(C_SKIP AND rel MATCHES "${C_SKIP}")
       continue()
     endif()
     file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include")
     foreach(line ${lines})
       string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]+)[>\"].*" "\\1" inc "${line}")
       set(why "")
-      if(inc MATCHES "${forbidden}")
+      if(inc MATCHES "${C_FORBIDDEN}")
         set(why "crosses a forbidden edge")
-      elseif(rel MATCHES "\\.h$" AND NOT "${header_forbidden}" STREQUAL "" AND inc MATCHES "${header_forbidden}")
+      elseif(rel MATCHES "\\.h$" AND C_HEADER_FORBIDDEN AND inc MATCHES "${C_HEADER_FORBIDDEN}")
         set(why "puts a private dependency in a header")
-      elseif(inc MATCHES "${lang_any}" AND NOT inc MATCHES "${allowed_lang}")
+      elseif(inc MATCHES "^lang/" AND NOT inc MATCHES "${C_LANG}")
         set(why "reaches into the language's internals")
-      elseif(inc MATCHES "${solver_any}" AND NOT inc MATCHES "${allowed_solver}")
+      elseif(inc MATCHES "^solver/" AND NOT inc MATCHES "${C_SOLVER}")
         set(why "reaches into the solver's internals")
+      elseif(C_GATHER AND inc MATCHES "^gather/" AND NOT inc MATCHES "${C_GATHER}")
+        set(why "runs back up or across the rooms of gather/")
       endif()
       if(NOT why STREQUAL "")
         message(SEND_ERROR "${rel}: #include <${inc}> ${why}")
@@ -46,11 +57,23 @@ function(check dir skip forbidden header_forbidden allowed_lang allowed_solver)
   endforeach()
 endfunction()
 
-check(lang/scene "" "^(solver/|gather/|tao/|embree|assimp/|OpenImageIO/|tbb/)" "" "^lang/scene/" "^$")
-check(lang "^lang/scene/" "^(solver/|gather/|embree|OpenImageIO/)" "" "^lang/" "^$")
-check(solver "" "^(gather/|tao/|assimp/|OpenImageIO/)" "" "^lang/scene/" "^solver/")
-check(gather "^gather/cli/" "^(tao/|embree|assimp/)" "^OpenImageIO/" "^lang/scene/" "${solver_public}")
-check(gather/cli "" "^(tao/|embree|assimp/|OpenImageIO/)" "" "${lang_public}" "${solver_public}")
+check(DIR lang/numerics FORBIDDEN "^(solver/|gather/|tao/|embree|assimp/|OpenImageIO/|tbb/)" LANG "^lang/numerics/"
+      SOLVER "^$")
+check(DIR lang/scene FORBIDDEN "^(solver/|gather/|tao/|embree|assimp/|OpenImageIO/|tbb/)" LANG "^lang/scene/"
+      SOLVER "^$")
+check(DIR lang SKIP "^lang/(scene|numerics)/" FORBIDDEN "^(solver/|gather/|embree|OpenImageIO/)" LANG "^lang/"
+      SOLVER "^$")
+check(DIR solver FORBIDDEN "^(gather/|tao/|assimp/|OpenImageIO/)" LANG "${below_stages}" SOLVER "^solver/")
+check(DIR gather/image FORBIDDEN "${private_deps}" HEADER_FORBIDDEN "^OpenImageIO/" LANG "^lang/numerics/"
+      SOLVER "^$" GATHER "^gather/image/")
+check(DIR gather/final_gather FORBIDDEN "${private_deps_oiio}" LANG "${below_stages}" SOLVER "${solver_public}"
+      GATHER "^gather/(final_gather|image)/")
+check(DIR gather/screen FORBIDDEN "${private_deps_oiio}" LANG "${below_stages}" SOLVER "${solver_public}"
+      GATHER "^gather/(screen/|image/|final_gather/costs\\.h$)")
+check(DIR gather SKIP "^gather/(cli|image|final_gather|screen)/" FORBIDDEN "${private_deps_oiio}"
+      LANG "${below_stages}" SOLVER "${solver_public}" GATHER "^gather/(image|final_gather|screen)/|^gather/[a-z_]+\\.h$")
+check(DIR gather/cli FORBIDDEN "${private_deps_oiio}" LANG "${lang_public}" SOLVER "${solver_public}"
+      GATHER "^gather/(cli/|image/|render\\.h$)")
 
 # Public headers of lang and solver must not name their private dependencies, directly.
 foreach(h lang/parse.h lang/shapes.h solver/solution.h solver/input_geometry.h solver/ray_tracer.h

@@ -1,0 +1,1 @@
+#include "gather/screen/camera.h"  // deliberate: image/ includes nothing else of gather

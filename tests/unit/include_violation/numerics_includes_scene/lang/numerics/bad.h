@@ -1,0 +1,1 @@
+#include "lang/scene/scene.h"  // deliberate: the numerics kernel is std + GLM only
