@@ -6,6 +6,6 @@ add_subdirectory(final_gather)
 file(GLOB gather_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/screen/*.cpp)
 add_library(thrifty_gather STATIC ${gather_sources})
 target_include_directories(thrifty_gather PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(thrifty_gather PUBLIC thrifty_final_gather thrifty_image thrifty_solver TBB::tbb)
+target_link_libraries(thrifty_gather PUBLIC thrifty_final_gather thrifty_image thrifty_solver thrifty_numerics TBB::tbb)
 
 add_subdirectory(cli)

@@ -8,7 +8,8 @@
 #include <glm/gtc/constants.hpp>
 
 #include "gather/final_gather/sobol_sequence.h"
-#include "gather/image/cielab.h"
+#include "lang/numerics/luminance.h"
+#include "lang/numerics/square_maps.h"
 
 namespace thrifty::gather {
 namespace {
@@ -32,7 +33,7 @@ PathTracer::PathTracer(const solver::InputGeometry& geometry, int max_bounces)
   std::vector<double> power;
   for (std::uint32_t t = 0; t < geometry.triangles.size(); ++t) {
     const solver::InputTriangle& tri = geometry.triangles[t];
-    double p = static_cast<double>(tri.area) * luminance(tri.Be);
+    double p = static_cast<double>(tri.area) * numerics::luminance(tri.Be);
     if (!(p > 0.0)) continue;
     emitters_.push_back(t);
     power.push_back(p);
@@ -56,7 +57,7 @@ glm::vec3 PathTracer::direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self,
   std::uint32_t e = emitters_[select_from_cdf(cdf_, u.x)];
   if (e == self) return glm::vec3(0.0f);  // a flat triangle cannot light itself
   const solver::InputTriangle& light = geometry_.triangles[e];
-  glm::vec3 y = uniform_triangle_point(light.p, u);
+  glm::vec3 y = numerics::sqrt_triangle_point(light.p, u);
   glm::vec3 d = y - x;
   float r2 = glm::dot(d, d);
   if (!(r2 > 0.0f)) return glm::vec3(0.0f);
@@ -96,11 +97,11 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertex
     if (max_component(tri.rho) <= 0.0f) break;
     glm::vec3 reflect = beta * tri.rho;
     bool stratified = first != nullptr && bounce == 0;
-    glm::vec2 u_light = stratified ? first->light : rng.next2();
-    glm::vec2 u_bounce = stratified ? first->bounce : rng.next2();
+    glm::vec2 u_light = stratified ? first->light : rng.uniform2();
+    glm::vec2 u_bounce = stratified ? first->bounce : rng.uniform2();
     L += reflect * glm::one_over_pi<float>() * direct_light(x, n, hit.triangle, u_light);
     // Cosine-weighted bounce: f * cos / pdf = rho.
-    dir = cosine_direction(n, u_bounce);
+    dir = numerics::cosine_direction(n, u_bounce);
     pdf_bsdf = glm::dot(n, dir) * glm::one_over_pi<float>();
     if (!(pdf_bsdf > 0.0f)) break;
     beta = reflect;
@@ -109,7 +110,7 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertex
       // Survival by the vertex's albedo: the path ends at the rate its energy decays, and the throughput of a
       // survivor stays near its value at the first roulette instead of jumping up.
       float survive = std::min(1.0f, max_component(tri.rho));
-      if (rng.next() >= survive) break;
+      if (rng.uniform() >= survive) break;
       beta /= survive;
     }
   }

@@ -14,6 +14,7 @@
 #include "gather/screen/overlays.h"
 #include "gather/screen/pixel_loop.h"
 #include "gather/screen/pixel_sampling.h"
+#include "lang/numerics/hash.h"
 
 namespace thrifty::gather {
 namespace {
@@ -36,8 +37,8 @@ void render_path(const RenderRequest& request, const Frame& frame, RenderOutput&
     std::uint64_t pixel = pixel_index(x, y, frame.width);
     glm::vec3 sum(0.0f);
     // The first vertex's light and bounce numbers: scrambled Sobol' points, one sequence per pixel and use.
-    std::uint64_t key = stream_key(frame.seed, pixel);
-    std::uint64_t light_seed = stream_key(key, 1), bounce_seed = stream_key(key, 2);
+    std::uint64_t key = numerics::stream_key(frame.seed, pixel);
+    std::uint64_t light_seed = numerics::stream_key(key, 1), bounce_seed = numerics::stream_key(key, 2);
     for (int k = 0; k < samples; ++k) {
       SampleRng rng(frame.seed, pixel, static_cast<std::uint64_t>(k));
       auto index = static_cast<std::uint32_t>(k);

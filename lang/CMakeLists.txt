@@ -4,6 +4,12 @@ add_library(thrifty_scene STATIC ${scene_sources})
 target_include_directories(thrifty_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(thrifty_scene PUBLIC glm::glm)
 
+# The numerics kernel below every stage (std + GLM only, header-only): the splitmix64 hash, the counter-based
+# random stream, the unit-square maps onto triangles and the hemisphere, Rec. 709 luminance.
+add_library(thrifty_numerics INTERFACE)
+target_include_directories(thrifty_numerics INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(thrifty_numerics INTERFACE glm::glm)
+
 # The scene language: text -> scene description. PEGTL and assimp stay private here.
 file(GLOB lang_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(thrifty_lang STATIC ${lang_sources})

@@ -6,14 +6,15 @@
 
 #include <glm/vec3.hpp>
 
+#include "lang/numerics/luminance.h"
 #include "lang/scene/settings.h"
 #include "solver/input_geometry.h"
 #include "solver/solution.h"
 
 namespace thrifty::solver {
 
-/// Luminance of a linear RGB triple (docs/notation.md), for scalar decisions.
-inline float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+/// Luminance of a linear RGB triple (docs/notation.md), for scalar decisions: the numerics kernel's.
+using numerics::luminance;
 
 /// Per-node data beside the published Node, same index.
 struct NodeExtra {

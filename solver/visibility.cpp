@@ -5,26 +5,19 @@
 
 #include <glm/geometric.hpp>
 
+#include "lang/numerics/counter_stream.h"
+#include "lang/numerics/hash.h"
+#include "lang/numerics/square_maps.h"
+
 namespace thrifty::solver {
 namespace {
 
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+// One splitmix64 step: the finaliser of x advanced by the golden gamma.
+std::uint64_t mix(std::uint64_t x) { return numerics::splitmix64_finalise(x + numerics::kGoldenGamma); }
 
-// A tiny counter-based stream: every draw is a hash of (key, counter).
-class Stream {
- public:
-  explicit Stream(std::uint64_t key) : key_(key) {}
-  float uniform() { return static_cast<float>(mix(key_ + counter_++) >> 40) * 0x1.0p-24f; }
-  std::uint32_t below(std::uint32_t n) { return static_cast<std::uint32_t>((mix(key_ + counter_++) >> 32) % n); }
-
- private:
-  std::uint64_t key_;
-  std::uint64_t counter_ = 0;
+// The kernel's counter-based stream: draw k of a link is mix(key + k).
+struct Stream : numerics::CounterStream {
+  explicit Stream(std::uint64_t key) : CounterStream(key + numerics::kGoldenGamma, 1, 0) {}
 };
 
 struct SurfacePoint {
@@ -35,15 +28,7 @@ struct SurfacePoint {
 
 // Heitz (2019) low-distortion map of the unit square onto a triangle; it keeps strata compact.
 glm::vec3 on_triangle(const glm::vec3 (&c)[3], float u, float v) {
-  float b1, b2;
-  if (v > u) {
-    b1 = 0.5f * u;
-    b2 = v - b1;
-  } else {
-    b2 = 0.5f * v;
-    b1 = u - b2;
-  }
-  return c[0] + b1 * (c[1] - c[0]) + b2 * (c[2] - c[0]);
+  return numerics::point_on_triangle({u, v}, c[0], c[1], c[2]);
 }
 
 SurfacePoint sample_node(const SolverState& state, NodeId id, float u, float v) {

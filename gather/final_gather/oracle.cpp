@@ -5,7 +5,7 @@
 
 #include <glm/common.hpp>
 
-#include "gather/image/cielab.h"
+#include "lang/numerics/luminance.h"
 
 namespace thrifty::gather {
 namespace {
@@ -58,8 +58,8 @@ void match_neighbour(const solver::Solution& solution, std::span<const VertexSen
     if (n.how == 1) continue;
     n.Eu = sampler.unoccluded_estimate(own[i].sender, p_u, std::max(1.0f, own[i].N));
     if (n.how == 2) {
-      float total = luminance(n.Eu);
-      n.V = total > 0.0f ? std::min(1.0f, luminance(n.seen) / total) : 0.0f;
+      float total = numerics::luminance(n.Eu);
+      n.V = total > 0.0f ? std::min(1.0f, numerics::luminance(n.seen) / total) : 0.0f;
       continue;
     }
     n.V = 0.0f;  // dropped at u as invisible, unless u holds an ancestor

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
+#include "lang/numerics/luminance.h"
 #include "solver/form_factor.h"
 
 namespace thrifty::gather {
@@ -43,7 +44,6 @@ namespace {
 
 constexpr int kOpenBudget = 512;  // nodes one evaluation may open; beyond it, the isotropic formula stands
 
-float luminance_of(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
 
 // Sum of B F over node id at x, opening clusters that x is close to (paper 2.2: F recomputed at the receiver;
 // the isotropic formula from the centroid gave 0 at a sphere's flank whose light sat in a cluster centred
@@ -78,9 +78,9 @@ float sender_form_factor(const solver::Solution& solution, solver::NodeId id, gl
   const solver::Node& s = solution.nodes[id];
   if (s.kind == solver::NodeKind::surface) return triangle_form_factor(s, x, n, receiver_two_sided);
   if (!cluster_opens_at(s, x, n)) return cluster_form_factor(s, x, n, receiver_two_sided);
-  const float Y = luminance_of(s.B);
+  const float Y = numerics::luminance(s.B);
   if (!(Y > 0.0f)) return cluster_form_factor(s, x, n, receiver_two_sided);
-  return luminance_of(opened_irradiance(solution, id, x, n, receiver_two_sided)) / Y;
+  return numerics::luminance(opened_irradiance(solution, id, x, n, receiver_two_sided)) / Y;
 }
 
 float sender_diameter(const solver::Node& s) {

@@ -9,7 +9,8 @@
 
 #include "gather/final_gather/sender_geometry.h"
 #include "gather/final_gather/sobol_sequence.h"
-#include "gather/image/cielab.h"
+#include "lang/numerics/luminance.h"
+#include "lang/numerics/square_maps.h"
 #include "solver/form_factor.h"
 
 namespace thrifty::gather {
@@ -59,7 +60,7 @@ SenderSampler::SenderSampler(const solver::Solution& solution, const solver::Ray
     double sum = 0.0;
     for (std::uint32_t i = 0; i < c.member_count; ++i) {
       const solver::Node& m = solution.nodes[solution.triangle_root[solution.cluster_members[c.first_member + i]]];
-      sum += static_cast<double>(m.area) * std::max(0.0f, luminance(m.B));
+      sum += static_cast<double>(m.area) * std::max(0.0f, numerics::luminance(m.B));
       member_cdf_[cdf_offset_[id] + i] = static_cast<float>(sum);
     }
   }
@@ -89,7 +90,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   glm::vec2 u = sequence.point(k);
   Sample out{};
   if (node.kind == solver::NodeKind::surface) {
-    out.y = point_on_triangle(u, node.corner[0], node.corner[1], node.corner[2]);
+    out.y = numerics::point_on_triangle(u, node.corner[0], node.corner[1], node.corner[2]);
     float G = solver::point_to_point_kernel(r.x, facing(r, out.y), out.y, sender_normal(node, r.x, out.y));
     out.contribution = sender_radiosity_towards(node, r.x) * (G * node.area);
     out.weight = G;
@@ -102,10 +103,10 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   const solver::Node& m = solution_.nodes[solution_.triangle_root[solution_.cluster_members[node.first_member + i]]];
   float lo = i == 0 ? 0.0f : cdf[i - 1];
   float pdf = (cdf[i] - lo) / cdf.back() / m.area;
-  out.y = point_on_triangle(u, m.corner[0], m.corner[1], m.corner[2]);
+  out.y = numerics::point_on_triangle(u, m.corner[0], m.corner[1], m.corner[2]);
   float G = solver::point_to_point_kernel(r.x, facing(r, out.y), out.y, sender_normal(m, r.x, out.y));
   out.contribution = pdf > 0.0f ? sender_radiosity_towards(m, r.x) * (G / pdf) : glm::vec3(0.0f);
-  out.weight = luminance(out.contribution);
+  out.weight = numerics::luminance(out.contribution);
   return out;
 }
 

@@ -11,6 +11,7 @@
 
 #include "gather/final_gather/costs.h"
 #include "gather/final_gather/sobol_sequence.h"
+#include "lang/numerics/hash.h"
 #include "solver/ray_tracer.h"
 #include "solver/solution.h"
 
@@ -73,7 +74,7 @@ class SenderSampler {
     float weight;            ///< its luminance share, the weight of the visibility ratio
   };
   Sample sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k, const ReceiverPoint& r) const;
-  ScrambledSobol sequence_of(solver::NodeId s) const { return ScrambledSobol(hash_combine(seed_, s)); }
+  ScrambledSobol sequence_of(solver::NodeId s) const { return ScrambledSobol(numerics::hash_combine(seed_, s)); }
   void add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const;
   void add_shadow_ray(glm::vec3 y, float weight, const ReceiverPoint& r, SamplerScratch& scratch) const;
   glm::vec3 sampled_irradiance(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const;

@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 
 #include "gather/image/cielab.h"
+#include "lang/numerics/luminance.h"
 
 namespace thrifty::gather {
 namespace {
@@ -19,7 +20,7 @@ float worst_delta_e(Lab ref, glm::vec3 Bref, glm::vec3 T, float k) {
 
 void mark_sampled_entries(std::span<VariationEntry> entries, glm::vec3 Bref, float k, float jnd) {
   std::sort(entries.begin(), entries.end(), [](const VariationEntry& p, const VariationEntry& q) {
-    float yp = luminance(p.dB), yq = luminance(q.dB);
+    float yp = numerics::luminance(p.dB), yq = numerics::luminance(q.dB);
     if (yp != yq) return yp > yq;
     if (p.sender != q.sender) return p.sender < q.sender;
     return p.term < q.term;

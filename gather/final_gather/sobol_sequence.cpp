@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "lang/numerics/hash.h"
+
 namespace thrifty::gather {
 namespace {
 
@@ -62,22 +64,15 @@ float to_unit(std::uint32_t x) { return std::min(static_cast<float>(x) * kToUnit
 
 }  // namespace
 
-std::uint64_t hash_combine(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a * 0x9e3779b97f4a7c15ull + b + 0x632be59bd9b4e019ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
 glm::vec2 sobol_2d(std::uint32_t index) {
   return {to_unit(reverse_bits(index)), to_unit(sobol_dimension_1(index))};
 }
 
 ScrambledSobol::ScrambledSobol(std::uint64_t seed) {
-  std::uint64_t h = hash_combine(seed, 0x5bd1e995u);
+  std::uint64_t h = numerics::hash_combine(seed, 0x5bd1e995u);
   scramble0_ = static_cast<std::uint32_t>(h);
   scramble1_ = static_cast<std::uint32_t>(h >> 32);
-  shuffle_ = static_cast<std::uint32_t>(hash_combine(h, 0x2545f491u));
+  shuffle_ = static_cast<std::uint32_t>(numerics::hash_combine(h, 0x2545f491u));
 }
 
 glm::vec2 ScrambledSobol::point(std::uint32_t index) const {
@@ -90,16 +85,6 @@ glm::vec2 ScrambledSobol::point(std::uint32_t index) const {
 }
 
 glm::vec2 scrambled_sobol_2d(std::uint32_t index, std::uint64_t seed) { return ScrambledSobol(seed).point(index); }
-
-glm::vec2 heitz_triangle_map(glm::vec2 u) {
-  if (u.y > u.x) return {0.5f * u.x, u.y - 0.5f * u.x};
-  return {u.x - 0.5f * u.y, 0.5f * u.y};
-}
-
-glm::vec3 point_on_triangle(glm::vec2 u, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2) {
-  glm::vec2 b = heitz_triangle_map(u);
-  return p0 + b.x * (p1 - p0) + b.y * (p2 - p0);
-}
 
 std::uint32_t select_from_cdf(std::span<const float> cdf, float& u) {
   float total = cdf.back();

@@ -10,9 +10,6 @@
 
 namespace thrifty::gather {
 
-/// A 64-bit mix of two values (splitmix64 finaliser on their combination).
-std::uint64_t hash_combine(std::uint64_t a, std::uint64_t b);
-
 /// Point `index` of the 2D Sobol' sequence in [0, 1)^2, unscrambled (dimension 0: van der Corput).
 glm::vec2 sobol_2d(std::uint32_t index);
 
@@ -30,13 +27,6 @@ class ScrambledSobol {
  private:
   std::uint32_t shuffle_, scramble0_, scramble1_;
 };
-
-/// Heitz (2019) low-distortion map of the unit square to barycentrics (b1, b2) of a triangle: the point is
-/// p0 + b1 (p1 - p0) + b2 (p2 - p0). Area-uniform.
-glm::vec2 heitz_triangle_map(glm::vec2 u);
-
-/// A point of the triangle (p0, p1, p2) for the unit-square sample `u` (Heitz map).
-glm::vec3 point_on_triangle(glm::vec2 u, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2);
 
 /// Picks an entry of an inclusive CDF (cdf[i] = sum of weights 0..i, last entry the total > 0) with `u` in
 /// [0, 1); returns the index and rescales `u` to [0, 1) inside the chosen bin, so the rest of the sample can be

@@ -6,7 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include "gather/final_gather/sender_geometry.h"
-#include "gather/image/cielab.h"
+#include "lang/numerics/luminance.h"
 
 namespace thrifty::gather {
 namespace {
@@ -81,7 +81,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
     // Paper 2.4 [R-h]: N_ts = N Eu_ts / sum_s' Eu_ts', with the unoccluded irradiance.
     double total = 0.0;
     for (const LeafLink& l : links.of(t))
-      total += luminance(sender_radiosity_towards(solution.nodes[l.sender], centroid)) * l.F;
+      total += numerics::luminance(sender_radiosity_towards(solution.nodes[l.sender], centroid)) * l.F;
     if (!(total > 0.0)) continue;
     touched.clear();
     for (const LeafLink& l : links.of(t)) {
@@ -93,7 +93,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
         p.touched = true;
         touched.push_back(i);
       }
-      double e = luminance(B) * l.F;
+      double e = numerics::luminance(B) * l.F;
       p.Eu += B * l.F;
       p.share += e / total;
       p.weight += e;

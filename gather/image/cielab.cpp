@@ -4,6 +4,8 @@
 
 #include <glm/common.hpp>
 
+#include "lang/numerics/luminance.h"
+
 namespace thrifty::gather {
 namespace {
 
@@ -18,12 +20,10 @@ float lab_f(float q) {
 
 }  // namespace
 
-float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
-
 Lab to_lab(glm::vec3 rgb) {
   rgb = glm::max(rgb, glm::vec3(0.0f));
   float X = 0.4124f * rgb.x + 0.3576f * rgb.y + 0.1805f * rgb.z;
-  float Y = 0.2126f * rgb.x + 0.7152f * rgb.y + 0.0722f * rgb.z;
+  float Y = numerics::luminance(rgb);
   float Z = 0.0193f * rgb.x + 0.1192f * rgb.y + 0.9505f * rgb.z;
   float fx = lab_f(X / kXn), fy = lab_f(Y / kYn), fz = lab_f(Z / kZn);
   return {116.0f * fy - 16.0f, 500.0f * (fx - fy), 200.0f * (fy - fz)};

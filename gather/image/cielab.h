@@ -13,9 +13,6 @@ struct Lab {
   float b = 0.0f;
 };
 
-/// Luminance Y of a linear sRGB colour (Rec. 709 weights). Pure.
-float luminance(glm::vec3 rgb);
-
 /// CIELAB of a linear sRGB display value (1 = display white). Negative channels are clamped to 0. Pure.
 Lab to_lab(glm::vec3 linear_srgb);
 

@@ -8,9 +8,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "gather/image/cielab.h"
 #include "gather/screen/pixel_loop.h"
-#include "gather/screen/pixel_sampling.h"
+#include "lang/numerics/luminance.h"
 
 namespace thrifty::gather {
 namespace {
@@ -35,7 +34,7 @@ std::vector<std::uint64_t> unique_edges(const solver::LeafMesh& mesh) {
 
 // Black over pixels that display brighter than kDarkDisplay, display white over darker ones and the background.
 glm::vec3 line_colour(glm::vec3 under, float exposure) {
-  return luminance(under) * exposure > kDarkDisplay ? glm::vec3(0.0f) : glm::vec3(1.0f / exposure);
+  return numerics::luminance(under) * exposure > kDarkDisplay ? glm::vec3(0.0f) : glm::vec3(1.0f / exposure);
 }
 
 // Moves `a` along a -> b onto the plane `near` in front of the eye if it lies behind it; false if both do.

@@ -32,7 +32,7 @@ bool for_each_pixel(int width, int height, std::string_view phase, scene::Progre
 glm::vec2 sample_position(int x, int y, int k, int antialias, SampleRng& rng) {
   if (antialias <= 1) return {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f};
   int stratum = k % (antialias * antialias);
-  glm::vec2 jitter = rng.next2();
+  glm::vec2 jitter = rng.uniform2();
   float n = static_cast<float>(antialias);
   return {static_cast<float>(x) + (static_cast<float>(stratum % antialias) + jitter.x) / n,
           static_cast<float>(y) + (static_cast<float>(stratum / antialias) + jitter.y) / n};

@@ -32,7 +32,7 @@ solver::Solution linear_quad_solution(glm::vec3 b0, glm::vec3 slope, bool double
 namespace thrifty::gather {
 namespace {
 
-TEST(RadiosityView, GouraudReproducesLinearRadiosity) {
+TEST(LeafMeshView, GouraudReproducesLinearRadiosity) {
   // Barycentric interpolation is exact for a linear B: each pixel shows B(hit) / pi.
   solver::Solution solution = test::linear_quad_solution({1, 2, 3}, {0.5f, -0.25f, 1});
   LeafMeshView view(solution);
@@ -49,7 +49,7 @@ TEST(RadiosityView, GouraudReproducesLinearRadiosity) {
     }
 }
 
-TEST(RadiosityView, SingleSidedBackIsBlackDoubleSidedIsNot) {
+TEST(LeafMeshView, SingleSidedBackIsBlackDoubleSidedIsNot) {
   // Seen from behind, a single-sided leaf shows black and a double-sided one its interpolated B / pi less Be.
   Ray from_behind{{0, 0, 4}, {0, 0, -1}};
   solver::Solution single = test::linear_quad_solution({1, 1, 1}, {0, 0, 0});
@@ -64,7 +64,7 @@ TEST(RadiosityView, SingleSidedBackIsBlackDoubleSidedIsNot) {
   EXPECT_NEAR(both_view.gouraud_radiance(b).x, 0.75f * glm::one_over_pi<float>(), 1e-6f);
 }
 
-TEST(RadiosityView, RenderMethodRadiosityUsesTheLeafMesh) {
+TEST(LeafMeshView, RenderMethodRadiosityUsesTheLeafMesh) {
   // render() with method radiosity shows the constant B / pi of the leaf mesh and black where rays miss.
   scene::Scene s;
   s.camera = test::camera_at({0, 0, 0}, {0, 0, 1}, 120.0);
@@ -80,7 +80,7 @@ TEST(RadiosityView, RenderMethodRadiosityUsesTheLeafMesh) {
   EXPECT_FALSE(out.mesh.has_value());
 }
 
-TEST(RadiosityView, MissingSolutionIsAnError) {
+TEST(LeafMeshView, MissingSolutionIsAnError) {
   // Methods other than path need a solution; without one render() says so and returns a black image.
   scene::Scene s;
   s.camera = test::camera_at({0, 0, 0}, {0, 0, 1});

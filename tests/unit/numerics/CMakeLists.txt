@@ -1,0 +1,1 @@
+thrifty_unit_test(numerics_test SOURCES numerics_test.cpp LIBS thrifty_numerics)
