@@ -28,8 +28,7 @@ struct Frame {
 };
 
 // Method path: path_samples per pixel, placed like the other methods' samples (centre, or n x n strata).
-void render_path(const RenderRequest& request, const Frame& frame, RenderOutput& out, scene::Statistics& stats,
-                 scene::Progress& progress) {
+void render_path(const RenderRequest& request, const Frame& frame, RenderOutput& out, scene::Progress& progress) {
   const scene::GatherSettings& gather = request.settings.gather;
   PathTracer tracer(*request.geometry, gather.path_depth);
   int samples = gather.path_samples;
@@ -48,10 +47,9 @@ void render_path(const RenderRequest& request, const Frame& frame, RenderOutput&
     out.image.at(x, y) = sum / static_cast<float>(samples);
   });
   double pixels = static_cast<double>(frame.width) * frame.height;
-  stats.set("gather.primary_rays", pixels * samples);
-  stats.set("path.samples", pixels * samples);
-  stats.set("path.samples_per_pixel", samples);
-  stats.set("path.emitters", static_cast<double>(tracer.emitter_count()));
+  out.figures.primary_rays = pixels * samples;
+  out.figures.path = RenderFigures::Path{pixels * samples, static_cast<double>(samples),
+                                         static_cast<double>(tracer.emitter_count())};
 }
 
 // Method radiosity: Gouraud over the leaf mesh, antialias^2 samples per pixel.
@@ -73,16 +71,18 @@ Image render_radiosity(const LeafMeshView& view, const Frame& frame, std::string
 
 std::size_t index_of(int x, int y, int width) { return static_cast<std::size_t>(pixel_index(x, y, width)); }
 
-// Fixed-order reduction of the per-pixel counts into the per-pixel means of "gather.avg_*_samples".
-void report_counts(const std::vector<SampleCounts>& counts, scene::Statistics& stats) {
+// Fixed-order reduction of the per-pixel counts into the means per pixel and per shading point.
+void reduce_counts(const std::vector<SampleCounts>& counts, int points_per_pixel, RenderFigures& figures) {
   double vis = 0.0, ff = 0.0;
   for (const SampleCounts& c : counts) {
     vis += c.visibility;
     ff += c.form_factor;
   }
   double pixels = static_cast<double>(std::max<std::size_t>(1, counts.size()));
-  stats.set("gather.avg_vis_samples", vis / pixels);
-  stats.set("gather.avg_ff_samples", ff / pixels);
+  figures.gather->vis_per_pixel = vis / pixels;
+  figures.gather->ff_per_pixel = ff / pixels;
+  figures.visibility_per_point = vis / pixels / std::max(1, points_per_pixel);
+  figures.form_factor_per_point = ff / pixels / std::max(1, points_per_pixel);
 }
 
 // The leaf hit of sample k of pixel (x, y): the same ray in every pass. With image-space coherence the samples
@@ -116,7 +116,7 @@ std::vector<std::uint32_t> samples_per_triangle(const LeafMeshView& view, const 
 // Image-space coherence (gather/screen/coherence_map.h): the gather on a lattice, interpolated inside coherent blocks.
 void render_coherent_gather(const RenderRequest& request, const LeafMeshView& view, const Frame& frame,
                             const FinalGather& gather, RenderOutput& out, std::vector<SampleCounts>& counts,
-                            scene::Statistics& stats, scene::Progress& progress) {
+                            scene::Progress& progress) {
   const solver::Solution& solution = *request.solution;
   CoherenceInput in;
   in.width = frame.width;
@@ -134,24 +134,28 @@ void render_coherent_gather(const RenderRequest& request, const LeafMeshView& vi
     return gather.radiance(s.hit.triangle, s.hit.u, s.hit.v, frame.camera.location(), cost);
   };
   CoherenceReport report = render_coherent(in, out.image, counts, progress);
-  stats.set("gather.coherence_blocks", report.blocks);
-  stats.set("gather.coherence_coherent_blocks", report.coherent_blocks);
-  stats.set("gather.coherence_evaluated_fraction", report.subsamples > 0 ? report.evaluated / report.subsamples : 0.0);
+  RenderFigures::Gather& figures = *out.figures.gather;
+  figures.coherent = true;
+  figures.coherence_blocks = report.blocks;
+  figures.coherence_coherent_blocks = report.coherent_blocks;
+  figures.coherence_evaluated_fraction = report.subsamples > 0 ? report.evaluated / report.subsamples : 0.0;
 }
 
 // Methods thrifty and brute: primary rays against the leaf mesh, then the final gather at each hit (paper 2.5).
 void render_final_gather(const RenderRequest& request, const LeafMeshView& view, const Frame& frame,
-                         RenderOutput& out, scene::Statistics& stats, scene::Progress& progress) {
+                         RenderOutput& out, scene::Progress& progress) {
   const scene::GatherSettings& settings = request.settings.gather;
   const bool coherent = settings.coherence > 0;
+  out.figures.gather.emplace();
   scene::Stopwatch visible_clock;
   std::vector<std::uint32_t> seen = samples_per_triangle(view, frame, coherent, progress);
-  stats.set("time.gather.visible", visible_clock.seconds());
-  FinalGather gather(*request.geometry, *request.solution, request.settings, stats, progress, seen);
+  out.figures.gather->visible_seconds = visible_clock.seconds();
+  FinalGather gather(*request.geometry, *request.solution, request.settings, progress, seen);
+  out.figures.gather->preparation = gather.preparation();
   int samples = frame.antialias * frame.antialias;
   std::vector<SampleCounts> counts(static_cast<std::size_t>(frame.width) * frame.height);
   if (coherent) {
-    render_coherent_gather(request, view, frame, gather, out, counts, stats, progress);
+    render_coherent_gather(request, view, frame, gather, out, counts, progress);
   } else {
     for_each_pixel(frame.width, frame.height, "gather", progress, [&](int x, int y) {
       glm::vec3 sum(0.0f);
@@ -163,9 +167,9 @@ void render_final_gather(const RenderRequest& request, const LeafMeshView& view,
       out.image.at(x, y) = sum / static_cast<float>(samples);
     });
   }
-  gather.report(stats);
+  out.figures.gather->points = gather.point_times();
   out.sample_counts = sample_count_image(counts, frame.width, frame.height, samples, request.settings.gather.samples);
-  report_counts(counts, stats);
+  reduce_counts(counts, samples, out.figures);
 }
 
 std::string missing_input(const RenderRequest& request) {
@@ -179,16 +183,16 @@ std::string missing_input(const RenderRequest& request) {
 
 }  // namespace
 
-RenderOutput render(const RenderRequest& request, scene::Statistics& stats, scene::Progress& progress) {
+RenderOutput render(const RenderRequest& request, scene::Progress& progress) {
   scene::Stopwatch clock;
   const scene::Settings& settings = request.settings;
   int width = std::max(1, settings.image.width), height = std::max(1, settings.image.height);
-  RenderOutput out{Image(width, height), Image(width, height), std::nullopt, {}};
-  stats.set("image.width", width);
-  stats.set("image.height", height);
+  RenderOutput out{Image(width, height), Image(width, height), std::nullopt, {}, {}};
+  out.figures.width = width;
+  out.figures.height = height;
   out.error = missing_input(request);
   if (!out.error.empty()) {
-    stats.set("gather.error", 1.0);
+    out.figures.error = true;
     return out;
   }
   Frame frame{Camera(*request.scene->camera, width, height), width, height, std::max(1, settings.gather.antialias),
@@ -196,21 +200,19 @@ RenderOutput render(const RenderRequest& request, scene::Statistics& stats, scen
   std::unique_ptr<LeafMeshView> view;
   bool needs_view = settings.gather.method != scene::GatherMethod::path || request.want_mesh;
   if (request.solution && needs_view) view = std::make_unique<LeafMeshView>(*request.solution);
-  double primary = static_cast<double>(width) * height * frame.antialias * frame.antialias;
+  out.figures.primary_rays = static_cast<double>(width) * height * frame.antialias * frame.antialias;
   switch (settings.gather.method) {
     case scene::GatherMethod::path:
-      render_path(request, frame, out, stats, progress);
-      primary = stats.get("gather.primary_rays");
+      render_path(request, frame, out, progress);
       break;
     case scene::GatherMethod::radiosity:
       out.image = render_radiosity(*view, frame, "gather", progress);
       break;
     case scene::GatherMethod::thrifty:
     case scene::GatherMethod::brute:
-      render_final_gather(request, *view, frame, out, stats, progress);
+      render_final_gather(request, *view, frame, out, progress);
       break;
   }
-  stats.set("gather.primary_rays", primary);
   if (request.want_mesh && view && !progress.cancelled()) {
     Image base = settings.gather.method == scene::GatherMethod::radiosity
                      ? out.image
@@ -218,7 +220,41 @@ RenderOutput render(const RenderRequest& request, scene::Statistics& stats, scen
     out.mesh = draw_leaf_mesh(base, *view, frame.camera, leaf_depth_buffer(*view, frame.camera, width, height),
                               static_cast<float>(settings.image.exposure));
   }
-  stats.set("time.gather.total", clock.seconds());
+  out.figures.seconds = clock.seconds();
+  return out;
+}
+
+void add_to_statistics(const RenderFigures& f, scene::Statistics& stats) {
+  stats.set("image.width", f.width);
+  stats.set("image.height", f.height);
+  if (f.error) {
+    stats.set("gather.error", 1.0);
+    return;
+  }
+  if (f.path) {
+    stats.set("path.samples", f.path->samples);
+    stats.set("path.samples_per_pixel", f.path->samples_per_pixel);
+    stats.set("path.emitters", f.path->emitters);
+  }
+  if (f.gather) {
+    stats.set("time.gather.visible", f.gather->visible_seconds);
+    add_to_statistics(f.gather->preparation, stats);
+    if (f.gather->coherent) {
+      stats.set("gather.coherence_blocks", f.gather->coherence_blocks);
+      stats.set("gather.coherence_coherent_blocks", f.gather->coherence_coherent_blocks);
+      stats.set("gather.coherence_evaluated_fraction", f.gather->coherence_evaluated_fraction);
+    }
+    add_to_statistics(f.gather->points, stats);
+    stats.set("gather.avg_vis_samples", f.gather->vis_per_pixel);
+    stats.set("gather.avg_ff_samples", f.gather->ff_per_pixel);
+  }
+  stats.set("gather.primary_rays", f.primary_rays);
+  stats.set("time.gather.total", f.seconds);
+}
+
+RenderOutput render(const RenderRequest& request, scene::Statistics& stats, scene::Progress& progress) {
+  RenderOutput out = render(request, progress);
+  add_to_statistics(out.figures, stats);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "gather/final_gather/costs.h"
 #include "gather/image/image.h"
 #include "lang/scene/progress.h"
 #include "lang/scene/scene.h"
@@ -14,12 +15,39 @@
 
 namespace thrifty::gather {
 
+/// What a render counted and timed: plain values, reduced once by render(); add_to_statistics() puts them into
+/// the statistics bag under the keys docs/rendering.md and docs/gather.md name.
+struct RenderFigures {
+  int width = 0, height = 0;               ///< image size, pixels
+  bool error = false;                      ///< the render could not start
+  double primary_rays = 0.0;               ///< camera rays (pixels x samples per pixel)
+  double seconds = 0.0;                    ///< wall seconds of the whole render
+  /// Mean samples per shading point (pixel sample), the paper's Table 1 counts; 0 for path and radiosity.
+  double visibility_per_point = 0.0, form_factor_per_point = 0.0;
+
+  struct Path {
+    double samples = 0.0, samples_per_pixel = 0.0, emitters = 0.0;
+  };
+  std::optional<Path> path;                ///< method path
+
+  struct Gather {
+    double visible_seconds = 0.0;          ///< the visible-triangle pass
+    PreparationFigures preparation;
+    PointTimes points;
+    double vis_per_pixel = 0.0, ff_per_pixel = 0.0;  ///< mean samples per pixel
+    bool coherent = false;                 ///< image-space coherence ran: the three figures below hold
+    double coherence_blocks = 0.0, coherence_coherent_blocks = 0.0, coherence_evaluated_fraction = 0.0;
+  };
+  std::optional<Gather> gather;            ///< methods thrifty and brute
+};
+
 /// What a render produces besides the image.
 struct RenderOutput {
   Image image;                   ///< radiance, linear
   Image sample_counts;           ///< red: visibility samples, green: form-factor samples per pixel, divided by N
   std::optional<Image> mesh;     ///< the leaf mesh drawn as a wireframe over the radiosity image, if asked for
   std::string error;             ///< empty on success; else why nothing (or only a black image) was rendered
+  RenderFigures figures;         ///< counts and timings
 };
 
 struct RenderRequest {
@@ -31,8 +59,13 @@ struct RenderRequest {
 };
 
 /// Renders with settings.gather.method. Deterministic per pixel whatever the thread count (threads are set by
-/// the caller's TBB arena). Fills `stats` under "gather.*" and "time.gather.*". Stops early, leaving the image
-/// incomplete, if progress.cancelled().
+/// the caller's TBB arena). Stops early, leaving the image incomplete, if progress.cancelled().
+RenderOutput render(const RenderRequest& request, scene::Progress& progress);
+
+/// Puts a render's figures into `stats` under "image.*", "path.*", "gather.*" and "time.gather.*".
+void add_to_statistics(const RenderFigures& figures, scene::Statistics& stats);
+
+/// render(), then add_to_statistics(output.figures, stats): for callers that keep a statistics bag.
 RenderOutput render(const RenderRequest& request, scene::Statistics& stats, scene::Progress& progress);
 
 }  // namespace thrifty::gather

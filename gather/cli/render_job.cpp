@@ -47,18 +47,6 @@ const solver::Solution* solution_for(const RenderJob& job, const solver::InputGe
   return &cache.solution;
 }
 
-// Mean samples per shading point, from the sample-count image (which holds counts / N).
-void sample_averages(const gather::Image& counts, int N, JobResult& result, scene::Statistics& stats) {
-  if (counts.pixels.empty()) return;
-  double red = 0.0, green = 0.0;
-  for (const glm::vec3& p : counts.pixels) red += p.x, green += p.y;
-  double n = static_cast<double>(counts.pixels.size());
-  result.visibility_per_point = red / n * N;
-  result.form_factor_per_point = green / n * N;
-  stats.set("samples.visibility_per_point", result.visibility_per_point);
-  stats.set("samples.form_factor_per_point", result.form_factor_per_point);
-}
-
 // Writes the image and the files beside it; returns an error message or nullopt.
 std::optional<std::string> write_outputs(const RenderJob& job, const gather::RenderOutput& out,
                                          const RenderOptions& options, ConsoleProgress& progress) {
@@ -92,8 +80,9 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
   gather::RenderRequest request{&scene, job.settings, &geometry, solution, options.mesh};
   scene::Stopwatch gather_clock;
   progress.begin("gather", 0);
-  gather::RenderOutput out = gather::render(request, stats, progress);
+  gather::RenderOutput out = gather::render(request, progress);
   progress.end();
+  gather::add_to_statistics(out.figures, stats);
   stats.set("time.gather", gather_clock.seconds());
   if (progress.cancelled()) return {kExitInterrupted};
   if (!out.error.empty()) {
@@ -101,7 +90,11 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
     print_error("cannot render: " + out.error);
     return {kExitInternal};
   }
-  sample_averages(out.sample_counts, job.settings.gather.samples, result, stats);
+  // The means per shading point, as render reduced them from the per-pixel counts.
+  result.visibility_per_point = out.figures.visibility_per_point;
+  result.form_factor_per_point = out.figures.form_factor_per_point;
+  stats.set("samples.visibility_per_point", result.visibility_per_point);
+  stats.set("samples.form_factor_per_point", result.form_factor_per_point);
   scene::Stopwatch write_clock;
   if (auto e = write_outputs(job, out, options, progress)) {
     print_error(*e);

@@ -1,6 +1,8 @@
 #pragma once
 /// The plain records the final gather shares with its callers: what a shading point cost, the seconds a thread
-/// spent, and a receiving point. Kept apart from the facade so that no module includes final_gather.h for a type.
+/// spent, a receiving point, and the figures of the preparation and of the points. Kept apart from the facade so
+/// that no module includes final_gather.h for a type. The figures flow forward: the caller puts them into the
+/// statistics bag once (add_to_statistics in final_gather.h); nothing reads them back from it.
 #include <glm/vec3.hpp>
 
 namespace thrifty::gather {
@@ -22,6 +24,34 @@ struct ReceiverPoint {
   glm::vec3 x{0.0f};
   glm::vec3 n{0.0f, 0.0f, 1.0f};  ///< front normal
   bool two_sided = false;          ///< receives on both sides
+};
+
+/// What the preparation of a final gather counted and timed (docs/gather.md "Statistics" names their keys).
+struct PreparationFigures {
+  bool thrifty = false;               ///< false for brute: the vertex pass and classification figures stay 0
+  double vertices = 0.0;              ///< of the leaf mesh
+  double vertices_listed = 0.0;       ///< with a sender list
+  double vertices_prepared = 0.0;     ///< with the vertex pass
+  double vertices_resampled = 0.0;    ///< corners left to full resampling
+  double leaf_links = 0.0;            ///< pushed, summed over the chunks
+  double senders_per_vertex = 0.0;    ///< mean over the listed vertices
+  double vertex_shadow_rays = 0.0;    ///< traced by the vertex pass (thrifty)
+  double dropped_invisible_senders = 0.0;  ///< (thrifty)
+  double fraction_vis_sampled = 0.0, fraction_ff_sampled = 0.0;  ///< sample-weighted shares resampled (thrifty)
+  double pairs_vis_sampled = 0.0, pairs_ff_sampled = 0.0;        ///< unweighted shares (thrifty)
+  double push_seconds = 0.0;          ///< wall seconds of the push
+  double lists_seconds = 0.0;         ///< wall seconds of the sender lists without the push
+  double vertex_pass_seconds = 0.0;   ///< wall seconds of the vertex pass (thrifty)
+  double vertex_seconds = 0.0;        ///< lists, vertex pass and drop, without the push
+  double classify_seconds = 0.0;      ///< wall seconds of the classification
+  GatherTimers vertex_pass_threads;   ///< thread-seconds of sampling inside the vertex pass (thrifty)
+};
+
+/// Thread-seconds spent in FinalGather::radiance so far, summed over the threads.
+struct PointTimes {
+  double visibility = 0.0;   ///< building and tracing the shadow-ray batches
+  double form_factor = 0.0;  ///< the F^S estimates
+  double rest = 0.0;         ///< merging the vertex lists and blending
 };
 
 }  // namespace thrifty::gather

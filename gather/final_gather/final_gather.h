@@ -20,14 +20,14 @@ namespace thrifty::gather {
 class FinalGather {
  public:
   /// Prepares the gather: pushes links to the leaves (paper 2.2), builds per-vertex sender lists, sample numbers
-  /// (2.4) and, for method thrifty, the classification (2.3). Fills "time.gather.push", ".classify", ".vertex"
-  /// and counts in `stats`. `settings.gather.method` must be thrifty or brute.
+  /// (2.4) and, for method thrifty, the classification (2.3); preparation() tells what that counted and took.
+  /// `settings.gather.method` must be thrifty or brute.
   /// `samples` (per leaf-mesh triangle, the number of pixel samples that shade it; empty: every triangle, each
   /// as if seen by many) says what radiance() will be asked about: only the corners of triangles with samples get
   /// sender lists, and the vertex pass and classification only where enough samples share a corner to repay
   /// them (plus the 1-ring the vertex oracle compares with); other corners resample every sender, as brute does.
   FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
-              const scene::Settings& settings, scene::Statistics& stats, scene::Progress& progress,
+              const scene::Settings& settings, scene::Progress& progress,
               std::span<const std::uint32_t> samples = {});
   ~FinalGather();
   FinalGather(const FinalGather&) = delete;
@@ -38,12 +38,22 @@ class FinalGather {
   /// gets its HR radiosity (B / pi of its leaf). Thread-safe; deterministic for the same arguments.
   glm::vec3 radiance(std::uint32_t triangle, float u, float v, glm::vec3 eye, SampleCounts& counts) const;
 
-  /// Adds the per-point timings (visibility, form factor, rest) accumulated by radiance() into `stats`.
-  void report(scene::Statistics& stats) const;
+  /// The counts and timings of the preparation.
+  const PreparationFigures& preparation() const;
+
+  /// The per-point timings accumulated by radiance() so far. Not to be called while radiance() runs.
+  PointTimes point_times() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Puts the preparation's figures into `stats` under "gather.*" and "time.gather.*" (docs/gather.md
+/// "Statistics"); the figures of the vertex pass and the classification only for method thrifty.
+void add_to_statistics(const PreparationFigures& figures, scene::Statistics& stats);
+
+/// Puts the per-point timings into `stats` as "time.gather.vis", ".ff" and ".rest".
+void add_to_statistics(const PointTimes& times, scene::Statistics& stats);
 
 }  // namespace thrifty::gather

@@ -62,8 +62,7 @@ int off_analytic(const solver::InputGeometry& g, const solver::Solution& sol, sc
   scene::Settings settings;
   settings.gather.method = method;
   settings.gather.samples = 64;
-  scene::Statistics stats;
-  FinalGather gather(g, sol, settings, stats, scene::silent_progress());
+  FinalGather gather(g, sol, settings, scene::silent_progress());
   const solver::LeafMesh& mesh = sol.leaf_mesh;
   float brightest = 0.0f;
   for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) {

@@ -47,8 +47,7 @@ TEST(FinalGather, BruteMatchesAnalyticUnoccluded) {
   // No occluder: brute uses the analytic form factor and every shadow ray is free, so the radiance is
   // rho * L_e * (F to both light triangles) exactly.
   HandScene hs = one_light(false);
-  scene::Statistics stats;
-  FinalGather fg(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 1.0), stats,
+  FinalGather fg(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 1.0),
                  scene::silent_progress());
   const auto& nodes = hs.solution.nodes;
   for (std::uint32_t t : {0u, 37u, 100u, 250u}) {
@@ -95,8 +94,7 @@ TEST(FinalGather, ContinuousAcrossEdges) {
   // thrifty with mixed classes (an occluder casts a penumbra) and for brute.
   HandScene hs = one_light(true);
   for (auto method : {scene::GatherMethod::thrifty, scene::GatherMethod::brute}) {
-    scene::Statistics stats;
-    FinalGather fg(*hs.geometry, hs.solution, gather_settings(method, 1.0), stats, scene::silent_progress());
+    FinalGather fg(*hs.geometry, hs.solution, gather_settings(method, 1.0), scene::silent_progress());
     const auto& idx = hs.solution.leaf_mesh.indices;
     for (std::uint32_t cell : {50u, 60u, 62u, 75u}) {
       std::uint32_t t1 = 2 * cell, t2 = 2 * cell + 1;  // (a, b, c) and (a, c, d)
@@ -129,13 +127,12 @@ double mean_relative_difference(const HandScene& hs, const FinalGather& a, const
 TEST(FinalGather, JndZeroMatchesBrute) {
   // With JND 0 every varying term is resampled, so thrifty equals brute up to the senders it drops as invisible.
   HandScene hs = one_light(true);
-  scene::Statistics s1, s2;
-  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 0.0), s1,
+  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 0.0),
                       scene::silent_progress());
-  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 0.0), s2,
+  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 0.0),
                     scene::silent_progress());
   EXPECT_LT(mean_relative_difference(hs, thrifty, brute), 0.01);
-  EXPECT_GT(s1.get("gather.fraction_vis_sampled"), 0.0);
+  EXPECT_GT(thrifty.preparation().fraction_vis_sampled, 0.0);
 }
 
 TEST(FinalGather, SmoothLightingIsInterpolated) {
@@ -145,13 +142,12 @@ TEST(FinalGather, SmoothLightingIsInterpolated) {
   spec.grid = 24;
   spec.lights.push_back({glm::vec3(0.0f, 0.0f, 3.0f), 2.5f, glm::vec3(1.0f)});
   HandScene hs = testing::make_hand_scene(spec);
-  scene::Statistics s1, s2;
-  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0), s1,
+  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0),
                       scene::silent_progress());
-  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 1.0), s2,
+  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 1.0),
                     scene::silent_progress());
-  EXPECT_LT(s1.get("gather.fraction_vis_sampled", 1.0), 0.1);
-  EXPECT_LT(s1.get("gather.fraction_ff_sampled", 1.0), 0.1);
+  EXPECT_LT(thrifty.preparation().fraction_vis_sampled, 0.1);
+  EXPECT_LT(thrifty.preparation().fraction_ff_sampled, 0.1);
   EXPECT_LT(mean_relative_difference(hs, thrifty, brute), 0.01);
 }
 
@@ -159,10 +155,9 @@ TEST(FinalGather, OccluderResamplesVisibilityOnlyNearShadow) {
   // A small occluder: shadow rays are traced in its penumbra, none far from the shadow; the result matches
   // brute to within a few percent.
   HandScene hs = one_light(true);
-  scene::Statistics s1, s2;
-  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0), s1,
+  FinalGather thrifty(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0),
                       scene::silent_progress());
-  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 1.0), s2,
+  FinalGather brute(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::brute, 1.0),
                     scene::silent_progress());
   SampleCounts far, near;
   for (auto [x, y] : {std::pair{-0.85f, -0.8f}, {0.85f, 0.8f}, {-0.8f, 0.85f}}) {
@@ -173,7 +168,7 @@ TEST(FinalGather, OccluderResamplesVisibilityOnlyNearShadow) {
   thrifty.radiance(p.t, p.u, p.v, eye(), near);
   EXPECT_EQ(far.visibility, 0.0);
   EXPECT_GT(near.visibility, 0.0);
-  double f = s1.get("gather.fraction_vis_sampled", 1.0);
+  double f = thrifty.preparation().fraction_vis_sampled;
   EXPECT_GT(f, 0.0);
   EXPECT_LT(f, 0.6);
   EXPECT_LT(mean_relative_difference(hs, thrifty, brute), 0.03);
@@ -182,8 +177,7 @@ TEST(FinalGather, OccluderResamplesVisibilityOnlyNearShadow) {
 TEST(FinalGather, DeterministicWhateverTheOrder) {
   // The same point asked twice, before and after other points, gives the bit-identical value.
   HandScene hs = one_light(true);
-  scene::Statistics stats;
-  FinalGather fg(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0), stats,
+  FinalGather fg(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0),
                  scene::silent_progress());
   SampleCounts c;
   glm::vec3 first = fg.radiance(70, 0.3f, 0.3f, eye(), c);
@@ -214,15 +208,14 @@ TEST(FinalGather, PreparesOnlyTheSeenTrianglesAndGivesTheSameValuesThere) {
   const solver::Solution& sol = hs.solution;
   const std::vector<std::uint32_t> seen = one_row_seen(sol, 100);
   for (auto method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
-    scene::Statistics s_all, s_seen;
     scene::Settings st = gather_settings(method, 1.0);
-    FinalGather all(*hs.geometry, sol, st, s_all, scene::silent_progress());
-    FinalGather some(*hs.geometry, sol, st, s_seen, scene::silent_progress(), seen);
+    FinalGather all(*hs.geometry, sol, st, scene::silent_progress());
+    FinalGather some(*hs.geometry, sol, st, scene::silent_progress(), seen);
     if (method == scene::GatherMethod::thrifty) {
-      EXPECT_EQ(s_all.get("gather.vertices_prepared"), s_all.get("gather.vertices"));
+      EXPECT_EQ(all.preparation().vertices_prepared, all.preparation().vertices);
     }
-    EXPECT_LT(s_seen.get("gather.vertices_listed"), 0.5 * s_all.get("gather.vertices"));
-    EXPECT_LT(s_seen.get("gather.vertex_shadow_rays"), 0.5 * s_all.get("gather.vertex_shadow_rays") + 1.0);
+    EXPECT_LT(some.preparation().vertices_listed, 0.5 * all.preparation().vertices);
+    EXPECT_LT(some.preparation().vertex_shadow_rays, 0.5 * all.preparation().vertex_shadow_rays + 1.0);
     for (std::uint32_t t = 120; t < 144; ++t) {
       SampleCounts c1, c2;
       glm::vec3 a = all.radiance(t, 0.3f, 0.3f, eye(), c1), b = some.radiance(t, 0.3f, 0.3f, eye(), c2);
@@ -246,13 +239,12 @@ TEST(FinalGather, CornersSharedByFewSamplesResampleEverySenderAsBruteDoes) {
   HandScene hs = one_light(true);
   const solver::Solution& sol = hs.solution;
   const std::vector<std::uint32_t> few = one_row_seen(sol, 1);
-  scene::Statistics s_thrifty, s_brute;
-  FinalGather thrifty(*hs.geometry, sol, gather_settings(scene::GatherMethod::thrifty, 1.0), s_thrifty,
+  FinalGather thrifty(*hs.geometry, sol, gather_settings(scene::GatherMethod::thrifty, 1.0),
                       scene::silent_progress(), few);
-  FinalGather brute(*hs.geometry, sol, gather_settings(scene::GatherMethod::brute, 1.0), s_brute,
+  FinalGather brute(*hs.geometry, sol, gather_settings(scene::GatherMethod::brute, 1.0),
                     scene::silent_progress(), few);
-  EXPECT_EQ(s_thrifty.get("gather.vertex_shadow_rays"), 0.0);
-  EXPECT_GT(s_thrifty.get("gather.vertices_resampled"), 0.0);
+  EXPECT_EQ(thrifty.preparation().vertex_shadow_rays, 0.0);
+  EXPECT_GT(thrifty.preparation().vertices_resampled, 0.0);
   for (std::uint32_t t = 120; t < 144; ++t) {
     SampleCounts c1, c2;
     glm::vec3 a = thrifty.radiance(t, 0.3f, 0.3f, eye(), c1), b = brute.radiance(t, 0.3f, 0.3f, eye(), c2);

@@ -187,8 +187,7 @@ TEST(Pieces, SameImageWhateverTheThreadCount) {
   for (int threads : {1, 2}) {
     tbb::task_arena arena(threads);
     arena.execute([&] {
-      scene::Statistics stats;
-      FinalGather fg(*hs.geometry, hs.solution, settings, stats, scene::silent_progress());
+      FinalGather fg(*hs.geometry, hs.solution, settings, scene::silent_progress());
       SampleCounts c;
       for (std::uint32_t t = 0; t < hs.solution.leaf_mesh.triangle_count(); t += 7)
         values[threads - 1].push_back(fg.radiance(t, 0.25f, 0.5f, glm::vec3(0, 0, 3), c));

@@ -84,18 +84,18 @@ TEST(SolvedScene, ThriftyMatchesBruteWithFewerRays) {
   // On a solved shadow scene both oracles stay within 3% of brute on the floor while tracing far fewer rays.
   Solved s = solve_scene(shadow_scene());
   ASSERT_GT(s.solution.leaf_mesh.triangle_count(), 0u);
-  scene::Statistics sb;
-  FinalGather brute(s.geometry, s.solution, gather_settings(scene::GatherMethod::brute, scene::Oracle::vertex, 1), sb,
+  FinalGather brute(s.geometry, s.solution, gather_settings(scene::GatherMethod::brute, scene::Oracle::vertex, 1),
                     scene::silent_progress());
   for (auto oracle : {scene::Oracle::vertex, scene::Oracle::link}) {
-    scene::Statistics st;
-    FinalGather thrifty(s.geometry, s.solution, gather_settings(scene::GatherMethod::thrifty, oracle, 1), st,
+    FinalGather thrifty(s.geometry, s.solution, gather_settings(scene::GatherMethod::thrifty, oracle, 1),
                         scene::silent_progress());
     double rays_t, rays_b;
     double d = floor_difference(s.solution, thrifty, brute, rays_t, rays_b);
     EXPECT_LT(d, 0.03) << scene::to_string(oracle);
     EXPECT_LT(rays_t, 0.5 * rays_b) << scene::to_string(oracle);
-    EXPECT_GT(st.get("gather.fraction_vis_sampled"), 0.0);
+    EXPECT_GT(thrifty.preparation().fraction_vis_sampled, 0.0);
+    scene::Statistics st;
+    add_to_statistics(thrifty.preparation(), st);
     EXPECT_TRUE(st.has("time.gather.push") && st.has("time.gather.vertex") && st.has("time.gather.classify"));
   }
 }
@@ -110,8 +110,7 @@ std::pair<float, float> edge_point(int i, int j, float f) {
 TEST(SolvedScene, ContinuousAcrossSharedEdgesOfTheLeafMesh) {
   // Every shared edge of the solver's conforming leaf mesh (sampled) gives the same radiance from both sides.
   Solved s = solve_scene(shadow_scene());
-  scene::Statistics st;
-  FinalGather fg(s.geometry, s.solution, gather_settings(scene::GatherMethod::thrifty, scene::Oracle::vertex, 1), st,
+  FinalGather fg(s.geometry, s.solution, gather_settings(scene::GatherMethod::thrifty, scene::Oracle::vertex, 1),
                  scene::silent_progress());
   const auto& idx = s.solution.leaf_mesh.indices;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<std::uint32_t, int>> first;
