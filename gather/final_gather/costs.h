@@ -26,7 +26,7 @@ struct ReceiverPoint {
   bool two_sided = false;          ///< receives on both sides
 };
 
-/// What the preparation of a final gather counted and timed (docs/gather.md "Statistics" names their keys).
+/// What the preparation of a final gather counted and timed (their keys: docs/gather.md, decision 9).
 struct PreparationFigures {
   bool thrifty = false;               ///< false for brute: the vertex pass and classification figures stay 0
   double vertices = 0.0;              ///< of the leaf mesh

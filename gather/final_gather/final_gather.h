@@ -49,8 +49,8 @@ class FinalGather {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Puts the preparation's figures into `stats` under "gather.*" and "time.gather.*" (docs/gather.md
-/// "Statistics"); the figures of the vertex pass and the classification only for method thrifty.
+/// Puts the preparation's figures into `stats` under "gather.*" and "time.gather.*" (docs/gather.md, decision
+/// 9); the figures of the vertex pass and the classification only for method thrifty.
 void add_to_statistics(const PreparationFigures& figures, scene::Statistics& stats);
 
 /// Puts the per-point timings into `stats` as "time.gather.vis", ".ff" and ".rest".
