@@ -25,11 +25,15 @@ struct RenderFigures {
   /// Mean samples per shading point (pixel sample), the paper's Table 1 counts; 0 for path and radiosity.
   double visibility_per_point = 0.0, form_factor_per_point = 0.0;
 
+  /// Method path's figures.
   struct Path {
-    double samples = 0.0, samples_per_pixel = 0.0, emitters = 0.0;
+    double samples = 0.0;            ///< paths traced in all
+    double samples_per_pixel = 0.0;  ///< gather.path_samples
+    double emitters = 0.0;           ///< emitting triangles the light sampler chooses from
   };
   std::optional<Path> path;                ///< method path
 
+  /// The figures of methods thrifty and brute.
   struct Gather {
     double visible_seconds = 0.0;          ///< the visible-triangle pass
     PreparationFigures preparation;
