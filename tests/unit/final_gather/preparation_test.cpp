@@ -3,7 +3,11 @@
 
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include <gtest/gtest.h>
+
+#include "hand_solution.h"
 
 namespace thrifty::gather {
 namespace {
@@ -81,6 +85,79 @@ TEST(Preparation, FlatteningCopiesEveryListInOrderAndFreesIt) {
   EXPECT_EQ(data.interpolated[0], glm::vec3(0.5f));
   EXPECT_EQ(data.interpolated[2], glm::vec3(1.0f));
   for (const VertexSenderList& l : lists) EXPECT_TRUE(l.senders.empty());
+}
+
+TEST(Preparation, SampleNumbersOfAVertexSumToN) {
+  // Paper 2.4: each patch shares N among its senders by their unoccluded irradiance, and a vertex averages its
+  // patches, so the sample numbers of every listed floor vertex sum to N (every patch sees the light).
+  testing::HandSceneSpec spec;
+  spec.lights.push_back({glm::vec3(0.1f, 0.0f, 1.0f), 0.5f, glm::vec3(1.0f)});
+  spec.occluder_centre = glm::vec3(0.1f, 0.0f, 0.4f);
+  const testing::HandScene hs = testing::make_hand_scene(spec);
+  const VertexAdjacency a = build_vertex_adjacency(hs.solution.leaf_mesh);
+  const VertexRoles r = assign_roles(hs.solution.leaf_mesh, a, {}, true, true);
+  const SenderLists l = collect_sender_lists(hs.solution, a, r.listed, 64, false, scene::silent_progress());
+  ASSERT_GT(l.leaf_links, 0u);
+  for (std::uint32_t v : r.listed) {
+    double sum = 0.0;
+    for (const VertexSender& s : l.lists[v].senders) sum += s.N;
+    EXPECT_NEAR(sum, 64.0, 1e-3) << "vertex " << v;
+  }
+}
+
+TEST(Preparation, TheVertexPassTracesRaysAndMeasuresVisibilityInTheUnitInterval) {
+  // The vertex pass sets Eu and V of every pair from its own shadow rays: V in [0, 1], some rays traced, and a
+  // vertex under the occluder sees less of the light than one far from it.
+  testing::HandSceneSpec spec;
+  spec.lights.push_back({glm::vec3(0.1f, 0.0f, 1.0f), 0.5f, glm::vec3(1.0f)});
+  spec.occluder_centre = glm::vec3(0.1f, 0.0f, 0.4f);
+  const testing::HandScene hs = testing::make_hand_scene(spec);
+  const solver::LeafMesh& mesh = hs.solution.leaf_mesh;
+  const VertexAdjacency a = build_vertex_adjacency(mesh);
+  const VertexRoles r = assign_roles(mesh, a, {}, true, true);
+  SenderLists l = collect_sender_lists(hs.solution, a, r.listed, 64, false, scene::silent_progress());
+  const SenderSampler sampler(hs.solution, hs.geometry->tracer, 1);
+  const VertexPassCosts c = vertex_irradiance(hs.solution, a, sampler, r.valued, l.lists, scene::silent_progress());
+  EXPECT_GT(c.shadow_rays, 0.0);
+  auto visible = [&](std::uint32_t v) {
+    double eu = 0.0, seen = 0.0;
+    for (const VertexSender& s : l.lists[v].senders) {
+      EXPECT_GE(s.V, 0.0f);
+      EXPECT_LE(s.V, 1.0f);
+      eu += s.Eu.y, seen += s.Eu.y * s.V;
+    }
+    return eu > 0.0 ? seen / eu : 0.0;
+  };
+  auto nearest = [&](glm::vec3 p) {
+    std::uint32_t best = 0;
+    for (std::uint32_t v = 1; v < mesh.positions.size(); ++v)
+      if (glm::length(mesh.positions[v] - p) < glm::length(mesh.positions[best] - p)) best = v;
+    return best;
+  };
+  EXPECT_LT(visible(nearest({0.1f, 0.0f, 0.0f})), visible(nearest({-0.9f, -0.9f, 0.0f})));
+}
+
+TEST(Preparation, TheColourTestResamplesMoreAtALowerThreshold) {
+  // Classification alone on the lists of the occluded scene: at JND 0 every pair that varies is resampled, a huge
+  // JND resamples nothing.
+  testing::HandSceneSpec spec;
+  spec.lights.push_back({glm::vec3(0.1f, 0.0f, 1.0f), 0.5f, glm::vec3(1.0f)});
+  spec.occluder_centre = glm::vec3(0.1f, 0.0f, 0.4f);
+  const testing::HandScene hs = testing::make_hand_scene(spec);
+  const VertexAdjacency a = build_vertex_adjacency(hs.solution.leaf_mesh);
+  const VertexRoles r = assign_roles(hs.solution.leaf_mesh, a, {}, true, true);
+  const SenderSampler sampler(hs.solution, hs.geometry->tracer, 1);
+  auto shares = [&](float jnd) {
+    SenderLists l = collect_sender_lists(hs.solution, a, r.listed, 64, false, scene::silent_progress());
+    vertex_irradiance(hs.solution, a, sampler, r.valued, l.lists, scene::silent_progress());
+    return classify_vertices(hs.solution, a, sampler, r.needs, l.lists, {false, 1.0f / 3.14159265f /* exposure 1 / pi */, jnd});
+  };
+  const ClassShares strict = shares(0.0f), loose = shares(1e6f);
+  EXPECT_GT(strict.fraction_vis, 0.0);
+  EXPECT_LE(strict.fraction_vis, 1.0);
+  EXPECT_EQ(loose.fraction_vis, 0.0);
+  EXPECT_EQ(loose.fraction_ff, 0.0);
+  EXPECT_GE(strict.pairs_ff, loose.pairs_ff);
 }
 
 }  // namespace
