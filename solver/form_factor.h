@@ -1,5 +1,5 @@
 #pragma once
-/// Form factors shared by the solver and the final gather (docs/solver.md "Form factors").
+/// Form factors shared by the solver and the final gather (docs/solver.md S4).
 #include <glm/vec3.hpp>
 
 namespace thrifty::solver {

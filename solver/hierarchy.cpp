@@ -127,7 +127,7 @@ class BvhBuilder {
     finish_cluster(id);
   }
 
-  // Paper 2 / docs/solver.md "Hierarchy and clusters": a cluster's area, mean emission and radiosity, largest reflectance, bounds.
+  // Paper 2 / docs/solver.md S1: a cluster's area, mean emission and radiosity, largest reflectance, bounds.
   void finish_cluster(NodeId id) {
     Solution& sol = state_.solution;
     Node& c = sol.nodes[id];

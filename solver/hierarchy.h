@@ -1,5 +1,5 @@
 #pragma once
-/// The solver's node tree (paper section 2; docs/solver.md "Hierarchy and clusters"): a median-split BVH of clusters over the input
+/// The solver's node tree (paper section 2; docs/solver.md S1): a median-split BVH of clusters over the input
 /// triangles, each input triangle the root of a midpoint quadtree that grows during refinement.
 /// Not thread-safe: nodes are only added from the calling thread, between the parallel phases.
 #include "solver/solver_state.h"

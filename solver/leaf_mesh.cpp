@@ -44,7 +44,7 @@ PointSet leaf_corners(const SolverState& state) {
   return set;
 }
 
-// docs/solver.md "Leaf-mesh rules" (1): a leaf whose edge carries a neighbour's vertex at a quarter point has a neighbour two
+// docs/solver.md S5 (1): a leaf whose edge carries a neighbour's vertex at a quarter point has a neighbour two
 // levels finer; split it until edge neighbours differ by at most one level.
 void balance(SolverState& state) {
   for (bool changed = true; changed;) {
@@ -106,7 +106,7 @@ struct Builder {
     mesh.element.push_back(leaf);
   }
 
-  // docs/solver.md "Leaf-mesh rules" (2): red-green closure of a leaf with hanging midpoints on some of its edges.
+  // docs/solver.md S5 (2): red-green closure of a leaf with hanging midpoints on some of its edges.
   void leaf(NodeId id, const PointSet& corners) {
     const Node& n = state.solution.nodes[id];
     std::uint32_t m = mesh_of(state, n);

@@ -1,5 +1,5 @@
 #pragma once
-/// The leaves of the surface quadtrees as a conforming triangle mesh (docs/solver.md "Leaf-mesh rules"): balanced to one level
+/// The leaves of the surface quadtrees as a conforming triangle mesh (docs/solver.md S5): balanced to one level
 /// between edge neighbours, red-green split at hanging vertices, vertices shared only between coplanar triangles
 /// of one input mesh.
 #include "solver/solver_state.h"

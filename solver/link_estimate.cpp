@@ -11,7 +11,7 @@
 namespace thrifty::solver {
 namespace {
 
-constexpr float kWiden = 0.1f;   // docs/solver.md "Link records and bounds": widen the sampled range by 10%
+constexpr float kWiden = 0.1f;   // docs/solver.md S2: widen the sampled range by 10%
 constexpr float kInset = 1e-3f;  // fraction of the way from a boundary point to the receiver's centroid
 
 // True if every corner of the box lies on or behind the plane through `p` with normal `n`.
@@ -26,7 +26,7 @@ bool hidden_behind(const Node& surface, const Node& other) {
   return box_behind_plane(other.box_lo, other.box_hi, surface.corner[0], surface.normal);
 }
 
-// Paper 2 / docs/solver.md "Link records and bounds" [D]: seven analytic point-to-triangle form factors over the receiver.
+// Paper 2 / docs/solver.md S2 [D]: seven analytic point-to-triangle form factors over the receiver.
 LinkEstimate surface_to_surface(const Node& r, const Node& s) {
   LinkEstimate e;
   glm::vec3 q[3] = {s.corner[0], s.corner[1], s.corner[2]};
@@ -60,7 +60,7 @@ LinkEstimate surface_to_surface(const Node& r, const Node& s) {
   return e;
 }
 
-// Cosine bounds of one end (docs/solver.md "Link records and bounds" [R-m]): th is the angle between the cone axis and the direction
+// Cosine bounds of one end (docs/solver.md S2 [R-m]): th is the angle between the cone axis and the direction
 // to the other end, phi the cone half-angle, beta the angular radius of the two spheres.
 void cosine_bounds(float th, float phi, float beta, float& cmin, float& cmax) {
   constexpr float kPi = glm::pi<float>();
@@ -81,7 +81,7 @@ float cone_phi(const Node& node, const NodeExtra& extra) {
   return node.kind == NodeKind::surface ? 0.0f : extra.cone_angle;
 }
 
-// Paper 2 / docs/solver.md "Hierarchy and clusters": isotropic cluster approximation, with the sphere + cone bound for Fmin / Fmax.
+// Paper 2 / docs/solver.md S1: isotropic cluster approximation, with the sphere + cone bound for Fmin / Fmax.
 LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, const NodeExtra& es) {
   LinkEstimate e;
   glm::vec3 d = s.centroid - r.centroid;

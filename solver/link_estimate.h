@@ -1,5 +1,5 @@
 #pragma once
-/// Form-factor estimate and bounds of a link receiver <- sender (docs/solver.md "Link records and bounds"). Thread-safe (reads only).
+/// Form-factor estimate and bounds of a link receiver <- sender (docs/solver.md S2). Thread-safe (reads only).
 #include "solver/solver_state.h"
 
 namespace thrifty::solver {

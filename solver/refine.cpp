@@ -31,7 +31,7 @@ WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable) {
   return w;
 }
 
-// Paper 2 (HR oracle) / docs/solver.md "Oracle, gather, push-pull": the power estimate A_r * Y(rho_r B_s) per unit of form factor.
+// Paper 2 (HR oracle) / docs/solver.md S3: the power estimate A_r * Y(rho_r B_s) per unit of form factor.
 double power_per_form_factor(const SolverState& state, const WorkLink& w) {
   const Node& r = state.solution.nodes[w.link.receiver];
   const Node& s = state.solution.nodes[w.link.sender];
@@ -73,7 +73,7 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
   return s_ok ? Action::split_sender : Action::keep;
 }
 
-// The oracle with the visibility known (docs/solver.md "Oracle, gather, push-pull"): a partial link may vary over [0, Fmax].
+// The oracle with the visibility known (docs/solver.md S3): a partial link may vary over [0, Fmax].
 Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
   if (l.receiver == l.sender) return power_per_form_factor(state, w) > state.threshold ? Action::split_both : Action::keep;
@@ -210,7 +210,7 @@ void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounte
   while (!work.empty()) {
     const bool stop = progress.cancelled();
     std::vector<Action> action(work.size());
-    // Paper 2 / docs/solver.md "Oracle, gather, push-pull": the oracle, first without visibility, then with it where it decides.
+    // Paper 2 / docs/solver.md S3: the oracle, first without visibility, then with it where it decides.
     tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
       if (stop) action[i] = work[i].has_visibility ? Action::keep : Action::need_visibility;
       else action[i] = work[i].has_visibility ? decide_with_visibility(state, work[i])

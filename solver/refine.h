@@ -1,5 +1,5 @@
 #pragma once
-/// Link refinement (paper section 2; docs/solver.md "Oracle, gather, push-pull"): the oracle, the choice of the side to split, and new
+/// Link refinement (paper section 2; docs/solver.md S3): the oracle, the choice of the side to split, and new
 /// links with their estimates. Parallel and deterministic: decisions read only the current nodes and links;
 /// nodes are added from the calling thread, in link order.
 #include <cstdint>

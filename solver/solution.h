@@ -1,5 +1,5 @@
 #pragma once
-/// The hierarchical radiosity solution: what the final gather reads (paper section 2; docs/solver.md "Link records and bounds", "Leaf-mesh rules").
+/// The hierarchical radiosity solution: what the final gather reads (paper section 2; docs/solver.md S2, S5).
 /// Units: B, Be, H are exitance / irradiance (W/m^2 per channel); a radiance is B / pi.
 #include <cstdint>
 #include <limits>
@@ -45,7 +45,7 @@ struct Node {
   bool is_leaf() const { return child_count == 0; }
 };
 
-/// Energy transport receiver <- sender, with what the final gather needs of it (the table in docs/solver.md "Link records and bounds").
+/// Energy transport receiver <- sender, with what the final gather needs of it (the table in docs/solver.md S2).
 struct Link {
   NodeId receiver = kNoNode;
   NodeId sender = kNoNode;

@@ -14,7 +14,7 @@ namespace {
 constexpr double kSweepTolerance = 1e-6;  // relative change of the brightest leaf at which sweeps stop
 constexpr int kMaxSweeps = 300;
 
-// docs/solver.md "Oracle, gather, push-pull": links are compared against `error` times the total emitted power, Y(Be) * A summed over
+// docs/solver.md S3: links are compared against `error` times the total emitted power, Y(Be) * A summed over
 // the input triangles; both sides scale with area, so the criterion is invariant to the scene's unit of length.
 double refinement_threshold(const InputGeometry& geometry, double error) {
   double power = 0.0;

@@ -35,7 +35,7 @@ struct SolverState {
   Solution& solution;
   std::vector<NodeExtra> extra;    ///< per node
   std::vector<double> member_cdf;  ///< cumulative input-triangle area along cluster_members, size members + 1
-  double threshold = 0.0;          ///< refinement threshold on the oracle's power estimate (docs/solver.md "Oracle and refinement")
+  double threshold = 0.0;          ///< refinement threshold on the oracle's power estimate (docs/solver.md S3)
 };
 
 }  // namespace thrifty::solver

@@ -13,7 +13,7 @@
 namespace thrifty::solver {
 namespace {
 
-// Paper 2 / docs/solver.md "Oracle, gather, push-pull", gather: H_r = sum over links into r of F * V * B_s (front emission only).
+// Paper 2 / docs/solver.md S3, gather: H_r = sum over links into r of F * V * B_s (front emission only).
 void gather(std::vector<Node>& nodes, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets) {
   tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t r) {
     glm::vec3 H(0.0f);
@@ -55,7 +55,7 @@ Side side_towards(const Node& node, const NodeExtra& extra, glm::vec3 d) {
   return Side::both;
 }
 
-// Paper 2 / docs/solver.md "Oracle, gather, push-pull", push of a cluster's irradiance to its surfaces. A cluster gathers the mean over its
+// Paper 2 / docs/solver.md S3, push of a cluster's irradiance to its surfaces. A cluster gathers the mean over its
 // members' orientations; pushing that mean down as is lit a sphere's unlit side and darkened its lit one. So each
 // arrival travels down the cluster tree and every input triangle takes its own cosine and distance. An arrival
 // that every surface of a small, distant subtree faces is linear in the normal there: it is summed into the
@@ -142,7 +142,7 @@ class ClusterPush {
   std::vector<Arrival> pending_;
 };
 
-// Paper 2 / docs/solver.md "Oracle, gather, push-pull", push-pull: surfaces push their irradiance down as is, input triangles take what
+// Paper 2 / docs/solver.md S3, push-pull: surfaces push their irradiance down as is, input triangles take what
 // their clusters received along their own normal (ClusterPush), leaves take B = Be + rho * H, parents pull the
 // area-weighted mean. Children always follow their parent in `nodes`.
 // Returns the largest change of a leaf's Y(B) and the largest leaf Y(B).

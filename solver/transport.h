@@ -1,5 +1,5 @@
 #pragma once
-/// Light transport over a fixed set of links (paper section 2; docs/solver.md "Oracle, gather, push-pull"): gather, push-pull, and Jacobi
+/// Light transport over a fixed set of links (paper section 2; docs/solver.md S3): gather, push-pull, and Jacobi
 /// sweeps until B settles. Parallel over receivers with a fixed summation order: deterministic.
 #include <cstdint>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-/// Shadow-ray visibility of a link receiver <- sender (docs/solver.md "Link records and bounds"). Stratified points on both ends, seeded
+/// Shadow-ray visibility of a link receiver <- sender (docs/solver.md S2). Stratified points on both ends, seeded
 /// by a hash of (seed, receiver, sender), so the result never depends on thread scheduling. Thread-safe.
 #include <cstdint>
 

@@ -12,12 +12,12 @@
 namespace thrifty::gather {
 namespace {
 
-constexpr float kWiden = 0.1f;      // docs/gather.md "Push to leaves": the seven-point range widened by 10%
-constexpr float kMinCosR = 0.1f;    // docs/gather.md "Oracles": clamp cos a_r >= 0.1
+constexpr float kWiden = 0.1f;      // docs/gather.md G1: the seven-point range widened by 10%
+constexpr float kMinCosR = 0.1f;    // docs/gather.md G4: clamp cos a_r >= 0.1
 
 bool is_black(glm::vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
 
-// docs/gather.md "Push to leaves": Fmax - Fmin from the form factor at corners, edge midpoints and centroid, widened by 10%.
+// docs/gather.md G1: Fmax - Fmin from the form factor at corners, edge midpoints and centroid, widened by 10%.
 // A cluster's F may exceed 1 (sender_form_factor weights its parts by their radiosity), so only a triangle's
 // upper end is clamped to 1.
 // `at_centroid` is the form factor already computed at the centroid.
@@ -83,7 +83,7 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
       LeafLink leaf;
       leaf.sender = link.sender;
       leaf.F = sender_form_factor(solution, link.sender, r.centroid, r.normal, r.two_sided);
-      if (!(leaf.F > 0.0f)) continue;  // docs/gather.md "Push to leaves": the sender lies behind t, or t behind it
+      if (!(leaf.F > 0.0f)) continue;  // docs/gather.md G1: the sender lies behind t, or t behind it
       leaf.V = link.V;
       // The link oracle weights the spread by V (eq. 3): a link the HR found blocked needs none.
       if (with_bounds && link.V > 0.0f) {

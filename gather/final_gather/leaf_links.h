@@ -1,5 +1,5 @@
 #pragma once
-/// Links pushed down to the leaf-mesh triangles (paper 2.2; docs/gather.md "Push to leaves"): every link into a triangle's HR
+/// Links pushed down to the leaf-mesh triangles (paper 2.2; docs/gather.md G1): every link into a triangle's HR
 /// leaf or any ancestor (clusters included) becomes a compact leaf link with F recomputed at the triangle
 /// (analytic at the centroid for triangle senders, isotropic for clusters, opened near the triangle; see
 /// sender_form_factor) and visibility reused.
@@ -42,7 +42,7 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds);
 
 /// The pushed links of a set of triangles (a chunk of the mesh, so the whole scene's leaf links never exist at
-/// once; docs/gather.md "Push to leaves").
+/// once; docs/gather.md G1).
 struct LeafLinkTable {
   std::vector<std::uint32_t> triangles;       ///< sorted, unique
   std::vector<std::vector<LeafLink>> links;   ///< links[i] belong to triangles[i]

@@ -1,5 +1,5 @@
 #pragma once
-/// The two oracles of the classification (paper 2.3; docs/gather.md "Oracles"), each giving per (vertex, sender) the
+/// The two oracles of the classification (paper 2.3; docs/gather.md G4), each giving per (vertex, sender) the
 /// variation in exitance due to the form factor and to visibility, the other term held constant; then the colour
 /// test decides which pairs are resampled. Pure functions over the vertex lists; thread-safe.
 #include <cstdint>

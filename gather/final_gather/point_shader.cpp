@@ -39,7 +39,7 @@ glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, con
   V_interp = present > 0.0f ? V_interp / present : 0.0f;
   float V_sampled = result && result->V_valid ? result->V : V_interp;
   if (brute_) return present * result->Eu * V_sampled;
-  // docs/gather.md "Rendering a point", mixed classes: each vertex's class picks the sampled or its own interpolated term; a
+  // docs/gather.md G6, mixed classes: each vertex's class picks the sampled or its own interpolated term; a
   // vertex's wholly interpolated terms are in its `interpolated` sum.
   glm::vec3 E(0.0f);
   for (int i = 0; i < 3; ++i) {

@@ -1,5 +1,5 @@
 #pragma once
-/// Rendering a point (paper 2.5; docs/gather.md "Rendering a point"): per sender of the three vertices, the sample count is the
+/// Rendering a point (paper 2.5; docs/gather.md G6): per sender of the three vertices, the sample count is the
 /// barycentric blend of the vertex counts (N_min = 1, fractional last weight), and each vertex contributes its
 /// own estimate weighted by its barycentric coordinate: an interpolated term takes the vertex's value, a
 /// sampled term the value resampled at the point. The result is continuous across edges.

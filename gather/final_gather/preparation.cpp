@@ -187,7 +187,7 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
         ring_points.push_back(vertex_point(solution, adjacency, u));
       }
       vertex_oracle_entries(solution, list.senders, m.rho, ring_lists, ring_points, sampler, entries);
-      // docs/gather.md "Colour test": the vertex radiosity is the reference in vertex mode.
+      // docs/gather.md G5: the vertex radiosity is the reference in vertex mode.
       Bref = m.Be;
       for (const VertexSender& s : list.senders) Bref += m.rho * s.Eu * s.V;
     }

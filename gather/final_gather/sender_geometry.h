@@ -1,6 +1,6 @@
 #pragma once
 /// Geometry shared by the push, the vertex pass and the point shader: the unoccluded irradiance a sender node
-/// gives a receiving point (analytic for triangle senders, isotropic for clusters; docs/solver.md "Hierarchy and clusters", "Form factors"), the
+/// gives a receiving point (analytic for triangle senders, isotropic for clusters; docs/solver.md S1, S4), the
 /// radiosity a sender shows towards a point, and receiver and sender sizes for the penumbra (eq. 5).
 /// All functions read the solution only and are thread-safe.
 #include <glm/vec3.hpp>

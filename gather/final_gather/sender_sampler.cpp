@@ -16,7 +16,7 @@
 namespace thrifty::gather {
 namespace {
 
-constexpr float kShadowLength = 1.0f - 1e-4f;  // docs/gather.md "Fixed samples": t_max = (1 - 1e-4) |y - x|
+constexpr float kShadowLength = 1.0f - 1e-4f;  // docs/gather.md G7: t_max = (1 - 1e-4) |y - x|
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -45,7 +45,7 @@ std::uint32_t sample_count(float N) { return std::max<std::uint32_t>(1, static_c
 
 SenderSampler::SenderSampler(const solver::Solution& solution, const solver::RayTracer& tracer, std::uint64_t seed)
     : solution_(solution), tracer_(tracer), seed_(seed), cdf_offset_(solution.nodes.size(), 0) {
-  // docs/gather.md "Fixed samples": a fixed power CDF per cluster, pdf = A_i Y(B_i) / sum_j A_j Y(B_j) over its members. Nested
+  // docs/gather.md G7: a fixed power CDF per cluster, pdf = A_i Y(B_i) / sum_j A_j Y(B_j) over its members. Nested
   // clusters share ranges of cluster_members, so each keeps its own prefix (one shared array let every sub-cluster
   // overwrite its parents' entries, and a cluster's samples could all land on black members).
   std::size_t total = 0;
@@ -96,7 +96,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
     out.weight = G;
     return out;
   }
-  // docs/gather.md "Fixed samples": the first coordinate picks a member by power, its remainder places the point.
+  // docs/gather.md G7: the first coordinate picks a member by power, its remainder places the point.
   std::span<const float> cdf(member_cdf_.data() + cdf_offset_[s], node.member_count);
   if (node.member_count == 0 || !(cdf.back() > 0.0f)) return out;
   std::uint32_t i = select_from_cdf(cdf, u.x);

@@ -1,6 +1,6 @@
 #pragma once
 /// Fixed samples on a sender and the estimators of its unoccluded irradiance and visibility at a point
-/// (paper 2.4, 2.5; docs/gather.md "Sample numbers", "Rendering a point", "Fixed samples"). Sample k of sender s is always at the same spot, so a
+/// (paper 2.4, 2.5; docs/gather.md G3, G6, G7). Sample k of sender s is always at the same spot, so a
 /// real-valued count N_x can vary continuously: n = ceil(N_x) samples, the last weighted N_x - (n - 1).
 /// Built once (cluster power CDFs); then const and thread-safe, with per-call scratch supplied by the caller.
 #include <cstdint>
@@ -50,7 +50,7 @@ class SenderSampler {
 
   /// Unoccluded irradiance from the solution's geometry only: B_s times the analytic form factor for a
   /// triangle sender, the isotropic formula for a cluster, or the sum over its opened parts where it opens at
-  /// r (opened_irradiance; docs/solver.md "Hierarchy and clusters", "Form factors").
+  /// r (opened_irradiance; docs/solver.md S1, S4).
   glm::vec3 analytic_irradiance(solver::NodeId s, const ReceiverPoint& r) const;
 
   /// True if the unoccluded irradiance of `s` at `r` is computed, not sampled: a triangle, or a cluster opened at
@@ -62,7 +62,7 @@ class SenderSampler {
   glm::vec3 unoccluded_estimate(solver::NodeId s, const ReceiverPoint& r, float N) const;
 
   /// Estimates every request at `r`: F^S analytic where analytic() (counted as N form-factor samples,
-  /// docs/gather.md "Rendering a point"), else sampled through the power CDF of the cluster; V^S as the ratio sum w G Vis / sum w G over
+  /// docs/gather.md G6), else sampled through the power CDF of the cluster; V^S as the ratio sum w G Vis / sum w G over
   /// one batch of shadow rays. `out` has the size of `requests`. Deterministic.
   void estimate(std::span<const SenderRequest> requests, const ReceiverPoint& r, std::span<SenderResult> out,
                 SamplerScratch& scratch, SampleCounts& counts, GatherTimers& timers) const;

@@ -1,5 +1,5 @@
 #pragma once
-/// Fixed, reproducible sample positions per sender (paper 2.5; docs/gather.md "Fixed samples"): a 2D Sobol' (0,2)-sequence
+/// Fixed, reproducible sample positions per sender (paper 2.5; docs/gather.md G7): a 2D Sobol' (0,2)-sequence
 /// with hashed nested (Owen-style) scrambling seeded per sender, mapped to triangles with Heitz's low-distortion
 /// map, and member selection inside a cluster by a fixed power CDF. All functions are pure and thread-safe.
 #include <cstdint>

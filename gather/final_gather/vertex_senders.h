@@ -1,5 +1,5 @@
 #pragma once
-/// Per-vertex sender lists (paper 2.2, 2.4; docs/gather.md "Sender lists", "Sample numbers"): the union of the leaf links of the triangles
+/// Per-vertex sender lists (paper 2.2, 2.4; docs/gather.md G2, G3): the union of the leaf links of the triangles
 /// around a vertex, lifted to one hierarchy level, irradiance-type values averaged over P(v) (a patch without the
 /// link counts 0) and variation-type values maximised; the sample numbers N_vs = mean over P(v) of
 /// N * Eu_ts / sum_s' Eu_ts'. Plain data; built in parallel, then read-only.

@@ -9,7 +9,7 @@
 namespace thrifty::gather {
 namespace {
 
-// D65 reference white in XYZ (docs/gather.md "Colour test").
+// D65 reference white in XYZ (docs/gather.md G5).
 constexpr float kXn = 0.9505f, kYn = 1.0f, kZn = 1.089f;
 constexpr float kDelta = 6.0f / 29.0f;
 

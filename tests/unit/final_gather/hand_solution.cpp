@@ -49,7 +49,7 @@ solver::Node leaf_node(const solver::InputTriangle& t, std::uint32_t index) {
   return n;
 }
 
-// Stratified visibility between two triangles, as the solver measures it (docs/solver.md "Link records and bounds").
+// Stratified visibility between two triangles, as the solver measures it (docs/solver.md S2).
 solver::Link measure_link(const solver::RayTracer& tracer, const solver::Node& r, const solver::Node& s, int rays) {
   solver::Link l;
   l.F = solver::point_to_triangle_form_factor(r.centroid, r.normal, s.corner[0], s.corner[1], s.corner[2]);

@@ -150,7 +150,8 @@ TEST(Preparation, TheColourTestResamplesMoreAtALowerThreshold) {
   auto shares = [&](float jnd) {
     SenderLists l = collect_sender_lists(hs.solution, a, r.listed, 64, false, scene::silent_progress());
     vertex_irradiance(hs.solution, a, sampler, r.valued, l.lists, scene::silent_progress());
-    return classify_vertices(hs.solution, a, sampler, r.needs, l.lists, {false, 1.0f / 3.14159265f /* exposure 1 / pi */, jnd});
+    const ClassifyParameters vertex_oracle{false, 1.0f / 3.14159265f /* exposure 1 / pi */, jnd};
+    return classify_vertices(hs.solution, a, sampler, r.needs, l.lists, vertex_oracle);
   };
   const ClassShares strict = shares(0.0f), loose = shares(1e6f);
   EXPECT_GT(strict.fraction_vis, 0.0);

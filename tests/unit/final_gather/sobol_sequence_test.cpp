@@ -51,7 +51,8 @@ TEST(SobolSequence, DeterministicPerSenderAndDecorrelated) {
   double sx = 0, sy = 0, sxy = 0, sxx = 0, syy = 0;
   int same = 0;
   for (int i = 0; i < n; ++i) {
-    glm::vec2 a = scrambled_sobol_2d(i, numerics::hash_combine(1, 10)), b = scrambled_sobol_2d(i, numerics::hash_combine(1, 11));
+    glm::vec2 a = scrambled_sobol_2d(i, numerics::hash_combine(1, 10));
+    glm::vec2 b = scrambled_sobol_2d(i, numerics::hash_combine(1, 11));
     EXPECT_EQ(a, scrambled_sobol_2d(i, numerics::hash_combine(1, 10)));
     same += a == b;
     sx += a.x, sy += b.x, sxy += a.x * b.x, sxx += a.x * a.x, syy += b.x * b.x;
