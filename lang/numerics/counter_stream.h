@@ -14,6 +14,7 @@ namespace thrifty::numerics {
 /// user; not shared between threads.
 class CounterStream {
  public:
+  /// The stream whose next draw is the hash of base + first * stride.
   constexpr CounterStream(std::uint64_t base, std::uint64_t stride, std::uint64_t first)
       : base_(base), stride_(stride), counter_(first) {}
 
