@@ -1,5 +1,5 @@
 #pragma once
-/// Form factors shared by the solver and the final gather (algorithm.md section 3).
+/// Form factors shared by the solver and the final gather (docs/solver.md S4).
 #include <glm/vec3.hpp>
 
 namespace thrifty::solver {

@@ -1,0 +1,167 @@
+#include "gather/final_gather/final_gather.h"
+
+#include <chrono>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+#include <tbb/enumerable_thread_specific.h>
+
+#include "gather/final_gather/point_shader.h"
+#include "gather/final_gather/preparation.h"
+#include "gather/final_gather/sender_sampler.h"
+#include "gather/final_gather/vertex_senders.h"
+
+namespace thrifty::gather {
+namespace {
+
+struct ThreadState {
+  PointScratch point;
+  GatherTimers timers;
+  double rest = 0.0;
+};
+
+}  // namespace
+
+struct FinalGather::Impl {
+  const solver::InputGeometry& geometry;
+  const solver::Solution& solution;
+  scene::Settings settings;
+  bool brute;
+  VertexAdjacency adjacency;
+  SenderSampler sampler;
+  VertexData data;
+  PointShader shader;
+  VertexRoles roles;
+  PreparationFigures figures;
+  mutable tbb::enumerable_thread_specific<ThreadState> threads;
+
+  Impl(const solver::InputGeometry& g, const solver::Solution& s, const scene::Settings& st)
+      : geometry(g), solution(s), settings(st), brute(st.gather.method == scene::GatherMethod::brute),
+        adjacency(build_vertex_adjacency(s.leaf_mesh)), sampler(s, g.tracer, st.seed),
+        shader(s.leaf_mesh, data, sampler, brute) {}
+
+  void prepare(std::span<const std::uint32_t> samples, scene::Progress& progress);
+};
+
+// The preparation's steps (preparation.h) in order: roles, lists (with the push), the vertex pass and the drop of
+// invisible senders, the classification, the flat array. The figures are kept for the caller.
+void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::Progress& progress) {
+  const bool thrifty = !brute;
+  const bool vertex_oracle = settings.gather.oracle == scene::Oracle::vertex;
+  roles = assign_roles(solution.leaf_mesh, adjacency, samples, thrifty, vertex_oracle);
+  figures.thrifty = thrifty;
+  figures.vertices = static_cast<double>(adjacency.vertex_count());
+  figures.vertices_listed = static_cast<double>(roles.listed.size());
+  figures.vertices_prepared = static_cast<double>(roles.valued.size());
+  figures.vertices_resampled = static_cast<double>(roles.resampled);
+
+  scene::Stopwatch vertex_clock;
+  SenderLists listing = collect_sender_lists(solution, adjacency, roles.listed, settings.gather.samples,
+                                             thrifty && !vertex_oracle, progress);
+  std::vector<VertexSenderList>& lists = listing.lists;
+  figures.push_seconds = listing.push_seconds;
+  figures.leaf_links = static_cast<double>(listing.leaf_links);
+  figures.lists_seconds = vertex_clock.seconds() - figures.push_seconds;
+  if (thrifty) {
+    scene::Stopwatch pass_clock;
+    VertexPassCosts pass = vertex_irradiance(solution, adjacency, sampler, roles.valued, lists, progress);
+    figures.vertex_pass_seconds = pass_clock.seconds();
+    figures.vertex_shadow_rays = pass.shadow_rays;
+    figures.vertex_pass_threads = pass.threads;
+    // Paper 2.2 drops senders of zero visibility; here on the vertex pass's rays, not the links' (docs/gather.md).
+    std::vector<std::uint8_t> measured(roles.needs.size());
+    for (std::size_t v = 0; v < roles.needs.size(); ++v) measured[v] = (roles.needs[v] & kValues) ? 1 : 0;
+    figures.dropped_invisible_senders = static_cast<double>(drop_invisible_senders(adjacency, lists, measured));
+  }
+  figures.vertex_seconds = vertex_clock.seconds() - figures.push_seconds;
+
+  scene::Stopwatch classify_clock;
+  if (thrifty) {
+    ClassifyParameters parameters{!vertex_oracle,
+                                  static_cast<float>(settings.image.exposure / glm::pi<double>()),
+                                  static_cast<float>(settings.gather.jnd)};
+    ClassShares shares = classify_vertices(solution, adjacency, sampler, roles.needs, lists, parameters);
+    figures.fraction_vis_sampled = shares.fraction_vis;
+    figures.fraction_ff_sampled = shares.fraction_ff;
+    figures.pairs_vis_sampled = shares.pairs_vis;
+    figures.pairs_ff_sampled = shares.pairs_ff;
+  }
+  figures.classify_seconds = classify_clock.seconds();
+
+  const std::size_t total = flatten_lists(lists, thrifty, data);
+  figures.senders_per_vertex = roles.listed.empty() ? 0.0 : static_cast<double>(total) / roles.listed.size();
+}
+
+FinalGather::FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
+                         const scene::Settings& settings, scene::Progress& progress,
+                         std::span<const std::uint32_t> samples)
+    : impl_(std::make_unique<Impl>(geometry, solution, settings)) {
+  impl_->prepare(samples, progress);
+}
+
+FinalGather::~FinalGather() = default;
+
+glm::vec3 FinalGather::radiance(std::uint32_t triangle, float u, float v, glm::vec3 eye, SampleCounts& counts) const {
+  auto t0 = std::chrono::steady_clock::now();
+  const solver::Solution& s = impl_->solution;
+  ThreadState& ts = impl_->threads.local();
+  const glm::vec3 l(1.0f - u - v, u, v);
+  const solver::LeafMesh& mesh = s.leaf_mesh;
+  const solver::Node& e = s.nodes[mesh.element[triangle]];
+  if (!impl_->roles.prepared[triangle]) return e.B / glm::pi<float>();
+  ReceiverPoint r;
+  for (int i = 0; i < 3; ++i) r.x += l[i] * mesh.positions[mesh.indices[3 * triangle + i]];
+  r.n = e.normal;
+  r.two_sided = e.double_sided;
+  const double before = ts.timers.visibility + ts.timers.form_factor;
+  glm::vec3 E = impl_->shader.irradiance(triangle, l, r, counts, ts.timers, ts.point);
+  // Emission is front-only; a double-sided surface seen from its back shows only what it reflects.
+  glm::vec3 Be = e.double_sided && glm::dot(e.normal, eye - r.x) < 0.0f ? glm::vec3(0.0f) : e.Be;
+  glm::vec3 B = Be + e.rho * E;
+  double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ts.rest += spent - (ts.timers.visibility + ts.timers.form_factor - before);
+  return B / glm::pi<float>();
+}
+
+const PreparationFigures& FinalGather::preparation() const { return impl_->figures; }
+
+PointTimes FinalGather::point_times() const {
+  PointTimes t;
+  for (const ThreadState& ts : impl_->threads)
+    t.visibility += ts.timers.visibility, t.form_factor += ts.timers.form_factor, t.rest += ts.rest;
+  return t;
+}
+
+void add_to_statistics(const PreparationFigures& f, scene::Statistics& stats) {
+  stats.set("gather.vertices", f.vertices);
+  stats.set("gather.vertices_listed", f.vertices_listed);
+  stats.set("gather.vertices_prepared", f.vertices_prepared);
+  stats.set("gather.vertices_resampled", f.vertices_resampled);
+  stats.set("time.gather.push", f.push_seconds);
+  stats.set("gather.leaf_links", f.leaf_links);
+  stats.set("time.gather.lists", f.lists_seconds);
+  if (f.thrifty) {
+    stats.set("gather.vertex_shadow_rays", f.vertex_shadow_rays);
+    stats.set("time.gather.vertex_vis", f.vertex_pass_threads.visibility);
+    stats.set("time.gather.vertex_ff", f.vertex_pass_threads.form_factor);
+    stats.set("time.gather.vertex_pass", f.vertex_pass_seconds);
+    stats.set("gather.dropped_invisible_senders", f.dropped_invisible_senders);
+  }
+  stats.set("time.gather.vertex", f.vertex_seconds);
+  if (f.thrifty) {
+    stats.set("gather.fraction_vis_sampled", f.fraction_vis_sampled);
+    stats.set("gather.fraction_ff_sampled", f.fraction_ff_sampled);
+    stats.set("gather.pairs_vis_sampled", f.pairs_vis_sampled);
+    stats.set("gather.pairs_ff_sampled", f.pairs_ff_sampled);
+  }
+  stats.set("time.gather.classify", f.classify_seconds);
+  stats.set("gather.senders_per_vertex", f.senders_per_vertex);
+}
+
+void add_to_statistics(const PointTimes& t, scene::Statistics& stats) {
+  stats.set("time.gather.vis", t.visibility);
+  stats.set("time.gather.ff", t.form_factor);
+  stats.set("time.gather.rest", t.rest);
+}
+
+}  // namespace thrifty::gather
