@@ -141,8 +141,8 @@ void expect_plane_matches_form_factor(bool below, bool double_sided) {
       Ray ray = camera.ray({x + 0.5f, y + 0.5f});
       glm::vec3 p = ray.origin - ray.origin.y / ray.direction.y * ray.direction;
       float F = 0.0f;
-      for (int t = 2; t < 4; ++t) F += solver::point_to_triangle_form_factor(p, n, g.triangles[t].p[0],
-                                                                              g.triangles[t].p[1], g.triangles[t].p[2]);
+      for (const solver::InputTriangle& t : g.triangles)  // the emitter's two triangles
+        if (t.Be.x > 0.0f) F += solver::point_to_triangle_form_factor(p, n, t.p[0], t.p[1], t.p[2]);
       ASSERT_GT(F, 0.3f);
       EXPECT_NEAR(out.image.at(x, y).x, 0.6f * F, 0.03f * 0.6f * F) << x << "," << y;
     }
