@@ -5,6 +5,8 @@
 // sound file reaches assimp.
 #include "lang/shapes.h"
 
+#include "lang/scene/progress.h"
+
 #include <algorithm>
 #include <bit>
 #include <cctype>
@@ -14,13 +16,24 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string_view>
 
+#include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
 namespace thrifty::lang {
 namespace {
+
+/// Largest mesh file read (the PLY check holds it in memory whole).
+constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(1) << 29;
+/// assimp triangulates a face of n corners in about n^2 * 1.5e-8 s (10^5 corners: 2 minutes), so a face may have at
+/// most kMaxFaceCorners corners, and the faces of more than 4 corners kMaxPolygonCorners in all (at most 2 s).
+constexpr std::size_t kMaxFaceCorners = 1024;
+constexpr std::size_t kMaxPolygonCorners = std::size_t(1) << 17;
+/// Most triangles one mesh file may give (the scene's own budget, lang/evaluator.h).
+constexpr std::uint64_t kMaxFileTriangles = std::uint64_t(1) << 24;
 
 ShapeResult failure(std::string message) {
   ShapeResult result;
@@ -313,12 +326,45 @@ std::optional<std::string> check_ply_row(PlyValues& values, const PlyElement& el
   return std::nullopt;
 }
 
+/// The fewest bytes a row of `element` can take: each scalar's size and each list's count in binary, one character
+/// per value and a separator in ASCII.
+std::uint64_t min_row_bytes(const PlyElement& element, bool ascii) {
+  std::uint64_t bytes = 0;
+  for (const PlyProperty& p : element.properties)
+    bytes += ascii ? 2 : std::uint64_t(ply_type_size(p.count_type.empty() ? p.type : p.count_type));
+  return bytes;
+}
+
+/// Refuses, before reading any row, an element without properties (its rows would take no bytes) and elements
+/// whose rows cannot fit in the bytes after the header (a count of 10^18 would otherwise be walked row by row).
+std::optional<std::string> check_ply_sizes(const std::string& bytes, const PlyHeader& header) {
+  const std::uint64_t available = bytes.size() - header.body;
+  // One byte of slack: the last ASCII row needs no line end.
+  std::uint64_t left = available + 1;
+  for (const PlyElement& element : header.elements) {
+    if (element.rows == 0) continue;
+    if (element.properties.empty())
+      return "PLY element '" + element.name + "' has " + std::to_string(element.rows) + " rows but no properties";
+    const std::uint64_t row = min_row_bytes(element, header.format == "ascii");
+    if (element.rows > left / row) {
+      return "PLY element '" + element.name + "' has " + std::to_string(element.rows) + " rows of at least " +
+             std::to_string(row) + " bytes, more than the " + std::to_string(available) +
+             " bytes after the header hold";
+    }
+    left -= element.rows * row;
+  }
+  return std::nullopt;
+}
+
 /// Walks every value the header promises; says where the data ends early or does not fit the header.
-std::optional<std::string> check_ply_body(const std::string& bytes, const PlyHeader& header) {
+std::optional<std::string> check_ply_body(const std::string& bytes, const PlyHeader& header,
+                                          const scene::Progress* progress) {
+  if (auto error = check_ply_sizes(bytes, header)) return error;
   PlyValues values(bytes, header);
   const std::uint64_t vertices = vertex_rows(header);
   for (const PlyElement& element : header.elements) {
     for (std::uint64_t row = 0; row < element.rows; ++row) {
+      if (row % 65536 == 0 && progress && progress->cancelled()) return "interrupted";
       if (values.at_end()) return ends_early(element, row);
       if (auto error = check_ply_row(values, element, row, vertices)) return error;
     }
@@ -339,11 +385,54 @@ bool has_positions(const PlyHeader& header) {
 }
 
 /// Why assimp must not be given this PLY file, if it must not.
-std::optional<std::string> ply_check(const std::string& bytes) {
+std::optional<std::string> ply_check(const std::string& bytes, const scene::Progress* progress) {
   PlyHeader header;
   if (auto error = read_ply_header(bytes, header)) return error;
   if (!has_positions(header)) return "the PLY file has no vertex element with x, y and z";
-  return check_ply_body(bytes, header);
+  return check_ply_body(bytes, header, progress);
+}
+
+/// The corners of an OBJ face line ("f 1 2 3 ..."), or 0 for another line.
+std::size_t face_corners(std::string_view line) {
+  if (line.size() < 2 || line[0] != 'f' || (line[1] != ' ' && line[1] != '\t')) return 0;
+  std::size_t corners = 0;
+  bool in_word = false;
+  for (char c : line.substr(1)) {
+    const bool blank = c == ' ' || c == '\t' || c == '\r' || c == '\\';
+    corners += !blank && !in_word;
+    in_word = !blank;
+  }
+  return corners;
+}
+
+/// Refuses an OBJ file whose faces would take assimp minutes to triangulate or give too many triangles.
+std::optional<std::string> obj_check(const std::string& bytes, const scene::Progress* progress) {
+  std::size_t polygon_corners = 0;
+  std::uint64_t triangles = 0;
+  std::size_t number = 0;
+  for (std::size_t at = 0; at < bytes.size(); ++number) {
+    if (number % 65536 == 0 && progress && progress->cancelled()) return "interrupted";
+    std::size_t end = bytes.find('\n', at);
+    if (end == std::string::npos) end = bytes.size();
+    // A line ending in a backslash goes on in the next one.
+    while (end < bytes.size() && end > at && bytes[end - 1 - (end >= 2 && bytes[end - 1] == '\r')] == '\\') {
+      const std::size_t next = bytes.find('\n', end + 1);
+      end = next == std::string::npos ? bytes.size() : next;
+    }
+    const std::size_t corners = face_corners(std::string_view(bytes).substr(at, end - at));
+    const std::size_t line = number + 1;
+    at = end + 1;
+    if (corners > kMaxFaceCorners)
+      return "OBJ face on line " + std::to_string(line) + " has " + std::to_string(corners) + " corners, more than " +
+             std::to_string(kMaxFaceCorners);
+    if (corners > 4 && (polygon_corners += corners) > kMaxPolygonCorners)
+      return "OBJ faces of more than 4 corners have more than " + std::to_string(kMaxPolygonCorners) +
+             " corners in all (at line " + std::to_string(line) + ")";
+    if (corners >= 3 && (triangles += corners - 2) > kMaxFileTriangles)
+      return "OBJ faces give more than " + std::to_string(kMaxFileTriangles) + " triangles (at line " +
+             std::to_string(line) + ")";
+  }
+  return std::nullopt;
 }
 
 std::string lowercase_extension(const std::string& path) {
@@ -352,24 +441,39 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
-/// Why the file cannot be handed to assimp, if it cannot: wrong kind, a folder, or a malformed PLY file.
-std::optional<std::string> precheck(const std::string& path) {
+/// Why the file cannot be handed to assimp, if it cannot: wrong kind, a folder or device, too large, a malformed
+/// PLY file, or OBJ faces too large to triangulate.
+std::optional<std::string> precheck(const std::string& path, const scene::Progress* progress) {
   const std::string ext = lowercase_extension(path);
   if (ext != ".obj" && ext != ".ply") return "only .obj and .ply files are read";
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) return "it is a directory";
-  if (ext != ".ply") return std::nullopt;
+  const auto status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status)) return "it is a directory";
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) return "it is not a regular file";
+  if (const auto size = std::filesystem::file_size(path, error); !error && size > kMaxMeshFileBytes)
+    return "it is larger than " + std::to_string(kMaxMeshFileBytes) + " bytes, the most thrifty reads";
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;  // assimp names the reason
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return ply_check(bytes);
+  return ext == ".ply" ? ply_check(bytes, progress) : obj_check(bytes, progress);
 }
+
+/// Lets Ctrl-C stop assimp between the steps of its import.
+class CancelAssimp : public Assimp::ProgressHandler {
+ public:
+  explicit CancelAssimp(const scene::Progress* progress) : progress_(progress) {}
+  bool Update(float) override { return !(progress_ && progress_->cancelled()); }
+
+ private:
+  const scene::Progress* progress_;
+};
 
 }  // namespace
 
-ShapeResult load_mesh_file(const std::string& path) {
-  if (auto reason = precheck(path)) return failure("cannot read mesh file '" + path + "': " + *reason);
+ShapeResult load_mesh_file(const std::string& path, const scene::Progress* progress) {
+  if (auto reason = precheck(path, progress)) return failure("cannot read mesh file '" + path + "': " + *reason);
   Assimp::Importer importer;
+  importer.SetProgressHandler(new CancelAssimp(progress));  // the importer owns and deletes it
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr) return failure("cannot read mesh file '" + path + "': " + importer.GetErrorString());

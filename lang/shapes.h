@@ -11,6 +11,10 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+namespace thrifty::scene {
+class Progress;
+}
+
 namespace thrifty::lang {
 
 /// Triangles in object space.
@@ -55,8 +59,9 @@ ShapeResult make_disc(glm::vec3 center, glm::vec3 normal, float radius, int segm
 /// warning; a mesh left with no faces is an error.
 ShapeResult make_mesh(const std::vector<glm::vec3>& vertices, const std::vector<glm::ivec3>& faces);
 /// Reads a Wavefront OBJ or PLY file (through assimp), triangulated, all meshes merged with their node
-/// transforms applied, winding as in the file. Error names the path and the cause.
-ShapeResult load_mesh_file(const std::string& path);
+/// transforms applied, winding as in the file. Error names the path and the cause. Once `progress` (may be null)
+/// is cancelled, the load stops early with an error.
+ShapeResult load_mesh_file(const std::string& path, const scene::Progress* progress = nullptr);
 
 /// POV-Ray transforms as matrices that act on column vectors: world_from_object = T * ... * R * S.
 /// All are pure and thread-safe.

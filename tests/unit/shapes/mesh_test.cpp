@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -239,7 +241,8 @@ TEST_F(MeshFile, MalformedFilesAreRefusedWithTheirCause) {
                                    "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
                                    "property float y\nproperty float z\nend_header\n\x01\x02");
   EXPECT_EQ(load_mesh_file(binary).error,
-            "cannot read mesh file '" + binary + "': the PLY data ends early, at element 'vertex' row 0");
+            "cannot read mesh file '" + binary + "': PLY element 'vertex' has 3 rows of at least 12 bytes, more than "
+            "the 2 bytes after the header hold");
   const std::string odd = write("odd.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n");
   EXPECT_EQ(load_mesh_file(odd).error,
             "cannot read mesh file '" + odd + "': PLY header line 4 is not understood: 'property half x'");
@@ -249,6 +252,64 @@ TEST_F(MeshFile, MalformedFilesAreRefusedWithTheirCause) {
   const std::string folder = (folder_ / "folder.obj").string();
   EXPECT_EQ(load_mesh_file(folder).error, "cannot read mesh file '" + folder + "': it is a directory");
   EXPECT_EQ(load_mesh_file("x.stl").error, "cannot read mesh file 'x.stl': only .obj and .ply files are read");
+}
+
+TEST_F(MeshFile, PlyRowsThatCannotFitAreRefusedAtOnce) {
+  // Expect an element without properties, and rows that cannot fit in the bytes after the header, to be refused
+  // before any row is read (a 260-byte PLY with 999999999999999999 empty rows looped once per row).
+  const std::string vertices = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string empty = write("empty_rows.ply", "ply\nformat binary_little_endian 1.0\n" + vertices +
+                                                        "element junk 999999999999999999\nend_header\n" +
+                                                        std::string(36, '\0'));
+  auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(load_mesh_file(empty).error,
+            "cannot read mesh file '" + empty + "': PLY element 'junk' has 999999999999999999 rows but no properties");
+  const std::string many = write("many_rows.ply", "ply\nformat binary_little_endian 1.0\n"
+                                                  "element vertex 999999999999999999\nproperty float x\n"
+                                                  "property float y\nproperty float z\nend_header\n" +
+                                                      std::string(36, '\0'));
+  EXPECT_EQ(load_mesh_file(many).error,
+            "cannot read mesh file '" + many + "': PLY element 'vertex' has 999999999999999999 rows of at least 12 "
+            "bytes, more than the 36 bytes after the header hold");
+  const std::string ascii = write("ascii_rows.ply", "ply\nformat ascii 1.0\n" + vertices +
+                                                        "element face 99999999\nproperty list uchar int vertex_indices\n"
+                                                        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(load_mesh_file(ascii).error,
+            "cannot read mesh file '" + ascii + "': PLY element 'face' has 99999999 rows of at least 2 bytes, more "
+            "than the 26 bytes after the header hold");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+}
+
+TEST_F(MeshFile, HugeObjPolygonsAreRefusedAtOnce) {
+  // Expect an OBJ face of 10^5 corners (assimp took 2 minutes to triangulate it) to be refused before assimp, and
+  // faces of up to 1024 corners to be read.
+  std::string points = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  std::string face = "f";
+  for (int i = 0; i < 100000; ++i) face += " " + std::to_string(1 + i % 3);
+  const std::string huge = write("huge.obj", points + face + "\n");
+  auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(load_mesh_file(huge).error,
+            "cannot read mesh file '" + huge + "': OBJ face on line 4 has 100000 corners, more than 1024");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  std::string many;
+  for (int f = 0; f < 200; ++f) {
+    many += "f";
+    for (int i = 0; i < 1000; ++i) many += " " + std::to_string(1 + i % 3);
+    many += "\n";
+  }
+  const std::string total = write("total.obj", points + many);
+  EXPECT_EQ(load_mesh_file(total).error,
+            "cannot read mesh file '" + total + "': OBJ faces of more than 4 corners have more than 131072 corners in "
+            "all (at line 135)");
+  std::string ring;
+  for (int i = 0; i < 1024; ++i)
+    ring += "v " + std::to_string(std::cos(i * 2 * M_PI / 1024)) + " " + std::to_string(std::sin(i * 2 * M_PI / 1024)) +
+            " 0\n";
+  ring += "f";
+  for (int i = 1; i <= 1024; ++i) ring += " " + std::to_string(i);
+  const ShapeResult disc = load_mesh_file(write("disc.obj", ring + "\n"));
+  ASSERT_FALSE(disc.error) << *disc.error;
+  EXPECT_EQ(disc.triangles.indices.size() / 3, 1022u);
 }
 
 }  // namespace
