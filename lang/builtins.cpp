@@ -1,4 +1,6 @@
 // The built-in functions of the language (POV-Ray names; angles in radians as in POV-Ray).
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -103,6 +105,18 @@ const std::vector<std::string_view>& reserved_words() {
       "pow", "exp", "log", "abs", "min", "max", "floor", "ceil", "mod", "radians", "degrees", "vlength",
       "vnormalize", "vdot", "vcross"};
   return words;
+}
+
+std::optional<std::string> declared_name_error(std::string_view name) {
+  const auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  const bool shaped = !name.empty() && letter(name.front()) &&
+                      std::all_of(name.begin(), name.end(), [&](char c) { return letter(c) || std::isdigit(static_cast<unsigned char>(c)); });
+  std::string quoted = "'";
+  quoted.append(name).append("'");
+  if (!shaped) return quoted + " is not a name (a letter or '_', then letters, digits and '_')";
+  for (std::string_view w : reserved_words())
+    if (w == name) return quoted + " is a reserved word and cannot be declared";
+  return std::nullopt;
 }
 
 }  // namespace thrifty::lang

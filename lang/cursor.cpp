@@ -70,6 +70,7 @@ std::optional<Item> Cursor::next() {
     return out;
   }
   while (!frames_.empty()) {
+    ev_.poll();
     Frame& f = frames_.back();
     if (f.index == f.items->size()) {
       if (!repeat(f)) pop();
@@ -216,6 +217,7 @@ void Cursor::message(const Node& n, const Context& context) {
 void Cursor::push_macro(const Node& call, const Context& context) {
   std::string name = call.children.front()->string();
   const Macro* m = ev_.macro(name);
+  ev_.spend_macro_call(call, context);
   std::vector<Value> args;
   for (std::size_t i = 1; i < call.children.size(); ++i) args.push_back(ev_.evaluate(*call.children[i], context));
   if (args.size() != m->parameters.size())

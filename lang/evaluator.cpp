@@ -1,8 +1,12 @@
 // Names, files and locations of the evaluator (expressions are in expressions.cpp).
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "lang/evaluator.h"
 
@@ -39,6 +43,32 @@ void Evaluator::fail(const scene::SourceLocation& where, std::string message) co
   for (const auto& f : files_)
     if (f->name == where.position.file && where.position.line) line = f->line(where.position.line);
   throw EvalError{where, std::move(message), std::move(line)};
+}
+
+void Evaluator::enter(const Node& n, const Context& context) {
+  poll();
+  if (++depth_ <= kMaxEvalDepth) return;
+  --depth_;
+  fail(n, context, "nested deeper than " + std::to_string(kMaxEvalDepth) +
+                       " levels, counting the macro calls and include files that lead here");
+}
+
+void Evaluator::spend_string_bytes(std::size_t bytes, const Node& n, const Context& context) {
+  if ((string_bytes_ += bytes) > kMaxStringBytes)
+    fail(n, context, "strings built or copied hold more than " + std::to_string(kMaxStringBytes) +
+                         " bytes in all; stopping (a string grown in a loop?)");
+}
+
+void Evaluator::spend_macro_call(const Node& n, const Context& context) {
+  if (++macro_calls_ > kMaxMacroCalls)
+    fail(n, context, "more than " + std::to_string(kMaxMacroCalls) +
+                         " macro calls in all; stopping (a macro that calls itself twice?)");
+}
+
+void Evaluator::spend_triangles(std::size_t triangles, const Item& at) {
+  if ((triangles_built_ += triangles) > kMaxBuiltTriangles)
+    fail(at, "objects made or copied hold more than " + std::to_string(kMaxBuiltTriangles) +
+                 " triangles in all; stopping (an object doubled in a loop?)");
 }
 
 void Evaluator::report(scene::Severity severity, const Node& n, const Context& context, std::string message) {
@@ -116,8 +146,47 @@ std::optional<std::string> Evaluator::find_file(const std::string& name, const C
   }
   std::error_code ec;
   for (const fs::path& c : candidates)
-    if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+    if (fs::exists(c, ec)) return c.lexically_normal().string();
   return std::nullopt;
+}
+
+namespace {
+
+// What a file that is neither regular nor a pipe is, for the message.
+const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "it is a folder";
+  if (S_ISCHR(mode)) return "it is a character device, not a regular file or a pipe";
+  if (S_ISBLK(mode)) return "it is a block device, not a regular file or a pipe";
+  if (S_ISSOCK(mode)) return "it is a socket, not a regular file or a pipe";
+  return "it is not a regular file or a pipe";
+}
+
+}  // namespace
+
+std::optional<std::string> read_source_text(const std::string& path, std::string& text,
+                                            const scene::Progress* progress) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::string(std::strerror(errno));
+  struct stat info {};
+  std::optional<std::string> why;
+  if (::fstat(fd, &info) != 0) why = std::strerror(errno);
+  else if (!S_ISREG(info.st_mode) && !S_ISFIFO(info.st_mode)) why = file_kind(info.st_mode);
+  else if (S_ISREG(info.st_mode) && std::uint64_t(info.st_size) > kMaxSourceBytes) why = "";
+  text.clear();
+  char buffer[1 << 16];
+  while (!why) {
+    if (progress && progress->cancelled()) why = "interrupted";
+    else if (const ssize_t n = ::read(fd, buffer, sizeof buffer); n > 0) text.append(buffer, std::size_t(n));
+    else if (n == 0) break;
+    else if (errno != EINTR) why = std::strerror(errno);
+    if (text.size() > kMaxSourceBytes) why = "";
+  }
+  ::close(fd);
+  // A UTF-8 byte-order mark (some Windows editors write one) is not part of the text.
+  if (!why && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+  if (why && why->empty())
+    why = "it is larger than " + std::to_string(kMaxSourceBytes) + " bytes, the most thrifty reads from one file";
+  return why;
 }
 
 const SourceFile* Evaluator::load_include(const std::string& name, const Node& at, const Context& context) {
@@ -128,22 +197,24 @@ const SourceFile* Evaluator::load_include(const std::string& name, const Node& a
   }
   for (const auto& f : files_)
     if (f->name == *path) return f.get();
-  std::ifstream in(*path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) fail(at, context, "cannot read include file '" + *path + "'");
+  std::string text;
+  if (std::optional<std::string> why = read_source_text(*path, text, options.progress)) {
+    if (options.progress && options.progress->cancelled()) throw Interrupted{};
+    fail(at, context, "cannot read include file '" + *path + "': " + *why);
+  }
   scene::SourceFrame frame{scene::SourceFrame::Kind::included_from, location(at, context).position, {}};
   auto chain = std::make_shared<std::vector<scene::SourceFrame>>();
   chain->push_back(frame);
   if (context.chain) chain->insert(chain->end(), context.chain->begin(), context.chain->end());
-  return add_file(*path, text.str(), chain);
+  return add_file(*path, std::move(text), chain);
 }
 
 const SourceFile* Evaluator::add_file(std::string name, std::string text, Chain chain) {
   SourceFile copy;
   copy.text = text;
   SourceError error;
-  std::unique_ptr<SourceFile> file = parse_source(name, std::move(text), error);
+  std::unique_ptr<SourceFile> file = parse_source(name, std::move(text), error, options.progress);
+  if (!file && error.interrupted) throw Interrupted{};
   if (!file) {
     scene::SourceLocation where{{name, error.line, error.column}, chain ? *chain : std::vector<scene::SourceFrame>{}};
     throw EvalError{where, error.message, copy.line(error.line)};

@@ -23,6 +23,17 @@ constexpr std::uint64_t kMaxLoopRounds = 10'000'000;
 constexpr std::uint64_t kMaxTotalLoopRounds = 20'000'000;
 constexpr std::size_t kMaxStringLength = std::size_t(1) << 24;
 constexpr std::size_t kMaxTriangles = std::size_t(1) << 24;
+/// Budgets on the work behind those counts, so that time is bounded too: bytes of strings built or copied
+/// (`S = S + "x"` in a loop copies quadratically), macro calls (a doubly recursive macro stays below the nesting
+/// limit), and triangles made or copied into objects (`#declare O = union { O O }` in a loop).
+constexpr std::uint64_t kMaxStringBytes = std::uint64_t(1) << 31;
+constexpr std::uint64_t kMaxMacroCalls = 1'000'000;
+constexpr std::uint64_t kMaxBuiltTriangles = std::uint64_t(1) << 26;
+/// Largest scene or include file read, in bytes (a bigger mesh belongs in a `mesh { file ... }`).
+constexpr std::size_t kMaxSourceBytes = std::size_t(1) << 24;
+/// Deepest nesting of values and objects being evaluated, all files and macro calls together (one file's text
+/// nests at most kMaxSyntaxDepth deep, but macros and includes stack their bodies).
+constexpr std::size_t kMaxEvalDepth = 1024;
 
 using Chain = std::shared_ptr<const std::vector<scene::SourceFrame>>;
 
@@ -37,6 +48,9 @@ struct Item {
   const Node* node = nullptr;
   Context context;
 };
+
+/// Thrown once ParseOptions::progress is cancelled; parse_string turns it into ParseResult::interrupted.
+struct Interrupted {};
 
 /// An input error; thrown inside the parser only and turned into one diagnostic.
 struct EvalError {
@@ -148,6 +162,17 @@ class Evaluator {
   void define_macro(const std::string& name, Macro macro) { macros_[name] = std::move(macro); }
   void push_scope() { locals_.emplace_back(); }
   void pop_scope() { locals_.pop_back(); }
+  /// Enters one level of evaluation at `n`; fails there past kMaxEvalDepth. Pair with leave() (see EvalLevel).
+  void enter(const Node& n, const Context& context);
+  void leave() { --depth_; }
+  /// Throws Interrupted once the parse is cancelled (Ctrl-C).
+  void poll() const {
+    if (options.progress && options.progress->cancelled()) throw Interrupted{};
+  }
+  /// Spend the budgets above; each fails at `n` once its budget is spent.
+  void spend_string_bytes(std::size_t bytes, const Node& n, const Context& context);
+  void spend_macro_call(const Node& n, const Context& context);
+  void spend_triangles(std::size_t triangles, const Item& at);
   /// Counts one loop round against the parse-wide budget; false once it is spent.
   bool spend_loop_round() { return ++loop_rounds_ <= kMaxTotalLoopRounds; }
   /// "; did you mean 'box'?" for the nearest known name, or "".
@@ -177,7 +202,30 @@ class Evaluator {
   std::map<std::string, Macro> macros_;
   std::vector<std::unique_ptr<SourceFile>> files_;
   std::uint64_t loop_rounds_ = 0;
+  std::uint64_t string_bytes_ = 0;
+  std::uint64_t macro_calls_ = 0;
+  std::uint64_t triangles_built_ = 0;
+  std::size_t depth_ = 0;
 };
+
+/// One level of evaluation for the scope of a C++ block.
+class EvalLevel {
+ public:
+  EvalLevel(Evaluator& ev, const Node& n, const Context& context) : ev_(ev) { ev_.enter(n, context); }
+  EvalLevel(Evaluator& ev, const Item& item) : EvalLevel(ev, *item.node, item.context) {}
+  ~EvalLevel() { ev_.leave(); }
+  EvalLevel(const EvalLevel&) = delete;
+  EvalLevel& operator=(const EvalLevel&) = delete;
+
+ private:
+  Evaluator& ev_;
+};
+
+/// Reads a whole scene or include file of at most kMaxSourceBytes into `text`; a regular file or a pipe only
+/// (never a folder or a device such as /dev/zero). Stops early once `progress` is cancelled. Returns why the
+/// file cannot be read ("it is a folder", "No such file or directory", ...), or nullopt.
+std::optional<std::string> read_source_text(const std::string& path, std::string& text,
+                                            const scene::Progress* progress);
 
 /// Built-in functions (builtins.cpp): evaluates `name(args)`; errors at the call node.
 Value call_builtin(Evaluator& ev, std::string_view name, const std::vector<Value>& args, const Node& call,

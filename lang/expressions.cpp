@@ -60,6 +60,7 @@ Value Evaluator::evaluate(const Item& item) {
 }
 
 Value Evaluator::evaluate(const Node& n, const Context& context) {
+  EvalLevel level(*this, n, context);
   if (n.is(NodeKind::number)) {
     double v = std::strtod(n.string().c_str(), nullptr);
     if (!std::isfinite(v)) fail(n, context, "number out of range: " + n.string());
@@ -108,7 +109,10 @@ bool Evaluator::truth(const Value& v, const Node& n, const Context& context) con
 
 Value Evaluator::variable(const Node& n, const Context& context) {
   std::string name = n.string();
-  if (const Value* v = lookup(name)) return *v;
+  if (const Value* v = lookup(name)) {
+    if (const std::string* text = std::get_if<std::string>(v)) spend_string_bytes(text->size(), n, context);
+    return *v;
+  }
   if (macro(name)) fail(n, context, "macro '" + name + "' needs its arguments: " + name + "(...)");
   fail(n, context, "unknown identifier '" + name + "'" + suggestion(name));
 }
@@ -149,6 +153,7 @@ Value Evaluator::binary(const Node& n, const Context& context) {
     if (op == '+' && std::holds_alternative<std::string>(left) && std::holds_alternative<std::string>(right)) {
       if (std::get<std::string>(left).size() + std::get<std::string>(right).size() > kMaxStringLength)
         fail(op_node, context, "string would be longer than " + std::to_string(kMaxStringLength) + " characters");
+      spend_string_bytes(std::get<std::string>(left).size() + std::get<std::string>(right).size(), op_node, context);
       left = std::get<std::string>(left) + std::get<std::string>(right);
       continue;
     }

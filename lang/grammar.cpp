@@ -15,6 +15,7 @@
 #include <tao/pegtl/contrib/analyze.hpp>
 #include <tao/pegtl/contrib/parse_tree.hpp>
 
+#include "lang/scene/progress.h"
 #include "lang/syntax_tree.h"
 
 namespace thrifty::lang {
@@ -106,7 +107,8 @@ struct identifier : p::seq<p::not_at<reserved>, p::identifier> {};
 
 // ---- Expressions ---------------------------------------------------------------------------------------------
 
-struct expression;
+struct conditional;
+struct expression : p::seq<conditional> {};
 struct sum;
 
 struct open_paren : token<p::one<'('>> {};
@@ -117,26 +119,31 @@ struct separator : token<p::one<','>> {};
 struct vector_comma : token<p::one<','>> {};
 struct vector_close : token<p::one<'>'>> {};
 
-struct parenthesised : p::seq<open_paren, p::must<expression>, p::must<close_paren>> {};
+/// An expression nested in another construct (parentheses, arguments, '?:', a condition): one nesting level.
+struct inner_expression : expression {};
+struct parenthesised : p::seq<open_paren, p::must<inner_expression>, p::must<close_paren>> {};
 /// `< a, b, c >`: components are sums, so a comparison inside must be parenthesised (as POV-Ray).
 struct vector_component : p::seq<sum> {};
 struct vector_literal
     : p::seq<token<p::one<'<'>>, p::must<vector_component>, p::must<vector_comma>, p::must<vector_component>,
              p::must<vector_comma>, p::must<vector_component>, p::must<vector_close>> {};
-struct arguments : p::opt<expression, p::star<separator, p::must<expression>>> {};
+struct arguments : p::opt<inner_expression, p::star<separator, p::must<inner_expression>>> {};
 struct function_call : p::seq<token<function_name>, p::must<open_paren>, arguments, p::must<close_paren>> {};
 struct macro_call : p::seq<token<identifier>, open_paren, arguments, p::must<close_paren>> {};
 struct variable : token<identifier> {};
 struct unary;
-struct colour : p::seq<token<kw_rgb>, p::must<unary>> {};
+/// The value after a unary operator or 'rgb': one nesting level.
+struct operand;
+struct colour : p::seq<token<kw_rgb>, p::must<operand>> {};
 struct primary : p::sor<token<number>, token<string_literal>, vector_literal, parenthesised, colour, function_call,
                         token<constant>, macro_call, variable> {};
 struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z")> {};
 struct member : p::seq<token<p::one<'.'>>, p::must<token<component_name>>> {};
 struct postfix : p::seq<primary, p::star<member>> {};
 struct unary_operator : p::one<'-', '+', '!'> {};
-struct negation : p::seq<token<unary_operator>, p::must<unary>> {};
+struct negation : p::seq<token<unary_operator>, p::must<operand>> {};
 struct unary : p::sor<negation, postfix> {};
+struct operand : unary {};
 
 struct product_operator : p::one<'*', '/'> {};
 struct product : p::seq<unary, p::star<token<product_operator>, p::must<unary>>> {};
@@ -152,9 +159,8 @@ struct conjunction : p::seq<comparison, p::star<token<and_operator>, p::must<com
 struct or_operator : p::one<'|'> {};
 struct disjunction : p::seq<conjunction, p::star<token<or_operator>, p::must<conjunction>>> {};
 struct conditional_colon : token<p::one<':'>> {};
-struct conditional : p::seq<disjunction, p::opt<token<p::one<'?'>>, p::must<expression>, p::must<conditional_colon>,
-                                                p::must<expression>>> {};
-struct expression : p::seq<conditional> {};
+struct conditional : p::seq<disjunction, p::opt<token<p::one<'?'>>, p::must<inner_expression>,
+                                                p::must<conditional_colon>, p::must<inner_expression>>> {};
 
 // ---- Items and directives ------------------------------------------------------------------------------------
 
@@ -189,7 +195,7 @@ struct declared_value : p::sor<declared_object, p::seq<expression, p::must<semic
 struct declare_kind : p::sor<hash_declare, hash_local> {};
 struct declare : p::seq<declare_kind, p::must<declared_name>, p::must<equals>, p::must<declared_value>> {};
 struct include : p::seq<hash_include, p::must<expression>> {};
-struct condition : p::seq<open_paren, p::must<expression>, p::must<close_paren>> {};
+struct condition : p::seq<open_paren, p::must<inner_expression>, p::must<close_paren>> {};
 struct end_directive : hash_end {};
 struct elseif_branch : p::seq<hash_elseif, p::must<condition>, body> {};
 struct else_branch : p::seq<hash_else, body> {};
@@ -237,6 +243,8 @@ template <> inline constexpr Message error_message<string_rest> = "unterminated 
 template <> inline constexpr Message error_message<escape_code> = "unknown escape in string (use \\\" \\\\ \\n or \\t)";
 template <> inline constexpr Message error_message<digits> = "expected digits after the exponent 'e'";
 template <> inline constexpr Message error_message<expression> = "expected an expression";
+template <> inline constexpr Message error_message<inner_expression> = "expected an expression";
+template <> inline constexpr Message error_message<operand> = "expected a value after the operator";
 template <> inline constexpr Message error_message<vector_component> = "expected a number for the vector component";
 template <> inline constexpr Message error_message<sum> = "expected a value after the operator";
 template <> inline constexpr Message error_message<unary> = "expected a value after the operator";
@@ -279,11 +287,33 @@ struct SyntaxError {
   std::string message;
 };
 
-/// Parse state: the openers in force, innermost last, and the last string or comment start.
+/// Parse state: the openers in force, innermost last, the last string or comment start, and how deeply the
+/// recursive constructs (kNestingRule below) are nested here.
 struct SyntaxState {
   std::vector<Opener> open;
   Opener literal;
+  std::size_t depth = 0;
+  const scene::Progress* progress = nullptr;  ///< polled once per item
+  std::uint64_t vector_attempts = 0;          ///< vector literals begun, against vector_budget
+  std::uint64_t vector_budget = 0;
 };
+
+/// Thrown when the parse is cancelled.
+struct Cancelled {};
+
+/// The parts of the constructs that can contain themselves, each entered only once its opener has matched: the
+/// body of a block or directive, an expression in parentheses, arguments, '?:' or a condition, a vector
+/// component, the operand of a unary operator or 'rgb'. Each one open counts one level against kMaxSyntaxDepth,
+/// so that hostile nesting ends in an error instead of overflowing the stack (PEGTL descends about 20 frames per
+/// level).
+template <class Rule>
+inline constexpr bool kNestingRule = std::is_same_v<Rule, body> || std::is_same_v<Rule, inner_expression> ||
+                                     std::is_same_v<Rule, vector_component> || std::is_same_v<Rule, operand>;
+
+std::string nesting_message() {
+  return "nested deeper than " + std::to_string(kMaxSyntaxDepth) +
+         " levels (blocks, directives, parentheses, vectors and operators count)";
+}
 
 template <class Rule>
 inline constexpr std::string_view opener_text;
@@ -340,16 +370,41 @@ struct control : p::normal<Rule> {
 
   template <class Input, class... States>
   static void start(const Input& in, SyntaxState& state, States&&...) {
+    if constexpr (std::is_same_v<Rule, item>) {
+      if (state.progress && state.progress->cancelled()) throw Cancelled{};
+    }
+    if constexpr (kNestingRule<Rule>) {
+      // A body too deep is shown at its opener ('{', '#if', ...); the others where they start.
+      if (++state.depth > kMaxSyntaxDepth) {
+        const auto& at = in.iterator();
+        if (std::is_same_v<Rule, body> && !state.open.empty())
+          throw SyntaxError{state.open.back().line, state.open.back().column, nesting_message()};
+        throw SyntaxError{static_cast<std::uint32_t>(at.line), static_cast<std::uint32_t>(at.column),
+                          nesting_message()};
+      }
+    }
+    // `<...>` followed by an operator is read twice (lone_vector, then sum), so vectors nested in such vectors cost
+    // 2^depth: a budget proportional to the text stops that in a fraction of a second.
+    if constexpr (std::is_same_v<Rule, vector_literal>) {
+      if (++state.vector_attempts > state.vector_budget) {
+        const auto& at = in.iterator();
+        throw SyntaxError{static_cast<std::uint32_t>(at.line), static_cast<std::uint32_t>(at.column),
+                          "vectors followed by an operator are nested too deeply here to parse in reasonable time; "
+                          "declare the inner vectors first"};
+      }
+    }
     if constexpr (!opener_text<Rule>.empty()) state.open.push_back(here(in, opener_text<Rule>));
     if constexpr (std::is_same_v<Rule, string_literal> || std::is_same_v<Rule, block_comment>)
       state.literal = here(in, "");
   }
   template <class Input, class... States>
   static void success(const Input&, SyntaxState& state, States&&...) {
+    if constexpr (kNestingRule<Rule>) --state.depth;
     if constexpr (!opener_text<Rule>.empty()) state.open.pop_back();
   }
   template <class Input, class... States>
   static void failure(const Input&, SyntaxState& state, States&&...) {
+    if constexpr (kNestingRule<Rule>) --state.depth;
     if constexpr (!opener_text<Rule>.empty()) state.open.pop_back();
   }
 
@@ -388,8 +443,10 @@ using selector = pt::selector<
                            g::member, g::negation, g::declare, g::declared_object, g::include, g::if_directive,
                            g::elseif_branch, g::else_branch, g::while_directive, g::for_directive,
                            g::macro_directive, g::message_directive>,
+    // The nesting rules must be selected for the control's start / success / failure to see them; each holds
+    // one expression, so it folds away.
     pt::fold_one::on<g::expression, g::conditional, g::disjunction, g::conjunction, g::comparison, g::sum,
-                     g::product, g::postfix>>;
+                     g::product, g::postfix, g::inner_expression, g::vector_component, g::operand>>;
 
 template <class Rule>
 bool kind_if(const pt::node& n, NodeKind k, NodeKind& out) {
@@ -441,17 +498,23 @@ std::unique_ptr<Node> convert(const pt::node& n) {
 }
 
 template <class Rule>
-std::unique_ptr<SourceFile> parse_as(std::string name, std::string text, SourceError& error) {
+std::unique_ptr<SourceFile> parse_as(std::string name, std::string text, SourceError& error,
+                                     const scene::Progress* progress) {
   auto file = std::make_unique<SourceFile>();
   file->name = std::move(name);
   file->text = std::move(text);
   tao::pegtl::memory_input<> input(file->text.data(), file->text.size(), file->name);
   g::SyntaxState state;
+  state.progress = progress;
+  state.vector_budget = 64 * std::uint64_t(file->text.size()) + 4096;
   std::unique_ptr<pt::node> root;
   try {
     root = pt::parse<Rule, selector, tao::pegtl::nothing, g::control>(input, state);
   } catch (const g::SyntaxError& e) {
     error = {e.line, e.column, e.message};
+    return nullptr;
+  } catch (const g::Cancelled&) {
+    error = {1, 1, "interrupted", true};
     return nullptr;
   }
   if (!root || root->children.size() != 1) {
@@ -464,12 +527,13 @@ std::unique_ptr<SourceFile> parse_as(std::string name, std::string text, SourceE
 
 }  // namespace
 
-std::unique_ptr<SourceFile> parse_source(std::string name, std::string text, SourceError& error) {
-  return parse_as<grammar::file>(std::move(name), std::move(text), error);
+std::unique_ptr<SourceFile> parse_source(std::string name, std::string text, SourceError& error,
+                                         const scene::Progress* progress) {
+  return parse_as<grammar::file>(std::move(name), std::move(text), error, progress);
 }
 
 std::unique_ptr<SourceFile> parse_define(std::string name, std::string text, SourceError& error) {
-  return parse_as<grammar::define_value>(std::move(name), std::move(text), error);
+  return parse_as<grammar::define_value>(std::move(name), std::move(text), error, nullptr);
 }
 
 std::size_t grammar_problems() {

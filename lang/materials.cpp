@@ -24,6 +24,7 @@ MaterialRef read_material(Evaluator& ev, Cursor& c, const Item& word) {
 }
 
 MaterialRef read_material_block(Evaluator& ev, const Item& word, const Item& block) {
+  EvalLevel level(ev, word);
   Cursor c(ev, block);
   auto m = std::make_shared<MaterialValue>();
   if (const Item* first = c.peek(); first && kind_of(*first->node) == ItemKind::expression) {

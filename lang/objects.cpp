@@ -11,6 +11,8 @@ namespace {
 
 constexpr int kDefaultSegments = 32;
 constexpr int kDefaultSubdivisions = 3;
+/// Most points of one polygon: its checks (the plane fit of a polygon that is not planar) take n^2 steps.
+constexpr std::size_t kMaxPolygonPoints = 4096;
 
 struct Options {
   int subdivisions = kDefaultSubdivisions;
@@ -29,6 +31,12 @@ struct Modifier {
 using Maker = std::function<ShapeResult(const Options&)>;
 
 glm::vec3 f(glm::dvec3 v) { return glm::vec3(v); }
+
+std::size_t triangles_of(const ObjectValue& object) {
+  std::size_t n = 0;
+  for (const PendingMesh& p : object.meshes) n += p.triangles.indices.size() / 3;
+  return n;
+}
 
 Maker read_triangle(Evaluator& ev, Cursor& c) {
   glm::dvec3 a = read_vector(ev, c, "the triangle's first corner");
@@ -52,7 +60,9 @@ Maker read_polygon(Evaluator& ev, Cursor& c) {
     points.push_back(f(ev.vector(first, "for the polygon's first point")));
     if (c.peek()) read_comma(ev, c, "a polygon point");
   }
-  while (c.peek()) {
+  while (const Item* next = c.peek()) {
+    if (points.size() == kMaxPolygonPoints)
+      ev.fail(*next, "a polygon has at most " + std::to_string(kMaxPolygonPoints) + " points (use a mesh)");
     points.push_back(f(read_vector(ev, c, "a polygon point")));
     if (c.peek() && kind_of(*c.peek()->node) == ItemKind::comma) c.next();
     else break;
@@ -157,7 +167,7 @@ Maker read_mesh(Evaluator& ev, Cursor& c) {
     std::optional<std::string> path = ev.find_file(name, name_item.context);
     if (!path) ev.fail(name_item, "cannot find mesh file '" + name + "' (searched the scene file's folder" +
                                     (ev.options.include_dirs.empty() ? ")" : " and the -I folders)"));
-    return [path = *path](const Options&) { return load_mesh_file(path); };
+    return [path = *path, progress = ev.options.progress](const Options&) { return load_mesh_file(path, progress); };
   }
   if (word_of(first) != "vertex_vectors") ev.fail(first, "expected 'vertex_vectors' or 'file' in a mesh");
   auto vertices = read_vector_list(ev, first, expect_block(ev, c, first));
@@ -240,17 +250,20 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
     Value v = ev.evaluate(first);
     const ObjectRef* o = std::get_if<ObjectRef>(&v);
     if (!o) ev.fail(first, "expected a declared object in 'object { ... }', found " + type_name(v));
+    ev.spend_triangles(triangles_of(**o), first);
     *object = **o;
   }
   while (std::optional<Item> item = c.next()) {
     std::string_view w = word_of(*item);
     if (is_union && is_object_word(w)) {
       ObjectRef child = read_object(ev, *item, expect_block(ev, c, *item));
+      ev.spend_triangles(triangles_of(*child), *item);
       object->meshes.insert(object->meshes.end(), child->meshes.begin(), child->meshes.end());
     } else if (is_union && kind_of(*item->node) == ItemKind::expression) {
       Value v = ev.evaluate(*item);
       const ObjectRef* o = std::get_if<ObjectRef>(&v);
       if (!o) ev.fail(*item, "expected an object " + where + ", found " + type_name(v));
+      ev.spend_triangles(triangles_of(**o), *item);
       object->meshes.insert(object->meshes.end(), (*o)->meshes.begin(), (*o)->meshes.end());
     } else if (!read_modifier(ev, c, *item, modifiers)) {
       misplaced(ev, *item, where, is_union ? "an object or a modifier" : kModifiers);
@@ -263,6 +276,7 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
 }  // namespace
 
 ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
+  EvalLevel level(ev, word);
   std::string shape(word_of(word));
   Cursor c(ev, block);
   if (shape == "union" || shape == "object") return read_group(ev, word, c);
@@ -281,9 +295,11 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
     if (!read_option(ev, c, shape, word_of(*item), options) && !read_modifier(ev, c, *item, modifiers))
       misplaced(ev, *item, where, kModifiers);
   ShapeResult result = make(options);
+  ev.poll();  // a mesh file's load stops early on Ctrl-C
   if (result.error) ev.fail(word, *result.error);
   for (std::string& warning : result.warnings)
     ev.report(scene::Severity::warning, *word.node, word.context, std::move(warning));
+  ev.spend_triangles(result.triangles.indices.size() / 3, word);
   auto object = std::make_shared<ObjectValue>();
   object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word)});
   for (const Modifier& m : modifiers) apply(*object, m, true);

@@ -1,12 +1,8 @@
 // The entry points: read the file, run -D definitions, evaluate the items, then the whole-scene checks.
 #include "lang/parse.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "lang/statements.h"
 
@@ -57,22 +53,24 @@ ParseResult parse_string(std::string_view text, const std::string& name, const P
   } catch (const EvalError& e) {
     result.diagnostics.items.push_back({scene::Severity::error, e.where, e.message, e.source_line});
     return result;
+  } catch (const Interrupted&) {
+    result.interrupted = true;
+    return result;
   }
   finish(builder, result.diagnostics);
   return result;
 }
 
 ParseResult parse_file(const std::string& path, const ParseOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  if (std::optional<std::string> why = read_source_text(path, text, options.progress)) {
     ParseResult result;
     result.scene.file = path;
-    result.diagnostics.error(file_location(path), "cannot open scene file: " + std::string(std::strerror(errno)));
+    if (options.progress && options.progress->cancelled()) result.interrupted = true;
+    else result.diagnostics.error(file_location(path), "cannot read scene file: " + *why);
     return result;
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_string(text.str(), path, options);
+  return parse_string(text, path, options);
 }
 
 }  // namespace thrifty::lang

@@ -1,5 +1,9 @@
 // The top-level scene items, and the small readers every statement shares.
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
 
 #include "lang/statements.h"
 
@@ -63,6 +67,37 @@ void misplaced(Evaluator& ev, const Item& item, std::string_view where, std::str
   ev.fail(item, "expected " + std::string(expected) + " " + std::string(where) + ", found " + type_name(v));
 }
 
+namespace {
+
+double area_of(const scene::Mesh& mesh) {
+  double area = 0.0;
+  for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+    const glm::dvec3 a(mesh.positions[mesh.indices[i]]), b(mesh.positions[mesh.indices[i + 1]]),
+        c(mesh.positions[mesh.indices[i + 2]]);
+    area += 0.5 * glm::length(glm::cross(b - a, c - a));
+  }
+  return area;
+}
+
+// Paper-independent: the power an emitter gives, pi * L_e * A per side, computed in double before any float sum.
+void check_power(Evaluator& ev, SceneBuilder& b, const scene::Mesh& mesh, const scene::SourceLocation& where) {
+  const glm::vec3 e = b.scene.materials[mesh.material].emission;
+  const double radiance = std::max({double(e.x), double(e.y), double(e.z)});
+  if (radiance == 0.0) return;
+  const double area = area_of(mesh);  // a double-sided object still emits from its front only
+  const double power = std::numbers::pi * radiance * area;
+  b.emitted_power += power;
+  if (power > kMaxEmittedPower)
+    ev.fail(where, "this object emits pi * L_e * A = " + number_text(power) + " (emission " + number_text(radiance) +
+                       " over an area of " + number_text(area) + "), more than " + number_text(kMaxEmittedPower) +
+                       "; lower its emission or its size");
+  if (b.emitted_power > kMaxEmittedPower)
+    ev.fail(where, "the emitters up to this one emit pi * L_e * A = " + number_text(b.emitted_power) +
+                       " in all, more than " + number_text(kMaxEmittedPower) + "; lower their emission or size");
+}
+
+}  // namespace
+
 void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
   for (const PendingMesh& p : object.meshes) {
     scene::Mesh mesh;
@@ -91,6 +126,7 @@ void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
     if (b.triangles > kMaxTriangles)
       ev.fail(p.where, "the scene has more than " + std::to_string(kMaxTriangles) +
                            " triangles, the most thrifty reads; lower subdivisions, segments or loop counts");
+    check_power(ev, b, mesh, p.where);
     b.scene.meshes.push_back(std::move(mesh));
   }
 }

@@ -20,7 +20,12 @@ struct SceneBuilder {
   std::optional<std::uint32_t> default_material;
   std::optional<double> camera_angle;  ///< horizontal degrees from `angle`, turned into fov at the end
   std::size_t triangles = 0;           ///< in scene.meshes so far, against kMaxTriangles
+  double emitted_power = 0.0;          ///< pi * L_e * A summed over the emitters so far, against kMaxEmittedPower
 };
+
+/// Most power (pi * L_e * A, the brightest channel; emission is front-only) the emitters may give in
+/// all, so that the solver's sums of power stay finite in single precision (float overflows near 3.4e38).
+constexpr double kMaxEmittedPower = 1e34;
 
 /// True for the words that start an object: triangle polygon box sphere cylinder cone disc mesh union object.
 bool is_object_word(std::string_view word);

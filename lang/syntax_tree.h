@@ -8,6 +8,10 @@
 #include <string_view>
 #include <vector>
 
+namespace thrifty::scene {
+class Progress;
+}
+
 namespace thrifty::lang {
 
 /// What a node is: the grammar rules kept in the tree.
@@ -33,11 +37,16 @@ struct Node {
   std::string_view string_view() const { return text; }
 };
 
+/// Deepest nesting of the recursive constructs in one file (blocks, directives with a body, expressions, vectors,
+/// unary operators): deeper text is a syntax error at the innermost construct, not a stack overflow.
+constexpr std::size_t kMaxSyntaxDepth = 256;
+
 /// A syntax error at a line and column of a file, with its final message.
 struct SourceError {
   std::uint32_t line = 0;
   std::uint32_t column = 0;
   std::string message;
+  bool interrupted = false;  ///< the parse stopped because its progress was cancelled, not at an error
 };
 
 /// One file's text and tree.
@@ -52,8 +61,10 @@ struct SourceFile {
   std::string line(std::uint32_t number) const;
 };
 
-/// Parses a scene or include file. On a syntax error returns nullptr and sets `error`.
-std::unique_ptr<SourceFile> parse_source(std::string name, std::string text, SourceError& error);
+/// Parses a scene or include file. On a syntax error returns nullptr and sets `error`. Once `progress` (may be
+/// null) is cancelled, stops with error.interrupted set.
+std::unique_ptr<SourceFile> parse_source(std::string name, std::string text, SourceError& error,
+                                         const scene::Progress* progress = nullptr);
 /// Parses the value text of a -D definition (one expression).
 std::unique_ptr<SourceFile> parse_define(std::string name, std::string text, SourceError& error);
 /// The number of problems PEGTL's analyze() finds in the grammar (rules that could loop without consuming).

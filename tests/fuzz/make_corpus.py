@@ -98,6 +98,9 @@ def scene_corpus():
             if looks_like_scene(text):
                 write("scene", text if "camera" in text else PREFIX + text, ".scene")
                 count += 1
+    for text in deep_seeds():
+        write("scene", text, ".scene")
+        count += 1
     doc = ROOT / "docs" / "scene-language.md"
     if doc.exists():
         for block in re.findall(r"```(?:scene|pov)?\n(.*?)```", doc.read_text(), re.S):
@@ -105,6 +108,33 @@ def scene_corpus():
                 write("scene", block, ".scene")
                 count += 1
     return count
+
+
+# Each recursive construct nested just under and just over the 256-level limit (kMaxSyntaxDepth), small enough for
+# the fuzzer's 4 KB inputs, so mutations explore the limit's edges.
+DEEP = [
+    ("union { ", "box{0,1}", " }"),
+    ("(", "1", ")"),
+    ("#if (1) ", "box{0,1}", "#end "),
+    ("-", "1", ""),
+    ("!", "1", ""),
+    ("<", "1", ",1,1>"),
+    ("1?", "1", ":1"),
+    ("rgb ", "1", ""),
+    ("material { ", "", "} "),
+    ("object { ", "", "} "),
+    ("sqrt(", "1", ")"),
+]
+
+
+def deep_seeds():
+    for opener, middle, closer in DEEP:
+        for depth in (250, 257):
+            body = opener * depth + middle + closer * depth
+            if opener.startswith(("union", "#if", "object")):
+                yield PREFIX + body
+            else:
+                yield PREFIX + "#declare A = " + body + (";" if closer.strip() != "}" else "")
 
 
 def ply_binary(big_endian, with_normals):
@@ -135,6 +165,8 @@ MESHES = {
         "g a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\ng b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 6 5\nl 1 2\np 3\n",
         "mtllib none.mtl\nusemtl red\ns 1\nv 0 0 0 1\nv 1 0 0 1\nv 0 1 0 1\nf 1//1 2//1 3//1\n",
         "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 1.5 0\nf 1 2 3 5 4\n",
+        # A face of more corners than a face may have (1024).
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf " + " ".join(str(1 + i % 3) for i in range(1100)) + "\n",
     ],
     ".ply": [
         "ply\nformat ascii 1.0\ncomment corner tetrahedron\nelement vertex 4\nproperty float x\n"
@@ -150,6 +182,11 @@ MESHES = {
         ply_binary(False, False),
         ply_binary(True, False),
         ply_binary(False, True),
+        # An element without properties and one whose rows cannot fit in the file: refused before any row.
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement junk 999999999999999999\nend_header\n" + "\0" * 36,
+        "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999999999\nproperty float x\n"
+        "property float y\nproperty float z\nend_header\n" + "\0" * 36,
     ],
 }
 

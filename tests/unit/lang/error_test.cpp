@@ -411,7 +411,7 @@ TEST(Errors, SceneChecks) {
             "t.scene: warning: no object emits light (no material has emission); the image will be black\n");
   ParseResult missing = parse_file("/nonexistent/none.scene");
   EXPECT_EQ(missing.diagnostics.format_all(),
-            "/nonexistent/none.scene: error: cannot open scene file: No such file or directory\n");
+            "/nonexistent/none.scene: error: cannot read scene file: No such file or directory\n");
 }
 
 // A macro that calls itself without end stops at the nesting limit, listing every call.
