@@ -19,21 +19,33 @@ namespace {
 
 std::string variant_prefix(const scene::Variant* v) { return v ? "variant '" + v->name + "': " : std::string(); }
 
-// Resolves every job's settings and output paths, refusing bad ones before any work starts.
+// Every file a job will write, with whether it is an image: the image, its statistics, and on request the mesh
+// and sample images.
+std::vector<std::pair<std::string, bool>> files_of(const RenderJob& job, const RenderOptions& options) {
+  std::vector<std::pair<std::string, bool>> files{{job.paths.image, true}, {job.paths.stats, false}};
+  if (options.mesh) files.emplace_back(job.paths.mesh, true);
+  if (options.samples_image) files.emplace_back(job.paths.samples, true);
+  return files;
+}
+
+// Resolves every job's settings and output paths, refusing bad ones before any work starts: every file any job
+// writes must be writable and written by that job only.
 std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const RenderOptions& options,
                                                 std::string& error) {
   auto variants = select_variants(scene, options.variant, error);
   if (!variants) return std::nullopt;
   std::vector<RenderJob> jobs;
-  std::set<std::string> images;
+  std::set<std::string> written;
   for (const scene::Variant* v : *variants) {
     std::optional<scene::Settings> s = settings_in_force(scene, v, options, error);
     if (!s) return (error = variant_prefix(v) + error), std::nullopt;
     if (auto absurd = refuse_absurd(*s)) return (error = variant_prefix(v) + *absurd), std::nullopt;
     RenderJob job{v, *s, output_paths_for(image_path_for(options.output, *s, v))};
-    if (auto bad = check_output_path(job.paths.image, true)) return (error = variant_prefix(v) + *bad), std::nullopt;
-    if (!images.insert(job.paths.image).second)
-      return (error = variant_prefix(v) + "writes '" + job.paths.image + "' like an earlier render"), std::nullopt;
+    for (const auto& [path, image] : files_of(job, options)) {
+      if (auto bad = check_output_path(path, image)) return (error = variant_prefix(v) + *bad), std::nullopt;
+      if (!written.insert(path).second)
+        return (error = variant_prefix(v) + "writes '" + path + "' like an earlier render"), std::nullopt;
+    }
     jobs.push_back(std::move(job));
   }
   return jobs;
@@ -90,8 +102,8 @@ int run_render(const RenderOptions& options) {
   InterruptGuard guard(progress);
   double parse_seconds = 0.0;
   std::optional<lang::ParseResult> parsed = load_scene(options, progress, parse_seconds);
-  if (!parsed) return kExitBadInput;
   if (progress.cancelled()) return interrupted();
+  if (!parsed) return kExitBadInput;
   const scene::Scene& scene = parsed->scene;
   if (!scene.camera) {
     print_error(options.scene_file + ": the scene has no camera; a render needs one");

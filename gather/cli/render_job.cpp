@@ -59,19 +59,20 @@ void sample_averages(const gather::Image& counts, int N, JobResult& result, scen
   stats.set("samples.form_factor_per_point", result.form_factor_per_point);
 }
 
-// Writes the image and the files beside it; returns an error message or nullopt.
+// Stages the image and the files beside it; returns an error message or nullopt.
 std::optional<std::string> write_outputs(const RenderJob& job, const gather::RenderOutput& out,
-                                         const RenderOptions& options, ConsoleProgress& progress) {
+                                         const RenderOptions& options, ConsoleProgress& progress,
+                                         StagedFiles& files) {
   double exposure = job.settings.image.exposure;
-  if (auto e = write_image_atomically(job.paths.image, out.image, exposure)) return e;
+  if (auto e = files.add_image(job.paths.image, out.image, exposure)) return e;
   if (options.mesh && out.mesh) {
-    if (auto e = write_image_atomically(job.paths.mesh, *out.mesh, exposure)) return e;
+    if (auto e = files.add_image(job.paths.mesh, *out.mesh, exposure)) return e;
   } else if (options.mesh) {
     progress.message("thrifty: warning: no mesh image for gather.method " +
                      std::string(scene::to_string(job.settings.gather.method)) + "\n");
   }
   if (options.samples_image && !out.sample_counts.pixels.empty())
-    if (auto e = write_image_atomically(job.paths.samples, out.sample_counts, 1.0)) return e;
+    if (auto e = files.add_image(job.paths.samples, out.sample_counts, 1.0)) return e;
   return std::nullopt;
 }
 
@@ -102,15 +103,23 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
     return {kExitInternal};
   }
   sample_averages(out.sample_counts, job.settings.gather.samples, result, stats);
+  // Every file of the render goes to its temporary first and all are renamed at the end, so a failure (or a
+  // Ctrl-C while writing) replaces none of them.
   scene::Stopwatch write_clock;
-  if (auto e = write_outputs(job, out, options, progress)) {
+  StagedFiles files;
+  if (auto e = write_outputs(job, out, options, progress, files)) {
     print_error(*e);
     return {kExitInternal};
   }
   stats.set("time.write", write_clock.seconds());
   stats.set("time.job", clock.seconds());
   stats.set("time.total", run_clock.seconds());
-  if (auto e = write_text_atomically(job.paths.stats, stats.to_json())) {
+  if (auto e = files.add_text(job.paths.stats, stats.to_json())) {
+    print_error(*e);
+    return {kExitInternal};
+  }
+  if (progress.cancelled()) return {kExitInterrupted};
+  if (auto e = files.commit()) {
     print_error(*e);
     return {kExitInternal};
   }

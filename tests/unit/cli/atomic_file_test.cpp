@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cerrno>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -99,6 +101,49 @@ TEST(AtomicFile, ImageWrittenAndReplaced) {
   ASSERT_FALSE(write_image_atomically(path, gather::Image(3, 1, glm::vec3(0.5f)), 1.0));
   EXPECT_EQ(file_count(dir.path()), 1u);
   EXPECT_GT(std::filesystem::file_size(path), 0u);
+}
+
+TEST(AtomicFile, StagedFilesAreReplacedTogetherOrNotAtAll) {
+  // An image and its statistics: a failure staging the second, or giving up before commit (Ctrl-C), replaces
+  // neither and leaves no temporary; commit replaces both.
+  test::TempDir dir("atomic-staged");
+  std::string image = dir.file("out.png"), stats = dir.file("out.stats.json");
+  ASSERT_FALSE(write_text_atomically(image, "old image"));
+  ASSERT_FALSE(write_text_atomically(stats, "old stats"));
+  {
+    StagedFiles files;
+    ASSERT_FALSE(files.add_text(image, "new image"));
+    EXPECT_EQ(files.add(stats, [](const std::string&) { return std::optional<std::string>("disk full"); }),
+              "disk full");
+    EXPECT_FALSE(files.commit());
+  }
+  {
+    StagedFiles files;
+    ASSERT_FALSE(files.add_text(image, "new image"));
+    ASSERT_FALSE(files.add_text(stats, "new stats"));
+  }  // destroyed uncommitted
+  EXPECT_EQ(read_all(image), "old image");
+  EXPECT_EQ(read_all(stats), "old stats");
+  EXPECT_EQ(file_count(dir.path()), 2u);
+  StagedFiles files;
+  ASSERT_FALSE(files.add_text(image, "new image"));
+  ASSERT_FALSE(files.add_text(stats, "new stats"));
+  ASSERT_FALSE(files.commit());
+  EXPECT_EQ(read_all(image), "new image");
+  EXPECT_EQ(read_all(stats), "new stats");
+  EXPECT_EQ(file_count(dir.path()), 2u);
+}
+
+TEST(AtomicFile, OnlyTemporariesOfDeadProcessesAreRemoved) {
+  // A temporary named after a process that no longer exists is stale; one of a live process (ours, pid 1) is not.
+  test::TempDir dir("atomic-stale");
+  pid_t dead = 4000000;
+  while (::kill(dead, 0) == 0 || errno != ESRCH) ++dead;
+  std::ofstream(dir.file(".out.tmp-" + std::to_string(dead) + ".png")) << "stale";
+  std::ofstream(dir.file(".out.tmp-1.png")) << "live";
+  std::ofstream(dir.file(".other.tmp-" + std::to_string(dead) + ".png")) << "another target's";
+  EXPECT_EQ(remove_stale_temporaries(dir.file("out.png")), 1);
+  EXPECT_EQ(file_count(dir.path()), 2u);
 }
 
 }  // namespace
