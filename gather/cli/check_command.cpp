@@ -1,10 +1,13 @@
 // `thrifty check`: parse and validate, then print what the scene holds and every setting in force.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include <unistd.h>
 
 #include "gather/cli/commands.h"
+#include "gather/cli/interrupt.h"
 #include "gather/cli/scene_setup.h"
 
 namespace thrifty::cli {
@@ -53,8 +56,10 @@ std::string settings_text(const scene::Settings& settings) {
 
 int run_check(const RenderOptions& options) {
   ConsoleProgress progress(true, false);
+  InterruptGuard guard(progress);
   double seconds = 0.0;
   std::optional<lang::ParseResult> parsed = load_scene(options, progress, seconds);
+  if (progress.cancelled()) return print_error("interrupted"), kExitInterrupted;
   if (!parsed) return kExitBadInput;
   const scene::Scene& scene = parsed->scene;
   std::string error;
@@ -66,7 +71,9 @@ int run_check(const RenderOptions& options) {
   std::string out = options.scene_file + ": ok\n" + counts_text(scene) + title + " ('*': changed from the default)\n" +
                     settings_text(*settings);
   if (auto absurd = refuse_absurd(*settings)) out += "warning: " + *absurd + "\n";
-  std::fwrite(out.data(), 1, out.size(), stdout);
+  // A full disk or a closed pipe must not pass for success (`thrifty check scene > /dev/full`).
+  if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0)
+    return print_error("cannot write the summary to stdout: " + std::string(std::strerror(errno))), kExitInternal;
   return kExitOk;
 }
 

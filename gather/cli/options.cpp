@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "lang/parse.h"
+
 namespace thrifty::cli {
 namespace {
 
@@ -100,6 +102,7 @@ std::string render_option(const Word& w, std::string value, Options& o) {
   } else if (n == "-D" || n == "--define") {
     auto kv = split_assignment(value);
     if (!kv) return "option '" + n + "' expects Name=value, got '" + value + "'";
+    if (auto why = lang::declared_name_error(kv->first)) return "option '" + n + "' " + value + ": " + *why;
     r.defines.push_back(*kv);
   } else if (n == "-I" || n == "--include") {
     r.include_dirs.push_back(value);
@@ -113,7 +116,9 @@ std::string render_option(const Word& w, std::string value, Options& o) {
     r.threads = static_cast<int>(*v);
   } else if (n == "--seed") {
     auto v = integer_from(value);
-    if (!v || *v < 0) return "option '--seed' expects a non-negative integer, got '" + value + "'";
+    // The same range as the setting `seed`, whose values are exact in double precision.
+    if (!v || *v < 0 || *v > (1LL << 53))
+      return "option '--seed' expects an integer in [0, 2^53], got '" + value + "'";
     r.seed = static_cast<std::uint64_t>(*v);
   }
   return "";
@@ -139,7 +144,8 @@ std::string compare_option(const Word& w, const std::string& value, CompareOptio
     return "";
   }
   auto v = number_from(value);
-  if (!v || *v <= 0) return "option '--scale' expects a positive number, got '" + value + "'";
+  // A difference of at most 1 per channel times the scale must stay finite in single precision.
+  if (!v || *v <= 0 || *v > 1e30) return "option '--scale' expects a number in (0, 1e30], got '" + value + "'";
   c.scale = *v;
   return "";
 }
@@ -188,7 +194,12 @@ ParsedArguments parse_arguments(const std::vector<std::string>& args) {
   const std::string& first = args[0];
   if (first == "-h" || first == "--help" || first == "help") {
     o.help = true;
-    if (args.size() > 1) o.command = command_from(args[1]).value_or(Command::none);
+    if (args.size() > 2) return (out.error = "'" + first + "' takes at most one command, got '" + args[2] + "'"), out;
+    if (args.size() > 1) {
+      std::optional<Command> topic = command_from(args[1]);
+      if (!topic) return (out.error = "unknown command '" + args[1] + "'"), out;
+      o.command = *topic;
+    }
     return out;
   }
   if (first == "--version" || first == "-V") return (o.version = true), out;

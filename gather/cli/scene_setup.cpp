@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 
 #include "lang/scene/statistics.h"
 
@@ -16,11 +17,18 @@ std::optional<lang::ParseResult> load_scene(const RenderOptions& options, Consol
   lang::ParseOptions parse_options;
   parse_options.include_dirs = options.include_dirs;
   parse_options.defines = options.defines;
+  parse_options.progress = &progress;
+  std::error_code ec;
+  for (const std::string& dir : options.include_dirs)
+    if (!std::filesystem::is_directory(dir, ec))
+      progress.message("thrifty: warning: -I " + dir + ": " +
+                       (std::filesystem::exists(dir, ec) ? "not a folder" : "no such folder") + "; ignored\n");
   scene::Stopwatch clock;
   progress.begin("parse", 0);
   lang::ParseResult result = lang::parse_file(options.scene_file, parse_options);
   progress.end();
   seconds = clock.seconds();
+  if (result.interrupted) return std::nullopt;
   if (!result.diagnostics.items.empty()) progress.message(result.diagnostics.format_all());
   if (!result.ok()) return std::nullopt;
   return result;

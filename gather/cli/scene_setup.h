@@ -13,7 +13,8 @@
 namespace thrifty::cli {
 
 /// Parses options.scene_file inside a "parse" progress phase and prints every diagnostic to stderr. Returns
-/// nullopt if there were errors (already printed). `seconds` gets the parse time.
+/// nullopt if there were errors (already printed) or the parse was interrupted (progress.cancelled(), nothing
+/// printed). `seconds` gets the parse time.
 std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress,
                                             double& seconds);
 

@@ -54,7 +54,7 @@ TEST(Options, ExactErrorTexts) {
   EXPECT_EQ(parse({"render", "a.scene", "--threads", "-1"}).error,
             "option '--threads' expects an integer in [0, 4096], got '-1'");
   EXPECT_EQ(parse({"render", "a.scene", "--seed", "1.5"}).error,
-            "option '--seed' expects a non-negative integer, got '1.5'");
+            "option '--seed' expects an integer in [0, 2^53], got '1.5'");
   EXPECT_EQ(parse({"render", "a.scene", "-D", "N"}).error, "option '-D' expects Name=value, got 'N'");
   EXPECT_EQ(parse({"render", "a.scene", "--set", "gather.jnd"}).error,
             "option '--set' expects key=value, got 'gather.jnd'");
@@ -63,7 +63,7 @@ TEST(Options, ExactErrorTexts) {
   EXPECT_EQ(parse({"compare", "a.exr"}).error, "'thrifty compare' needs two images");
   EXPECT_EQ(parse({"compare", "a.exr", "b.exr", "c.exr"}).error, "'thrifty compare' takes two images, got also 'c.exr'");
   EXPECT_EQ(parse({"compare", "a.exr", "b.exr", "--scale", "0"}).error,
-            "option '--scale' expects a positive number, got '0'");
+            "option '--scale' expects a number in (0, 1e30], got '0'");
 }
 
 TEST(Options, HelpAndVersion) {
