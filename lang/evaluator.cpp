@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -25,7 +26,14 @@ std::string_view word_of(const Item& item) {
 }
 
 Evaluator::Evaluator(const ParseOptions& options, scene::Scene& scene, scene::Diagnostics& diagnostics)
-    : options(options), scene(scene), diagnostics(diagnostics) {}
+    : options(options), scene(scene), diagnostics(diagnostics),
+      stack_base_(static_cast<const char*>(__builtin_frame_address(0))) {
+  // The parse runs on the calling thread, whose stack is RLIMIT_STACK (8 MB by default) for the main thread and
+  // for threads made with default attributes.
+  struct rlimit limit {};
+  const bool known = ::getrlimit(RLIMIT_STACK, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY;
+  stack_budget_ = known ? std::size_t(limit.rlim_cur / 2) : std::size_t(64) << 20;
+}
 
 scene::SourceLocation Evaluator::location(const Node& n, const Context& context) const {
   scene::SourceLocation where;
@@ -47,10 +55,12 @@ void Evaluator::fail(const scene::SourceLocation& where, std::string message) co
 
 void Evaluator::enter(const Node& n, const Context& context) {
   poll();
-  if (++depth_ <= kMaxEvalDepth) return;
-  --depth_;
-  fail(n, context, "nested deeper than " + std::to_string(kMaxEvalDepth) +
-                       " levels, counting the macro calls and include files that lead here");
+  const auto* here = static_cast<const char*>(__builtin_frame_address(0));
+  ++depth_;
+  if (depth_ <= kMaxEvalDepth && std::size_t(stack_base_ - here) <= stack_budget_) return;
+  fail(n, context, "nested too deeply: " + std::to_string(depth_) +
+                       " levels, counting the macro calls and include files that lead here (at most " +
+                       std::to_string(kMaxEvalDepth) + ", and half the stack)");
 }
 
 void Evaluator::spend_string_bytes(std::size_t bytes, const Node& n, const Context& context) {

@@ -162,7 +162,8 @@ class Evaluator {
   void define_macro(const std::string& name, Macro macro) { macros_[name] = std::move(macro); }
   void push_scope() { locals_.emplace_back(); }
   void pop_scope() { locals_.pop_back(); }
-  /// Enters one level of evaluation at `n`; fails there past kMaxEvalDepth. Pair with leave() (see EvalLevel).
+  /// Enters one level of evaluation at `n`; fails there past kMaxEvalDepth levels or half the stack (sanitizer
+  /// builds have larger frames). Pair with leave() (see EvalLevel).
   void enter(const Node& n, const Context& context);
   void leave() { --depth_; }
   /// Throws Interrupted once the parse is cancelled (Ctrl-C).
@@ -206,6 +207,8 @@ class Evaluator {
   std::uint64_t macro_calls_ = 0;
   std::uint64_t triangles_built_ = 0;
   std::size_t depth_ = 0;
+  const char* stack_base_ = nullptr;  ///< the frame the evaluator was made in; evaluation goes deeper
+  std::size_t stack_budget_ = 0;      ///< bytes of stack evaluation may use below it (half the stack limit)
 };
 
 /// One level of evaluation for the scope of a C++ block.

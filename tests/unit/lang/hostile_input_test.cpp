@@ -116,9 +116,22 @@ TEST(Hostile, MacrosCannotStackDeeperThanTheEvaluationLimit) {
                      "\n#else\n0\n#end\n#end\n#declare A = M(5);\n";
   std::string errors = errors_of(kCameraAndLight + text);
   EXPECT_EQ(errors.substr(0, errors.find('\n')),
-            "t.scene:5:39: error: nested deeper than 1024 levels, counting the macro calls and include files that "
-            "lead here");
+            "t.scene:5:39: error: nested too deeply: 1025 levels, counting the macro calls and include files that "
+            "lead here (at most 1024, and half the stack)");
   EXPECT_NE(errors.find("t.scene:10:14: note: in macro 'M' called from here"), std::string::npos) << errors;
+}
+
+TEST(Hostile, ObjectsNestedThroughMacrosStopBeforeTheStackEnds) {
+  // Expect 5 macro levels of 250 nested unions (1250 object levels; 1024 need 1 to 2 MB of stack in the release
+  // build, more under the sanitizers) to stop with the nesting error, never a stack overflow.
+  const std::string text = "#macro U(N) #if (N > 0) " + repeat("union { ", 250) + "U(N - 1)" + repeat(" }", 250) +
+                           " #else box { 0, 1 } #end #end\nU(5)\n";
+  const std::string error = first_error(text);
+  EXPECT_EQ(error.substr(0, error.find(':')), "nested too deeply");
+  EXPECT_NE(error.find("levels, counting the macro calls and include files that lead here (at most 1024, and half "
+                       "the stack)"),
+            std::string::npos)
+      << error;
 }
 
 TEST(Hostile, GrowingAStringInALoopStopsAtTheByteBudget) {
