@@ -71,6 +71,7 @@ int run_check(const RenderOptions& options) {
   std::string out = options.scene_file + ": ok\n" + counts_text(scene) + title + " ('*': changed from the default)\n" +
                     settings_text(*settings);
   if (auto absurd = refuse_absurd(*settings)) out += "warning: " + *absurd + "\n";
+  if (auto big = refuse_too_big(*settings, false, false)) out += "warning: " + *big + "\n";
   // A full disk or a closed pipe must not pass for success (`thrifty check scene > /dev/full`).
   if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0)
     return print_error("cannot write the summary to stdout: " + std::string(std::strerror(errno))), kExitInternal;

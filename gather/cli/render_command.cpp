@@ -40,6 +40,8 @@ std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const
     std::optional<scene::Settings> s = settings_in_force(scene, v, options, error);
     if (!s) return (error = variant_prefix(v) + error), std::nullopt;
     if (auto absurd = refuse_absurd(*s)) return (error = variant_prefix(v) + *absurd), std::nullopt;
+    if (auto big = refuse_too_big(*s, options.mesh, options.samples_image))
+      return (error = variant_prefix(v) + *big), std::nullopt;
     RenderJob job{v, *s, output_paths_for(image_path_for(options.output, *s, v))};
     for (const auto& [path, image] : files_of(job, options)) {
       if (auto bad = check_output_path(path, image)) return (error = variant_prefix(v) + *bad), std::nullopt;

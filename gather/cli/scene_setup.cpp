@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <unistd.h>
+
 #include "lang/scene/statistics.h"
 
 namespace thrifty::cli {
@@ -72,6 +74,26 @@ std::optional<std::string> refuse_absurd(const scene::Settings& s) {
   return "image.width * image.height * gather.antialias^2 = " + std::to_string(s.image.width) + " * " +
          std::to_string(s.image.height) + " * " + std::to_string(aa) + "^2 = " + std::to_string(samples) +
          " camera samples, more than 2^31; lower one of these settings";
+}
+
+std::uint64_t physical_memory() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? std::uint64_t(pages) * std::uint64_t(size) : 0;
+}
+
+std::optional<std::string> refuse_too_big(const scene::Settings& s, bool mesh, bool samples_image,
+                                          std::uint64_t memory_bytes) {
+  const std::uint64_t per_pixel = 64 + (mesh ? 32 : 0) + (samples_image ? 12 : 0);
+  const std::uint64_t pixels = std::uint64_t(s.image.width) * std::uint64_t(s.image.height);
+  const std::uint64_t need = pixels * per_pixel + (std::uint64_t(256) << 20);  // plus the program and the scene
+  if (memory_bytes == 0 || need <= memory_bytes) return std::nullopt;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "image.width * image.height = %d * %d pixels need about %.1f GB of memory (%llu bytes a pixel), "
+                "more than this machine's %.1f GB; lower the image size",
+                s.image.width, s.image.height, double(need) / 1e9, static_cast<unsigned long long>(per_pixel),
+                double(memory_bytes) / 1e9);
+  return std::string(text);
 }
 
 }  // namespace thrifty::cli

@@ -1,6 +1,7 @@
 #pragma once
 /// What render and check share: reading the scene with -D and -I, printing its diagnostics, picking variants and
 /// resolving the settings in force (base, then the variant, then each --set, then --seed and --threads).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,15 @@ std::optional<scene::Settings> settings_in_force(const scene::Scene& scene, cons
 /// Refuses settings a render cannot sensibly run with: more than 2^31 camera samples
 /// (image.width * image.height * gather.antialias^2). Returns an error message naming the settings, or nullopt.
 std::optional<std::string> refuse_absurd(const scene::Settings& settings);
+
+/// The machine's physical memory in bytes (0 if unknown: nothing is refused then).
+std::uint64_t physical_memory();
+
+/// Refuses a render whose images would not fit in `memory_bytes` (by default the machine's physical memory):
+/// about 64 bytes a pixel for the image, the sample counts and the gather's buffers (measured: 50 at 2048 x 2048),
+/// 32 more with the mesh image and 12 with the sample image. Returns a message naming the figures, or nullopt.
+std::optional<std::string> refuse_too_big(const scene::Settings& settings, bool mesh, bool samples_image,
+                                          std::uint64_t memory_bytes = physical_memory());
 
 /// Prints "thrifty: <message>\n" on stderr.
 void print_error(std::string_view message);

@@ -106,5 +106,22 @@ TEST(RenderReport, SummarySaysHowMuchCoherenceGathered) {
       << summary_paragraph(job, stats);
 }
 
+TEST(SceneSetup, ImagesThatCannotFitInMemoryAreRefusedUpFront) {
+  // 16384^2 pixels ended in std::bad_alloc after the parse and the solve: expect the estimate (64 bytes a pixel,
+  // 32 more for the mesh image) to refuse it on an 8 GB machine before any work, and 1024^2 to pass.
+  scene::Settings s;
+  s.image.width = s.image.height = 16384;
+  const std::uint64_t eight_gb = std::uint64_t(8) << 30;
+  EXPECT_EQ(refuse_too_big(s, false, false, eight_gb),
+            "image.width * image.height = 16384 * 16384 pixels need about 17.4 GB of memory (64 bytes a pixel), more "
+            "than this machine's 8.6 GB; lower the image size");
+  EXPECT_EQ(*refuse_too_big(s, true, false, std::uint64_t(24) << 30),
+            "image.width * image.height = 16384 * 16384 pixels need about 26.0 GB of memory (96 bytes a pixel), more "
+            "than this machine's 25.8 GB; lower the image size");
+  s.image.width = s.image.height = 1024;
+  EXPECT_FALSE(refuse_too_big(s, true, true, eight_gb));
+  EXPECT_FALSE(refuse_too_big(s, true, true, 0));
+}
+
 }  // namespace
 }  // namespace thrifty::cli
