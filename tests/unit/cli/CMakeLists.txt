@@ -13,6 +13,7 @@ gtest_discover_tests(cli_end_to_end_test PROPERTIES LABELS end_to_end DISCOVERY_
 # Hostile or careless input to the built binary (issue 15): exit statuses, messages, nothing written.
 add_executable(cli_hostile_test hostile_cli_test.cpp)
 target_link_libraries(cli_hostile_test PRIVATE GTest::gtest GTest::gtest_main)
+target_include_directories(cli_hostile_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_hostile_test PRIVATE THRIFTY_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(cli_hostile_test thrifty)
 gtest_discover_tests(cli_hostile_test PROPERTIES LABELS end_to_end DISCOVERY_TIMEOUT 60)

@@ -16,7 +16,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
-#include "temp_dir.h"
+#include "tests/unit/temp_dir.h"
 
 extern char** environ;
 
