@@ -88,12 +88,9 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertex
       L += beta * tri.Be * glm::one_over_pi<float>() * weight;
     }
     if (bounce == max_bounces_) break;
-    // Single-sided surfaces seen from behind reflect nothing; double-sided ones reflect about -normal.
-    glm::vec3 n = tri.normal;
-    if (cos_front <= 0.0f) {
-      if (!tri.double_sided) break;
-      n = -n;
-    }
+    // A surface seen from behind reflects nothing (the tracer shows a double-sided surface's facing side).
+    if (cos_front <= 0.0f) break;
+    const glm::vec3 n = tri.normal;
     if (max_component(tri.rho) <= 0.0f) break;
     glm::vec3 reflect = beta * tri.rho;
     bool stratified = first != nullptr && bounce == 0;

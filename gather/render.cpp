@@ -131,7 +131,7 @@ void render_coherent_gather(const RenderRequest& request, const LeafMeshView& vi
     return s;
   };
   in.shade = [&](const SurfaceSample& s, SampleCounts& cost) {
-    return gather.radiance(s.hit.triangle, s.hit.u, s.hit.v, frame.camera.location(), cost);
+    return gather.radiance(s.hit.triangle, s.hit.u, s.hit.v, cost);
   };
   CoherenceReport report = render_coherent(in, out.image, counts, progress);
   RenderFigures::Gather& figures = *out.figures.gather;
@@ -162,7 +162,7 @@ void render_final_gather(const RenderRequest& request, const LeafMeshView& view,
       SampleCounts& cost = counts[index_of(x, y, frame.width)];
       for (int k = 0; k < samples; ++k) {
         LeafHit hit = primary_hit(view, frame, x, y, k, false);
-        if (hit.shaded()) sum += gather.radiance(hit.triangle, hit.u, hit.v, frame.camera.location(), cost);
+        if (hit.shaded()) sum += gather.radiance(hit.triangle, hit.u, hit.v, cost);
       }
       out.image.at(x, y) = sum / static_cast<float>(samples);
     });

@@ -31,7 +31,6 @@ Node surface_root(const InputTriangle& t, std::uint32_t index, NodeId parent) {
   node.rho = t.rho;
   node.Be = t.Be;
   node.B = t.Be;
-  node.double_sided = t.double_sided;
   set_surface_bounds(node);
   return node;
 }
@@ -145,7 +144,6 @@ class BvhBuilder {
         c.box_lo = glm::min(c.box_lo, p);
         c.box_hi = glm::max(c.box_hi, p);
       }
-      c.double_sided = c.double_sided || t.double_sided;
     }
     c.Be = power / c.area;
     c.B = c.Be;
@@ -163,7 +161,7 @@ class BvhBuilder {
     NodeExtra& e = state_.extra[id];
     if (node.kind == NodeKind::surface) {
       e.cone_axis = node.normal;
-      e.cone_angle = node.double_sided ? glm::pi<float>() : 0.0f;
+      e.cone_angle = 0.0f;
       return;
     }
     glm::vec3 sum(0.0f);
@@ -172,7 +170,7 @@ class BvhBuilder {
       sum += t.area * t.normal;
     }
     float len = glm::length(sum);
-    if (node.double_sided || !(len > 1e-6f * node.area)) {
+    if (!(len > 1e-6f * node.area)) {
       e.cone_axis = glm::vec3(0.0f);
       e.cone_angle = glm::pi<float>();
       return;

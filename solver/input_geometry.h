@@ -26,7 +26,6 @@ struct InputTriangle {
   std::uint32_t mesh = 0;     ///< index into Scene::meshes
   std::uint32_t material = 0; ///< index into Scene::materials
   std::uint32_t twin = kNoTwin;  ///< the other side of a double-sided surface, or kNoTwin
-  bool double_sided = false;     ///< always false: kept for the gather until its special cases go
 };
 
 struct InputGeometry {

@@ -23,7 +23,7 @@ bool box_behind_plane(glm::vec3 lo, glm::vec3 hi, glm::vec3 p, glm::vec3 n) {
 
 // A single-sided surface can exchange light only with what lies in front of it.
 bool hidden_behind(const Node& surface, const Node& other) {
-  if (surface.kind != NodeKind::surface || surface.double_sided) return false;
+  if (surface.kind != NodeKind::surface) return false;
   return box_behind_plane(other.box_lo, other.box_hi, surface.corner[0], surface.normal);
 }
 
@@ -37,7 +37,6 @@ struct ReceiverQuadrature {
   const glm::vec3* q;
   glm::vec3 n;
   glm::vec3 centroid;  ///< of the whole receiver: boundary points are pulled towards it
-  bool on_boundary[3];
   float lo = 1.0f, hi = 0.0f;
 
   // The form factor jumps to 0 exactly on the sender's plane (a shared edge); its limit from inside the
@@ -138,13 +137,9 @@ bool facing_parallel(const Node& r, const glm::vec3 (&q)[3], LinkEstimate& e) {
 // Paper 2 / docs/solver.md S2: the analytic point-to-triangle form factor integrated over the receiver.
 LinkEstimate surface_to_surface(const Node& r, const Node& s) {
   LinkEstimate e;
-  glm::vec3 q[3] = {s.corner[0], s.corner[1], s.corner[2]};
-  if (s.double_sided && glm::dot(s.normal, r.centroid - s.centroid) < 0.0f) {
-    std::swap(q[1], q[2]);  // the sender's back faces the receiver
-    e.sender_back = true;
-  }
-  if (!r.double_sided && !s.double_sided && facing_parallel(r, q, e)) return e;
-  ReceiverQuadrature quadrature{q, facing_normal(r, s.centroid), r.centroid, {true, true, true}};
+  const glm::vec3 q[3] = {s.corner[0], s.corner[1], s.corner[2]};
+  if (facing_parallel(r, q, e)) return e;
+  ReceiverQuadrature quadrature{q, r.normal, r.centroid};
   const glm::vec3 t[3] = {r.corner[0], r.corner[1], r.corner[2]};
   const bool edge[3] = {true, true, true};
   e.F = std::clamp(quadrature.mean(t, edge, 1.0f, 0), 0.0f, 1.0f);
@@ -161,12 +156,11 @@ void cosine_bounds(float th, float phi, float beta, float& cmin, float& cmax) {
   cmin = std::max(0.0f, std::cos(std::min(kPi, th + phi + beta)));
 }
 
-// Angle between a node's normal (cone axis) and `dir`; a double-sided surface turns its nearer side to dir.
+// Angle between a node's normal (cone axis) and `dir`.
 float cone_angle_to(const Node& node, const NodeExtra& extra, glm::vec3 dir) {
   glm::vec3 axis = node.kind == NodeKind::surface ? node.normal : extra.cone_axis;
   if (node.kind == NodeKind::cluster && extra.cone_angle >= glm::pi<float>()) return 0.0f;  // any direction
   float th = std::acos(std::clamp(glm::dot(axis, dir), -1.0f, 1.0f));
-  if (node.kind == NodeKind::surface && node.double_sided) th = std::min(th, glm::pi<float>() - th);
   return th;
 }
 
@@ -184,7 +178,7 @@ LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, con
     return e;
   }
   glm::vec3 dir = d / dist;
-  // Sender: a surface shows A cos+ (|cos| if double-sided); a cluster shows A / 4 on average, or, when its
+  // Sender: a surface shows A cos+; a cluster shows A / 4 on average, or, when its
   // normal cone is narrower than a hemisphere (a flat light), its area vector's projection (exact when every
   // member faces the receiver).
   float sender = 0.25f * s.area;
@@ -192,14 +186,13 @@ LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, con
     sender = es.area_vector * std::max(0.0f, -glm::dot(es.cone_axis, dir));
   if (s.kind == NodeKind::surface) {
     float c = -glm::dot(s.normal, dir);
-    if (c < 0.0f && s.double_sided) e.sender_back = true;
-    sender = s.area * (s.double_sided ? std::fabs(c) : std::max(0.0f, c));
+    sender = s.area * std::max(0.0f, c);
   }
   // Receiver: a surface takes cos+; a cluster averages cos+ over all orientations, 1/4.
   float receiver = 0.25f;
   if (r.kind == NodeKind::surface) {
     float c = glm::dot(r.normal, dir);
-    receiver = r.double_sided ? std::fabs(c) : std::max(0.0f, c);
+    receiver = std::max(0.0f, c);
   }
   e.F = std::min(1.0f, sender * receiver / (glm::pi<float>() * dist * dist));
   float rr = r.radius + s.radius;
@@ -219,11 +212,6 @@ LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, con
 }
 
 }  // namespace
-
-glm::vec3 facing_normal(const Node& node, glm::vec3 toward) {
-  if (node.double_sided && glm::dot(node.normal, toward - node.centroid) < 0.0f) return -node.normal;
-  return node.normal;
-}
 
 LinkEstimate estimate_link(const SolverState& state, NodeId r, NodeId s) {
   const std::vector<Node>& nodes = state.solution.nodes;

@@ -31,7 +31,6 @@ WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable) {
   w.link.F = e.F;
   w.link.Fmin = e.Fmin;
   w.link.Fmax = e.Fmax;
-  w.sender_back = e.sender_back;
   usable = e.Fmax > 0.0f;
   return w;
 }
@@ -40,8 +39,7 @@ WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable) {
 double power_per_form_factor(const SolverState& state, const WorkLink& w) {
   const Node& r = state.solution.nodes[w.link.receiver];
   const Node& s = state.solution.nodes[w.link.sender];
-  glm::vec3 B = w.sender_back ? glm::max(s.B - s.Be, glm::vec3(0.0f)) : s.B;
-  return static_cast<double>(r.area) * luminance(r.rho * B);
+  return static_cast<double>(r.area) * luminance(r.rho * s.B);
 }
 
 // The oracle's bound on what a light inside a cluster sender gives the receiver (W per unit visibility): the

@@ -13,7 +13,6 @@ namespace thrifty::solver {
 /// A link while the solver works on it.
 struct WorkLink {
   Link link;
-  bool sender_back = false;     ///< the sender (double-sided surface) is seen from its back: it sends B - Be
   bool has_visibility = false;  ///< V and partial are estimated
 };
 

@@ -40,7 +40,6 @@ struct Node {
   glm::vec3 Be{0.0f};                      ///< emitted exitance (cluster: area-weighted mean)
   glm::vec3 B{0.0f};                       ///< radiosity (cluster: area-weighted mean of its members)
   glm::vec3 H{0.0f};                       ///< irradiance gathered at this level
-  bool double_sided = false;
 
   bool is_leaf() const { return child_count == 0; }
 };

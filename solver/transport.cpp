@@ -20,8 +20,7 @@ void gather(std::vector<Node>& nodes, const std::vector<WorkLink>& links, const 
     for (std::uint32_t k = offsets[r]; k < offsets[r + 1]; ++k) {
       const WorkLink& w = links[k];
       const Node& s = nodes[w.link.sender];
-      glm::vec3 B = w.sender_back ? glm::max(s.B - s.Be, glm::vec3(0.0f)) : s.B;
-      H += (w.link.F * w.link.V) * B;
+      H += (w.link.F * w.link.V) * s.B;
     }
     nodes[r].H = H;
   });
@@ -46,7 +45,7 @@ constexpr float kLinearRadius2 = 0.02f * 0.02f;
 // both.
 Side side_towards(const Node& node, const NodeExtra& extra, glm::vec3 d) {
   constexpr float kHalfPi = 0.5f * glm::pi<float>();
-  if (node.double_sided || extra.cone_angle >= glm::pi<float>()) return Side::both;
+  if (extra.cone_angle >= glm::pi<float>()) return Side::both;
   glm::vec3 axis = node.kind == NodeKind::surface ? node.normal : extra.cone_axis;
   float phi = node.kind == NodeKind::surface ? 0.0f : extra.cone_angle;
   float th = std::acos(std::clamp(glm::dot(axis, d), -1.0f, 1.0f));
@@ -96,9 +95,8 @@ class ClusterPush {
     for (std::uint32_t k = offsets_[c]; k < offsets_[c + 1]; ++k) {
       const WorkLink& l = links_[k];
       const Node& s = nodes_[l.link.sender];
-      glm::vec3 B = l.sender_back ? glm::max(s.B - s.Be, glm::vec3(0.0f)) : s.B;
       glm::vec3 d = s.centroid - node.centroid;
-      glm::vec3 w = (4.0f * l.link.F * l.link.V * glm::dot(d, d)) * B;
+      glm::vec3 w = (4.0f * l.link.F * l.link.V * glm::dot(d, d)) * s.B;
       if (!(w.x > 0.0f || w.y > 0.0f || w.z > 0.0f)) continue;
       file(c, {s.centroid, w}, linear);
     }
@@ -129,7 +127,7 @@ class ClusterPush {
       float d2 = glm::dot(d, d);
       if (!(d2 > 0.0f)) continue;
       float c = glm::dot(s.normal, d) / std::sqrt(d2);
-      H += ((s.double_sided ? std::fabs(c) : std::max(0.0f, c)) / d2) * pending_[k].w;
+      H += (std::max(0.0f, c) / d2) * pending_[k].w;
     }
     return glm::max(H, glm::vec3(0.0f));
   }

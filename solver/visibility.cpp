@@ -23,7 +23,6 @@ struct Stream : numerics::CounterStream {
 struct SurfacePoint {
   glm::vec3 p;
   glm::vec3 n;
-  bool double_sided;
 };
 
 // Heitz (2019) low-distortion map of the unit square onto a triangle; it keeps strata compact.
@@ -33,7 +32,7 @@ glm::vec3 on_triangle(const glm::vec3 (&c)[3], float u, float v) {
 
 SurfacePoint sample_node(const SolverState& state, NodeId id, float u, float v) {
   const Node& node = state.solution.nodes[id];
-  if (node.kind == NodeKind::surface) return {on_triangle(node.corner, u, v), node.normal, node.double_sided};
+  if (node.kind == NodeKind::surface) return {on_triangle(node.corner, u, v), node.normal};
   // A cluster end: choose a member triangle by area with u, then reuse the remainder of u inside it.
   const std::vector<double>& cdf = state.member_cdf;
   const double lo = cdf[node.first_member], hi = cdf[node.first_member + node.member_count];
@@ -43,7 +42,7 @@ SurfacePoint sample_node(const SolverState& state, NodeId id, float u, float v) 
   double width = cdf[k + 1] - cdf[k];
   float rest = width > 0.0 ? static_cast<float>(std::clamp((target - cdf[k]) / width, 0.0, 0.99999994)) : 0.5f;
   const InputTriangle& t = state.geometry.triangles[state.solution.cluster_members[k]];
-  return {on_triangle(t.p, rest, v), t.normal, t.double_sided};
+  return {on_triangle(t.p, rest, v), t.normal};
 }
 
 // Latin-hypercube strata in the unit square: u stratified in order, v through a hashed permutation.
@@ -58,7 +57,7 @@ void stratify(Stream& stream, int n, float* u, float* v) {
 }
 
 bool faces(const SurfacePoint& a, glm::vec3 other) {
-  return a.double_sided || glm::dot(a.n, other - a.p) > 0.0f;
+  return glm::dot(a.n, other - a.p) > 0.0f;
 }
 
 // The centroid of the part of triangle c in front of the plane (p, n), if that part has area.
@@ -82,13 +81,12 @@ bool front_centroid(const glm::vec3 (&c)[3], glm::vec3 p, glm::vec3 n, glm::vec3
 struct Facet {
   glm::vec3 corner[3];
   glm::vec3 normal;
-  bool double_sided;
 };
 
 // The end itself if it is a surface; for a cluster, the member input triangle that faces `toward` most.
 Facet facing_facet(const SolverState& state, NodeId id, glm::vec3 toward) {
   const Node& node = state.solution.nodes[id];
-  if (node.kind == NodeKind::surface) return {{node.corner[0], node.corner[1], node.corner[2]}, node.normal, node.double_sided};
+  if (node.kind == NodeKind::surface) return {{node.corner[0], node.corner[1], node.corner[2]}, node.normal};
   const InputTriangle* best = nullptr;
   float best_cos = -2.0f;
   for (std::uint32_t k = 0; k < node.member_count; ++k) {
@@ -96,10 +94,9 @@ Facet facing_facet(const SolverState& state, NodeId id, glm::vec3 toward) {
     glm::vec3 d = toward - (t.p[0] + t.p[1] + t.p[2]) / 3.0f;
     float len = glm::length(d);
     float c = len > 0.0f ? glm::dot(t.normal, d) / len : -1.0f;
-    if (t.double_sided) c = std::fabs(c);
     if (c > best_cos) best_cos = c, best = &t;
   }
-  return {{best->p[0], best->p[1], best->p[2]}, best->normal, best->double_sided};
+  return {{best->p[0], best->p[1], best->p[2]}, best->normal};
 }
 
 // Two ends whose stratified pairs all miss each other's front can still exchange light through the parts that
@@ -113,9 +110,9 @@ bool fallback_pair(const SolverState& state, NodeId r, NodeId s, Segment& out) {
   if (sn.kind == NodeKind::cluster && sn.member_count == 0) return false;
   const Facet a = facing_facet(state, r, sn.centroid), b = facing_facet(state, s, rn.centroid);
   glm::vec3 x = (a.corner[0] + a.corner[1] + a.corner[2]) / 3.0f, y = (b.corner[0] + b.corner[1] + b.corner[2]) / 3.0f;
-  if (!b.double_sided && !front_centroid(a.corner, b.corner[0], b.normal, x)) return false;
-  if (!a.double_sided && !front_centroid(b.corner, a.corner[0], a.normal, y)) return false;
-  const SurfacePoint px{x, a.normal, a.double_sided}, py{y, b.normal, b.double_sided};
+  if (!front_centroid(a.corner, b.corner[0], b.normal, x)) return false;
+  if (!front_centroid(b.corner, a.corner[0], a.normal, y)) return false;
+  const SurfacePoint px{x, a.normal}, py{y, b.normal};
   if (!faces(px, y) || !faces(py, x)) return false;
   out = {x, y};
   return true;

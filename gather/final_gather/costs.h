@@ -23,7 +23,6 @@ struct GatherTimers {
 struct ReceiverPoint {
   glm::vec3 x{0.0f};
   glm::vec3 n{0.0f, 0.0f, 1.0f};  ///< front normal
-  bool two_sided = false;          ///< receives on both sides
 };
 
 /// What the preparation of a final gather counted and timed (their keys: docs/gather.md, decision 9).

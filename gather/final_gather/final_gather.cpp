@@ -101,7 +101,7 @@ FinalGather::FinalGather(const solver::InputGeometry& geometry, const solver::So
 
 FinalGather::~FinalGather() = default;
 
-glm::vec3 FinalGather::radiance(std::uint32_t triangle, float u, float v, glm::vec3 eye, SampleCounts& counts) const {
+glm::vec3 FinalGather::radiance(std::uint32_t triangle, float u, float v, SampleCounts& counts) const {
   auto t0 = std::chrono::steady_clock::now();
   const solver::Solution& s = impl_->solution;
   ThreadState& ts = impl_->threads.local();
@@ -112,12 +112,9 @@ glm::vec3 FinalGather::radiance(std::uint32_t triangle, float u, float v, glm::v
   ReceiverPoint r;
   for (int i = 0; i < 3; ++i) r.x += l[i] * mesh.positions[mesh.indices[3 * triangle + i]];
   r.n = e.normal;
-  r.two_sided = e.double_sided;
   const double before = ts.timers.visibility + ts.timers.form_factor;
   glm::vec3 E = impl_->shader.irradiance(triangle, l, r, counts, ts.timers, ts.point);
-  // Emission is front-only; a double-sided surface seen from its back shows only what it reflects.
-  glm::vec3 Be = e.double_sided && glm::dot(e.normal, eye - r.x) < 0.0f ? glm::vec3(0.0f) : e.Be;
-  glm::vec3 B = Be + e.rho * E;
+  glm::vec3 B = e.Be + e.rho * E;
   double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ts.rest += spent - (ts.timers.visibility + ts.timers.form_factor - before);
   return B / glm::pi<float>();

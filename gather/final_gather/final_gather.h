@@ -34,9 +34,9 @@ class FinalGather {
   FinalGather& operator=(const FinalGather&) = delete;
 
   /// Outgoing radiance (B / pi) at the point of leaf-mesh triangle `triangle` with barycentrics (u, v)
-  /// (p = (1-u-v) v0 + u v1 + v v2), seen from `eye`. `triangle` must be one with samples; any other
+  /// (p = (1-u-v) v0 + u v1 + v v2). `triangle` must be one with samples; any other
   /// gets its HR radiosity (B / pi of its leaf). Thread-safe; deterministic for the same arguments.
-  glm::vec3 radiance(std::uint32_t triangle, float u, float v, glm::vec3 eye, SampleCounts& counts) const;
+  glm::vec3 radiance(std::uint32_t triangle, float u, float v, SampleCounts& counts) const;
 
   /// The counts and timings of the preparation.
   const PreparationFigures& preparation() const;

@@ -27,7 +27,7 @@ float form_factor_spread(const solver::Solution& solution, solver::NodeId id, co
                                0.5f * (r.corner[1] + r.corner[2]), 0.5f * (r.corner[2] + r.corner[0])};
   float lo = at_centroid, hi = at_centroid;
   for (const glm::vec3& p : points) {
-    float f = sender_form_factor(solution, id, p, r.normal, r.two_sided);
+    float f = sender_form_factor(solution, id, p, r.normal);
     lo = std::min(lo, f);
     hi = std::max(hi, f);
   }
@@ -53,7 +53,6 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t) {
   for (int i = 0; i < 3; ++i) r.corner[i] = mesh.positions[mesh.indices[3 * t + i]];
   r.centroid = (r.corner[0] + r.corner[1] + r.corner[2]) / 3.0f;
   r.normal = e.normal;
-  r.two_sided = e.double_sided;
   r.longest_edge = std::max({glm::length(r.corner[1] - r.corner[0]), glm::length(r.corner[2] - r.corner[1]),
                              glm::length(r.corner[0] - r.corner[2])});
   return r;
@@ -82,7 +81,7 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
       if (is_black(s.B)) continue;
       LeafLink leaf;
       leaf.sender = link.sender;
-      leaf.F = sender_form_factor(solution, link.sender, r.centroid, r.normal, r.two_sided);
+      leaf.F = sender_form_factor(solution, link.sender, r.centroid, r.normal);
       if (!(leaf.F > 0.0f)) continue;  // docs/gather.md G1: the sender lies behind t, or t behind it
       leaf.V = link.V;
       // The link oracle weights the spread by V (eq. 3): a link the HR found blocked needs none.

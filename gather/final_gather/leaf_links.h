@@ -29,7 +29,6 @@ struct LeafReceiver {
   glm::vec3 corner[3];
   glm::vec3 centroid;
   glm::vec3 normal;            ///< front normal of its HR leaf
-  bool two_sided = false;      ///< double-sided: it receives on both sides (as the solver does)
   float longest_edge = 0.0f;   ///< h_t of eq. 4
 };
 

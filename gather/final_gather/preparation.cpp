@@ -57,7 +57,6 @@ ReceiverPoint vertex_point(const solver::Solution& solution, const VertexAdjacen
   r.x += kVertexNudge * (centre - r.x);
   const solver::Node& e = solution.nodes[mesh.element[around[0]]];
   r.n = e.normal;
-  r.two_sided = e.double_sided;
   return r;
 }
 

@@ -11,33 +11,23 @@
 
 namespace thrifty::gather {
 
-glm::vec3 sender_radiosity_towards(const solver::Node& s, glm::vec3 x) {
-  if (s.kind == solver::NodeKind::surface && s.double_sided && glm::dot(s.normal, x - s.centroid) < 0.0f)
-    return glm::max(s.B - s.Be, glm::vec3(0.0f));
-  return s.B;
+float triangle_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n) {
+  return std::min(solver::point_to_triangle_form_factor(x, n, s.corner[0], s.corner[1], s.corner[2]), 1.0f);
 }
 
-float triangle_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n, bool receiver_two_sided) {
-  glm::vec3 p1 = s.corner[1], p2 = s.corner[2];
-  if (s.double_sided && glm::dot(s.normal, x - s.corner[0]) < 0.0f) std::swap(p1, p2);
-  float f = solver::point_to_triangle_form_factor(x, n, s.corner[0], p1, p2);
-  if (receiver_two_sided) f += solver::point_to_triangle_form_factor(x, -n, s.corner[0], p1, p2);
-  return std::min(f, 1.0f);
-}
-
-float cluster_form_factor(const solver::Node& c, glm::vec3 x, glm::vec3 n, bool receiver_two_sided) {
+float cluster_form_factor(const solver::Node& c, glm::vec3 x, glm::vec3 n) {
   glm::vec3 d = c.centroid - x;
   float dist = glm::length(d);
   if (!(dist > 0.0f)) return 0.0f;
   float cos_x = glm::dot(n, d) / dist;
-  cos_x = receiver_two_sided ? std::fabs(cos_x) : std::max(0.0f, cos_x);
+  cos_x = std::max(0.0f, cos_x);
   float r = std::max(dist, c.radius);
   return std::min(1.0f, c.area * cos_x / (4.0f * glm::pi<float>() * r * r));
 }
 
-float sender_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n, bool receiver_two_sided) {
-  if (s.kind == solver::NodeKind::surface) return triangle_form_factor(s, x, n, receiver_two_sided);
-  return cluster_form_factor(s, x, n, receiver_two_sided);
+float sender_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n) {
+  if (s.kind == solver::NodeKind::surface) return triangle_form_factor(s, x, n);
+  return cluster_form_factor(s, x, n);
 }
 
 namespace {
@@ -48,15 +38,14 @@ constexpr int kOpenBudget = 512;  // nodes one evaluation may open; beyond it, t
 // Sum of B F over node id at x, opening clusters that x is close to (paper 2.2: F recomputed at the receiver;
 // the isotropic formula from the centroid gave 0 at a sphere's flank whose light sat in a cluster centred
 // behind it).
-glm::vec3 opened(const solver::Solution& sol, solver::NodeId id, glm::vec3 x, glm::vec3 n, bool two_sided,
-                 int& budget) {
+glm::vec3 opened(const solver::Solution& sol, solver::NodeId id, glm::vec3 x, glm::vec3 n, int& budget) {
   const solver::Node& s = sol.nodes[id];
-  if (s.kind == solver::NodeKind::surface) return sender_radiosity_towards(s, x) * triangle_form_factor(s, x, n, two_sided);
+  if (s.kind == solver::NodeKind::surface) return s.B * triangle_form_factor(s, x, n);
   if (!cluster_opens_at(s, x, n) || s.child_count == 0 || budget < static_cast<int>(s.child_count))
-    return s.B * cluster_form_factor(s, x, n, two_sided);
+    return s.B * cluster_form_factor(s, x, n);
   budget -= static_cast<int>(s.child_count);
   glm::vec3 sum(0.0f);
-  for (std::uint32_t k = 0; k < s.child_count; ++k) sum += opened(sol, s.first_child + k, x, n, two_sided, budget);
+  for (std::uint32_t k = 0; k < s.child_count; ++k) sum += opened(sol, s.first_child + k, x, n, budget);
   return sum;
 }
 
@@ -67,20 +56,18 @@ bool cluster_opens_at(const solver::Node& c, glm::vec3 x, glm::vec3 n) {
   return glm::length(d) < kClusterOpenRatio * c.radius || std::fabs(glm::dot(n, d)) < c.radius;
 }
 
-glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n,
-                            bool receiver_two_sided) {
+glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n) {
   int budget = kOpenBudget;
-  return opened(solution, id, x, n, receiver_two_sided, budget);
+  return opened(solution, id, x, n, budget);
 }
 
-float sender_form_factor(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n,
-                         bool receiver_two_sided) {
+float sender_form_factor(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n) {
   const solver::Node& s = solution.nodes[id];
-  if (s.kind == solver::NodeKind::surface) return triangle_form_factor(s, x, n, receiver_two_sided);
-  if (!cluster_opens_at(s, x, n)) return cluster_form_factor(s, x, n, receiver_two_sided);
+  if (s.kind == solver::NodeKind::surface) return triangle_form_factor(s, x, n);
+  if (!cluster_opens_at(s, x, n)) return cluster_form_factor(s, x, n);
   const float Y = numerics::luminance(s.B);
-  if (!(Y > 0.0f)) return cluster_form_factor(s, x, n, receiver_two_sided);
-  return numerics::luminance(opened_irradiance(solution, id, x, n, receiver_two_sided)) / Y;
+  if (!(Y > 0.0f)) return cluster_form_factor(s, x, n);
+  return numerics::luminance(opened_irradiance(solution, id, x, n)) / Y;
 }
 
 float sender_diameter(const solver::Node& s) {

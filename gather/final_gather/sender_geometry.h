@@ -9,20 +9,16 @@
 
 namespace thrifty::gather {
 
-/// The radiosity (W/m^2 RGB) that sender `s` shows towards `x`: B, or B - Be from the back of a double-sided
-/// surface (emission is front-only).
-glm::vec3 sender_radiosity_towards(const solver::Node& s, glm::vec3 x);
+/// Analytic point-to-triangle form factor of surface sender `s` at x with normal n, unoccluded. (Every surface is
+/// one-sided: a double-sided one is two input triangles, docs/solver.md "Double-sided surfaces".)
+float triangle_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n);
 
-/// Analytic point-to-triangle form factor of surface sender `s` at x with normal n, unoccluded. A double-sided
-/// receiver (`receiver_two_sided`) sees both hemispheres; a double-sided sender seen from behind is flipped.
-float triangle_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n, bool receiver_two_sided);
-
-/// Isotropic cluster form factor A_c cos+(th_x) / (4 pi d^2) at x (|cos| for a two-sided receiver), clamped to 1;
-/// the distance is kept at least the cluster's bounding radius.
-float cluster_form_factor(const solver::Node& c, glm::vec3 x, glm::vec3 n, bool receiver_two_sided);
+/// Isotropic cluster form factor A_c cos+(th_x) / (4 pi d^2) at x, clamped to 1; the distance is kept at least
+/// the cluster's bounding radius.
+float cluster_form_factor(const solver::Node& c, glm::vec3 x, glm::vec3 n);
 
 /// Unoccluded form factor of any sender node at x: the triangle or the cluster formula above.
-float sender_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n, bool receiver_two_sided);
+float sender_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n);
 
 /// Unoccluded form factor of sender node `s` of `solution` at x, as its radiosity B_s sees it: analytic for a
 /// triangle; for a cluster, the isotropic formula while x lies at least kClusterOpenRatio bounding radii from the
@@ -30,8 +26,7 @@ float sender_form_factor(const solver::Node& s, glm::vec3 x, glm::vec3 n, bool r
 /// weighted by their luminance:
 /// Y(B_s) F = sum_parts Y(B_part F_part) (so a light inside a cluster counts where it is, not at the centroid).
 /// Such an F may exceed 1 (a light brighter than the cluster's mean B); B_s F stays the irradiance.
-float sender_form_factor(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
-                         bool receiver_two_sided);
+float sender_form_factor(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n);
 
 /// Distance from a cluster's centroid, in bounding radii, below which sender_form_factor opens the cluster.
 inline constexpr float kClusterOpenRatio = 2.0f;
@@ -42,8 +37,7 @@ bool cluster_opens_at(const solver::Node& c, glm::vec3 x, glm::vec3 n);
 
 /// Unoccluded irradiance (W/m^2 RGB) of node `s` at x: sum of B F over its parts, clusters opened where
 /// cluster_opens_at (at most a few hundred nodes; beyond that the isotropic formula stands).
-glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
-                            bool receiver_two_sided);
+glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n);
 
 /// The largest diameter of a sender (paper eq. 5: D_s): longest edge of a triangle, box diagonal of a cluster.
 float sender_diameter(const solver::Node& s);

@@ -22,18 +22,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The receiver's normal on the side that faces `y` (a one-sided receiver keeps its front).
-glm::vec3 facing(const ReceiverPoint& r, glm::vec3 y) {
-  if (r.two_sided && glm::dot(r.n, y - r.x) < 0.0f) return -r.n;
-  return r.n;
-}
-
-// A surface's normal towards `x`: a double-sided surface shows the side facing x.
-glm::vec3 sender_normal(const solver::Node& s, glm::vec3 x, glm::vec3 y) {
-  if (s.double_sided && glm::dot(s.normal, x - y) < 0.0f) return -s.normal;
-  return s.normal;
-}
-
 }  // namespace
 
 float sample_weight(std::uint32_t k, float N) {
@@ -69,8 +57,8 @@ SenderSampler::SenderSampler(const solver::Solution& solution, const solver::Ray
 glm::vec3 SenderSampler::analytic_irradiance(solver::NodeId s, const ReceiverPoint& r) const {
   const solver::Node& node = solution_.nodes[s];
   if (node.kind == solver::NodeKind::cluster && cluster_opens_at(node, r.x, r.n))
-    return opened_irradiance(solution_, s, r.x, r.n, r.two_sided);
-  return sender_radiosity_towards(node, r.x) * sender_form_factor(solution_, s, r.x, r.n, r.two_sided);
+    return opened_irradiance(solution_, s, r.x, r.n);
+  return node.B * sender_form_factor(solution_, s, r.x, r.n);
 }
 
 bool SenderSampler::analytic(solver::NodeId s, const ReceiverPoint& r) const {
@@ -91,8 +79,8 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   Sample out{};
   if (node.kind == solver::NodeKind::surface) {
     out.y = numerics::point_on_triangle(u, node.corner[0], node.corner[1], node.corner[2]);
-    float G = solver::point_to_point_kernel(r.x, facing(r, out.y), out.y, sender_normal(node, r.x, out.y));
-    out.contribution = sender_radiosity_towards(node, r.x) * (G * node.area);
+    float G = solver::point_to_point_kernel(r.x, r.n, out.y, node.normal);
+    out.contribution = node.B * (G * node.area);
     out.weight = G;
     return out;
   }
@@ -104,14 +92,14 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   float lo = i == 0 ? 0.0f : cdf[i - 1];
   float pdf = (cdf[i] - lo) / cdf.back() / m.area;
   out.y = numerics::point_on_triangle(u, m.corner[0], m.corner[1], m.corner[2]);
-  float G = solver::point_to_point_kernel(r.x, facing(r, out.y), out.y, sender_normal(m, r.x, out.y));
-  out.contribution = pdf > 0.0f ? sender_radiosity_towards(m, r.x) * (G / pdf) : glm::vec3(0.0f);
+  float G = solver::point_to_point_kernel(r.x, r.n, out.y, m.normal);
+  out.contribution = pdf > 0.0f ? m.B * (G / pdf) : glm::vec3(0.0f);
   out.weight = numerics::luminance(out.contribution);
   return out;
 }
 
 void SenderSampler::add_shadow_ray(glm::vec3 y, float weight, const ReceiverPoint& r, SamplerScratch& scratch) const {
-  glm::vec3 from = r.x + tracer_.epsilon() * facing(r, y);
+  glm::vec3 from = r.x + tracer_.epsilon() * r.n;
   scratch.segments.push_back({from, from + kShadowLength * (y - from)});
   scratch.weights.push_back(weight);
 }

@@ -81,12 +81,12 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
     // Paper 2.4 [R-h]: N_ts = N Eu_ts / sum_s' Eu_ts', with the unoccluded irradiance.
     double total = 0.0;
     for (const LeafLink& l : links.of(t))
-      total += numerics::luminance(sender_radiosity_towards(solution.nodes[l.sender], centroid)) * l.F;
+      total += numerics::luminance(solution.nodes[l.sender].B) * l.F;
     if (!(total > 0.0)) continue;
     touched.clear();
     for (const LeafLink& l : links.of(t)) {
       std::uint32_t i = top[std::lower_bound(ids.begin(), ids.end(), l.sender) - ids.begin()];
-      glm::vec3 B = sender_radiosity_towards(solution.nodes[l.sender], centroid);
+      glm::vec3 B = solution.nodes[l.sender].B;
       PatchSums& p = patch[i];
       if (!p.touched) {
         p = PatchSums{};

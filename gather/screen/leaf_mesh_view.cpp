@@ -36,8 +36,6 @@ LeafHit LeafMeshView::intersect(const Ray& ray) const {
   const glm::vec3& p1 = mesh.positions[mesh.indices[3 * hit.triangle + 1]];
   const glm::vec3& p2 = mesh.positions[mesh.indices[3 * hit.triangle + 2]];
   result.front = glm::dot(glm::cross(p1 - p0, p2 - p0), ray.direction) < 0.0f;
-  solver::NodeId element = hit.triangle < mesh.element.size() ? mesh.element[hit.triangle] : solver::kNoNode;
-  result.double_sided = element < solution_.nodes.size() && solution_.nodes[element].double_sided;
   return result;
 }
 
@@ -47,9 +45,6 @@ glm::vec3 LeafMeshView::gouraud_radiance(const LeafHit& hit) const {
   const std::uint32_t* corner = &mesh.indices[3 * hit.triangle];
   glm::vec3 B = (1.0f - hit.u - hit.v) * mesh.vertex_B[corner[0]] + hit.u * mesh.vertex_B[corner[1]] +
                 hit.v * mesh.vertex_B[corner[2]];
-  // Emission is front-only: the back of a double-sided emitter shows only what it reflects.
-  if (!hit.front && hit.triangle < mesh.element.size() && mesh.element[hit.triangle] < solution_.nodes.size())
-    B = glm::max(glm::vec3(0.0f), B - solution_.nodes[mesh.element[hit.triangle]].Be);
   return B * glm::one_over_pi<float>();
 }
 

@@ -16,14 +16,14 @@ namespace thrifty::gather {
 struct LeafHit {
   bool valid = false;
   bool front = true;         ///< the ray meets the triangle's front side
-  bool double_sided = false;
   float t = 0.0f;            ///< distance along the (unit) ray direction
   std::uint32_t triangle = 0;
   float u = 0.0f, v = 0.0f;  ///< p = (1 - u - v) v0 + u v1 + v v2
   glm::vec3 point{0.0f};
 
-  /// True if the surface reflects towards the eye: its front, or either side of a double-sided surface.
-  bool shaded() const { return valid && (front || double_sided); }
+  /// True if the surface reflects towards the eye: its front. (A double-sided surface is two coincident leaf
+  /// triangles, one per side, and the ray meets the one facing it.)
+  bool shaded() const { return valid && front; }
 };
 
 class LeafMeshView {
@@ -35,8 +35,7 @@ class LeafMeshView {
   /// The nearest leaf triangle along the ray. Thread-safe.
   LeafHit intersect(const Ray& ray) const;
 
-  /// Gouraud radiance B / pi at the hit (black for a single-sided triangle seen from behind, and for a miss;
-  /// the back of a double-sided triangle shows B - Be of its leaf, as emission is front-only). Thread-safe.
+  /// Gouraud radiance B / pi at the hit (black for a triangle seen from behind, and for a miss). Thread-safe.
   glm::vec3 gouraud_radiance(const LeafHit& hit) const;
 
   /// The ray tracer over the leaf mesh (triangle i = leaf-mesh triangle i) and the mesh itself.

@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
       solver::Hit hit = geometry.tracer.intersect(x + eps * n, d);
       if (!hit.valid) continue;
       const solver::InputTriangle& tri = geometry.triangles[hit.triangle];
-      if (glm::dot(tri.normal, d) > 0 && !tri.double_sided) continue;  // a back face: it sends nothing
+      if (glm::dot(tri.normal, d) > 0) continue;  // a back face: it sends nothing
       glm::vec3 p = x + eps * n + hit.t * d;
       for (std::size_t l = 0; l < links.size(); ++l)
         if (owner.holds(links[l].sender, hit.triangle, p)) ++hits[l];
@@ -160,8 +160,7 @@ int main(int argc, char** argv) {
     // along its normal leaves the closed room or meets a back face at once.
     solver::Hit probe = geometry.tracer.intersect(n.centroid + eps * n.normal, n.normal);
     if (!probe.valid || probe.t < 10 * eps ||
-        (glm::dot(geometry.triangles[probe.triangle].normal, n.normal) > 0 &&
-         !geometry.triangles[probe.triangle].double_sided))
+        glm::dot(geometry.triangles[probe.triangle].normal, n.normal) > 0)
       continue;
     leaves.push_back({Y / exact, n.area});
     darkest.push_back({Y / exact, static_cast<NodeId>(&n - sol.nodes.data())});
@@ -206,7 +205,7 @@ int main(int argc, char** argv) {
         for (NodeId a = id; a != solver::kNoNode && !found; a = sol.nodes[a].parent)
           for (const solver::Link& l : sol.links_into(a))
             if (owner.holds(l.sender, hit.triangle, p)) { found = true; if (q == 0) { const Node& A = sol.nodes[a]; const Node& S = sol.nodes[l.sender];
-              auto pr = [](const char* w, const Node& N) { std::printf("      %s: (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f) n (%.3f %.3f %.3f) ds %d\n", w, N.corner[0].x, N.corner[0].y, N.corner[0].z, N.corner[1].x, N.corner[1].y, N.corner[1].z, N.corner[2].x, N.corner[2].y, N.corner[2].z, N.normal.x, N.normal.y, N.normal.z, int(N.double_sided)); };
+              auto pr = [](const char* w, const Node& N) { std::printf("      %s: (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f) n (%.3f %.3f %.3f)\n", w, N.corner[0].x, N.corner[0].y, N.corner[0].z, N.corner[1].x, N.corner[1].y, N.corner[1].z, N.corner[2].x, N.corner[2].y, N.corner[2].z, N.normal.x, N.normal.y, N.normal.z); };
               pr("receiver", A); pr("sender", S);
               std::printf("      F at centroid %.5f\n", solver::point_to_triangle_form_factor(A.centroid, A.normal, S.corner[0], S.corner[1], S.corner[2])); }
               if (q < 6) std::printf("    ray %d: tri %u at (%.4f %.4f %.4f) by link %u <- %u F %.4f V %.3f\n", q, hit.triangle, p.x, p.y, p.z, a, l.sender, l.F, l.V); break; }

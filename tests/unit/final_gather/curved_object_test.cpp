@@ -79,7 +79,7 @@ int off_analytic(const solver::InputGeometry& g, const solver::Solution& sol, sc
     glm::vec3 x(0.0f);
     for (int k = 0; k < 3; ++k) x += mesh.positions[mesh.indices[3 * t + k]] / 3.0f;
     glm::vec3 want = direct_radiance(g, x, e.normal);
-    glm::vec3 got = gather.radiance(t, 1.0f / 3, 1.0f / 3, x + e.normal, counts);
+    glm::vec3 got = gather.radiance(t, 1.0f / 3, 1.0f / 3, counts);
     for (int c = 0; c < 3; ++c) {
       if (std::fabs(got[c] - want[c]) <= 0.03f * want[c] + 0.01f * brightest * kRho[c] / kRho.x) continue;
       if (++bad <= 5)
@@ -132,7 +132,7 @@ TEST(CurvedObject, EveryNestedClusterSamplesItsOwnMembers) {
   // overwrite their parents' entries, and some clusters gave 0 at every point.
   Solved s = solve_default();
   SenderSampler sampler(s.solution, s.geometry.tracer, 3);
-  const ReceiverPoint r{glm::vec3(0.3f, 0.8f, -0.35f), glm::normalize(glm::vec3(0.6f, 0.6f, -0.6f)), false};
+  const ReceiverPoint r{glm::vec3(0.3f, 0.8f, -0.35f), glm::normalize(glm::vec3(0.6f, 0.6f, -0.6f))};
   int clusters = 0;
   for (solver::NodeId id = 0; id < s.solution.nodes.size(); ++id) {
     const solver::Node& c = s.solution.nodes[id];
@@ -140,7 +140,7 @@ TEST(CurvedObject, EveryNestedClusterSamplesItsOwnMembers) {
     float want = 0.0f;
     for (std::uint32_t k = 0; k < c.member_count; ++k) {
       const solver::Node& m = s.solution.nodes[s.solution.triangle_root[s.solution.cluster_members[c.first_member + k]]];
-      want += sender_radiosity_towards(m, r.x).y * triangle_form_factor(m, r.x, r.n, false);
+      want += m.B.y * triangle_form_factor(m, r.x, r.n);
     }
     float got = sampler.unoccluded_estimate(id, r, 1024.0f).y;
     EXPECT_NEAR(got, want, 0.1f * want + 2e-3f) << "cluster " << id << " of " << c.member_count << " members";

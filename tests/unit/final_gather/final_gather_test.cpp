@@ -27,7 +27,6 @@ scene::Settings gather_settings(scene::GatherMethod method, double jnd, int N = 
   return s;
 }
 
-glm::vec3 eye() { return {0.0f, 0.0f, 3.0f}; }
 
 // Floor point of leaf triangle t at barycentrics (u, v).
 glm::vec3 point_of(const solver::Solution& s, std::uint32_t t, float u, float v) {
@@ -58,7 +57,7 @@ TEST(FinalGather, BruteMatchesAnalyticUnoccluded) {
         F += solver::point_to_triangle_form_factor(x, glm::vec3(0, 0, 1), nodes[i].corner[0], nodes[i].corner[1],
                                                    nodes[i].corner[2]);
     SampleCounts c;
-    glm::vec3 L = fg.radiance(t, 0.3f, 0.2f, eye(), c);
+    glm::vec3 L = fg.radiance(t, 0.3f, 0.2f, c);
     EXPECT_NEAR(L.y, 0.5f * F, 1e-4f * std::max(1.0f, F)) << t;
     EXPECT_GT(c.visibility, 0.0);
   }
@@ -102,7 +101,7 @@ TEST(FinalGather, ContinuousAcrossEdges) {
       ASSERT_EQ(idx[3 * t1 + 2], idx[3 * t2 + 1]);
       for (float f : {0.2f, 0.5f, 0.9f}) {
         SampleCounts c1, c2;
-        glm::vec3 L1 = fg.radiance(t1, 0.0f, f, eye(), c1), L2 = fg.radiance(t2, f, 0.0f, eye(), c2);
+        glm::vec3 L1 = fg.radiance(t1, 0.0f, f, c1), L2 = fg.radiance(t2, f, 0.0f, c2);
         EXPECT_NEAR(L1.x, L2.x, 1e-4f * std::max(1e-3f, L1.x)) << cell << " " << f;
         EXPECT_EQ(c1.visibility, c2.visibility);
       }
@@ -117,7 +116,7 @@ double mean_relative_difference(const HandScene& hs, const FinalGather& a, const
     for (float x = -0.9f; x < 0.9f; x += 0.07f) {
       FloorPoint p = floor_point(hs.solution, x, y);
       SampleCounts c;
-      glm::vec3 La = a.radiance(p.t, p.u, p.v, eye(), c), Lb = b.radiance(p.t, p.u, p.v, eye(), c);
+      glm::vec3 La = a.radiance(p.t, p.u, p.v, c), Lb = b.radiance(p.t, p.u, p.v, c);
       diff += std::fabs(La.y - Lb.y);
       sum += Lb.y;
     }
@@ -162,10 +161,10 @@ TEST(FinalGather, OccluderResamplesVisibilityOnlyNearShadow) {
   SampleCounts far, near;
   for (auto [x, y] : {std::pair{-0.85f, -0.8f}, {0.85f, 0.8f}, {-0.8f, 0.85f}}) {
     FloorPoint p = floor_point(hs.solution, x, y);
-    thrifty.radiance(p.t, p.u, p.v, eye(), far);
+    thrifty.radiance(p.t, p.u, p.v, far);
   }
   FloorPoint p = floor_point(hs.solution, 0.1f + 0.3f, 0.01f);
-  thrifty.radiance(p.t, p.u, p.v, eye(), near);
+  thrifty.radiance(p.t, p.u, p.v, near);
   EXPECT_EQ(far.visibility, 0.0);
   EXPECT_GT(near.visibility, 0.0);
   double f = thrifty.preparation().fraction_vis_sampled;
@@ -180,9 +179,9 @@ TEST(FinalGather, DeterministicWhateverTheOrder) {
   FinalGather fg(*hs.geometry, hs.solution, gather_settings(scene::GatherMethod::thrifty, 1.0),
                  scene::silent_progress());
   SampleCounts c;
-  glm::vec3 first = fg.radiance(70, 0.3f, 0.3f, eye(), c);
-  for (std::uint32_t t = 0; t < 40; ++t) fg.radiance(t, 0.2f, 0.1f, eye(), c);
-  EXPECT_EQ(first, fg.radiance(70, 0.3f, 0.3f, eye(), c));
+  glm::vec3 first = fg.radiance(70, 0.3f, 0.3f, c);
+  for (std::uint32_t t = 0; t < 40; ++t) fg.radiance(t, 0.2f, 0.1f, c);
+  EXPECT_EQ(first, fg.radiance(70, 0.3f, 0.3f, c));
 }
 
 }  // namespace
@@ -218,7 +217,7 @@ TEST(FinalGather, PreparesOnlyTheSeenTrianglesAndGivesTheSameValuesThere) {
     EXPECT_LT(some.preparation().vertex_shadow_rays, 0.5 * all.preparation().vertex_shadow_rays + 1.0);
     for (std::uint32_t t = 120; t < 144; ++t) {
       SampleCounts c1, c2;
-      glm::vec3 a = all.radiance(t, 0.3f, 0.3f, eye(), c1), b = some.radiance(t, 0.3f, 0.3f, eye(), c2);
+      glm::vec3 a = all.radiance(t, 0.3f, 0.3f, c1), b = some.radiance(t, 0.3f, 0.3f, c2);
       if (method == scene::GatherMethod::brute) {
         EXPECT_EQ(a, b) << t;
       } else {
@@ -228,7 +227,7 @@ TEST(FinalGather, PreparesOnlyTheSeenTrianglesAndGivesTheSameValuesThere) {
     SampleCounts c;
     const std::uint32_t unseen = 10;
     ASSERT_FALSE(seen[unseen]);
-    EXPECT_EQ(some.radiance(unseen, 0.3f, 0.3f, eye(), c), sol.nodes[sol.leaf_mesh.element[unseen]].B / glm::pi<float>());
+    EXPECT_EQ(some.radiance(unseen, 0.3f, 0.3f, c), sol.nodes[sol.leaf_mesh.element[unseen]].B / glm::pi<float>());
     EXPECT_EQ(c.visibility, 0.0);
   }
 }
@@ -247,7 +246,7 @@ TEST(FinalGather, CornersSharedByFewSamplesResampleEverySenderAsBruteDoes) {
   EXPECT_GT(thrifty.preparation().vertices_resampled, 0.0);
   for (std::uint32_t t = 120; t < 144; ++t) {
     SampleCounts c1, c2;
-    glm::vec3 a = thrifty.radiance(t, 0.3f, 0.3f, eye(), c1), b = brute.radiance(t, 0.3f, 0.3f, eye(), c2);
+    glm::vec3 a = thrifty.radiance(t, 0.3f, 0.3f, c1), b = brute.radiance(t, 0.3f, 0.3f, c2);
     EXPECT_NEAR(a.y, b.y, 1e-6f * b.y) << t;  // the same samples, summed per corner instead of once
     EXPECT_EQ(c1.visibility, c2.visibility);
   }

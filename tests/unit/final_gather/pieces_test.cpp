@@ -138,9 +138,9 @@ TEST(Pieces, ClusterSamplingConvergesToMemberFormFactors) {
   // analytic form factors.
   Tiny t = tiny();
   SenderSampler sampler(t.sol, *t.tracer, 5);
-  ReceiverPoint r{glm::vec3(0.4f, -0.2f, 0.0f), glm::vec3(0, 0, 1), false};
+  ReceiverPoint r{glm::vec3(0.4f, -0.2f, 0.0f), glm::vec3(0, 0, 1)};
   float F = 0.0f;
-  for (solver::NodeId m : {7u, 8u}) F += triangle_form_factor(t.sol.nodes[m], r.x, r.n, false);
+  for (solver::NodeId m : {7u, 8u}) F += triangle_form_factor(t.sol.nodes[m], r.x, r.n);
   SenderRequest q{2, 4096.0f, true, true};
   SenderResult out;
   SamplerScratch scratch;
@@ -190,7 +190,7 @@ TEST(Pieces, SameImageWhateverTheThreadCount) {
       FinalGather fg(*hs.geometry, hs.solution, settings, scene::silent_progress());
       SampleCounts c;
       for (std::uint32_t t = 0; t < hs.solution.leaf_mesh.triangle_count(); t += 7)
-        values[threads - 1].push_back(fg.radiance(t, 0.25f, 0.5f, glm::vec3(0, 0, 3), c));
+        values[threads - 1].push_back(fg.radiance(t, 0.25f, 0.5f, c));
     });
   }
   EXPECT_EQ(values[0], values[1]);

@@ -72,8 +72,8 @@ double floor_difference(const solver::Solution& sol, const FinalGather& a, const
   for (std::uint32_t t = 0; t < sol.leaf_mesh.triangle_count(); t += 3) {
     const solver::Node& e = sol.nodes[sol.leaf_mesh.element[t]];
     if (e.normal.z < 0.9f || std::fabs(e.centroid.z) > 1e-4f) continue;
-    glm::vec3 La = a.radiance(t, 1.0f / 3, 1.0f / 3, glm::vec3(0, 0, 3), ca);
-    glm::vec3 Lb = b.radiance(t, 1.0f / 3, 1.0f / 3, glm::vec3(0, 0, 3), cb);
+    glm::vec3 La = a.radiance(t, 1.0f / 3, 1.0f / 3, ca);
+    glm::vec3 Lb = b.radiance(t, 1.0f / 3, 1.0f / 3, cb);
     diff += std::fabs(La.y - Lb.y), sum += Lb.y, n += 1;
   }
   rays_a = ca.visibility / n, rays_b = cb.visibility / n;
@@ -127,7 +127,7 @@ TEST(SolvedScene, ContinuousAcrossSharedEdgesOfTheLeafMesh) {
       auto [u1, v1] = edge_point(e, (e + 1) % 3, 0.3f);
       auto [u2, v2] = edge_point(e2, (e2 + 1) % 3, 0.7f);
       SampleCounts c;
-      glm::vec3 L1 = fg.radiance(t, u1, v1, glm::vec3(0, 0, 3), c), L2 = fg.radiance(t2, u2, v2, glm::vec3(0, 0, 3), c);
+      glm::vec3 L1 = fg.radiance(t, u1, v1, c), L2 = fg.radiance(t2, u2, v2, c);
       EXPECT_NEAR(L1.y, L2.y, 1e-4f * std::max(1e-2f, L1.y)) << t << " " << t2;
       ++checked;
     }

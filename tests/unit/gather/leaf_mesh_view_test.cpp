@@ -2,6 +2,8 @@
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "gather/render.h"
 #include "gather/screen/camera.h"
 #include "gather/screen/leaf_mesh_view.h"
@@ -10,19 +12,25 @@
 namespace thrifty::gather::test {
 
 /// A solution whose leaf mesh is the quad [-1, 1]^2 at z = 2 facing -z (two triangles, one leaf node each), with
-/// vertex radiosity B(p) = `b0` + `slope` * p.x.
-solver::Solution linear_quad_solution(glm::vec3 b0, glm::vec3 slope, bool double_sided = false) {
+/// vertex radiosity B(p) = `b0` + `slope` * p.x. With a `back` radiosity, the quad is double-sided: two more
+/// triangles at the same place facing +z, with constant B `back`, as the solver makes them.
+solver::Solution linear_quad_solution(glm::vec3 b0, glm::vec3 slope, std::optional<glm::vec3> back = {}) {
   solver::Solution s;
   solver::LeafMesh& mesh = s.leaf_mesh;
   mesh.positions = {{-1, -1, 2}, {-1, 1, 2}, {1, 1, 2}, {1, -1, 2}};
   mesh.indices = {0, 1, 2, 0, 2, 3};
   for (const glm::vec3& p : mesh.positions) mesh.vertex_B.push_back(b0 + slope * p.x);
-  for (int t = 0; t < 2; ++t) {
+  if (back) {
+    mesh.positions.insert(mesh.positions.end(), {{-1, -1, 2}, {-1, 1, 2}, {1, 1, 2}, {1, -1, 2}});
+    mesh.indices.insert(mesh.indices.end(), {4, 6, 5, 4, 7, 6});
+    mesh.vertex_B.insert(mesh.vertex_B.end(), 4, *back);
+  }
+  for (std::uint32_t t = 0; t < mesh.indices.size() / 3; ++t) {
     solver::Node node;
-    node.normal = {0, 0, -1};
-    node.double_sided = double_sided;
+    node.normal = {0, 0, t < 2 ? -1.0f : 1.0f};
     s.nodes.push_back(node);
-    mesh.element.push_back(static_cast<solver::NodeId>(t));
+    mesh.element.push_back(t);
+    mesh.front_only.push_back(back ? 1 : 0);
   }
   return s;
 }
@@ -49,19 +57,21 @@ TEST(LeafMeshView, GouraudReproducesLinearRadiosity) {
     }
 }
 
-TEST(LeafMeshView, SingleSidedBackIsBlackDoubleSidedIsNot) {
-  // Seen from behind, a single-sided leaf shows black and a double-sided one its interpolated B / pi less Be.
-  Ray from_behind{{0, 0, 4}, {0, 0, -1}};
+TEST(LeafMeshView, SingleSidedBackIsBlackDoubleSidedShowsItsOtherSide) {
+  // Seen from behind, a single-sided leaf shows black; a double-sided surface shows the radiosity of the side
+  // that faces the eye, each side its own.
+  Ray from_behind{{0, 0, 4}, {0, 0, -1}}, from_front{{0, 0, 0}, {0, 0, 1}};
   solver::Solution single = test::linear_quad_solution({1, 1, 1}, {0, 0, 0});
-  solver::Solution both = test::linear_quad_solution({1, 1, 1}, {0, 0, 0}, true);
+  solver::Solution both = test::linear_quad_solution({1, 1, 1}, {0, 0, 0}, glm::vec3(0.25f));
   LeafMeshView single_view(single), both_view(both);
   LeafHit a = single_view.intersect(from_behind), b = both_view.intersect(from_behind);
   ASSERT_TRUE(a.valid && !a.front);
   EXPECT_EQ(single_view.gouraud_radiance(a), glm::vec3(0.0f));
-  EXPECT_NEAR(both_view.gouraud_radiance(b).x, glm::one_over_pi<float>(), 1e-6f);
-  // A double-sided emitter's back shows B - Be only.
-  for (solver::Node& node : both.nodes) node.Be = glm::vec3(0.25f);
-  EXPECT_NEAR(both_view.gouraud_radiance(b).x, 0.75f * glm::one_over_pi<float>(), 1e-6f);
+  ASSERT_TRUE(b.valid && b.front && b.triangle >= 2);
+  EXPECT_NEAR(both_view.gouraud_radiance(b).x, 0.25f * glm::one_over_pi<float>(), 1e-6f);
+  LeafHit c = both_view.intersect(from_front);
+  ASSERT_TRUE(c.valid && c.front && c.triangle < 2);
+  EXPECT_NEAR(both_view.gouraud_radiance(c).x, glm::one_over_pi<float>(), 1e-6f);
 }
 
 TEST(LeafMeshView, RenderMethodRadiosityUsesTheLeafMesh) {
