@@ -4,3 +4,10 @@ thrifty_unit_test(gather_test
           ${PROJECT_SOURCE_DIR}/tests/unit/final_gather/hand_solution.cpp
   LIBS thrifty_gather)
 target_include_directories(gather_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/final_gather)
+
+# Whole scenes against exact answers (the light-is-right issue): a few seconds, labelled slow.
+add_executable(light_is_right_test light_is_right_test.cpp)
+target_link_libraries(light_is_right_test PRIVATE thrifty_gather thrifty_lang GTest::gtest GTest::gtest_main)
+target_include_directories(light_is_right_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/final_gather)
+target_compile_definitions(light_is_right_test PRIVATE THRIFTY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(light_is_right_test PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,117 @@
+// The light-is-right checks on whole scenes (docs/solver.md S6): a furnished furnace shows L_e / (1 - rho)
+// everywhere, a double-sided partition keeps the side no light reaches black, and the solution's energy balances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "gather/render.h"
+#include "lang/numerics/luminance.h"
+#include "lang/parse.h"
+#include "solver/solution.h"
+#include "test_scenes.h"
+
+namespace thrifty::gather {
+namespace {
+
+struct Solved {
+  scene::Scene scene;
+  solver::InputGeometry geometry;
+  solver::Solution solution;
+};
+
+Solved solve_file(const std::string& name) {
+  lang::ParseResult parsed = lang::parse_file(std::string(THRIFTY_SOURCE_DIR) + "/tests/unit/gather/data/" + name);
+  EXPECT_TRUE(parsed.ok()) << parsed.diagnostics.format_all();
+  solver::InputGeometry g = test::geometry_of(parsed.scene);
+  scene::Statistics stats;
+  solver::Solution sol = solver::solve(g, parsed.scene.settings.radiosity, 1, stats, scene::silent_progress());
+  return Solved{std::move(parsed.scene), std::move(g), std::move(sol)};
+}
+
+// The image of `method` at the scene's own settings, seen through `scene`'s camera (default: the solved one's).
+Image render_with(const Solved& s, scene::GatherMethod method, const scene::Scene* scene = nullptr) {
+  if (!scene) scene = &s.scene;
+  scene::Settings with = scene->settings;
+  with.gather.method = method;
+  scene::Statistics stats;
+  RenderRequest request{scene, with, &s.geometry, &s.solution, false};
+  RenderOutput out = render(request, stats, scene::silent_progress());
+  EXPECT_TRUE(out.error.empty()) << out.error;
+  return out.image;
+}
+
+double mean_luminance(const Image& image) {
+  double sum = 0.0;
+  for (const glm::vec3& p : image.pixels) sum += numerics::luminance(p);
+  return image.pixels.empty() ? 0.0 : sum / static_cast<double>(image.pixels.size());
+}
+
+const Solved& furnished() {
+  static const Solved s = solve_file("furnace-furnished.scene");
+  return s;
+}
+
+TEST(LightIsRight, FurnishedFurnaceGathersShowTheExactRadianceEverywhere) {
+  // Block on the floor, a box 5 mm beside it, a shelf board on the wall, books 2 mm apart: brute and thrifty at
+  // the default settings are within 1% of 2 at the mean, 99% of the pixels within 5% and none beyond 15%. (Before
+  // the fixes of docs/solver.md S6 the darkest pixel was 20% off. The target, every pixel within 5%, is not
+  // met: a few pixels look at leaves whose HR neighbours are up to 17% too bright, and show half of that.)
+  for (scene::GatherMethod method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
+    Image image = render_with(furnished(), method);
+    EXPECT_NEAR(mean_luminance(image), 2.0, 0.02) << scene::to_string(method);
+    std::size_t off = 0;
+    for (const glm::vec3& p : image.pixels) {
+      const float L = numerics::luminance(p);
+      off += std::fabs(L - 2.0f) > 0.1f ? 1 : 0;
+      ASSERT_NEAR(L, 2.0f, 0.3f) << scene::to_string(method);
+    }
+    EXPECT_LE(off, image.pixels.size() / 100) << scene::to_string(method);
+  }
+}
+
+TEST(LightIsRight, FurnishedFurnaceRadiosityIsCloseAtTheMean) {
+  // The Gouraud-shaded solution at the default error: within 2.5% of 2 at the mean (2% low, measured: leaves that
+  // straddle a contact line average their hidden part in; the target is 1%, not met yet).
+  Image image = render_with(furnished(), scene::GatherMethod::radiosity);
+  EXPECT_NEAR(mean_luminance(image), 2.0, 0.05);
+}
+
+TEST(LightIsRight, FurnishedFurnaceSolutionBalancesItsEnergy) {
+  // Sum of A B over the leaves against the exact A Be / (1 - rho), within 1% at the default radiosity.error.
+  // Faces pressed against another (a book's bottom on the board) exchange nothing and are never seen: a ray
+  // along their normal meets a back face or leaves the room at once, and they are left out.
+  const Solved& s = furnished();
+  const float eps = s.geometry.tracer.epsilon();
+  double got = 0.0, exact = 0.0;
+  for (const solver::Node& n : s.solution.nodes) {
+    if (n.kind != solver::NodeKind::surface || !n.is_leaf()) continue;
+    solver::Hit probe = s.geometry.tracer.intersect(n.centroid + eps * n.normal, n.normal);
+    if (!probe.valid || probe.t < 10 * eps || glm::dot(s.geometry.triangles[probe.triangle].normal, n.normal) > 0)
+      continue;
+    got += n.area * numerics::luminance(n.B);
+    exact += n.area * numerics::luminance(n.Be) / 0.5;
+  }
+  ASSERT_GT(exact, 0.0);
+  EXPECT_NEAR(got / exact, 1.0, 0.01);
+}
+
+TEST(LightIsRight, DoubleSidedPartitionKeepsTheUnlitSideBlack) {
+  // The lamp stands behind a double-sided partition: the camera's side gets no light with any method (below
+  // 0.1% of the lit side's mean), while the lit side shows the lamp's light on the partition.
+  const Solved s = solve_file("partition.scene");
+  scene::Scene turned = s.scene;  // the camera on the lamp's side; the solution does not depend on it
+  turned.camera->location = {0, 1, 4};
+  for (scene::GatherMethod method : {scene::GatherMethod::radiosity, scene::GatherMethod::brute,
+                                     scene::GatherMethod::thrifty, scene::GatherMethod::path}) {
+    const double dark = mean_luminance(render_with(s, method));
+    const double bright = mean_luminance(render_with(s, method, &turned));
+    EXPECT_GT(bright, 0.1) << scene::to_string(method);
+    EXPECT_LT(dark, 1e-3 * bright) << scene::to_string(method);
+  }
+}
+
+}  // namespace
+}  // namespace thrifty::gather
