@@ -80,7 +80,14 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
   return s_ok ? Action::split_sender : Action::keep;
 }
 
-// The oracle with the visibility known (docs/solver.md S3): a partial link may vary over [0, Fmax].
+// The oracle's error of a traced link (docs/solver.md S3): a partial link may vary over [0, Fmax].
+double link_error(const SolverState& state, const WorkLink& w) {
+  const Link& l = w.link;
+  double eps = power_per_form_factor(state, w) * (l.partial ? l.Fmax : l.V * (l.Fmax - l.Fmin));
+  return std::max(eps, emitter_error(state, w) * (l.partial ? 1.0 : l.V));
+}
+
+// The oracle with the visibility known (docs/solver.md S3).
 Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
   const double unbounded = kUnboundedShare * state.threshold;
@@ -89,9 +96,7 @@ Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   // that would carry light through walls. So a partly visible cluster receiver is always split.
   if (l.partial && state.solution.nodes[l.receiver].kind == NodeKind::cluster) return Action::split_receiver;
   if (near_cluster_link(state, l) && power_per_form_factor(state, w) > unbounded) return choose_split(state, w);
-  double eps = power_per_form_factor(state, w) * (l.partial ? l.Fmax : l.V * (l.Fmax - l.Fmin));
-  eps = std::max(eps, emitter_error(state, w) * (l.partial ? 1.0 : l.V));
-  return eps > state.threshold ? choose_split(state, w) : Action::keep;
+  return link_error(state, w) > state.threshold ? choose_split(state, w) : Action::keep;
 }
 
 // Before tracing: a link whose worst case (Vlo = 0, Vhi = 1) passes is kept; one that fails even when fully
@@ -219,6 +224,31 @@ std::vector<WorkLink> initial_links(const SolverState& state) {
   return links;
 }
 
+// docs/solver.md S6, the receiver's own error: each link into a coarse surface may pass the threshold while
+// their errors, which add up over the receiver (a floor piece half under a block, lit by a hundred wall pieces
+// each partly hidden), do not. Receivers whose links' errors sum past the threshold give their links to their
+// children. Returns those links, taken out of `kept` (which keeps its order), ready for split_links.
+std::vector<WorkLink> over_receivers(SolverState& state, std::vector<WorkLink>& kept, RefineCounters& counters) {
+  std::vector<double> total(state.solution.nodes.size(), 0.0);
+  std::vector<double> error(kept.size(), 0.0);
+  tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
+    if (kept[i].link.receiver != kept[i].link.sender) error[i] = link_error(state, kept[i]);
+  });
+  for (std::size_t i = 0; i < kept.size(); ++i) total[kept[i].link.receiver] += error[i];
+  std::vector<WorkLink> over, stay;
+  for (const WorkLink& w : kept) {
+    const NodeId r = w.link.receiver;
+    const bool split = state.solution.nodes[r].kind == NodeKind::surface && total[r] > state.threshold &&
+                       w.link.receiver != w.link.sender && splittable(state, r);
+    (split ? over : stay).push_back(w);
+  }
+  // New children serially, in link order, so node ids never depend on scheduling.
+  for (const WorkLink& w : over) split_surface(state, w.link.receiver);
+  counters.splits += over.size();
+  kept = std::move(stay);
+  return over;
+}
+
 void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounters& counters,
                   const scene::Progress& progress) {
   std::vector<WorkLink> work = std::move(links), kept;
@@ -246,6 +276,10 @@ void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounte
       else kept.push_back(work[i]);
     }
     work = split_links(state, work, action);
+    if (work.empty() && !stop) {
+      std::vector<WorkLink> over = over_receivers(state, kept, counters);
+      work = split_links(state, over, std::vector<Action>(over.size(), Action::split_receiver));
+    }
   }
   links = std::move(kept);
 }
