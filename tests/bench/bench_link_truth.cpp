@@ -2,7 +2,10 @@
 // its transport, the area-averaged form factor times visibility of the sender's surfaces as seen from the
 // receiver, measured with cosine-weighted rays from stratified points on the receiver. The deficit
 // A_r (F V - truth) B_s is summed by kind of link, so the kind of link that loses (or spreads) light shows.
-// Run: cmake --build build --target bench_link_truth && build/tests/bench/bench_link_truth SCENE [--set k=v]...
+// For a furnace scene (one material everywhere) it also prints the leaves' B against the exact Be / (1 - rho)
+// and the darkest leaves; DUMP=k lists the links of the k-th darkest. docs/solver.md S6 has what it found.
+// Run: cmake --build build --target bench_link_truth && build/tests/bench/bench_link_truth SCENE [--rays N]
+//      [--error E] [--min-area A]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,7 +19,6 @@
 
 #include "lang/parse.h"
 #include "lang/scene/progress.h"
-#include "solver/form_factor.h"
 #include "solver/input_geometry.h"
 #include "solver/solution.h"
 
@@ -69,6 +71,62 @@ std::string kind_of(const solver::Solution& sol, const solver::Link& l, const No
   float size = std::max(r.radius, s.radius);
   k += d < 2 * size ? " near" : " far";
   return k;
+}
+
+
+void print_node(const char* what, const Node& n) {
+  std::printf("      %s: (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f) n (%.3f %.3f %.3f)\n", what, n.corner[0].x,
+              n.corner[0].y, n.corner[0].z, n.corner[1].x, n.corner[1].y, n.corner[1].z, n.corner[2].x, n.corner[2].y,
+              n.corner[2].z, n.normal.x, n.normal.y, n.normal.z);
+}
+
+// DUMP=k: for the k-th darkest leaf, every link into it and its ancestors, then 64 cosine-weighted rays from its
+// centroid with the link that carries each hit (or NOT COVERED).
+void dump_leaf(const solver::InputGeometry& geometry, const Owner& owner, NodeId id) {
+  const solver::Solution& sol = owner.sol;
+  const Node& n = sol.nodes[id];
+  for (NodeId a = id; a != solver::kNoNode; a = sol.nodes[a].parent)
+    for (const solver::Link& l : sol.links_into(a)) {
+      const Node& sn = sol.nodes[l.sender];
+      std::printf("    at %u (%s, area %.2e) <- %u %s tri %u area %.2e c (%.3f %.3f %.3f) r %.3f: F %.4f [%.4f %.4f] "
+                  "V %.3f%s\n", a, sol.nodes[a].kind == NodeKind::surface ? "surf" : "clus", sol.nodes[a].area,
+                  l.sender, sn.kind == NodeKind::surface ? "surf" : "clus", sn.input_triangle, sn.area,
+                  sn.centroid.x, sn.centroid.y, sn.centroid.z, sn.radius, l.F, l.Fmin, l.Fmax, l.V,
+                  l.partial ? " partial" : "");
+    }
+  const float eps = geometry.tracer.epsilon();
+  glm::vec3 t = std::fabs(n.normal.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  glm::vec3 u = glm::normalize(glm::cross(t, n.normal)), v = glm::cross(n.normal, u);
+  std::uint64_t rng = 777;
+  int covered = 0, uncovered = 0;
+  for (int q = 0; q < 64; ++q) {
+    float r1 = uniform(rng), phi = 2 * glm::pi<float>() * uniform(rng), sr = std::sqrt(r1);
+    glm::vec3 d = sr * std::cos(phi) * u + sr * std::sin(phi) * v + std::sqrt(1 - r1) * n.normal;
+    glm::vec3 x = n.centroid + eps * n.normal;
+    solver::Hit hit = geometry.tracer.intersect(x, d);
+    if (!hit.valid) continue;
+    glm::vec3 p = x + hit.t * d;
+    const solver::Link* by = nullptr;
+    NodeId at = solver::kNoNode;
+    for (NodeId a = id; a != solver::kNoNode && !by; a = sol.nodes[a].parent)
+      for (const solver::Link& l : sol.links_into(a))
+        if (owner.holds(l.sender, hit.triangle, p)) {
+          by = &l, at = a;
+          break;
+        }
+    if (!by) {
+      if (++uncovered < 6) std::printf("    ray %d: tri %u at (%.4f %.4f %.4f) NOT COVERED\n", q, hit.triangle, p.x, p.y, p.z);
+      continue;
+    }
+    if (covered++ == 0) {
+      print_node("receiver", sol.nodes[at]);
+      print_node("sender", sol.nodes[by->sender]);
+    }
+    if (q < 6)
+      std::printf("    ray %d: tri %u at (%.4f %.4f %.4f) by link %u <- %u F %.4f V %.3f\n", q, hit.triangle, p.x, p.y,
+                  p.z, at, by->sender, by->F, by->V);
+  }
+  std::printf("    covered %d uncovered %d\n", covered, uncovered);
 }
 
 }  // namespace
@@ -175,6 +233,7 @@ int main(int argc, char** argv) {
     if (p5 == 0 && acc >= 0.05 * sum_area) { p5 = ratio; break; }
   }
   std::sort(darkest.begin(), darkest.end());
+  const int dump = std::getenv("DUMP") ? std::atoi(std::getenv("DUMP")) : -1;
   for (std::size_t k = 0; k < std::min<std::size_t>(darkest.size(), 8); ++k) {
     NodeId id = darkest[k].second;
     const Node& n = sol.nodes[id];
@@ -189,39 +248,7 @@ int main(int argc, char** argv) {
                 "%d cluster links F V %.3f\n", darkest[k].first, n.area, n.centroid.x, n.centroid.y, n.centroid.z,
                 n.normal.x, n.normal.y, n.normal.z, n.input_triangle, surface_links, surface_fv, cluster_links,
                 cluster_fv);
-    if (std::getenv("DUMP") && k == std::size_t(std::atoi(std::getenv("DUMP")))) {
-      glm::vec3 nn = n.normal;
-      glm::vec3 tt = std::fabs(nn.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-      glm::vec3 uu = glm::normalize(glm::cross(tt, nn)), vv = glm::cross(nn, uu);
-      int covered = 0, uncovered = 0;
-      for (int q = 0; q < 64; ++q) {
-        float r1 = uniform(rng), phi = 2 * glm::pi<float>() * uniform(rng), sr = std::sqrt(r1);
-        glm::vec3 d = sr * std::cos(phi) * uu + sr * std::sin(phi) * vv + std::sqrt(1 - r1) * nn;
-        glm::vec3 x = n.centroid + eps * nn;
-        solver::Hit hit = geometry.tracer.intersect(x, d);
-        if (!hit.valid) { std::printf("    ray %d: miss\n", q); continue; }
-        glm::vec3 p = x + hit.t * d;
-        bool found = false;
-        for (NodeId a = id; a != solver::kNoNode && !found; a = sol.nodes[a].parent)
-          for (const solver::Link& l : sol.links_into(a))
-            if (owner.holds(l.sender, hit.triangle, p)) { found = true; if (q == 0) { const Node& A = sol.nodes[a]; const Node& S = sol.nodes[l.sender];
-              auto pr = [](const char* w, const Node& N) { std::printf("      %s: (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f) n (%.3f %.3f %.3f)\n", w, N.corner[0].x, N.corner[0].y, N.corner[0].z, N.corner[1].x, N.corner[1].y, N.corner[1].z, N.corner[2].x, N.corner[2].y, N.corner[2].z, N.normal.x, N.normal.y, N.normal.z); };
-              pr("receiver", A); pr("sender", S);
-              std::printf("      F at centroid %.5f\n", solver::point_to_triangle_form_factor(A.centroid, A.normal, S.corner[0], S.corner[1], S.corner[2])); }
-              if (q < 6) std::printf("    ray %d: tri %u at (%.4f %.4f %.4f) by link %u <- %u F %.4f V %.3f\n", q, hit.triangle, p.x, p.y, p.z, a, l.sender, l.F, l.V); break; }
-        if (found) ++covered; else { ++uncovered; if (uncovered < 6) std::printf("    ray %d: tri %u at (%.4f %.4f %.4f) t %.4f NOT COVERED\n", q, hit.triangle, p.x, p.y, p.z, hit.t); }
-      }
-      std::printf("    covered %d uncovered %d\n", covered, uncovered);
-    }
-    if (std::getenv("DUMP") && k == std::size_t(std::atoi(std::getenv("DUMP"))))
-      for (NodeId a = id; a != solver::kNoNode; a = sol.nodes[a].parent)
-        for (const solver::Link& l : sol.links_into(a)) {
-          const Node& sn = sol.nodes[l.sender];
-          std::printf("    at %u (%s, area %.2e) <- %u %s tri %u area %.2e c (%.3f %.3f %.3f) r %.3f: F %.4f [%.4f %.4f] V %.3f%s\n",
-                      a, sol.nodes[a].kind == NodeKind::surface ? "surf" : "clus", sol.nodes[a].area, l.sender,
-                      sn.kind == NodeKind::surface ? "surf" : "clus", sn.input_triangle, sn.area, sn.centroid.x,
-                      sn.centroid.y, sn.centroid.z, sn.radius, l.F, l.Fmin, l.Fmax, l.V, l.partial ? " partial" : "");
-        }
+    if (dump == static_cast<int>(k)) dump_leaf(geometry, owner, id);
   }
   if (sum_area > 0)
     std::printf("furnace leaves: area-weighted B / exact %.4f, darkest 1%% of area %.4f, 5%% %.4f\n",
