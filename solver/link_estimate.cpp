@@ -79,6 +79,7 @@ struct ReceiverQuadrature {
 // the wall, two books 2 mm apart.
 constexpr float kFacingGap = 0.05f;
 constexpr float kParallel = 0.9999f;
+constexpr float kContactGap = 1e-4f;  // of the smaller one's size: a gap this small is a contact
 
 // Area of the part of convex polygon `poly` (2D, counter-clockwise) on the left of the directed line a -> b.
 int clip_left(const glm::vec2* in, int n, glm::vec2 a, glm::vec2 b, glm::vec2* out) {
@@ -114,7 +115,13 @@ bool facing_parallel(const Node& r, const glm::vec3 (&q)[3], LinkEstimate& e) {
   const float sender_radius = std::max({glm::length(q[0] - q[1]), glm::length(q[1] - q[2]), glm::length(q[2] - q[0])});
   const float receiver_radius = std::max({glm::length(r.corner[0] - r.corner[1]), glm::length(r.corner[1] - r.corner[2]),
                                           glm::length(r.corner[2] - r.corner[0])});
-  if (!(gap < kFacingGap * 0.5f * std::min(sender_radius, receiver_radius))) return false;
+  const float size = 0.5f * std::min(sender_radius, receiver_radius);
+  if (!(gap < kFacingGap * size)) return false;
+  // Faces in contact (a box's bottom on the floor) exchange nothing anyone sees: no link.
+  if (gap <= kContactGap * size) {
+    e = {};
+    return true;
+  }
   // A frame in the receiver's plane, in which its corners run counter-clockwise.
   const glm::vec3 u = glm::normalize(r.corner[1] - r.corner[0]), v = glm::cross(n, u);
   auto flat = [&](glm::vec3 p) { return glm::vec2(glm::dot(p - r.corner[0], u), glm::dot(p - r.corner[0], v)); };

@@ -23,6 +23,10 @@ enum class Action : std::uint8_t { keep, need_visibility, split_receiver, split_
 // the refinement threshold.
 constexpr double kUnboundedShare = 1e-2;
 
+// The most links refinement may hold: this many per input triangle, and at least kMinLinkBudget.
+constexpr std::size_t kLinksPerTriangle = 64;
+constexpr std::size_t kMinLinkBudget = 1'000'000;
+
 WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable) {
   LinkEstimate e = estimate_link(state, r, s);
   WorkLink w;
@@ -252,8 +256,13 @@ std::vector<WorkLink> over_receivers(SolverState& state, std::vector<WorkLink>& 
 void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounters& counters,
                   const scene::Progress& progress) {
   std::vector<WorkLink> work = std::move(links), kept;
+  // The link budget: refinement can run away (docs/solver.md S6: the bookcase furnace with the near rule gated at
+  // the threshold), so past this many links a round keeps what it has, like a cancelled one.
+  const std::size_t budget = std::max<std::size_t>(kMinLinkBudget, kLinksPerTriangle * state.geometry.triangles.size());
   while (!work.empty()) {
-    const bool stop = progress.cancelled();
+    const bool over_budget = work.size() + kept.size() > budget;
+    if (over_budget) counters.over_budget = true;
+    const bool stop = progress.cancelled() || over_budget;
     std::vector<Action> action(work.size());
     // Paper 2 / docs/solver.md S3: the oracle, first without visibility, then with it where it decides.
     tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {

@@ -20,6 +20,7 @@ struct RefineCounters {
   std::uint64_t shadow_rays = 0;
   std::uint64_t splits = 0;          ///< links replaced by finer ones
   double visibility_seconds = 0.0;   ///< time spent tracing shadow rays
+  bool over_budget = false;          ///< refinement stopped at the link budget (refine.cpp)
 };
 
 /// The links refinement starts from: one self-link of the root cluster (clustering on), or every pair of input

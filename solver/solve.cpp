@@ -59,6 +59,7 @@ void record(scene::Statistics& stats, const Solution& sol, std::size_t triangles
   stats.set("hr.shadow_rays", static_cast<double>(counters.shadow_rays));
   stats.set("hr.leaf_mesh_triangles", static_cast<double>(sol.leaf_mesh.triangle_count()));
   stats.set("hr.iterations", rounds);
+  if (counters.over_budget) stats.set("hr.warning.link_budget", static_cast<double>(sol.links.size()));
 }
 
 }  // namespace
