@@ -57,7 +57,7 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
 
   scene::Stopwatch vertex_clock;
   SenderLists listing = collect_sender_lists(solution, adjacency, roles.listed, settings.gather.samples,
-                                             thrifty && !vertex_oracle, progress);
+                                             thrifty && !vertex_oracle, progress, thrifty);
   std::vector<VertexSenderList>& lists = listing.lists;
   figures.push_seconds = listing.push_seconds;
   figures.leaf_links = static_cast<double>(listing.leaf_links);

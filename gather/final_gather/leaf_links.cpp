@@ -44,7 +44,80 @@ float visibility_factor(const solver::Link& link, const solver::Node& s, const L
   return P > r.longest_edge ? r.longest_edge / P : 1.0f;
 }
 
+// Whether the ball (c, rc) meets the convex hull of the balls (cA, rA) and (cB, rB). The hull is the union over
+// tau in [0, 1] of the balls centred at lerp(cA, cB, tau) with radius lerp(rA, rB, tau), so the ball meets it iff
+// min_tau |c - lerp(cA, cB, tau)| - lerp(rA, rB, tau) <= rc; the function is convex in tau, its minimum closed-form.
+bool ball_meets_hull(glm::vec3 cA, float rA, glm::vec3 cB, float rB, glm::vec3 c, float rc) {
+  const glm::vec3 D = cB - cA;
+  const float L = glm::length(D);
+  const glm::vec3 u = c - cA;
+  if (!(L > 1e-6f * (rA + rB))) return glm::length(u) <= std::max(rA, rB) + rc;
+  const float a = glm::dot(u, D) / L;
+  const float h = std::sqrt(std::max(0.0f, glm::dot(u, u) - a * a));
+  const float dr = rB - rA, k = dr / L;
+  auto f = [&](float tau) { return std::hypot(a - tau * L, h) - (rA + tau * dr); };
+  float best;
+  if (std::fabs(k) >= 1.0f) {
+    best = std::min(f(0.0f), f(1.0f));
+  } else {
+    float tau = (a + k * h / std::sqrt(1.0f - k * k)) / L;
+    best = f(std::clamp(tau, 0.0f, 1.0f));
+  }
+  return best <= rc;
+}
+
+// Largest signed distance of a box from the plane (n, through p0).
+float box_front(glm::vec3 lo, glm::vec3 hi, glm::vec3 n, glm::vec3 p0) {
+  glm::vec3 mid = 0.5f * (lo + hi), half = 0.5f * (hi - lo);
+  return glm::dot(n, mid - p0) + std::fabs(n.x) * half.x + std::fabs(n.y) * half.y + std::fabs(n.z) * half.z;
+}
+
 }  // namespace
+
+bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r) {
+  if (solution.root == solver::kNoNode) return false;
+  const solver::Node& s = solution.nodes[sid];
+  float r_radius = 0.0f;
+  for (const glm::vec3& p : r.corner) r_radius = std::max(r_radius, glm::length(p - r.centroid));
+  const float eps = 1e-4f * r.longest_edge + 1e-6f;
+  const bool surface_sender = s.kind == solver::NodeKind::surface;
+  const float s_eps = 1e-4f * (2.0f * s.radius) + 1e-6f;
+  // A piece can block only if part of it lies strictly in front of the receiver's plane (every segment from x
+  // to the sender leaves x into that half-space), and, for a surface sender, in front of the sender's plane.
+  auto may_block = [&](glm::vec3 lo, glm::vec3 hi) {
+    if (box_front(lo, hi, r.normal, r.centroid) <= eps) return false;
+    return !surface_sender || box_front(lo, hi, s.normal, s.centroid) > s_eps;
+  };
+  auto triangle_blocks = [&](const solver::Node& q) {
+    if (surface_sender && q.input_triangle == s.input_triangle) return false;
+    glm::vec3 lo = glm::min(q.corner[0], glm::min(q.corner[1], q.corner[2]));
+    glm::vec3 hi = glm::max(q.corner[0], glm::max(q.corner[1], q.corner[2]));
+    return may_block(lo, hi) && ball_meets_hull(r.centroid, r_radius, s.centroid, s.radius, q.centroid, q.radius);
+  };
+  std::vector<solver::NodeId> stack{solution.root};
+  while (!stack.empty()) {
+    const solver::NodeId id = stack.back();
+    stack.pop_back();
+    if (id == sid) continue;  // the sender's own parts (a convex light does not shadow itself)
+    const solver::Node& n = solution.nodes[id];
+    if (n.kind == solver::NodeKind::surface) {
+      if (triangle_blocks(n)) return true;
+      continue;
+    }
+    if (!may_block(n.box_lo, n.box_hi) ||
+        !ball_meets_hull(r.centroid, r_radius, s.centroid, s.radius, n.centroid, n.radius))
+      continue;
+    if (n.child_count == 0) {
+      for (std::uint32_t k = 0; k < n.member_count; ++k) {
+        const solver::NodeId q = solution.triangle_root[solution.cluster_members[n.first_member + k]];
+        if (q != sid && triangle_blocks(solution.nodes[q])) return true;
+      }
+      continue;
+    }
+    for (std::uint32_t k = 0; k < n.child_count; ++k) stack.push_back(n.first_child + k);
+  }
+  return false;
+}
 
 LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t) {
   const solver::LeafMesh& mesh = solution.leaf_mesh;
@@ -70,7 +143,8 @@ float penumbra_width(const solver::Node& s, glm::vec3 blocker, glm::vec3 receive
   return sender_diameter(s) * (cos_s / cos_r) * (d_br / d_sb);
 }
 
-std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds) {
+std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
+                                         bool with_shafts) {
   const LeafReceiver r = leaf_receiver(solution, t);
   std::vector<LeafLink> out;
   // Paper 2.2: links arriving at every level above the leaf, clusters included.
@@ -88,6 +162,12 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
       if (with_bounds && link.V > 0.0f) {
         leaf.F_spread = form_factor_spread(solution, link.sender, r, leaf.F);
         leaf.V_factor = visibility_factor(link, s, r);
+      }
+      // docs/gather.md, "Shadows between the vertices": the HR link's rays (16 over a receiver that may be a whole
+      // cluster) and t's corners may all miss a shadow that lies inside t; an occupied shaft says V may vary.
+      if (with_shafts) {
+        leaf.shaft = shaft_occupied(solution, link.sender, r);
+        if (with_bounds && leaf.shaft && !link.partial) leaf.V_factor = 1.0f;
       }
       out.push_back(leaf);
     }
@@ -109,13 +189,13 @@ std::size_t LeafLinkTable::link_count() const {
 }
 
 LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
-                                   bool with_bounds) {
+                                   bool with_bounds, bool with_shafts) {
   LeafLinkTable table;
   table.triangles = std::move(triangles);
   table.links.resize(table.triangles.size());
   if (solution.link_offsets.empty()) return table;
   tbb::parallel_for(std::size_t(0), table.triangles.size(), [&](std::size_t i) {
-    table.links[i] = push_links_to_leaf(solution, table.triangles[i], with_bounds);
+    table.links[i] = push_links_to_leaf(solution, table.triangles[i], with_bounds, with_shafts);
   });
   return table;
 }

@@ -15,13 +15,14 @@
 
 namespace thrifty::gather {
 
-/// One pushed link, triangle t <- sender s (20 bytes).
+/// One pushed link, triangle t <- sender s (24 bytes).
 struct LeafLink {
   solver::NodeId sender = solver::kNoNode;
   float F = 0.0f;          ///< unoccluded form factor at t's centroid
   float F_spread = 0.0f;   ///< Fmax - Fmin over t (link oracle, eq. 3); 0 unless asked for
   float V = 1.0f;          ///< visibility reused from the HR link
   float V_factor = 0.0f;   ///< eq. 4: partial ? min(1, h_t / P_ts) : 0, with P from eq. 5; 0 unless asked for
+  bool shaft = false;      ///< something may block s inside t (shaft_occupied); filled only if asked for
 };
 
 /// The receiving side of a leaf-mesh triangle.
@@ -38,7 +39,16 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 /// Pushes every link into t's element and its ancestors down to t, sorted by sender id. Links with F = 0 or with
 /// a black sender are dropped. With `with_bounds`, F_spread and V_factor are filled too (the link oracle's
 /// needs: six more analytic form factors per link, the centroid's being F; none for a link with V = 0).
-std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds);
+/// With `with_shafts`, `shaft` is filled (shaft_occupied), and a link that is not partial but whose shaft is
+/// occupied gets V_factor 1: the visibility may swing fully inside t although the HR's rays all agreed.
+std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
+                                         bool with_shafts = false);
+
+/// Conservative test (docs/gather.md, "Shadows between the vertices"): true if some input triangle other than
+/// the sender's own may cut a segment from a point of receiver r to a point of sender s, i.e. its bounding sphere
+/// meets the convex hull of r's and s's bounding spheres and it is not wholly behind r's plane (nor behind a
+/// surface sender's plane). False means V(x, s) is the same at every point x of r. Walks the cluster hierarchy.
+bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const LeafReceiver& r);
 
 /// The pushed links of a set of triangles (a chunk of the mesh, so the whole scene's leaf links never exist at
 /// once; docs/gather.md G1).
@@ -53,7 +63,7 @@ struct LeafLinkTable {
 
 /// Pushes the links of every triangle in `triangles` (sorted, unique), in parallel (TBB). Deterministic.
 LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
-                                   bool with_bounds);
+                                   bool with_bounds, bool with_shafts = false);
 
 /// Paper eq. 5: the penumbra width that sender s casts through blocker point `blocker` on a receiver at
 /// `receiver_centre` with normal `receiver_normal`: D_s (cos a_s / cos a_r) (d_br / d_sb), cos a_r >= 0.1.

@@ -89,6 +89,9 @@ void vertex_oracle_entries(const solver::Solution& solution, std::span<const Ver
     }
   }
   for (std::size_t i = 0; i < own.size(); ++i) {
+    // docs/gather.md, "Shadows between the vertices": an occupied shaft from a triangle around v may hide a
+    // shadow that no vertex sees, so the swing is the full one, as for a kept invisible sender.
+    if (own[i].shaft) max_dV[i] = 1.0f;
     glm::vec3 dV = rho * own[i].Eu * max_dV[i];   // eq. (1): form factor held at the vertex's value
     glm::vec3 dF = rho * max_dEu[i] * own[i].V;   // eq. (2): visibility held at the vertex's value
     append_pair(entries, static_cast<std::uint32_t>(i), dF, dV);

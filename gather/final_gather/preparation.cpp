@@ -102,7 +102,7 @@ VertexRoles assign_roles(const solver::LeafMesh& mesh, const VertexAdjacency& ad
 // pushed once per chunk it touches.
 SenderLists collect_sender_lists(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                  std::span<const std::uint32_t> listed, int N, bool with_variation,
-                                 scene::Progress& progress) {
+                                 scene::Progress& progress, bool with_shafts) {
   const std::size_t na = listed.size();
   SenderLists out;
   out.lists.resize(adjacency.vertex_count());
@@ -116,7 +116,7 @@ SenderLists collect_sender_lists(const solver::Solution& solution, const VertexA
     }
     std::sort(triangles.begin(), triangles.end());
     triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
-    LeafLinkTable table = push_links_to_leaves(solution, std::move(triangles), with_variation);
+    LeafLinkTable table = push_links_to_leaves(solution, std::move(triangles), with_variation, with_shafts);
     out.leaf_links += table.link_count();
     out.push_seconds += push_clock.seconds();
     for_each_index(end - begin, [&](std::uint32_t i) {

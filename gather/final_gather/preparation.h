@@ -52,11 +52,12 @@ struct SenderLists {
 };
 
 /// Step 2 (paper 2.2, 2.4): links pushed to the triangles around `listed` (F recomputed, visibility reused),
-/// then each listed vertex's senders and sample numbers for N samples. Works in chunks of vertices to bound the
+/// then each listed vertex's senders and sample numbers for N samples; `with_shafts` (thrifty) marks the senders
+/// whose shaft from a triangle around the vertex is occupied (shaft_occupied). Works in chunks of vertices to bound the
 /// memory of the pushed links. Stops early if progress is cancelled.
 SenderLists collect_sender_lists(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                  std::span<const std::uint32_t> listed, int N, bool with_variation,
-                                 scene::Progress& progress);
+                                 scene::Progress& progress, bool with_shafts = false);
 
 /// Step 3's figures.
 struct VertexPassCosts {

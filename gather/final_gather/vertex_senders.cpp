@@ -15,7 +15,7 @@ namespace {
 struct PatchSums {
   glm::vec3 Eu{0.0f}, dF{0.0f}, dV{0.0f};
   double share = 0.0, weight = 0.0, seen = 0.0;
-  bool touched = false;
+  bool touched = false, shaft = false;
 };
 
 // The topmost ancestor-or-self of each id that is itself in the sorted list `ids` (paper 2.2: senders arrive at
@@ -75,6 +75,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
   std::vector<glm::vec3> Eu_sum(ids.size(), glm::vec3(0.0f));
   std::vector<LinkVariation> var(ids.size());
   std::vector<PatchSums> patch(ids.size());
+  std::vector<std::uint8_t> shaft(ids.size(), 0);
   std::vector<std::uint32_t> touched;
   for (std::uint32_t t : around) {
     const glm::vec3 centroid = leaf_receiver(solution, t).centroid;
@@ -100,6 +101,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
       p.seen += e * l.V;
       p.dF += B * (l.F_spread * l.V);
       p.dV += B * (l.F * l.V_factor);
+      p.shaft = p.shaft || l.shaft;
     }
     std::sort(touched.begin(), touched.end());
     // Averages over P(v) for irradiance-type values, maxima for variations (paper 2.2).
@@ -111,6 +113,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
       V_seen[i] += p.seen;
       var[i].dF = glm::max(var[i].dF, p.dF);
       var[i].dV = glm::max(var[i].dV, p.dV);
+      if (p.shaft) shaft[i] = 1;
       p.touched = false;
     }
   }
@@ -123,6 +126,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
     s.N = static_cast<float>(N_sum[i] / count);
     s.Eu = Eu_sum[i] / count;
     s.V = static_cast<float>(V_seen[i] / V_weight[i]);
+    s.shaft = shaft[i];
     out.senders.push_back(s);
     out.invisible.push_back(V_seen[i] > 0.0 ? 0 : 1);
     if (with_variation) out.variation.push_back(var[i]);

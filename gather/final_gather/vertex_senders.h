@@ -42,6 +42,7 @@ struct VertexSender {
   glm::vec3 Eu{0.0f};          ///< unoccluded irradiance at the vertex, B_s F_vs (W/m^2 RGB)
   float V = 0.0f;              ///< visibility at the vertex, V_vs
   std::uint8_t classes = 0;    ///< kSampleF | kSampleV
+  std::uint8_t shaft = 0;      ///< 1 if the shaft from some triangle of P(v) to the sender is occupied (leaf links)
 };
 
 /// What the links say about a (vertex, sender) pair, for the link oracle (eq. 3, 4), RGB exitance / rho.
@@ -64,6 +65,7 @@ struct VertexSenderList {
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                         const LeafLinkTable& links, std::uint32_t v, int N,
                                         bool with_variation);
+
 
 /// Paper 2.2: drops the senders flagged invisible at v, except those that some 1-ring neighbour holds as
 /// visible: the shadow boundary then runs between v and u, and the oracle must see V change there. A kept
