@@ -38,7 +38,7 @@ struct FinalGather::Impl {
   Impl(const solver::InputGeometry& g, const solver::Solution& s, const scene::Settings& st)
       : geometry(g), solution(s), settings(st), brute(st.gather.method == scene::GatherMethod::brute),
         adjacency(build_vertex_adjacency(s.leaf_mesh)), sampler(s, g.tracer, st.seed),
-        shader(s.leaf_mesh, data, sampler, brute) {}
+        shader(s.leaf_mesh, data, sampler, brute, &s) {}
 
   void prepare(std::span<const std::uint32_t> samples, scene::Progress& progress);
 };

@@ -74,12 +74,13 @@ float box_front(glm::vec3 lo, glm::vec3 hi, glm::vec3 n, glm::vec3 p0) {
 
 }  // namespace
 
-bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r) {
+bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r, bool narrow_only) {
   if (solution.root == solver::kNoNode) return false;
   const solver::Node& s = solution.nodes[sid];
   float r_radius = 0.0f;
   for (const glm::vec3& p : r.corner) r_radius = std::max(r_radius, glm::length(p - r.centroid));
-  const float eps = 1e-4f * r.longest_edge + 1e-6f;
+  const float scale = std::max({std::fabs(r.centroid.x), std::fabs(r.centroid.y), std::fabs(r.centroid.z), 1.0f});
+  const float eps = std::max(1e-4f * r.longest_edge, 1e-5f * scale);
   const bool surface_sender = s.kind == solver::NodeKind::surface;
   const float s_eps = 1e-4f * (2.0f * s.radius) + 1e-6f;
   // A piece can block only if part of it lies strictly in front of the receiver's plane (every segment from x
@@ -88,11 +89,28 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     if (box_front(lo, hi, r.normal, r.centroid) <= eps) return false;
     return !surface_sender || box_front(lo, hi, s.normal, s.centroid) > s_eps;
   };
+  // Only a shadow narrower than t can fall between t's corners unseen; a wider one covers a corner, where the
+  // vertex pass sees it. The width is bounded below by the blocker triangle's smallest altitude plus the penumbra
+  // of eq. 5 at the blocker's height above t's plane.
+  const glm::vec3 axis = glm::normalize(r.centroid - s.centroid);
+  const float cos_s = surface_sender ? std::fabs(glm::dot(s.normal, axis)) : 1.0f;
+  const float cos_r = std::max(kMinCosR, std::fabs(glm::dot(r.normal, axis)));
+  const float spread = sender_diameter(s) * cos_s / cos_r;
+  auto narrow_shadow = [&](const solver::Node& q) {
+    const float edge = std::max({glm::length(q.corner[1] - q.corner[0]), glm::length(q.corner[2] - q.corner[1]),
+                                 glm::length(q.corner[0] - q.corner[2])});
+    const float altitude = edge > 0.0f ? 2.0f * q.area / edge : 0.0f;
+    const float d_br = std::max(0.0f, glm::dot(r.normal, q.centroid - r.centroid));
+    const float d_sb = glm::length(q.centroid - s.centroid);
+    const float penumbra = d_sb > 0.0f ? spread * d_br / d_sb : 0.0f;
+    return !narrow_only || altitude + penumbra < r.longest_edge;
+  };
   auto triangle_blocks = [&](const solver::Node& q) {
     if (surface_sender && q.input_triangle == s.input_triangle) return false;
     glm::vec3 lo = glm::min(q.corner[0], glm::min(q.corner[1], q.corner[2]));
     glm::vec3 hi = glm::max(q.corner[0], glm::max(q.corner[1], q.corner[2]));
-    return may_block(lo, hi) && ball_meets_hull(r.centroid, r_radius, s.centroid, s.radius, q.centroid, q.radius);
+    return may_block(lo, hi) && ball_meets_hull(r.centroid, r_radius, s.centroid, s.radius, q.centroid, q.radius) &&
+           narrow_shadow(q);
   };
   std::vector<solver::NodeId> stack{solution.root};
   while (!stack.empty()) {
@@ -117,6 +135,13 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     for (std::uint32_t k = 0; k < n.child_count; ++k) stack.push_back(n.first_child + k);
   }
   return false;
+}
+
+bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n) {
+  LeafReceiver r;
+  r.corner[0] = r.corner[1] = r.corner[2] = r.centroid = x;
+  r.normal = n;
+  return shaft_occupied(solution, s, r, false);
 }
 
 LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t) {
@@ -165,10 +190,7 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
       }
       // docs/gather.md, "Shadows between the vertices": the HR link's rays (16 over a receiver that may be a whole
       // cluster) and t's corners may all miss a shadow that lies inside t; an occupied shaft says V may vary.
-      if (with_shafts) {
-        leaf.shaft = shaft_occupied(solution, link.sender, r);
-        if (with_bounds && leaf.shaft && !link.partial) leaf.V_factor = 1.0f;
-      }
+      if (with_shafts) leaf.shaft = shaft_occupied(solution, link.sender, r);
       out.push_back(leaf);
     }
   }

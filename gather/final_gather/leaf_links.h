@@ -39,16 +39,23 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 /// Pushes every link into t's element and its ancestors down to t, sorted by sender id. Links with F = 0 or with
 /// a black sender are dropped. With `with_bounds`, F_spread and V_factor are filled too (the link oracle's
 /// needs: six more analytic form factors per link, the centroid's being F; none for a link with V = 0).
-/// With `with_shafts`, `shaft` is filled (shaft_occupied), and a link that is not partial but whose shaft is
-/// occupied gets V_factor 1: the visibility may swing fully inside t although the HR's rays all agreed.
+/// With `with_shafts`, `shaft` is filled (shaft_occupied): the visibility may swing inside t although the HR's
+/// rays and t's corners all agree.
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
                                          bool with_shafts = false);
 
 /// Conservative test (docs/gather.md, "Shadows between the vertices"): true if some input triangle other than
 /// the sender's own may cut a segment from a point of receiver r to a point of sender s, i.e. its bounding sphere
 /// meets the convex hull of r's and s's bounding spheres and it is not wholly behind r's plane (nor behind a
-/// surface sender's plane). False means V(x, s) is the same at every point x of r. Walks the cluster hierarchy.
-bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const LeafReceiver& r);
+/// surface sender's plane). False means V(x, s) is the same at every point x of r. With `narrow_only`, only
+/// blockers whose shadow may be narrower than r's longest edge count (altitude + eq. 5 penumbra): a wider shadow
+/// covers one of r's corners, where the vertex values see it. Walks the cluster hierarchy.
+bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const LeafReceiver& r,
+                    bool narrow_only = true);
+
+/// shaft_occupied for the cone from the point x (normal n) to s, every blocker counted: false means nothing can
+/// block any segment from x to s.
+bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n);
 
 /// The pushed links of a set of triangles (a chunk of the mesh, so the whole scene's leaf links never exist at
 /// once; docs/gather.md G1).

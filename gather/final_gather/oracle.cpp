@@ -77,8 +77,9 @@ void match_neighbour(const solver::Solution& solution, std::span<const VertexSen
 void vertex_oracle_entries(const solver::Solution& solution, std::span<const VertexSender> own, glm::vec3 rho,
                            std::span<const std::span<const VertexSender>> ring_lists,
                            std::span<const ReceiverPoint> ring_points, const SenderSampler& sampler,
-                           std::vector<VariationEntry>& entries) {
+                           std::vector<VariationEntry>& entries, std::vector<glm::vec3>* shaft_dV) {
   std::vector<float> max_dV(own.size(), 0.0f);
+  if (shaft_dV) shaft_dV->clear();
   std::vector<glm::vec3> max_dEu(own.size(), glm::vec3(0.0f));
   std::vector<NeighbourValue> at_u(own.size());
   for (std::size_t u = 0; u < ring_lists.size(); ++u) {
@@ -90,8 +91,8 @@ void vertex_oracle_entries(const solver::Solution& solution, std::span<const Ver
   }
   for (std::size_t i = 0; i < own.size(); ++i) {
     // docs/gather.md, "Shadows between the vertices": an occupied shaft from a triangle around v may hide a
-    // shadow that no vertex sees, so the swing is the full one, as for a kept invisible sender.
-    if (own[i].shaft) max_dV[i] = 1.0f;
+    // shadow that no vertex sees; its swing is the full one, as for a kept invisible sender.
+    if (shaft_dV) shaft_dV->push_back(own[i].shaft ? rho * own[i].Eu : glm::vec3(0.0f));
     glm::vec3 dV = rho * own[i].Eu * max_dV[i];   // eq. (1): form factor held at the vertex's value
     glm::vec3 dF = rho * max_dEu[i] * own[i].V;   // eq. (2): visibility held at the vertex's value
     append_pair(entries, static_cast<std::uint32_t>(i), dF, dV);

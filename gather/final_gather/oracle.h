@@ -19,11 +19,12 @@ namespace thrifty::gather {
 /// hierarchy levels: if u holds an ancestor a of s, V_us = V_ua; if it holds descendants, V_us is their visible
 /// share of s's unoccluded irradiance; otherwise V_us = 0 (dropped as invisible there). Eu_us of a sender not held
 /// as such by u is estimated at u without rays (analytic, or sampled for a cluster with v's N_vs). Appends one F
-/// and one V entry per sender.
+/// and one V entry per sender. `shaft_dV`, if given, gets per sender the V variation of a full swing,
+/// rho Eu_vs, where `shaft` is set, else 0 (docs/gather.md, "Shadows between the vertices").
 void vertex_oracle_entries(const solver::Solution& solution, std::span<const VertexSender> own, glm::vec3 rho,
                            std::span<const std::span<const VertexSender>> ring_lists,
                            std::span<const ReceiverPoint> ring_points, const SenderSampler& sampler,
-                           std::vector<VariationEntry>& entries);
+                           std::vector<VariationEntry>& entries, std::vector<glm::vec3>* shaft_dV = nullptr);
 
 /// Paper eq. (3), (4): dF = rho max_t B_s V_ts (Fmax - Fmin), dV = rho max_t B_s F_ts min(1, h_t / P_ts) for
 /// partial links (the penumbra P of eq. 5 was applied when the links were pushed). Appends F and V entries.

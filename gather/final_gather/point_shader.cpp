@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <limits>
 
+#include "gather/final_gather/leaf_links.h"
+
 namespace thrifty::gather {
 
 PointShader::PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler,
-                         bool brute)
-    : mesh_(mesh), data_(data), sampler_(sampler), brute_(brute) {}
+                         bool brute, const solver::Solution* solution)
+    : mesh_(mesh), data_(data), sampler_(sampler), brute_(brute), solution_(solution) {}
 
 // Paper 2.5: the union of the three sorted vertex lists of a triangle. A sender that no corner resamples adds
 // only interpolated terms, which the corners' sums `interpolated` already hold, so it is left out.
@@ -22,7 +24,7 @@ void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) c
     for (int i = 0; i < 3; ++i)
       if (pos[i] < list[i].size()) next = std::min(next, list[i][pos[i]].sender);
     if (next == std::numeric_limits<solver::NodeId>::max()) break;
-    PointScratch::Entry e{next, {nullptr, nullptr, nullptr}, -1};
+    PointScratch::Entry e{next, {nullptr, nullptr, nullptr}, -1, false};
     for (int i = 0; i < 3; ++i)
       if (pos[i] < list[i].size() && list[i][pos[i]].sender == next) e.at[i] = &list[i][pos[i]++];
     std::uint8_t classes = 0;
@@ -32,7 +34,8 @@ void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) c
   }
 }
 
-glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result) const {
+glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result,
+                               bool skip_V) const {
   float V_interp = 0.0f, present = 0.0f;
   for (int i = 0; i < 3; ++i)
     if (at[i]) V_interp += l[i] * at[i]->V, present += l[i];
@@ -46,7 +49,7 @@ glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, con
     const VertexSender* s = at[i];
     if (!s || s->classes == 0) continue;
     glm::vec3 Eu = (s->classes & kSampleF) ? result->Eu : s->Eu;
-    float V = (s->classes & kSampleV) ? V_sampled : s->V;
+    float V = (s->classes & kSampleV) && !skip_V ? V_sampled : s->V;
     E += l[i] * Eu * V;
   }
   return E;
@@ -72,6 +75,18 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
       if (at[i]) N += l[i] * at[i]->N, classes |= at[i]->classes;
     if (brute_) classes = kSampleF | kSampleV;
     if (classes == 0) continue;
+    // docs/gather.md, "Shadows between the vertices": V resampled for an occupied shaft alone is traced only where
+    // this point's own shaft to the sender is occupied; elsewhere nothing can block it, and the corners' V stands.
+    e.skip_V = false;
+    if (!brute_ && solution_ && (classes & kSampleV)) {
+      bool only = true;
+      for (int i = 0; i < 3; ++i)
+        if (at[i] && (at[i]->classes & kSampleV) && !(at[i]->classes & kShaftOnly)) only = false;
+      if (only && !point_shaft_occupied(*solution_, e.sender, r.x, r.n)) {
+        e.skip_V = true;
+        classes &= static_cast<std::uint8_t>(~kSampleV);
+      }
+    }
     // Paper 2.5: real-valued count, N_min = 1; shadow rays only if some vertex samples V.
     e.request = static_cast<std::int32_t>(scratch.requests.size());
     scratch.requests.push_back({e.sender, std::max(1.0f, N), (classes & kSampleF) != 0, (classes & kSampleV) != 0});
@@ -84,7 +99,7 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
       if (l[i] > 0.0f) E += l[i] * data_.interpolated[mesh_.indices[3 * triangle + i]];
   for (const PointScratch::Entry& e : scratch.entries) {
     const VertexSender* at[3];
-    if (taking_part(e, at) && e.request >= 0) E += combine(at, l, &scratch.results[e.request]);
+    if (taking_part(e, at) && e.request >= 0) E += combine(at, l, &scratch.results[e.request], e.skip_V);
   }
   return E;
 }

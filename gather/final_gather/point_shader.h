@@ -33,6 +33,7 @@ struct PointScratch {
     solver::NodeId sender;
     const VertexSender* at[3];
     std::int32_t request;
+    bool skip_V = false;  ///< V resampled only for an occupied shaft (kShaftOnly) and this point's shaft is empty
   };
   std::vector<Entry> entries;     ///< the senders of the three corner lists of `merged` that some corner resamples
   std::uint32_t merged = ~0u;     ///< the triangle `entries` belong to (consecutive pixels often share one)
@@ -44,7 +45,10 @@ struct PointScratch {
 class PointShader {
  public:
   /// `brute`: every sender resampled, F and V, at its full share N_x (the classic importance-weighted gather).
-  PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler, bool brute);
+  /// With `solution`, a sender whose V every resampling corner holds as kShaftOnly is resampled only at points
+  /// whose own shaft to it is occupied (point_shaft_occupied); elsewhere the corners' V is kept.
+  PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler, bool brute,
+              const solver::Solution* solution = nullptr);
 
   /// Irradiance (W/m^2 RGB) at `r`, a point of leaf-mesh triangle `triangle` with barycentrics `l`
   /// (l[i] the weight of the triangle's corner i). Deterministic.
@@ -53,12 +57,13 @@ class PointShader {
 
  private:
   void merge_senders(std::uint32_t triangle, PointScratch& scratch) const;
-  glm::vec3 combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result) const;
+  glm::vec3 combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result, bool skip_V) const;
 
   const solver::LeafMesh& mesh_;
   const VertexData& data_;
   const SenderSampler& sampler_;
   bool brute_;
+  const solver::Solution* solution_;
 };
 
 }  // namespace thrifty::gather

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <glm/common.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
@@ -172,9 +173,11 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
     if (!(needs[v] & kClasses) || list.senders.empty()) return;
     const solver::Node& m = vertex_material(solution, adjacency, v);
     std::vector<VariationEntry> entries;
+    std::vector<glm::vec3> shaft_dV(list.senders.size(), glm::vec3(0.0f));
     glm::vec3 Bref;
     if (parameters.link_oracle) {
       link_oracle_entries(list.variation, m.rho, entries);
+      for (std::size_t i = 0; i < list.senders.size(); ++i) shaft_dV[i] = m.rho * list.variation[i].dV_shaft;
       bool have = solution.leaf_mesh.vertex_B.size() == nv;
       Bref = have ? solution.leaf_mesh.vertex_B[v] : m.B;
     } else {
@@ -185,15 +188,32 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
         ring_lists.emplace_back(lists[u].senders);
         ring_points.push_back(vertex_point(solution, adjacency, u));
       }
-      vertex_oracle_entries(solution, list.senders, m.rho, ring_lists, ring_points, sampler, entries);
+      vertex_oracle_entries(solution, list.senders, m.rho, ring_lists, ring_points, sampler, entries, &shaft_dV);
       // docs/gather.md G5: the vertex radiosity is the reference in vertex mode.
       Bref = m.Be;
       for (const VertexSender& s : list.senders) Bref += m.rho * s.Eu * s.V;
     }
+    // docs/gather.md, "Shadows between the vertices": the colour test with the measured variations, then with
+    // the full swing of every occupied shaft. A V resampled only in the second is marked kShaftOnly: the point
+    // shader then traces it only where the point's own shaft is occupied.
+    std::vector<VertexSender> measured = list.senders;
+    bool any_shaft = false;
+    for (const glm::vec3& d : shaft_dV) any_shaft = any_shaft || d.x > 0.0f || d.y > 0.0f || d.z > 0.0f;
+    std::vector<VariationEntry> swung = entries;
+    classify_senders(measured, entries, Bref, parameters.display_scale, parameters.jnd);
     std::vector<VertexSender> copy = list.senders;
-    classify_senders(copy, entries, Bref, parameters.display_scale, parameters.jnd);
+    if (any_shaft) {
+      for (VariationEntry& e : swung)
+        if (e.term == 1) e.dB = glm::max(e.dB, shaft_dV[e.sender]);
+      classify_senders(copy, swung, Bref, parameters.display_scale, parameters.jnd);
+    } else {
+      copy = measured;
+    }
     classes[v].resize(copy.size());
-    for (std::size_t i = 0; i < copy.size(); ++i) classes[v][i] = copy[i].classes;
+    for (std::size_t i = 0; i < copy.size(); ++i) {
+      const bool only = (copy[i].classes & kSampleV) && !(measured[i].classes & kSampleV);
+      classes[v][i] = copy[i].classes | (only ? kShaftOnly : 0);
+    }
   });
   double n_all = 0, n_F = 0, n_V = 0, pairs = 0, pairs_F = 0, pairs_V = 0;
   // The shader reads corners only; a corner without a classification resamples every sender.

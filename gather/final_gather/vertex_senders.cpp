@@ -76,6 +76,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
   std::vector<LinkVariation> var(ids.size());
   std::vector<PatchSums> patch(ids.size());
   std::vector<std::uint8_t> shaft(ids.size(), 0);
+  std::vector<glm::vec3> Eu_max(ids.size(), glm::vec3(0.0f));
   std::vector<std::uint32_t> touched;
   for (std::uint32_t t : around) {
     const glm::vec3 centroid = leaf_receiver(solution, t).centroid;
@@ -114,6 +115,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
       var[i].dF = glm::max(var[i].dF, p.dF);
       var[i].dV = glm::max(var[i].dV, p.dV);
       if (p.shaft) shaft[i] = 1;
+      Eu_max[i] = glm::max(Eu_max[i], p.Eu);
       p.touched = false;
     }
   }
@@ -129,6 +131,8 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
     s.shaft = shaft[i];
     out.senders.push_back(s);
     out.invisible.push_back(V_seen[i] > 0.0 ? 0 : 1);
+    // docs/gather.md, "Shadows between the vertices": the full swing of a sender with an occupied shaft.
+    if (s.shaft) var[i].dV_shaft = Eu_max[i];
     if (with_variation) out.variation.push_back(var[i]);
   }
   return out;

@@ -34,6 +34,9 @@ VertexAdjacency build_vertex_adjacency(const solver::LeafMesh& mesh);
 /// Class bits of a (vertex, sender) pair (paper 2.3): which term is resampled; both clear = interpolated.
 inline constexpr std::uint8_t kSampleF = 1;
 inline constexpr std::uint8_t kSampleV = 2;
+/// With kSampleV: V is resampled only because an occupied shaft may hide a shadow between the corners (no
+/// measured variation); a point whose own shaft to the sender is empty keeps the corners' V (docs/gather.md).
+inline constexpr std::uint8_t kShaftOnly = 4;
 
 /// One sender of a vertex (28 bytes). Before the vertex pass, V holds the links' FF-weighted V over P(v).
 struct VertexSender {
@@ -49,6 +52,7 @@ struct VertexSender {
 struct LinkVariation {
   glm::vec3 dF{0.0f};  ///< max over P(v) of B_s V_ts (Fmax - Fmin)
   glm::vec3 dV{0.0f};  ///< max over P(v) of B_s F_ts min(1, h_t / P_ts) for partial links
+  glm::vec3 dV_shaft{0.0f};  ///< max over P(v) of B_s F_ts if the sender's shaft is occupied: the full swing
 };
 
 /// The senders of one vertex, sorted by sender id, plus its link-based figures.
