@@ -72,6 +72,47 @@ float box_front(glm::vec3 lo, glm::vec3 hi, glm::vec3 n, glm::vec3 p0) {
   return glm::dot(n, mid - p0) + std::fabs(n.x) * half.x + std::fabs(n.y) * half.y + std::fabs(n.z) * half.z;
 }
 
+// Separating-axis test of two convex point sets: true if some axis of `axes` separates them by more than a
+// margin (touching counts as meeting, so the answer stays conservative).
+bool separated(std::span<const glm::vec3> a, std::span<const glm::vec3> b, std::span<const glm::vec3> axes) {
+  for (const glm::vec3& n : axes) {
+    const float len = glm::length(n);
+    if (!(len > 0.0f)) continue;
+    float a_lo = std::numeric_limits<float>::max(), a_hi = -a_lo, b_lo = a_lo, b_hi = -a_lo, scale = 0.0f;
+    for (const glm::vec3& p : a) {
+      float d = glm::dot(n, p) / len;
+      a_lo = std::min(a_lo, d), a_hi = std::max(a_hi, d), scale = std::max(scale, std::fabs(d));
+    }
+    for (const glm::vec3& p : b) {
+      float d = glm::dot(n, p) / len;
+      b_lo = std::min(b_lo, d), b_hi = std::max(b_hi, d), scale = std::max(scale, std::fabs(d));
+    }
+    const float margin = 1e-5f * (scale + 1.0f);
+    if (a_hi < b_lo - margin || b_hi < a_lo - margin) return true;
+  }
+  return false;
+}
+
+// Whether triangle q meets the tetrahedron spanned by point x and the sender triangle s (every segment from x to
+// s lies in it): the separating-axis test over the faces of both and the cross products of their edges.
+bool meets_point_shaft(glm::vec3 x, const solver::Node& s, const solver::Node& q) {
+  const glm::vec3 tet[4] = {x, s.corner[0], s.corner[1], s.corner[2]};
+  const glm::vec3 tri[3] = {q.corner[0], q.corner[1], q.corner[2]};
+  const glm::vec3 tet_edges[6] = {tet[1] - tet[0], tet[2] - tet[0], tet[3] - tet[0],
+                                  tet[2] - tet[1], tet[3] - tet[2], tet[1] - tet[3]};
+  const glm::vec3 tri_edges[3] = {tri[1] - tri[0], tri[2] - tri[1], tri[0] - tri[2]};
+  glm::vec3 axes[5 + 18];
+  int n = 0;
+  axes[n++] = glm::cross(tet[2] - tet[1], tet[3] - tet[1]);
+  axes[n++] = glm::cross(tet[1] - tet[0], tet[2] - tet[0]);
+  axes[n++] = glm::cross(tet[2] - tet[0], tet[3] - tet[0]);
+  axes[n++] = glm::cross(tet[3] - tet[0], tet[1] - tet[0]);
+  axes[n++] = glm::cross(tri_edges[0], tri_edges[1]);
+  for (const glm::vec3& e : tet_edges)
+    for (const glm::vec3& f : tri_edges) axes[n++] = glm::cross(e, f);
+  return !separated(tet, tri, std::span<const glm::vec3>(axes, n));
+}
+
 }  // namespace
 
 bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r, bool narrow_only) {
@@ -109,8 +150,11 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     if (surface_sender && q.input_triangle == s.input_triangle) return false;
     glm::vec3 lo = glm::min(q.corner[0], glm::min(q.corner[1], q.corner[2]));
     glm::vec3 hi = glm::max(q.corner[0], glm::max(q.corner[1], q.corner[2]));
-    return may_block(lo, hi) && ball_meets_hull(r.centroid, r_radius, s.centroid, s.radius, q.centroid, q.radius) &&
-           narrow_shadow(q);
+    if (!may_block(lo, hi) || !ball_meets_hull(r.centroid, r_radius, s.centroid, s.radius, q.centroid, q.radius))
+      return false;
+    // A point receiver and a triangle sender: the exact test against the tetrahedron they span.
+    if (!(r_radius > 0.0f) && surface_sender && !meets_point_shaft(r.centroid, s, q)) return false;
+    return narrow_shadow(q);
   };
   std::vector<solver::NodeId> stack{solution.root};
   while (!stack.empty()) {

@@ -90,9 +90,11 @@ void vertex_oracle_entries(const solver::Solution& solution, std::span<const Ver
     }
   }
   for (std::size_t i = 0; i < own.size(); ++i) {
-    // docs/gather.md, "Shadows between the vertices": an occupied shaft from a triangle around v may hide a
-    // shadow that no vertex sees; its swing is the full one, as for a kept invisible sender.
-    if (shaft_dV) shaft_dV->push_back(own[i].shaft ? rho * own[i].Eu : glm::vec3(0.0f));
+    // docs/gather.md, "Shadows between the vertices": where v and its ring agree exactly, an occupied shaft from a
+    // triangle around v may still hide a shadow that no vertex sees; its swing is the full one, as for a kept
+    // invisible sender. Where they differ, the shadow reaches a vertex and eq. (1) measures it.
+    const bool hidden = own[i].shaft && !(max_dV[i] > 0.0f);
+    if (shaft_dV) shaft_dV->push_back(hidden ? rho * own[i].Eu : glm::vec3(0.0f));
     glm::vec3 dV = rho * own[i].Eu * max_dV[i];   // eq. (1): form factor held at the vertex's value
     glm::vec3 dF = rho * max_dEu[i] * own[i].V;   // eq. (2): visibility held at the vertex's value
     append_pair(entries, static_cast<std::uint32_t>(i), dF, dV);

@@ -20,7 +20,8 @@ namespace thrifty::gather {
 /// share of s's unoccluded irradiance; otherwise V_us = 0 (dropped as invisible there). Eu_us of a sender not held
 /// as such by u is estimated at u without rays (analytic, or sampled for a cluster with v's N_vs). Appends one F
 /// and one V entry per sender. `shaft_dV`, if given, gets per sender the V variation of a full swing,
-/// rho Eu_vs, where `shaft` is set, else 0 (docs/gather.md, "Shadows between the vertices").
+/// rho Eu_vs, where `shaft` is set and v and its ring agree on V exactly, else 0 (docs/gather.md, "Shadows between
+/// the vertices").
 void vertex_oracle_entries(const solver::Solution& solution, std::span<const VertexSender> own, glm::vec3 rho,
                            std::span<const std::span<const VertexSender>> ring_lists,
                            std::span<const ReceiverPoint> ring_points, const SenderSampler& sampler,

@@ -177,7 +177,12 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
     glm::vec3 Bref;
     if (parameters.link_oracle) {
       link_oracle_entries(list.variation, m.rho, entries);
-      for (std::size_t i = 0; i < list.senders.size(); ++i) shaft_dV[i] = m.rho * list.variation[i].dV_shaft;
+      // docs/gather.md, "Shadows between the vertices": the full swing of an occupied shaft where no link around v
+      // is partial (a partial link's eq. 4 swing already stands).
+      for (std::size_t i = 0; i < list.senders.size(); ++i) {
+        const glm::vec3 dV = list.variation[i].dV;
+        if (!(dV.x > 0.0f || dV.y > 0.0f || dV.z > 0.0f)) shaft_dV[i] = m.rho * list.variation[i].dV_shaft;
+      }
       bool have = solution.leaf_mesh.vertex_B.size() == nv;
       Bref = have ? solution.leaf_mesh.vertex_B[v] : m.B;
     } else {
