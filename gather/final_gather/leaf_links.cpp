@@ -156,7 +156,8 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     if (!(r_radius > 0.0f) && surface_sender && !meets_point_shaft(r.centroid, s, q)) return false;
     return narrow_shadow(q);
   };
-  std::vector<solver::NodeId> stack{solution.root};
+  thread_local std::vector<solver::NodeId> stack;  // called per point by the shader: no allocation per call
+  stack.assign(1, solution.root);
   while (!stack.empty()) {
     const solver::NodeId id = stack.back();
     stack.pop_back();
