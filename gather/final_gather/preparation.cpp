@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <glm/common.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
@@ -102,7 +103,7 @@ VertexRoles assign_roles(const solver::LeafMesh& mesh, const VertexAdjacency& ad
 // pushed once per chunk it touches.
 SenderLists collect_sender_lists(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                  std::span<const std::uint32_t> listed, int N, bool with_variation,
-                                 scene::Progress& progress) {
+                                 scene::Progress& progress, bool with_shafts) {
   const std::size_t na = listed.size();
   SenderLists out;
   out.lists.resize(adjacency.vertex_count());
@@ -116,7 +117,7 @@ SenderLists collect_sender_lists(const solver::Solution& solution, const VertexA
     }
     std::sort(triangles.begin(), triangles.end());
     triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
-    LeafLinkTable table = push_links_to_leaves(solution, std::move(triangles), with_variation);
+    LeafLinkTable table = push_links_to_leaves(solution, std::move(triangles), with_variation, with_shafts);
     out.leaf_links += table.link_count();
     out.push_seconds += push_clock.seconds();
     for_each_index(end - begin, [&](std::uint32_t i) {
@@ -172,9 +173,16 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
     if (!(needs[v] & kClasses) || list.senders.empty()) return;
     const solver::Node& m = vertex_material(solution, adjacency, v);
     std::vector<VariationEntry> entries;
+    std::vector<glm::vec3> shaft_dV(list.senders.size(), glm::vec3(0.0f));
     glm::vec3 Bref;
     if (parameters.link_oracle) {
       link_oracle_entries(list.variation, m.rho, entries);
+      // docs/gather.md, "Shadows between the vertices": the full swing of an occupied shaft where no link around v
+      // is partial (a partial link's eq. 4 swing already stands).
+      for (std::size_t i = 0; i < list.senders.size(); ++i) {
+        const glm::vec3 dV = list.variation[i].dV;
+        if (!(dV.x > 0.0f || dV.y > 0.0f || dV.z > 0.0f)) shaft_dV[i] = m.rho * list.variation[i].dV_shaft;
+      }
       bool have = solution.leaf_mesh.vertex_B.size() == nv;
       Bref = have ? solution.leaf_mesh.vertex_B[v] : m.B;
     } else {
@@ -185,15 +193,32 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
         ring_lists.emplace_back(lists[u].senders);
         ring_points.push_back(vertex_point(solution, adjacency, u));
       }
-      vertex_oracle_entries(solution, list.senders, m.rho, ring_lists, ring_points, sampler, entries);
+      vertex_oracle_entries(solution, list.senders, m.rho, ring_lists, ring_points, sampler, entries, &shaft_dV);
       // docs/gather.md G5: the vertex radiosity is the reference in vertex mode.
       Bref = m.Be;
       for (const VertexSender& s : list.senders) Bref += m.rho * s.Eu * s.V;
     }
+    // docs/gather.md, "Shadows between the vertices": the colour test with the measured variations, then with
+    // the full swing of every occupied shaft. A V resampled only in the second is marked kShaftOnly: the point
+    // shader then traces it only where the point's own shaft is occupied.
+    std::vector<VertexSender> measured = list.senders;
+    bool any_shaft = false;
+    for (const glm::vec3& d : shaft_dV) any_shaft = any_shaft || d.x > 0.0f || d.y > 0.0f || d.z > 0.0f;
+    std::vector<VariationEntry> swung = entries;
+    classify_senders(measured, entries, Bref, parameters.display_scale, parameters.jnd);
     std::vector<VertexSender> copy = list.senders;
-    classify_senders(copy, entries, Bref, parameters.display_scale, parameters.jnd);
+    if (any_shaft) {
+      for (VariationEntry& e : swung)
+        if (e.term == 1) e.dB = glm::max(e.dB, shaft_dV[e.sender]);
+      classify_senders(copy, swung, Bref, parameters.display_scale, parameters.jnd);
+    } else {
+      copy = measured;
+    }
     classes[v].resize(copy.size());
-    for (std::size_t i = 0; i < copy.size(); ++i) classes[v][i] = copy[i].classes;
+    for (std::size_t i = 0; i < copy.size(); ++i) {
+      const bool only = (copy[i].classes & kSampleV) && !(measured[i].classes & kSampleV);
+      classes[v][i] = copy[i].classes | (only ? kShaftOnly : 0);
+    }
   });
   double n_all = 0, n_F = 0, n_V = 0, pairs = 0, pairs_F = 0, pairs_V = 0;
   // The shader reads corners only; a corner without a classification resamples every sender.

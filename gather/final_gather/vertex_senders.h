@@ -34,6 +34,9 @@ VertexAdjacency build_vertex_adjacency(const solver::LeafMesh& mesh);
 /// Class bits of a (vertex, sender) pair (paper 2.3): which term is resampled; both clear = interpolated.
 inline constexpr std::uint8_t kSampleF = 1;
 inline constexpr std::uint8_t kSampleV = 2;
+/// With kSampleV: V is resampled only because an occupied shaft may hide a shadow between the corners (no
+/// measured variation); a point whose own shaft to the sender is empty keeps the corners' V (docs/gather.md).
+inline constexpr std::uint8_t kShaftOnly = 4;
 
 /// One sender of a vertex (28 bytes). Before the vertex pass, V holds the links' FF-weighted V over P(v).
 struct VertexSender {
@@ -42,12 +45,14 @@ struct VertexSender {
   glm::vec3 Eu{0.0f};          ///< unoccluded irradiance at the vertex, B_s F_vs (W/m^2 RGB)
   float V = 0.0f;              ///< visibility at the vertex, V_vs
   std::uint8_t classes = 0;    ///< kSampleF | kSampleV
+  std::uint8_t shaft = 0;      ///< 1 if the shaft from some triangle of P(v) to the sender is occupied (leaf links)
 };
 
 /// What the links say about a (vertex, sender) pair, for the link oracle (eq. 3, 4), RGB exitance / rho.
 struct LinkVariation {
   glm::vec3 dF{0.0f};  ///< max over P(v) of B_s V_ts (Fmax - Fmin)
   glm::vec3 dV{0.0f};  ///< max over P(v) of B_s F_ts min(1, h_t / P_ts) for partial links
+  glm::vec3 dV_shaft{0.0f};  ///< max over P(v) of B_s F_ts if the sender's shaft is occupied: the full swing
 };
 
 /// The senders of one vertex, sorted by sender id, plus its link-based figures.
@@ -64,6 +69,7 @@ struct VertexSenderList {
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                         const LeafLinkTable& links, std::uint32_t v, int N,
                                         bool with_variation);
+
 
 /// Paper 2.2: drops the senders flagged invisible at v, except those that some 1-ring neighbour holds as
 /// visible: the shadow boundary then runs between v and u, and the oracle must see V change there. A kept
