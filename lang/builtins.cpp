@@ -103,7 +103,9 @@ const std::vector<std::string_view>& reserved_words() {
       "double_sided", "name", "settings", "variant", "image", "radiosity", "gather", "rgb", "pi", "x", "y", "z",
       "true", "false", "on", "off", "yes", "no", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt",
       "pow", "exp", "log", "abs", "min", "max", "floor", "ceil", "mod", "radians", "degrees", "vlength",
-      "vnormalize", "vdot", "vcross"};
+      "vnormalize", "vdot", "vcross", "global_settings", "pigment", "finish", "texture", "normal", "interior",
+      "ambient", "background", "fog", "media", "photons", "rgbf", "rgbt", "rgbft", "color", "colour", "red",
+      "green", "blue", "filter", "transmit", "version", "clock", "clock_on", "image_width", "image_height", "light_source", "plane"};
   return words;
 }
 

@@ -11,7 +11,9 @@ namespace {
 bool is_directive(const Node& n) {
   return n.is(NodeKind::declare) || n.is(NodeKind::include) || n.is(NodeKind::if_directive) ||
          n.is(NodeKind::while_directive) || n.is(NodeKind::for_directive) || n.is(NodeKind::macro_directive) ||
-         n.is(NodeKind::message_directive);
+         n.is(NodeKind::message_directive) || n.is(NodeKind::version_directive) ||
+         n.is(NodeKind::ifdef_directive) || n.is(NodeKind::ifndef_directive) || n.is(NodeKind::undef_directive) ||
+         n.is(NodeKind::switch_directive) || n.is(NodeKind::break_directive) || n.is(NodeKind::default_directive);
 }
 
 Chain push_frame(const Chain& chain, scene::SourceFrame frame) {
@@ -120,6 +122,21 @@ void Cursor::directive(const Node& n, const Context& context) {
   if (n.is(NodeKind::if_directive)) return if_directive(n, context);
   if (n.is(NodeKind::for_directive)) return for_directive(n, context);
   if (n.is(NodeKind::message_directive)) return message(n, context);
+  if (n.is(NodeKind::ifdef_directive) || n.is(NodeKind::ifndef_directive)) return if_directive(n, context);
+  if (n.is(NodeKind::switch_directive)) return switch_directive(n, context);
+  if (n.is(NodeKind::break_directive)) return break_directive(n, context);
+  if (n.is(NodeKind::version_directive)) {
+    Item value{n.children.front().get(), context};
+    ev_.set_version(ev_.number(value, "after #version"));
+    return;
+  }
+  if (n.is(NodeKind::undef_directive)) {
+    const std::string& name = n.children.front()->string();
+    if (!ev_.undefine(name))
+      ev_.report(scene::Severity::warning, n, context, "#undef of '" + name + "', which is not declared");
+    return;
+  }
+  if (n.is(NodeKind::default_directive)) return read_default(ev_, Item{n.children.front().get(), context});
   if (n.is(NodeKind::while_directive)) {
     const Node& condition = *n.children.front();
     if (ev_.truth(ev_.evaluate(condition, context), condition, context))
@@ -150,6 +167,19 @@ void Cursor::declare(const Node& n, const Context& context) {
       named->material.name = name;
       v = MaterialRef(named);
     }
+    if (auto* p = std::get_if<PigmentRef>(&v)) {
+      auto named = std::make_shared<PigmentValue>(**p);
+      named->name = name;
+      v = PigmentRef(named);
+    } else if (auto* t = std::get_if<TextureRef>(&v)) {
+      auto named = std::make_shared<TextureValue>(**t);
+      named->name = name;
+      v = TextureRef(named);
+    } else if (auto* f = std::get_if<FinishRef>(&v)) {
+      auto named = std::make_shared<FinishValue>(**f);
+      named->name = name;
+      v = FinishRef(named);
+    }
     ev_.declare(name, std::move(v), local);
     return;
   }
@@ -172,11 +202,18 @@ void Cursor::include(const Node& n, const Context& context) {
   push(file->body(), Context{file, push_frame(context.chain, std::move(frame))}, true);
 }
 
-// #if (c) body [#elseif (c) body]... [#else body] #end: children are condition, body, branches.
+// #if (c) body [#elseif (c) body]... [#else body] #end: children are condition, body, branches. #ifdef (Name)
+// and #ifndef (Name) have the name in place of the condition.
 void Cursor::if_directive(const Node& n, const Context& context) {
   const Node& condition = *n.children[0];
-  if (ev_.truth(ev_.evaluate(condition, context), condition, context))
-    return push(*n.children[1], context, false);
+  bool taken;
+  if (n.is(NodeKind::if_directive)) {
+    taken = ev_.truth(ev_.evaluate(condition, context), condition, context);
+  } else {
+    const bool defined = ev_.lookup(condition.string()) || ev_.macro(condition.string());
+    taken = defined == n.is(NodeKind::ifdef_directive);
+  }
+  if (taken) return push(*n.children[1], context, false);
   for (std::size_t i = 2; i < n.children.size(); ++i) {
     const Node& branch = *n.children[i];
     if (branch.is(NodeKind::else_branch)) return push(*branch.children.front(), context, false);
@@ -205,6 +242,49 @@ void Cursor::for_directive(const Node& n, const Context& context) {
   f.variable = variable;
   f.last = end;
   f.step = step;
+}
+
+// #switch (v) [#case (c) | #range (lo, hi)] body ... [#else body] #end: runs from the first clause that matches
+// (or #else) until a #break, falling through the later clauses as POV-Ray does. Their bodies are pushed last first.
+void Cursor::switch_directive(const Node& n, const Context& context) {
+  Item value_item{n.children[0].get(), context};
+  const double value = ev_.number(value_item, "for the #switch value");
+  std::size_t first = n.children.size();
+  for (std::size_t i = 1; i < n.children.size() && first == n.children.size(); ++i) {
+    const Node& clause = *n.children[i];
+    if (clause.is(NodeKind::else_branch)) {
+      first = i;
+    } else if (clause.is(NodeKind::case_clause)) {
+      Item c{clause.children[0].get(), context};
+      if (std::abs(ev_.number(c, "for the #case value") - value) <= 1e-10) first = i;
+    } else {
+      Item lo{clause.children[0].get(), context}, hi{clause.children[1].get(), context};
+      const double low = ev_.number(lo, "for the #range low end"), high = ev_.number(hi, "for the #range high end");
+      if (low <= value && value <= high) first = i;
+    }
+  }
+  const std::uint64_t id = ++switch_serial_;
+  for (std::size_t i = n.children.size(); i-- > first;) {
+    push(*n.children[i]->children.back(), context, false);
+    frames_.back().switch_id = id;
+  }
+}
+
+// #break leaves the innermost #switch (all of its clauses) or #while / #for loop of this item list.
+void Cursor::break_directive(const Node& n, const Context& context) {
+  for (std::size_t k = frames_.size(); k-- > 0;) {
+    if (const std::uint64_t id = frames_[k].switch_id) {
+      std::size_t lowest = k;
+      while (lowest > 0 && frames_[lowest - 1].switch_id == id) --lowest;
+      while (frames_.size() > lowest) pop();
+      return;
+    }
+    if (frames_[k].loop != Loop::none) {
+      while (frames_.size() > k) pop();
+      return;
+    }
+  }
+  ev_.fail(n, context, "#break outside a #switch, #while or #for");
 }
 
 void Cursor::message(const Node& n, const Context& context) {

@@ -18,6 +18,7 @@ ItemKind kind_of(const Node& n) {
   if (n.is(NodeKind::word)) return ItemKind::word;
   if (n.is(NodeKind::block)) return ItemKind::block;
   if (n.is(NodeKind::comma)) return ItemKind::comma;
+  if (n.is(NodeKind::bracket)) return ItemKind::bracket;
   return ItemKind::expression;
 }
 
@@ -108,6 +109,24 @@ void Evaluator::declare(const std::string& name, Value value, bool local) {
       return;
     }
   globals_[name] = std::move(value);
+}
+
+bool Evaluator::undefine(const std::string& name) {
+  for (auto scope = locals_.rbegin(); scope != locals_.rend(); ++scope)
+    if (scope->erase(name)) return true;
+  return globals_.erase(name) || macros_.erase(name);
+}
+
+void Evaluator::warn_once(const std::string& kind, const Node& n, const Context& context, std::string message) {
+  if (warned_.insert(kind).second) report(scene::Severity::warning, n, context, std::move(message));
+}
+
+void Evaluator::warn_once(const std::string& kind, const scene::SourceLocation& where, std::string message) {
+  if (!warned_.insert(kind).second) return;
+  std::string line;
+  for (const auto& f : files_)
+    if (f->name == where.position.file && where.position.line) line = f->line(where.position.line);
+  diagnostics.items.push_back({scene::Severity::warning, where, std::move(message), std::move(line)});
 }
 
 std::string Evaluator::suggestion(std::string_view name) const {

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -60,7 +61,7 @@ struct EvalError {
 };
 
 /// What an item is.
-enum class ItemKind { word, block, comma, expression };
+enum class ItemKind { word, block, comma, bracket, expression };
 ItemKind kind_of(const Node& n);
 /// A word item's text ("sphere"), or "" for other items.
 std::string_view word_of(const Item& item);
@@ -73,6 +74,15 @@ struct Macro {
 };
 
 class Evaluator;
+
+/// What POV-Ray's directives and global settings set for the rest of the parse (pov_appearance.cpp).
+struct PovState {
+  TextureValue default_texture;   ///< #default: POV-Ray's own is a black pigment, diffuse 0.6, ambient 0.1
+  bool default_set = false;       ///< after a #default, objects without appearance get the default texture
+  bool radiosity = false;         ///< global_settings { radiosity { ... } } was read
+  glm::dvec3 ambient_light{1.0};  ///< global_settings { ambient_light C }
+  std::map<std::string, MaterialRef> materials;  ///< one material per distinct texture result
+};
 
 /// The items of a body in order, with directives carried out and macro calls expanded on the way.
 class Cursor {
@@ -108,6 +118,7 @@ class Cursor {
     std::string variable;
     double last = 0, step = 0;
     std::uint64_t rounds = 0;
+    std::uint64_t switch_id = 0;  ///< a #switch clause's body: which #switch (#break leaves them all)
   };
 
   void push(const Node& body, Context context, bool scope, Loop loop = Loop::none, const Node* loop_node = nullptr);
@@ -119,10 +130,13 @@ class Cursor {
   void if_directive(const Node& n, const Context& context);
   void for_directive(const Node& n, const Context& context);
   void message(const Node& n, const Context& context);
+  void switch_directive(const Node& n, const Context& context);
+  void break_directive(const Node& n, const Context& context);
 
   Evaluator& ev_;
   std::vector<Frame> frames_;
   std::optional<Item> peeked_;
+  std::uint64_t switch_serial_ = 0;
   scene::SourceLocation end_;
 };
 
@@ -133,6 +147,7 @@ class Evaluator {
   const ParseOptions& options;
   scene::Scene& scene;
   scene::Diagnostics& diagnostics;
+  PovState pov;
 
   // ---- Locations and errors
   scene::SourceLocation location(const Node& n, const Context& context) const;
@@ -160,6 +175,14 @@ class Evaluator {
   /// #declare (global unless the name is already local) and #local (innermost scope).
   void declare(const std::string& name, Value value, bool local);
   void define_macro(const std::string& name, Macro macro) { macros_[name] = std::move(macro); }
+  /// #undef: forgets the innermost name (or else the macro) called `name`; false if there is none.
+  bool undefine(const std::string& name);
+  /// #version: the value POV-Ray's `version` gives from now on.
+  void set_version(double version) { version_ = version; }
+  double version() const { return version_; }
+  /// Reports a warning at `n` the first time `kind` is reported in this parse only ("reported once").
+  void warn_once(const std::string& kind, const Node& n, const Context& context, std::string message);
+  void warn_once(const std::string& kind, const scene::SourceLocation& where, std::string message);
   void push_scope() { locals_.emplace_back(); }
   void pop_scope() { locals_.pop_back(); }
   /// Enters one level of evaluation at `n`; fails there past kMaxEvalDepth levels or half the stack (sanitizer
@@ -191,6 +214,8 @@ class Evaluator {
 
  private:
   Value evaluate_macro(const Node& n, const Context& context);
+  Value colour_literal(const Node& n, const Context& context);
+  Value colour_expression(const Node& n, const Context& context);
   Value call_function(const Node& n, const Context& context);
   Value binary(const Node& n, const Context& context);
   Value compare(const Node& n, const Context& context);
@@ -201,12 +226,14 @@ class Evaluator {
   std::map<std::string, Value> globals_;
   std::vector<std::map<std::string, Value>> locals_;
   std::map<std::string, Macro> macros_;
+  std::set<std::string> warned_;
   std::vector<std::unique_ptr<SourceFile>> files_;
   std::uint64_t loop_rounds_ = 0;
   std::uint64_t string_bytes_ = 0;
   std::uint64_t macro_calls_ = 0;
   std::uint64_t triangles_built_ = 0;
   std::size_t depth_ = 0;
+  double version_ = 3.7;  ///< POV-Ray's `version`: the last #version, else 3.7
   const char* stack_base_ = nullptr;  ///< the frame the evaluator was made in; evaluation goes deeper
   std::size_t stack_budget_ = 0;      ///< bytes of stack evaluation may use below it (half the stack limit)
 };
@@ -233,6 +260,9 @@ std::optional<std::string> read_source_text(const std::string& path, std::string
 /// Built-in functions (builtins.cpp): evaluates `name(args)`; errors at the call node.
 Value call_builtin(Evaluator& ev, std::string_view name, const std::vector<Value>& args, const Node& call,
                    const Context& context);
+
+/// Carries out `#default { pigment {...} finish {...} texture {...} }` (pov_appearance.cpp).
+void read_default(Evaluator& ev, const Item& block);
 
 /// Reads a declared object or material (`sphere { ... }`, `material { ... }`) from its word and block.
 Value read_declared_object(Evaluator& ev, const Item& word, const Item& block);

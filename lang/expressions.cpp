@@ -1,4 +1,5 @@
 // Expression values: numbers, vectors, strings, booleans; POV-Ray promotion of a number to a vector.
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -40,7 +41,24 @@ const double* as_number(const Value& v, double& scratch) {
   return nullptr;
 }
 
+using Five = std::array<double, 5>;
+
+// POV-Ray's colour arithmetic: a number is promoted to every component, an rgb vector has filter and transmit 0.
+bool as_five(const Value& v, Five& out) {
+  double scratch;
+  if (const double* d = as_number(v, scratch)) out = {*d, *d, *d, *d, *d};
+  else if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v)) out = {w->x, w->y, w->z, 0.0, 0.0};
+  else if (const ColourValue* c = std::get_if<ColourValue>(&v)) out = {c->rgb.x, c->rgb.y, c->rgb.z, c->filter, c->transmit};
+  else return false;
+  return true;
+}
+
+ColourValue from_five(const Five& f) { return ColourValue{glm::dvec3(f[0], f[1], f[2]), f[3], f[4]}; }
+
 bool finite(const Value& v) {
+  if (const ColourValue* c = std::get_if<ColourValue>(&v))
+    return std::isfinite(c->rgb.x) && std::isfinite(c->rgb.y) && std::isfinite(c->rgb.z) &&
+           std::isfinite(c->filter) && std::isfinite(c->transmit);
   if (const double* d = std::get_if<double>(&v)) return std::isfinite(*d);
   if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v))
     return std::isfinite(w->x) && std::isfinite(w->y) && std::isfinite(w->z);
@@ -54,6 +72,7 @@ Value Evaluator::evaluate(const Item& item) {
     case ItemKind::word: fail(item, "expected a value, found '" + std::string(item.node->string_view()) + "'");
     case ItemKind::block: fail(item, "expected a value, found '{'");
     case ItemKind::comma: fail(item, "expected a value, found ','");
+    case ItemKind::bracket: fail(item, "expected a value, found '['");
     case ItemKind::expression: break;
   }
   return evaluate(*item.node, item.context);
@@ -67,9 +86,22 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
     return v;
   }
   if (n.is(NodeKind::string_literal)) return unescape(n.string_view());
-  if (n.is(NodeKind::constant)) return constant(n.string_view());
+  if (n.is(NodeKind::constant)) {
+    // POV-Ray's identifiers: the #version in force, the animation clock (0: thrifty renders single frames), and
+    // the image size set so far (a later settings block or --set may still change it).
+    if (n.string_view() == "version") return version_;
+    if (n.string_view() == "clock") return 0.0;
+    if (n.string_view() == "clock_on") return false;
+    if (n.string_view() == "image_width") return double(scene.settings.image.width);
+    if (n.string_view() == "image_height") return double(scene.settings.image.height);
+    return constant(n.string_view());
+  }
   if (n.is(NodeKind::identifier)) return variable(n, context);
   if (n.is(NodeKind::vector_literal)) {
+    if (n.children.size() != 3)
+      fail(n, context, "expected 3 components in the vector, found " + std::to_string(n.children.size()) +
+                           (n.children.size() < 3 ? " (without a comma, '1 -2' subtracts: write <1, -2, 3>)"
+                                                  : " (4 or 5 only after rgbf, rgbt or rgbft)"));
     glm::dvec3 v;
     for (int i = 0; i < 3; ++i) {
       Item c{n.children[i].get(), context};
@@ -77,10 +109,8 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
     }
     return v;
   }
-  if (n.is(NodeKind::colour)) {
-    Item c{n.children.front().get(), context};
-    return vector(c, "after 'rgb'");
-  }
+  if (n.is(NodeKind::colour)) return colour_literal(n, context);
+  if (n.is(NodeKind::colour_expression)) return colour_expression(n, context);
   if (n.is(NodeKind::function_call)) return call_function(n, context);
   if (n.is(NodeKind::macro_call)) return evaluate_macro(n, context);
   if (n.is(NodeKind::postfix)) return member(n, context);
@@ -155,6 +185,19 @@ Value Evaluator::binary(const Node& n, const Context& context) {
         fail(op_node, context, "string would be longer than " + std::to_string(kMaxStringLength) + " characters");
       spend_string_bytes(std::get<std::string>(left).size() + std::get<std::string>(right).size(), op_node, context);
       left = std::get<std::string>(left) + std::get<std::string>(right);
+      continue;
+    }
+    if (std::holds_alternative<ColourValue>(left) || std::holds_alternative<ColourValue>(right)) {
+      Five x, y;
+      if (!as_five(left, x) || !as_five(right, y))
+        fail(op_node, context, std::string("'") + op + "' cannot combine " + type_name(left) + " and " +
+                                   type_name(right));
+      for (int k = 0; k < 5; ++k) {
+        if (op == '/' && y[k] == 0) fail(op_node, context, "division by zero");
+        x[k] = op == '+' ? x[k] + y[k] : op == '-' ? x[k] - y[k] : op == '*' ? x[k] * y[k] : x[k] / y[k];
+      }
+      left = from_five(x);
+      if (!finite(left)) fail(op_node, context, "the result is not a finite number");
       continue;
     }
     if (!(a || va) || !(b || vb))
@@ -239,6 +282,7 @@ double Evaluator::number(const Item& item, std::string_view what) {
 glm::dvec3 Evaluator::vector(const Item& item, std::string_view what) {
   Value v = evaluate(item);
   if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v)) return *w;
+  if (const ColourValue* c = std::get_if<ColourValue>(&v)) return c->rgb;
   if (const double* d = std::get_if<double>(&v)) return glm::dvec3(*d);
   fail(item, "expected a vector " + std::string(what) + ", found " + type_name(v));
 }
@@ -247,6 +291,60 @@ std::string Evaluator::string(const Item& item, std::string_view what) {
   Value v = evaluate(item);
   if (const std::string* s = std::get_if<std::string>(&v)) return *s;
   fail(item, "expected a string " + std::string(what) + ", found " + type_name(v));
+}
+
+}  // namespace thrifty::lang
+
+namespace thrifty::lang {
+
+// rgb v, rgbf v, rgbt v, rgbft v: a vector literal of 3, 4 or 5 components, or a value promoted to them.
+Value Evaluator::colour_literal(const Node& n, const Context& context) {
+  const std::string& word = n.children[0]->string();
+  const Node& operand = *n.children[1];
+  Item item{&operand, context};
+  if (word == "rgb") return vector(item, "after 'rgb'");
+  const std::size_t want = word == "rgbft" ? 5 : 4;
+  Five f{};
+  if (operand.is(NodeKind::vector_literal)) {
+    if (operand.children.size() != want)
+      fail(operand, context, "'" + word + "' takes " + std::to_string(want) + " components, found " +
+                                 std::to_string(operand.children.size()));
+    for (std::size_t i = 0; i < want; ++i) {
+      Item c{operand.children[i].get(), context};
+      f[i] = number(c, "for a colour component");
+    }
+    if (word == "rgbt") std::swap(f[3], f[4]);
+    return from_five(f);
+  }
+  Value v = evaluate(item);
+  double scratch;
+  if (const double* d = as_number(v, scratch)) {
+    f = {*d, *d, *d, word == "rgbt" ? 0.0 : *d, word == "rgbf" ? 0.0 : *d};
+    return from_five(f);
+  }
+  if (!as_five(v, f)) fail(operand, context, "expected a colour after '" + word + "', found " + type_name(v));
+  return from_five(f);
+}
+
+// color [value] [red R] [green G] [blue B] [filter F] [transmit T]: a plain vector unless filter or transmit is set.
+Value Evaluator::colour_expression(const Node& n, const Context& context) {
+  Five f{};
+  for (const auto& child : n.children) {
+    if (child->is(NodeKind::colour_item)) {
+      std::string_view part = child->children[0]->string_view();
+      Item value{child->children[1].get(), context};
+      double d = number(value, "after '" + std::string(part) + "'");
+      const int k = part == "red" ? 0 : part == "green" ? 1 : part == "blue" ? 2 : part == "filter" ? 3 : 4;
+      f[k] = d;
+      continue;
+    }
+    Value v = evaluate(*child, context);
+    double scratch;
+    if (const double* d = as_number(v, scratch)) f = {*d, *d, *d, 0.0, 0.0};
+    else if (!as_five(v, f)) fail(*child, context, "expected a colour after 'color', found " + type_name(v));
+  }
+  if (f[3] == 0 && f[4] == 0) return glm::dvec3(f[0], f[1], f[2]);
+  return from_five(f);
 }
 
 }  // namespace thrifty::lang

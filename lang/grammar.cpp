@@ -78,20 +78,44 @@ struct kw_variant : TAO_PEGTL_KEYWORD("variant") {};
 struct kw_image : TAO_PEGTL_KEYWORD("image") {};
 struct kw_radiosity : TAO_PEGTL_KEYWORD("radiosity") {};
 struct kw_gather : TAO_PEGTL_KEYWORD("gather") {};
+// POV-Ray's statement words (pov_appearance.cpp, pov_statements.cpp give them their meaning).
+struct kw_global_settings : TAO_PEGTL_KEYWORD("global_settings") {};
+struct kw_pigment : TAO_PEGTL_KEYWORD("pigment") {};
+struct kw_finish : TAO_PEGTL_KEYWORD("finish") {};
+struct kw_texture : TAO_PEGTL_KEYWORD("texture") {};
+struct kw_normal : TAO_PEGTL_KEYWORD("normal") {};
+struct kw_interior : TAO_PEGTL_KEYWORD("interior") {};
+struct kw_ambient : TAO_PEGTL_KEYWORD("ambient") {};
+struct kw_background : TAO_PEGTL_KEYWORD("background") {};
+struct kw_fog : TAO_PEGTL_KEYWORD("fog") {};
+struct kw_media : TAO_PEGTL_KEYWORD("media") {};
+struct kw_photons : TAO_PEGTL_KEYWORD("photons") {};
+struct kw_light_source : TAO_PEGTL_KEYWORD("light_source") {};
+struct kw_plane : TAO_PEGTL_KEYWORD("plane") {};
 
 /// A reserved statement word, kept as an item (its text says which).
 struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle, kw_material, kw_diffuse,
                      kw_emission, kw_triangle, kw_polygon, kw_box, kw_sphere, kw_subdivisions, kw_cylinder,
                      kw_segments, kw_open, kw_cone, kw_disc, kw_mesh, kw_vertex_vectors, kw_face_indices, kw_file,
                      kw_union, kw_object, kw_translate, kw_rotate, kw_scale, kw_double_sided, kw_name, kw_settings,
-                     kw_variant, kw_image, kw_radiosity, kw_gather> {};
+                     kw_variant, kw_image, kw_radiosity, kw_gather, kw_global_settings, kw_pigment, kw_finish,
+                     kw_texture, kw_normal, kw_interior, kw_ambient, kw_background, kw_fog, kw_media,
+                     kw_photons, kw_light_source, kw_plane> {};
 
-struct kw_rgb : TAO_PEGTL_KEYWORD("rgb") {};
+/// The colour words: `rgb v`, `rgbf v`, `rgbt v`, `rgbft v` (longest first), and `color` / `colour` with POV-Ray's
+/// `red R green G blue B filter F transmit T` items.
+struct kw_rgb : p::sor<TAO_PEGTL_KEYWORD("rgbft"), TAO_PEGTL_KEYWORD("rgbf"), TAO_PEGTL_KEYWORD("rgbt"),
+                       TAO_PEGTL_KEYWORD("rgb")> {};
+struct kw_color : p::sor<TAO_PEGTL_KEYWORD("color"), TAO_PEGTL_KEYWORD("colour")> {};
+struct colour_part : p::sor<TAO_PEGTL_KEYWORD("red"), TAO_PEGTL_KEYWORD("green"), TAO_PEGTL_KEYWORD("blue"),
+                            TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit")> {};
 /// A named constant: pi, the unit vectors x y z, and the boolean words.
 struct constant : p::sor<TAO_PEGTL_KEYWORD("pi"), TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"),
                          TAO_PEGTL_KEYWORD("z"), TAO_PEGTL_KEYWORD("true"), TAO_PEGTL_KEYWORD("false"),
                          TAO_PEGTL_KEYWORD("on"), TAO_PEGTL_KEYWORD("off"), TAO_PEGTL_KEYWORD("yes"),
-                         TAO_PEGTL_KEYWORD("no")> {};
+                         TAO_PEGTL_KEYWORD("no"), TAO_PEGTL_KEYWORD("version"), TAO_PEGTL_KEYWORD("clock_on"),
+                         TAO_PEGTL_KEYWORD("clock"), TAO_PEGTL_KEYWORD("image_width"),
+                         TAO_PEGTL_KEYWORD("image_height")> {};
 /// A built-in function name (builtins.cpp gives each its meaning).
 struct function_name
     : p::sor<TAO_PEGTL_KEYWORD("sin"), TAO_PEGTL_KEYWORD("cos"), TAO_PEGTL_KEYWORD("tan"), TAO_PEGTL_KEYWORD("asin"),
@@ -102,7 +126,7 @@ struct function_name
              TAO_PEGTL_KEYWORD("radians"), TAO_PEGTL_KEYWORD("degrees"), TAO_PEGTL_KEYWORD("vlength"),
              TAO_PEGTL_KEYWORD("vnormalize"), TAO_PEGTL_KEYWORD("vdot"), TAO_PEGTL_KEYWORD("vcross")> {};
 
-struct reserved : p::sor<word, kw_rgb, constant, function_name> {};
+struct reserved : p::sor<word, kw_rgb, kw_color, colour_part, constant, function_name> {};
 struct identifier : p::seq<p::not_at<reserved>, p::identifier> {};
 
 // ---- Expressions ---------------------------------------------------------------------------------------------
@@ -124,9 +148,12 @@ struct inner_expression : expression {};
 struct parenthesised : p::seq<open_paren, p::must<inner_expression>, p::must<close_paren>> {};
 /// `< a, b, c >`: components are sums, so a comparison inside must be parenthesised (as POV-Ray).
 struct vector_component : p::seq<sum> {};
+/// Commas between the components are optional, as in POV-Ray (`<1 2 3>`); the evaluator checks the count (3, or
+/// 4 and 5 after rgbf, rgbt and rgbft).
 struct vector_literal
-    : p::seq<token<p::one<'<'>>, p::must<vector_component>, p::must<vector_comma>, p::must<vector_component>,
-             p::must<vector_comma>, p::must<vector_component>, p::must<vector_close>> {};
+    : p::seq<token<p::one<'<'>>, p::must<vector_component>,
+             p::star<p::sor<p::seq<vector_comma, p::must<vector_component>>, vector_component>>,
+             p::must<vector_close>> {};
 struct arguments : p::opt<inner_expression, p::star<separator, p::must<inner_expression>>> {};
 struct function_call : p::seq<token<function_name>, p::must<open_paren>, arguments, p::must<close_paren>> {};
 struct macro_call : p::seq<token<identifier>, open_paren, arguments, p::must<close_paren>> {};
@@ -134,8 +161,15 @@ struct variable : token<identifier> {};
 struct unary;
 /// The value after a unary operator or 'rgb': one nesting level.
 struct operand;
-struct colour : p::seq<token<kw_rgb>, p::must<operand>> {};
-struct primary : p::sor<token<number>, token<string_literal>, vector_literal, parenthesised, colour, function_call,
+struct colour_word : kw_rgb {};
+struct colour : p::seq<token<colour_word>, p::must<operand>> {};
+/// `color` / `colour` then a colour value, POV-Ray's `red R` ... `transmit T` items, or both.
+struct colour_item : p::seq<token<colour_part>, p::must<operand>> {};
+struct colour_value : p::seq<sum> {};
+struct colour_body : p::sor<p::seq<colour_value, p::star<colour_item>>, p::plus<colour_item>> {};
+struct colour_expression : p::seq<token<kw_color>, p::must<colour_body>> {};
+struct primary : p::sor<token<number>, token<string_literal>, vector_literal, parenthesised, colour,
+                        colour_expression, function_call,
                         token<constant>, macro_call, variable> {};
 struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z")> {};
 struct member : p::seq<token<p::one<'.'>>, p::must<token<component_name>>> {};
@@ -169,6 +203,9 @@ struct item;
 struct body : p::star<item> {};
 struct close_brace : token<p::one<'}'>> {};
 struct block : p::seq<token<p::one<'{'>>, body, p::must<close_brace>> {};
+/// `[ ... ]`: POV-Ray's map entries (`color_map { [0.5 color Red] }`).
+struct close_bracket : token<p::one<']'>> {};
+struct bracket : p::seq<token<p::one<'['>>, body, p::must<close_bracket>> {};
 
 template <char... Cs>
 struct directive_word : p::seq<p::one<'#'>, p::keyword<Cs...>, skip> {};
@@ -185,6 +222,15 @@ struct hash_macro : directive_word<'m', 'a', 'c', 'r', 'o'> {};
 struct hash_debug : directive_word<'d', 'e', 'b', 'u', 'g'> {};
 struct hash_warning : directive_word<'w', 'a', 'r', 'n', 'i', 'n', 'g'> {};
 struct hash_error : directive_word<'e', 'r', 'r', 'o', 'r'> {};
+struct hash_version : directive_word<'v', 'e', 'r', 's', 'i', 'o', 'n'> {};
+struct hash_ifdef : directive_word<'i', 'f', 'd', 'e', 'f'> {};
+struct hash_ifndef : directive_word<'i', 'f', 'n', 'd', 'e', 'f'> {};
+struct hash_undef : directive_word<'u', 'n', 'd', 'e', 'f'> {};
+struct hash_switch : directive_word<'s', 'w', 'i', 't', 'c', 'h'> {};
+struct hash_case : directive_word<'c', 'a', 's', 'e'> {};
+struct hash_range : directive_word<'r', 'a', 'n', 'g', 'e'> {};
+struct hash_break : directive_word<'b', 'r', 'e', 'a', 'k'> {};
+struct hash_default : directive_word<'d', 'e', 'f', 'a', 'u', 'l', 't'> {};
 
 struct declared_name : token<identifier> {};
 struct equals : token<p::one<'='>> {};
@@ -216,10 +262,35 @@ struct macro_directive : p::seq<hash_macro, p::must<macro_name>, p::must<open_pa
                                 p::must<close_paren>, body, p::must<end_directive>> {};
 struct message_kind : p::sor<hash_debug, hash_warning, hash_error> {};
 struct message_directive : p::seq<message_kind, p::must<expression>> {};
+// POV-Ray's header directives: #version, #ifdef / #ifndef / #undef, #switch, #break, #default.
+struct version_directive : p::seq<hash_version, p::must<expression>, p::opt<token<p::one<';'>>>> {};
+struct defined_name : token<identifier> {};
+struct name_condition : p::seq<open_paren, p::must<defined_name>, p::must<close_paren>> {};
+template <class Hash>
+struct defined_test : p::seq<Hash, p::must<name_condition>, body, p::star<elseif_branch>, p::opt<else_branch>,
+                             p::must<end_directive>> {};
+struct ifdef_directive : defined_test<hash_ifdef> {};
+struct ifndef_directive : defined_test<hash_ifndef> {};
+struct undef_directive : p::seq<hash_undef, p::must<defined_name>> {};
+struct range_comma : separator {};
+struct range_condition
+    : p::seq<open_paren, p::must<inner_expression>, p::must<range_comma>, p::must<inner_expression>,
+             p::must<close_paren>> {};
+struct case_clause : p::seq<hash_case, p::must<condition>, body> {};
+struct range_clause : p::seq<hash_range, p::must<range_condition>, body> {};
+struct switch_directive : p::seq<hash_switch, p::must<condition>, p::star<p::sor<case_clause, range_clause>>,
+                                 p::opt<else_branch>, p::must<end_directive>> {};
+struct break_directive : hash_break {};
+struct default_block : block {};
+struct default_directive : p::seq<hash_default, p::must<default_block>> {};
 struct directive : p::sor<declare, include, if_directive, while_directive, for_directive, macro_directive,
-                          message_directive> {};
+                          message_directive, version_directive, ifdef_directive, ifndef_directive,
+                          undef_directive, switch_directive, break_directive, default_directive> {};
 
-struct item : p::sor<directive, block, token<word>, comma, expression> {};
+/// A name right before '<' is an item of its own (`box { Corner <1, 1, 1> }`), as a vector before one is: an
+/// item is never the left side of a comparison (comparisons belong in parentheses, declarations and conditions).
+struct lone_name : p::seq<variable, p::at<p::one<'<'>>, p::not_at<p::string<'<', '='>>> {};
+struct item : p::sor<directive, block, bracket, token<word>, comma, lone_name, expression> {};
 struct end_of_file : p::eof {};
 /// A whole scene or include file.
 struct file : p::seq<skip, body, p::must<end_of_file>> {};
@@ -251,7 +322,6 @@ template <> inline constexpr Message error_message<unary> = "expected a value af
 template <> inline constexpr Message error_message<product> = "expected a value after the operator";
 template <> inline constexpr Message error_message<comparison> = "expected a value after the operator";
 template <> inline constexpr Message error_message<conjunction> = "expected a value after '&'";
-template <> inline constexpr Message error_message<vector_comma> = "missing ',' between vector components";
 template <> inline constexpr Message error_message<vector_close> = "missing '>' to close the vector";
 template <> inline constexpr Message error_message<open_paren> = "expected '('";
 template <> inline constexpr Message error_message<close_paren> = "missing ')'";
@@ -271,6 +341,14 @@ template <> inline constexpr Message error_message<loop_variable> = "expected th
 template <> inline constexpr Message error_message<for_comma> = "missing ',' in #for (Name, start, end [, step])";
 template <> inline constexpr Message error_message<macro_name> = "expected the macro's name";
 template <> inline constexpr Message error_message<parameter> = "expected a parameter name";
+template <> inline constexpr Message error_message<colour_body> =
+    "expected a colour after 'color' (a value, or red, green, blue, filter, transmit items)";
+template <> inline constexpr Message error_message<close_bracket> = "missing ']' to close the '['";
+template <> inline constexpr Message error_message<defined_name> = "expected a name (reserved words are never declared)";
+template <> inline constexpr Message error_message<name_condition> = "expected a name in parentheses: #ifdef (Name)";
+template <> inline constexpr Message error_message<range_comma> = "missing ',' in #range (low, high)";
+template <> inline constexpr Message error_message<range_condition> = "expected (low, high) after #range";
+template <> inline constexpr Message error_message<default_block> = "expected '{' after #default";
 // clang-format on
 
 /// Where an opener (a '{', a directive with a body, a string or comment) began.
@@ -308,7 +386,8 @@ struct Cancelled {};
 /// level).
 template <class Rule>
 inline constexpr bool kNestingRule = std::is_same_v<Rule, body> || std::is_same_v<Rule, inner_expression> ||
-                                     std::is_same_v<Rule, vector_component> || std::is_same_v<Rule, operand>;
+                                     std::is_same_v<Rule, vector_component> || std::is_same_v<Rule, operand> ||
+                                     std::is_same_v<Rule, colour_value>;
 
 std::string nesting_message() {
   return "nested deeper than " + std::to_string(kMaxSyntaxDepth) +
@@ -322,6 +401,10 @@ template <> inline constexpr std::string_view opener_text<if_directive> = "#if";
 template <> inline constexpr std::string_view opener_text<while_directive> = "#while";
 template <> inline constexpr std::string_view opener_text<for_directive> = "#for";
 template <> inline constexpr std::string_view opener_text<macro_directive> = "#macro";
+template <> inline constexpr std::string_view opener_text<ifdef_directive> = "#ifdef";
+template <> inline constexpr std::string_view opener_text<ifndef_directive> = "#ifndef";
+template <> inline constexpr std::string_view opener_text<switch_directive> = "#switch";
+template <> inline constexpr std::string_view opener_text<bracket> = "[";
 
 /// Describes what stands at `text` where a closer or the end of the file was expected.
 SyntaxError unexpected(const char* text, const char* end, std::uint32_t line, std::uint32_t column,
@@ -340,8 +423,9 @@ SyntaxError unexpected(const char* text, const char* end, std::uint32_t line, st
     std::string name(rest.substr(0, n));
     if (name == "#end" || name == "#else" || name == "#elseif") {
       if (want_brace) return {line, column, "missing '}' before '" + name + "'"};
-      return {line, column, "'" + name + "' without a matching #if, #while, #for or #macro"};
+      return {line, column, "'" + name + "' without a matching #if, #ifdef, #ifndef, #switch, #while, #for or #macro"};
     }
+    if (name == "#case" || name == "#range") return {line, column, "'" + name + "' outside a #switch"};
     return {line, column, "unknown directive '" + name + "'"};
   }
   if (rest.front() == '}') {
@@ -438,15 +522,20 @@ using selector = pt::selector<
     pt::store_content::on<g::number, g::string_literal, g::constant, g::function_name, g::identifier, g::word,
                           g::unary_operator, g::product_operator, g::sum_operator, g::compare_operator,
                           g::and_operator, g::or_operator, g::component_name, g::comma, g::close_brace,
-                          g::hash_declare, g::hash_local, g::hash_debug, g::hash_warning, g::hash_error>,
+                          g::hash_declare, g::hash_local, g::hash_debug, g::hash_warning, g::hash_error,
+                          g::colour_word, g::colour_part>,
     pt::remove_content::on<g::body, g::block, g::vector_literal, g::function_call, g::macro_call, g::colour,
                            g::member, g::negation, g::declare, g::declared_object, g::include, g::if_directive,
                            g::elseif_branch, g::else_branch, g::while_directive, g::for_directive,
-                           g::macro_directive, g::message_directive>,
+                           g::macro_directive, g::message_directive, g::bracket, g::colour_expression,
+                           g::colour_item, g::version_directive, g::ifdef_directive, g::ifndef_directive,
+                           g::undef_directive, g::case_clause, g::range_clause, g::switch_directive,
+                           g::break_directive, g::default_directive, g::default_block>,
     // The nesting rules must be selected for the control's start / success / failure to see them; each holds
     // one expression, so it folds away.
     pt::fold_one::on<g::expression, g::conditional, g::disjunction, g::conjunction, g::comparison, g::sum,
-                     g::product, g::postfix, g::inner_expression, g::vector_component, g::operand>>;
+                     g::product, g::postfix, g::inner_expression, g::vector_component, g::operand,
+                     g::colour_value>>;
 
 template <class Rule>
 bool kind_if(const pt::node& n, NodeKind k, NodeKind& out) {
@@ -458,7 +547,7 @@ bool kind_if(const pt::node& n, NodeKind k, NodeKind& out) {
 NodeKind kind_of(const pt::node& n) {
   using K = NodeKind;
   K k = K::body;
-  (void)(kind_if<g::body>(n, K::body, k) || kind_if<g::block>(n, K::block, k) ||
+  (void)(kind_if<g::body>(n, K::body, k) || kind_if<g::block>(n, K::block, k) || kind_if<g::default_block>(n, K::block, k) ||
          kind_if<g::close_brace>(n, K::close_brace, k) || kind_if<g::word>(n, K::word, k) ||
          kind_if<g::comma>(n, K::comma, k) || kind_if<g::number>(n, K::number, k) ||
          kind_if<g::string_literal>(n, K::string_literal, k) || kind_if<g::constant>(n, K::constant, k) ||
@@ -483,7 +572,16 @@ NodeKind kind_of(const pt::node& n) {
          kind_if<g::macro_directive>(n, K::macro_directive, k) ||
          kind_if<g::message_directive>(n, K::message_directive, k) ||
          kind_if<g::hash_debug>(n, K::hash_debug, k) || kind_if<g::hash_warning>(n, K::hash_warning, k) ||
-         kind_if<g::hash_error>(n, K::hash_error, k));
+         kind_if<g::hash_error>(n, K::hash_error, k) || kind_if<g::bracket>(n, K::bracket, k) ||
+         kind_if<g::colour_word>(n, K::colour_word, k) || kind_if<g::colour_part>(n, K::colour_part, k) ||
+         kind_if<g::colour_expression>(n, K::colour_expression, k) ||
+         kind_if<g::colour_item>(n, K::colour_item, k) || kind_if<g::version_directive>(n, K::version_directive, k) ||
+         kind_if<g::ifdef_directive>(n, K::ifdef_directive, k) ||
+         kind_if<g::ifndef_directive>(n, K::ifndef_directive, k) ||
+         kind_if<g::undef_directive>(n, K::undef_directive, k) || kind_if<g::case_clause>(n, K::case_clause, k) ||
+         kind_if<g::range_clause>(n, K::range_clause, k) || kind_if<g::switch_directive>(n, K::switch_directive, k) ||
+         kind_if<g::break_directive>(n, K::break_directive, k) ||
+         kind_if<g::default_directive>(n, K::default_directive, k));
   return k;
 }
 

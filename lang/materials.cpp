@@ -48,8 +48,17 @@ MaterialRef read_material_block(Evaluator& ev, const Item& word, const Item& blo
       for (int i = 0; i < 3; ++i)
         if (!(e[i] <= 1e30)) ev.fail(value, "emission must be at most 1e30, found " + vector_text(e));
       m->material.emission = glm::vec3(e);
+    } else if (w == "texture") {
+      // POV-Ray's material { texture { ... } interior { ... } }: the texture's Lambertian material.
+      TextureRef t = read_texture_block(ev, *item, expect_block(ev, c, *item));
+      const scene::Material& from = texture_material(ev, *t, ev.location(*item))->material;
+      m->material.diffuse = from.diffuse;
+      m->material.emission = from.emission;
+      if (m->material.name.empty()) m->material.name = from.name;
+    } else if (w == "interior") {
+      ignore_block(ev, c, *item);
     } else {
-      misplaced(ev, *item, "in a material", "'diffuse' or 'emission'");
+      misplaced(ev, *item, "in a material", "'diffuse', 'emission' or POV-Ray's 'texture'");
     }
   }
   return m;

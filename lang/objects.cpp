@@ -2,6 +2,7 @@
 #include <cmath>
 #include <functional>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "lang/statements.h"
@@ -40,9 +41,9 @@ std::size_t triangles_of(const ObjectValue& object) {
 
 Maker read_triangle(Evaluator& ev, Cursor& c) {
   glm::dvec3 a = read_vector(ev, c, "the triangle's first corner");
-  read_comma(ev, c, "the triangle's first corner");
+  read_comma(c);
   glm::dvec3 b = read_vector(ev, c, "the triangle's second corner");
-  read_comma(ev, c, "the triangle's second corner");
+  read_comma(c);
   glm::dvec3 d = read_vector(ev, c, "the triangle's third corner");
   return [=](const Options&) { return make_triangle(f(a), f(b), f(d)); };
 }
@@ -55,17 +56,17 @@ Maker read_polygon(Evaluator& ev, Cursor& c) {
   Value v = ev.evaluate(first);
   if (const double* n = std::get_if<double>(&v)) {
     count = *n;
-    read_comma(ev, c, "the polygon's point count");
+    read_comma(c);
   } else {
     points.push_back(f(ev.vector(first, "for the polygon's first point")));
-    if (c.peek()) read_comma(ev, c, "a polygon point");
+    read_comma(c);
   }
   while (const Item* next = c.peek()) {
     if (points.size() == kMaxPolygonPoints)
       ev.fail(*next, "a polygon has at most " + std::to_string(kMaxPolygonPoints) + " points (use a mesh)");
+    if (kind_of(*next->node) != ItemKind::expression) break;
     points.push_back(f(read_vector(ev, c, "a polygon point")));
-    if (c.peek() && kind_of(*c.peek()->node) == ItemKind::comma) c.next();
-    else break;
+    read_comma(c);
   }
   if (count && points.size() > 3 && points.front() == points.back()) points.pop_back();
   if (count && *count != static_cast<double>(points.size()) && *count != static_cast<double>(points.size() + 1))
@@ -76,9 +77,25 @@ Maker read_polygon(Evaluator& ev, Cursor& c) {
   return [points](const Options&) { return make_polygon(points); };
 }
 
+// POV-Ray's plane { <normal>, distance }: the points p with dot(p, normalize(normal)) = distance, front along the
+// normal. Made as a unit square here; size_planes() makes it a square well beyond the scene at the end.
+Maker read_plane(Evaluator& ev, Cursor& c) {
+  Item normal_item = need_item(ev, c, "the plane's normal");
+  glm::dvec3 n = ev.vector(normal_item, "for the plane's normal");
+  if (!(glm::length(n) > 0)) ev.fail(normal_item, "the plane's normal must not be zero");
+  n = glm::normalize(n);
+  read_comma(c);
+  double d = read_number(ev, c, "the plane's distance from the origin");
+  glm::dvec3 u = glm::normalize(glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+  glm::dvec3 v = glm::cross(n, u);
+  glm::dvec3 q = n * d;
+  std::vector<glm::vec3> points{f(q - u - v), f(q + u - v), f(q + u + v), f(q - u + v)};
+  return [points](const Options&) { return make_polygon(points); };
+}
+
 Maker read_box(Evaluator& ev, Cursor& c) {
   glm::dvec3 a = read_vector(ev, c, "the box's first corner");
-  read_comma(ev, c, "the box's first corner");
+  read_comma(c);
   glm::dvec3 b = read_vector(ev, c, "the box's second corner");
   return [=](const Options&) { return make_box(f(a), f(b)); };
 }
@@ -92,27 +109,27 @@ double read_radius(Evaluator& ev, Cursor& c, std::string_view what) {
 
 Maker read_sphere(Evaluator& ev, Cursor& c) {
   glm::dvec3 centre = read_vector(ev, c, "the sphere's centre");
-  read_comma(ev, c, "the sphere's centre");
+  read_comma(c);
   double r = read_radius(ev, c, "the sphere's radius");
   return [=](const Options& o) { return make_sphere(f(centre), static_cast<float>(r), o.subdivisions); };
 }
 
 Maker read_cylinder(Evaluator& ev, Cursor& c) {
   glm::dvec3 a = read_vector(ev, c, "the cylinder's first end");
-  read_comma(ev, c, "the cylinder's first end");
+  read_comma(c);
   glm::dvec3 b = read_vector(ev, c, "the cylinder's second end");
-  read_comma(ev, c, "the cylinder's second end");
+  read_comma(c);
   double r = read_radius(ev, c, "the cylinder's radius");
   return [=](const Options& o) { return make_cylinder(f(a), f(b), static_cast<float>(r), o.segments, o.open); };
 }
 
 Maker read_cone(Evaluator& ev, Cursor& c) {
   glm::dvec3 a = read_vector(ev, c, "the cone's base");
-  read_comma(ev, c, "the cone's base");
+  read_comma(c);
   double ra = read_number(ev, c, "the cone's base radius");
-  read_comma(ev, c, "the cone's base radius");
+  read_comma(c);
   glm::dvec3 b = read_vector(ev, c, "the cone's cap");
-  read_comma(ev, c, "the cone's cap");
+  read_comma(c);
   double rb = read_number(ev, c, "the cone's cap radius");
   return [=](const Options& o) {
     return make_cone(f(a), static_cast<float>(ra), f(b), static_cast<float>(rb), o.segments, o.open);
@@ -121,9 +138,9 @@ Maker read_cone(Evaluator& ev, Cursor& c) {
 
 Maker read_disc(Evaluator& ev, Cursor& c) {
   glm::dvec3 centre = read_vector(ev, c, "the disc's centre");
-  read_comma(ev, c, "the disc's centre");
+  read_comma(c);
   glm::dvec3 normal = read_vector(ev, c, "the disc's normal");
-  read_comma(ev, c, "the disc's normal");
+  read_comma(c);
   double r = read_radius(ev, c, "the disc's radius");
   return [=](const Options& o) { return make_disc(f(centre), f(normal), static_cast<float>(r), o.segments); };
 }
@@ -135,10 +152,11 @@ std::vector<std::pair<glm::dvec3, Item>> read_vector_list(Evaluator& ev, const I
   Item count_item = need_item(ev, c, "the " + list + " count");
   double count = ev.number(count_item, "for the " + list + " count");
   std::vector<std::pair<glm::dvec3, Item>> out;
+  read_comma(c);
   while (c.peek()) {
-    read_comma(ev, c, out.empty() ? "the " + list + " count" : "a vector of " + list);
     Item item = need_item(ev, c, "a vector of " + list);
     out.emplace_back(ev.vector(item, "in " + list), item);
+    read_comma(c);
   }
   if (count != static_cast<double>(out.size()))
     ev.fail(count_item, list + " says " + number_text(count) + " but lists " + std::to_string(out.size()));
@@ -179,11 +197,43 @@ Maker read_mesh(Evaluator& ev, Cursor& c) {
   return [points, faces](const Options&) { return make_mesh(points, faces); };
 }
 
+// An object's POV-Ray appearance: `texture { }`, then bare pigment / finish changing it (or the #default texture).
+struct PovLook {
+  std::optional<TextureValue> texture;
+  std::optional<Item> at;
+};
+
+bool read_look(Evaluator& ev, Cursor& c, const Item& item, PovLook& look) {
+  std::string_view w = word_of(item);
+  if (w == "texture") {
+    look.texture = *read_texture_block(ev, item, expect_block(ev, c, item));
+  } else if (w == "pigment" || w == "finish") {
+    if (!look.texture) look.texture = ev.pov.default_texture;
+    read_texture_item(ev, c, item, *look.texture);
+    look.texture->name.clear();
+  } else if (w == "normal" || w == "interior" || w == "photons") {
+    ignore_block(ev, c, item);
+    return true;
+  } else {
+    return false;
+  }
+  if (!look.at) look.at = item;
+  return true;
+}
+
+// The look's material, as a modifier after the others (a material does not depend on where it is applied).
+void add_look(Evaluator& ev, const PovLook& look, std::vector<Modifier>& out) {
+  if (!look.texture) return;
+  out.push_back({Modifier::Kind::material, {}, texture_material(ev, *look.texture, ev.location(*look.at))});
+}
+
 // A modifier, or false if the item is none. Reads the modifier's value from the cursor.
-bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modifier>& out) {
+bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modifier>& out, PovLook& look) {
   std::string_view w = word_of(item);
   using K = Modifier::Kind;
-  if (w == "translate") {
+  if (read_look(ev, c, item, look)) {
+    return true;
+  } else if (w == "translate") {
     out.push_back({K::translate, read_vector(ev, c, "the translation")});
   } else if (w == "rotate") {
     out.push_back({K::rotate, read_vector(ev, c, "the rotation (degrees about x, y, z)")});
@@ -244,6 +294,7 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
   bool is_union = word_of(word) == "union";
   auto object = std::make_shared<ObjectValue>();
   std::vector<Modifier> modifiers;
+  PovLook look;
   std::string where = is_union ? "in a union" : "in an object";
   if (!is_union) {
     Item first = need_item(ev, c, "the object's name");
@@ -265,10 +316,11 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
       if (!o) ev.fail(*item, "expected an object " + where + ", found " + type_name(v));
       ev.spend_triangles(triangles_of(**o), *item);
       object->meshes.insert(object->meshes.end(), (*o)->meshes.begin(), (*o)->meshes.end());
-    } else if (!read_modifier(ev, c, *item, modifiers)) {
+    } else if (!read_modifier(ev, c, *item, modifiers, look)) {
       misplaced(ev, *item, where, is_union ? "an object or a modifier" : kModifiers);
     }
   }
+  add_look(ev, look, modifiers);
   for (const Modifier& m : modifiers) apply(*object, m, false);
   return object;
 }
@@ -287,13 +339,16 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
                : shape == "cylinder" ? read_cylinder(ev, c)
                : shape == "cone"    ? read_cone(ev, c)
                : shape == "disc"    ? read_disc(ev, c)
+               : shape == "plane"   ? read_plane(ev, c)
                                     : read_mesh(ev, c);
   Options options;
   std::vector<Modifier> modifiers;
+  PovLook look;
   std::string where = "in a " + shape;
   while (std::optional<Item> item = c.next())
-    if (!read_option(ev, c, shape, word_of(*item), options) && !read_modifier(ev, c, *item, modifiers))
+    if (!read_option(ev, c, shape, word_of(*item), options) && !read_modifier(ev, c, *item, modifiers, look))
       misplaced(ev, *item, where, kModifiers);
+  add_look(ev, look, modifiers);
   ShapeResult result = make(options);
   ev.poll();  // a mesh file's load stops early on Ctrl-C
   if (result.error) ev.fail(word, *result.error);
@@ -301,7 +356,7 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
     ev.report(scene::Severity::warning, *word.node, word.context, std::move(warning));
   ev.spend_triangles(result.triangles.indices.size() / 3, word);
   auto object = std::make_shared<ObjectValue>();
-  object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word)});
+  object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word), shape == "plane"});
   for (const Modifier& m : modifiers) apply(*object, m, true);
   return object;
 }
@@ -309,8 +364,12 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
 Value read_declared_object(Evaluator& ev, const Item& word, const Item& block) {
   std::string_view w = word_of(word);
   if (w == "material") return read_material_block(ev, word, block);
+  if (w == "pigment") return read_pigment_block(ev, word, block);
+  if (w == "finish") return read_finish_block(ev, word, block);
+  if (w == "texture") return read_texture_block(ev, word, block);
   if (is_object_word(w)) return read_object(ev, word, block);
-  ev.fail(word, "'" + std::string(w) + "' cannot be declared (only values, materials and objects)");
+  ev.fail(word, "'" + std::string(w) + "' cannot be declared (only values, materials, pigments, finishes, textures "
+                "and objects)");
 }
 
 }  // namespace thrifty::lang

@@ -39,6 +39,8 @@ void evaluate(Evaluator& ev, SceneBuilder& builder, std::string_view text, const
   scene::SourceLocation end{{name, last, 1}, {}};
   Cursor cursor(ev, file->body(), Context{file, nullptr}, end);
   read_scene(ev, cursor, builder);
+  place_lights(ev, builder);
+  size_planes(ev, builder);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace thrifty::lang {
 
 bool is_object_word(std::string_view w) {
   for (std::string_view o : {"triangle", "polygon", "box", "sphere", "cylinder", "cone", "disc", "mesh", "union",
-                             "object"})
+                             "object", "plane"})
     if (w == o) return true;
   return false;
 }
@@ -49,10 +49,8 @@ int read_integer(Evaluator& ev, Cursor& c, std::string_view what, int lo, int hi
   return static_cast<int>(v);
 }
 
-void read_comma(Evaluator& ev, Cursor& c, std::string_view after) {
-  std::optional<Item> item = c.next();
-  if (!item) ev.fail(c.end(), "missing ',' after " + std::string(after));
-  if (kind_of(*item->node) != ItemKind::comma) ev.fail(*item, "missing ',' after " + std::string(after));
+void read_comma(Cursor& c) {
+  if (const Item* item = c.peek(); item && kind_of(*item->node) == ItemKind::comma) c.next();
 }
 
 void misplaced(Evaluator& ev, const Item& item, std::string_view where, std::string_view expected) {
@@ -61,6 +59,7 @@ void misplaced(Evaluator& ev, const Item& item, std::string_view where, std::str
       ev.fail(item, "'" + std::string(word_of(item)) + "' is not allowed " + std::string(where));
     case ItemKind::comma: ev.fail(item, "unexpected ',' " + std::string(where));
     case ItemKind::block: ev.fail(item, "unexpected '{' " + std::string(where));
+    case ItemKind::bracket: ev.fail(item, "unexpected '[' " + std::string(where));
     case ItemKind::expression: break;
   }
   Value v = ev.evaluate(item);
@@ -79,6 +78,8 @@ double area_of(const scene::Mesh& mesh) {
   return area;
 }
 
+}  // namespace
+
 // Paper-independent: the power an emitter gives, pi * L_e * A per side, computed in double before any float sum.
 void check_power(Evaluator& ev, SceneBuilder& b, const scene::Mesh& mesh, const scene::SourceLocation& where) {
   const glm::vec3 e = b.scene.materials[mesh.material].emission;
@@ -96,8 +97,6 @@ void check_power(Evaluator& ev, SceneBuilder& b, const scene::Mesh& mesh, const 
                        " in all, more than " + number_text(kMaxEmittedPower) + "; lower their emission or size");
 }
 
-}  // namespace
-
 void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
   for (const PendingMesh& p : object.meshes) {
     scene::Mesh mesh;
@@ -106,7 +105,18 @@ void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
     mesh.indices = p.triangles.indices;
     mesh.double_sided = p.double_sided;
     mesh.where = p.where;
-    if (!p.material) {
+    if (!p.material && ev.pov.default_set) {
+      // POV-Ray attaches the #default texture in force where an object without one is placed in the scene.
+      const MaterialRef m = texture_material(ev, ev.pov.default_texture, p.where);
+      if (auto it = b.material_index.find(m.get()); it != b.material_index.end()) {
+        mesh.material = it->second;
+      } else {
+        mesh.material = static_cast<std::uint32_t>(b.scene.materials.size());
+        b.scene.materials.push_back(m->material);
+        b.material_index[m.get()] = mesh.material;
+        b.used_materials.push_back(m);
+      }
+    } else if (!p.material) {
       if (!b.default_material) {
         scene::Material grey;
         grey.name = "default";
@@ -127,6 +137,7 @@ void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
       ev.fail(p.where, "the scene has more than " + std::to_string(kMaxTriangles) +
                            " triangles, the most thrifty reads; lower subdivisions, segments or loop counts");
     check_power(ev, b, mesh, p.where);
+    if (p.plane) b.planes.push_back(static_cast<std::uint32_t>(b.scene.meshes.size()));
     b.scene.meshes.push_back(std::move(mesh));
   }
 }
@@ -142,6 +153,12 @@ void read_scene(Evaluator& ev, Cursor& c, SceneBuilder& b) {
       read_settings(ev, expect_block(ev, c, *item), "", b.scene.settings, nullptr);
     } else if (w == "variant") {
       read_variant(ev, c, *item, b);
+    } else if (w == "light_source") {
+      read_light(ev, c, *item, b);
+    } else if (w == "global_settings") {
+      read_global_settings(ev, c, *item);
+    } else if (w == "background" || w == "fog" || w == "media" || w == "photons") {
+      ignore_block(ev, c, *item);
     } else if (is_object_word(w)) {
       add_object(ev, b, *read_object(ev, *item, expect_block(ev, c, *item)));
     } else if (w == "material") {

@@ -12,6 +12,14 @@
 
 namespace thrifty::lang {
 
+/// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).
+struct PendingLight {
+  enum class Kind { point, area, spot } kind = Kind::point;
+  glm::dvec3 position{0.0}, colour{1.0}, point_at{0.0}, axis1{0.0}, axis2{0.0};
+  double fade_distance = 0.0, fade_power = 0.0;
+  scene::SourceLocation where;
+};
+
 /// What the top-level statements build up: the scene plus what is resolved only at the end.
 struct SceneBuilder {
   scene::Scene& scene;
@@ -21,6 +29,8 @@ struct SceneBuilder {
   std::optional<double> camera_angle;  ///< horizontal degrees from `angle`, turned into fov at the end
   std::size_t triangles = 0;           ///< in scene.meshes so far, against kMaxTriangles
   double emitted_power = 0.0;          ///< pi * L_e * A summed over the emitters so far, against kMaxEmittedPower
+  std::vector<PendingLight> lights = {};       ///< POV-Ray light_sources, placed at the end
+  std::vector<std::uint32_t> planes = {};      ///< meshes of POV-Ray planes, sized to the scene at the end
 };
 
 /// Most power (pi * L_e * A, the brightest channel; emission is front-only) the emitters may give in
@@ -45,10 +55,31 @@ double read_number(Evaluator& ev, Cursor& c, std::string_view what);
 int read_integer(Evaluator& ev, Cursor& c, std::string_view what, int lo, int hi);
 /// The next item, or an error "missing WHAT before '}'".
 Item need_item(Evaluator& ev, Cursor& c, std::string_view what);
-/// Takes a ',' or fails "missing ',' after WHAT".
-void read_comma(Evaluator& ev, Cursor& c, std::string_view after);
+/// Takes a ',' if one comes next: commas between arguments are optional, as in POV-Ray (`box { <0 0 0> 1 }`).
+void read_comma(Cursor& c);
 /// The error for an item that has no place here ("'open' is not allowed in a box").
 [[noreturn]] void misplaced(Evaluator& ev, const Item& item, std::string_view where, std::string_view expected);
+
+/// POV-Ray's appearance (pov_appearance.cpp): pigment, finish and texture blocks start from the #default texture.
+PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block);
+FinishRef read_finish_block(Evaluator& ev, const Item& word, const Item& block);
+TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block);
+/// Reads a pigment, finish, normal (ignored) or texture transform into `t`; false if the item is none of them.
+bool read_texture_item(Evaluator& ev, Cursor& c, const Item& item, TextureValue& t);
+/// Skips `word { ... }` (normal, interior, fog, ...) with one warning per kind.
+void ignore_block(Evaluator& ev, Cursor& c, const Item& word);
+/// The Lambertian material a texture gives: diffuse = pigment * finish diffuse (clamped below 1 with a warning),
+/// emission = pigment * finish emission (+ ambient in a POV-Ray 3.6 radiosity scene). Equal results share one.
+MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::SourceLocation& where);
+/// Reads `light_source { ... }` after the word; place_lights() turns the lights into emitters once the camera is
+/// known, size_planes() makes the planes squares well beyond the scene (pov_lights.cpp).
+void read_light(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
+void place_lights(Evaluator& ev, SceneBuilder& builder);
+void size_planes(Evaluator& ev, SceneBuilder& builder);
+/// Counts an emitting mesh's power against kMaxEmittedPower; fails at `where` past it.
+void check_power(Evaluator& ev, SceneBuilder& b, const scene::Mesh& mesh, const scene::SourceLocation& where);
+/// Reads POV-Ray's `global_settings { ... }` after the word (pov_statements.cpp).
+void read_global_settings(Evaluator& ev, Cursor& c, const Item& word);
 
 /// Reads a settings block into `target`, with keys prefixed by `prefix` ("gather."); each assignment is also
 /// appended to `record` when given (settings_block.cpp).

@@ -22,6 +22,8 @@ enum class NodeKind {
   comparison, compare_operator, conjunction, and_operator, disjunction, or_operator, conditional,
   declare, hash_declare, hash_local, declared_object, include, if_directive, elseif_branch, else_branch,
   while_directive, for_directive, macro_directive, message_directive, hash_debug, hash_warning, hash_error,
+  bracket, colour_word, colour_part, colour_expression, colour_item, version_directive, ifdef_directive,
+  ifndef_directive, undef_directive, case_clause, range_clause, switch_directive, break_directive, default_directive,
 };
 
 /// One node: its kind, its text (for tokens; empty for structures), where it starts, its children.

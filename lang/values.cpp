@@ -23,7 +23,11 @@ std::string type_name(const Value& v) {
     case 2: return "a vector";
     case 3: return "a string";
     case 4: return "a material";
-    default: return "an object";
+    case 5: return "an object";
+    case 6: return "a colour";
+    case 7: return "a pigment";
+    case 8: return "a finish";
+    default: return "a texture";
   }
 }
 
@@ -32,6 +36,12 @@ std::string value_text(const Value& v) {
   if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v)) return vector_text(*w);
   if (const std::string* s = std::get_if<std::string>(&v)) return *s;
+  if (const ColourValue* c = std::get_if<ColourValue>(&v)) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "rgbft <%g, %g, %g, %g, %g>", c->rgb.x, c->rgb.y, c->rgb.z, c->filter,
+                  c->transmit);
+    return buf;
+  }
   return type_name(v);
 }
 

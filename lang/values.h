@@ -24,6 +24,7 @@ struct PendingMesh {
   bool double_sided = false;
   std::string name;
   scene::SourceLocation where;
+  bool plane = false;  ///< a POV-Ray plane: resized to the scene's bounds at the end
 };
 
 /// An object: one mesh, or a union's meshes.
@@ -34,8 +35,46 @@ struct ObjectValue {
 using MaterialRef = std::shared_ptr<const MaterialValue>;
 using ObjectRef = std::shared_ptr<const ObjectValue>;
 
-/// A value: number, boolean, vector (colours are vectors), string, material or object.
-using Value = std::variant<double, bool, glm::dvec3, std::string, MaterialRef, ObjectRef>;
+/// A POV-Ray colour with filter and transmit (`rgbf`, `rgbt`, `rgbft`, `color ... filter F`). An `rgb` colour is a
+/// plain vector. thrifty draws opaque surfaces: filter and transmit are dropped, with a warning, where a pigment or
+/// light uses the colour.
+struct ColourValue {
+  glm::dvec3 rgb{0.0};
+  double filter = 0.0;
+  double transmit = 0.0;
+  bool operator==(const ColourValue&) const = default;
+};
+
+/// POV-Ray's pigment: one colour (a pattern is reduced to its average colour, pov_appearance.cpp).
+struct PigmentValue {
+  ColourValue colour;
+  std::string name;  ///< declared name, or empty
+};
+
+/// POV-Ray's finish: what a diffuse renderer honours of it.
+struct FinishValue {
+  double diffuse = 0.6;          ///< POV-Ray's default
+  glm::dvec3 ambient{0.1};       ///< POV-Ray's default; a light only in POV-Ray 3.6 radiosity scenes
+  glm::dvec3 emission{0.0};      ///< times the pigment: emitted radiance
+  bool ambient_written = false;  ///< `ambient` appears in this finish or the one it copies
+  std::string name;
+};
+
+/// POV-Ray's texture: a pigment and a finish (normal and the rest are ignored).
+struct TextureValue {
+  PigmentValue pigment;
+  FinishValue finish;
+  std::string name;
+};
+
+using PigmentRef = std::shared_ptr<const PigmentValue>;
+using FinishRef = std::shared_ptr<const FinishValue>;
+using TextureRef = std::shared_ptr<const TextureValue>;
+
+/// A value: number, boolean, vector (an `rgb` colour is a vector), string, material, object, or one of POV-Ray's
+/// colour (with filter / transmit), pigment, finish and texture.
+using Value = std::variant<double, bool, glm::dvec3, std::string, MaterialRef, ObjectRef, ColourValue, PigmentRef,
+                           FinishRef, TextureRef>;
 
 /// "a number", "a vector", ... for messages.
 std::string type_name(const Value& v);

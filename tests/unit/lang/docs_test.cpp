@@ -85,6 +85,24 @@ TEST(Docs, EveryErrorExampleGivesTheShownDiagnostic) {
   EXPECT_GE(count, 3);
 }
 
+// Every ```scene-warning example parses with exactly the warnings of the ```text block after it (snippets get a
+// camera and a light first, on the same lines as the example's, so the positions match).
+TEST(Docs, EveryWarningExampleGivesTheShownWarnings) {
+  std::vector<Block> all = blocks(read_doc());
+  int count = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i].kind != "scene-warning") continue;
+    ASSERT_LT(i + 1, all.size());
+    ASSERT_EQ(all[i + 1].kind, "text") << "docs/scene-language.md:" << all[i].line;
+    const std::string text = "camera { location <0, 2, -10> look_at 0 }\n"
+                             "triangle { <0, 9, 0>, <1, 9, 0>, <0, 9, 1> material { emission 1 } }\n" + all[i].text;
+    EXPECT_EQ(parse_string(text, "example.scene").diagnostics.format_all(), all[i + 1].text)
+        << "example at docs/scene-language.md:" << all[i].line;
+    ++count;
+  }
+  EXPECT_GE(count, 2);
+}
+
 // The settings table of the doc names every key of scene::setting_table().
 TEST(Docs, SettingsTableHasEveryKey) {
   std::string doc = read_doc();

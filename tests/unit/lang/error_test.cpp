@@ -67,21 +67,22 @@ TEST(Errors, MissingAngle) {
 )txt");
 }
 
-// Two arguments without a comma between them: one exact diagnostic.
-TEST(Errors, MissingComma) {
-  EXPECT_EQ(errors_of(R"txt(box { <0,0,0> <1,1,1> })txt"),
-            R"txt(t.scene:3:15: error: missing ',' after the box's first corner
-  box { <0,0,0> <1,1,1> }
+// Commas between arguments are optional, as in POV-Ray: a box without one parses, a missing corner does not.
+TEST(Errors, OptionalCommaThenMissingArgument) {
+  EXPECT_EQ(errors_of(R"txt(box { <0,0,0> <1,1,1> })txt"), "");
+  EXPECT_EQ(errors_of(R"txt(box { <0,0,0> })txt"),
+            R"txt(t.scene:3:15: error: missing the box's second corner before '}'
+  box { <0,0,0> }
                 ^
 )txt");
 }
 
-// Vector components without a comma: one exact diagnostic.
-TEST(Errors, MissingVectorComma) {
-  EXPECT_EQ(errors_of(R"txt(#declare V = <1, 2 3>;)txt"),
-            R"txt(t.scene:3:20: error: missing ',' between vector components
-  #declare V = <1, 2 3>;
-                     ^
+// Vector components without commas: '1 -2' subtracts, so the vector is one component short.
+TEST(Errors, VectorWithoutCommasSubtracts) {
+  EXPECT_EQ(errors_of(R"txt(#declare V = <1 -2 3>;)txt"),
+            R"txt(t.scene:3:14: error: expected 3 components in the vector, found 2 (without a comma, '1 -2' subtracts: write <1, -2, 3>)
+  #declare V = <1 -2 3>;
+               ^
 )txt");
 }
 
@@ -366,7 +367,7 @@ TEST(Errors, SecondCamera) {
 // An #end without a directive: one exact diagnostic.
 TEST(Errors, StrayEnd) {
   EXPECT_EQ(errors_of(R"txt(#end)txt"),
-            R"txt(t.scene:3:1: error: '#end' without a matching #if, #while, #for or #macro
+            R"txt(t.scene:3:1: error: '#end' without a matching #if, #ifdef, #ifndef, #switch, #while, #for or #macro
   #end
   ^
 )txt");
@@ -436,12 +437,13 @@ fs::path error_folder(const std::string& name) {
 TEST(Errors, InsideInclude) {
   fs::path dir = error_folder("include_errors");
   std::ofstream(dir / "main.scene") << kPrefix << "#include \"bad.inc\"\n";
-  std::ofstream(dir / "bad.inc") << "box { 0, 1 }\nbox { 0, <1, 1> }\n";
+  std::ofstream(dir / "bad.inc") << "box { 0, 1 }\nbox { 0, <1, 1> }\n";  // two components
   std::string main = (dir / "main.scene").string();
   std::string bad = (dir / "bad.inc").string();
   EXPECT_EQ(parse_file(main).diagnostics.format_all(),
-            bad + ":2:15: error: missing ',' between vector components\n  box { 0, <1, 1> }\n"
-                  "                ^\n" + main + ":3:1: note: included from here\n");
+            bad + ":2:10: error: expected 3 components in the vector, found 2 (without a comma, '1 -2' subtracts: "
+                  "write <1, -2, 3>)\n  box { 0, <1, 1> }\n"
+                  "           ^\n" + main + ":3:1: note: included from here\n");
   std::ofstream(dir / "bad.inc") << "box { 0, 1 }\nsphere { 0, \"r\" }\n";
   EXPECT_EQ(parse_file(main).diagnostics.format_all(),
             bad + ":2:13: error: expected a number for the sphere's radius, found a string\n"

@@ -37,13 +37,22 @@ TEST(Grammar, AcceptsItemsAndDirectives) {
 TEST(Grammar, ReportsSyntaxErrors) {
   EXPECT_EQ(syntax_error("#declare S = \"abc\n"), "1:14: unterminated string");
   EXPECT_EQ(syntax_error("box { 0, 1 }\n/* open"), "2:1: unterminated comment");
-  EXPECT_EQ(syntax_error("#declare V = <1, 2 3>;"), "1:20: missing ',' between vector components");
+  EXPECT_EQ(syntax_error("#declare V = <1, 2, >;"), "1:21: expected a number for the vector component");
   EXPECT_EQ(syntax_error("#declare V = <1, 2, 3;"), "1:22: missing '>' to close the vector");
   EXPECT_EQ(syntax_error("sphere { 0, 1\n"), "1:8: missing '}' for this '{'");
   EXPECT_EQ(syntax_error("#declare A = 1\nbox"), "2:1: missing ';' after the declared value");
   EXPECT_EQ(syntax_error("box { 0, 1 } @"), "1:14: unexpected character '@'");
   EXPECT_EQ(syntax_error("#if (1)\n"), "1:1: missing '#end' for this '#if'");
-  EXPECT_EQ(syntax_error("#end"), "1:1: '#end' without a matching #if, #while, #for or #macro");
+  EXPECT_EQ(syntax_error("#end"), "1:1: '#end' without a matching #if, #ifdef, #ifndef, #switch, #while, #for or #macro");
+  EXPECT_EQ(syntax_error("#case (1)"), "1:1: '#case' outside a #switch");
+  EXPECT_EQ(syntax_error("#switch (1)\n#case (1) box { 0, 1 }\n"), "1:1: missing '#end' for this '#switch'");
+  EXPECT_EQ(syntax_error("#ifndef (A)\n"), "1:1: missing '#end' for this '#ifndef'");
+  EXPECT_EQ(syntax_error("#ifdef A\n#end"), "1:8: expected a name in parentheses: #ifdef (Name)");
+  EXPECT_EQ(syntax_error("#range (1 2)"), "1:1: '#range' outside a #switch");
+  EXPECT_EQ(syntax_error("#switch (1) #range (1 2) #end"), "1:23: missing ',' in #range (low, high)");
+  EXPECT_EQ(syntax_error("#default box"), "1:10: expected '{' after #default");
+  EXPECT_EQ(syntax_error("#declare C = color;"), "1:19: expected a colour after 'color' (a value, or red, green, blue, filter, transmit items)");
+  EXPECT_EQ(syntax_error("box { [0 1 }"), "1:12: missing ']' to close the '['");
   EXPECT_EQ(syntax_error("#declar A = 1;"), "1:1: unknown directive '#declar'");
   EXPECT_EQ(syntax_error("}"), "1:1: unexpected '}' with no '{' open");
 }

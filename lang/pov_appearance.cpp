@@ -1,0 +1,292 @@
+// POV-Ray's appearance: pigment, finish, texture, #default, and what a diffuse renderer makes of them. The diffuse
+// reflectance is the pigment colour times `finish { diffuse }`; `emission` (and, in a POV-Ray 3.6 radiosity scene,
+// `ambient`) times the pigment is emitted radiance. Everything a diffuse renderer cannot show is accepted and
+// ignored with one warning per kind.
+#include <algorithm>
+#include <cstdio>
+
+#include "lang/statements.h"
+
+namespace thrifty::lang {
+namespace {
+
+// Finish keywords that change only what a diffuse renderer cannot show (highlights, mirrors, iridescence).
+bool ignored_finish_word(std::string_view w) {
+  for (std::string_view k : {"specular", "phong", "phong_size", "roughness", "metallic", "brilliance", "crand",
+                             "conserve_energy", "reflection", "irid", "reflection_exponent", "subsurface",
+                             "fresnel", "albedo", "use_alpha"})
+    if (w == k) return true;
+  return false;
+}
+
+// Pattern names: a pigment with one is shown as the mean of the colours it lists (texture detail is not yet shown).
+bool pattern_word(std::string_view w) {
+  for (std::string_view k : {"checker", "hexagon", "brick", "gradient", "bozo", "spotted", "wood", "marble", "agate",
+                             "granite", "leopard", "onion", "radial", "ripples", "waves", "wrinkles", "bumps",
+                             "dents", "crackle", "cells", "spiral1", "spiral2", "mandel", "julia", "quilted",
+                             "spherical", "cylindrical", "planar", "boxed", "tiling", "pavement", "square",
+                             "triangular", "image_map", "image_pattern", "function", "pigment_pattern", "facets",
+                             "average", "object", "slope", "aoi", "density_file", "magnet", "wrinkles"})
+    if (w == k) return true;
+  return false;
+}
+
+std::string name_of(const Item& item) {
+  if (kind_of(*item.node) == ItemKind::word) return std::string(word_of(item));
+  if (item.node->is(NodeKind::identifier)) return item.node->string();
+  return {};
+}
+
+bool is_name(const Item& item, std::string_view w) { return name_of(item) == w; }
+
+// Skips the values after an ignored keyword: blocks and expressions, up to the next keyword or undeclared name.
+void skip_values(Evaluator& ev, Cursor& c) {
+  while (const Item* next = c.peek()) {
+    const ItemKind k = kind_of(*next->node);
+    if (k == ItemKind::word || k == ItemKind::bracket) return;
+    if (k == ItemKind::expression && next->node->is(NodeKind::identifier) && !ev.lookup(next->node->string()))
+      return;
+    c.next();
+  }
+}
+
+ColourValue colour_of(Evaluator& ev, const Item& item, const Value& v, std::string_view what) {
+  if (const double* d = std::get_if<double>(&v)) return ColourValue{glm::dvec3(*d)};
+  if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v)) return ColourValue{*w};
+  if (const ColourValue* c = std::get_if<ColourValue>(&v)) return *c;
+  if (const PigmentRef* p = std::get_if<PigmentRef>(&v)) return (*p)->colour;
+  ev.fail(item, "expected a colour " + std::string(what) + ", found " + type_name(v));
+}
+
+// The colours of a colour_map / pigment_map: `[value colour]` or `[value pigment]` entries (or the old
+// `[v1, v2 colour1 colour2]`); numbers are the entries' places, the rest colours.
+void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out) {
+  Cursor c(ev, block);
+  while (std::optional<Item> entry = c.next()) {
+    if (kind_of(*entry->node) != ItemKind::bracket) misplaced(ev, *entry, "in a map", "'[value colour]' entries");
+    Cursor e(ev, *entry);
+    while (std::optional<Item> item = e.next()) {
+      if (kind_of(*item->node) == ItemKind::comma) continue;
+      if (word_of(*item) == "pigment") {
+        out.push_back(read_pigment_block(ev, *item, expect_block(ev, e, *item))->colour);
+        continue;
+      }
+      Value v = ev.evaluate(*item);
+      if (std::holds_alternative<double>(v) && !item->node->is(NodeKind::colour_expression)) continue;
+      out.push_back(colour_of(ev, *item, v, "in a map entry"));
+    }
+  }
+}
+
+}  // namespace
+
+PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block) {
+  EvalLevel level(ev, word);
+  Cursor c(ev, block);
+  auto p = std::make_shared<PigmentValue>(ev.pov.default_texture.pigment);
+  p->name.clear();
+  std::string pattern;
+  std::vector<ColourValue> listed;
+  bool first = true;
+  while (std::optional<Item> item = c.next()) {
+    const std::string name = name_of(*item);
+    const bool leading = first;
+    first = false;
+    if (pattern_word(name)) {
+      pattern = name;
+      if (name == "gradient" || name == "spiral1" || name == "spiral2" || name == "mandel" || name == "julia" ||
+          name == "tiling" || name == "image_map" || name == "image_pattern" || name == "function" ||
+          name == "pigment_pattern" || name == "object" || name == "density_file" || name == "slope")
+        if (c.peek()) c.next();  // the pattern's own argument (a direction, a count, a block)
+      continue;
+    }
+    if (name == "color_map" || name == "colour_map" || name == "pigment_map") {
+      map_colours(ev, expect_block(ev, c, *item), listed);
+      continue;
+    }
+    if (kind_of(*item->node) == ItemKind::word) {
+      // scale, rotate, translate and the like move the pattern: nothing to show without one.
+      if (c.peek() && kind_of(*c.peek()->node) != ItemKind::word) c.next();
+      continue;
+    }
+    if (kind_of(*item->node) == ItemKind::expression && !(item->node->is(NodeKind::identifier) &&
+                                                          !ev.lookup(item->node->string()))) {
+      Value v = ev.evaluate(*item);
+      if (const PigmentRef* base = std::get_if<PigmentRef>(&v); base && leading) {
+        *p = **base;
+        continue;
+      }
+      if (!pattern.empty() || !leading) {
+        if (!std::holds_alternative<double>(v)) listed.push_back(colour_of(ev, *item, v, "in a pigment"));
+        continue;
+      }
+      p->colour = colour_of(ev, *item, v, "in a pigment");
+      if (item->node->is(NodeKind::identifier)) p->name = item->node->string();
+      continue;
+    }
+    if (kind_of(*item->node) == ItemKind::block || kind_of(*item->node) == ItemKind::comma) continue;
+    // Pattern modifiers (turbulence, octaves, lambda, warp { }, ...): they change detail thrifty does not show.
+    if (!pattern.empty() && item->node->is(NodeKind::identifier)) {
+      skip_values(ev, c);
+      continue;
+    }
+    misplaced(ev, *item, "in a pigment", "a colour, a declared pigment or a pattern");
+  }
+  if (!pattern.empty()) {
+    ev.warn_once("pattern", *word.node, word.context,
+                 "pigment patterns ('" + pattern + "' here) are shown as the mean of the colours they list: "
+                 "texture detail is not shown yet (reported once)");
+    ColourValue mean{glm::dvec3(listed.empty() ? 0.5 : 0.0)};
+    for (const ColourValue& l : listed) {
+      mean.rgb += l.rgb / double(listed.size());
+      mean.filter += l.filter / double(listed.size());
+      mean.transmit += l.transmit / double(listed.size());
+    }
+    p->colour = mean;
+  }
+  return p;
+}
+
+FinishRef read_finish_block(Evaluator& ev, const Item& word, const Item& block) {
+  EvalLevel level(ev, word);
+  Cursor c(ev, block);
+  auto f = std::make_shared<FinishValue>(ev.pov.default_texture.finish);
+  f->name.clear();
+  if (const Item* first = c.peek(); first && kind_of(*first->node) == ItemKind::expression &&
+                                    !(first->node->is(NodeKind::identifier) && !ev.lookup(first->node->string()))) {
+    Item item = *c.next();
+    Value v = ev.evaluate(item);
+    const FinishRef* base = std::get_if<FinishRef>(&v);
+    if (!base) ev.fail(item, "expected a declared finish, found " + type_name(v));
+    *f = **base;
+  }
+  while (std::optional<Item> item = c.next()) {
+    const std::string name = name_of(*item);
+    if (name == "diffuse") {
+      if (const Item* next = c.peek(); next && is_name(*next, "albedo")) c.next();
+      f->diffuse = read_number(ev, c, "the finish's diffuse");
+      if (const Item* next = c.peek(); next && kind_of(*next->node) == ItemKind::comma) {
+        c.next();
+        read_number(ev, c, "the finish's back-side diffuse");
+      }
+    } else if (name == "ambient" || name == "emission") {
+      Item value = need_item(ev, c, "the " + name + " colour");
+      const glm::dvec3 v = colour_of(ev, value, ev.evaluate(value), "after '" + name + "'").rgb;
+      if (name == "ambient") {
+        f->ambient = v;
+        f->ambient_written = true;
+      } else {
+        f->emission = v;
+      }
+    } else if (ignored_finish_word(name)) {
+      if (name != "albedo")
+        ev.warn_once(name, *item->node, item->context,
+                     "'" + name + "' is ignored: thrifty shows diffuse reflection only (reported once)");
+      skip_values(ev, c);
+    } else if (item->node->is(NodeKind::identifier) && !ev.lookup(name)) {
+      ev.fail(*item, "unknown finish keyword '" + name + "' (thrifty reads diffuse, ambient and emission, and " +
+                         "ignores the highlight and mirror keywords)");
+    } else {
+      misplaced(ev, *item, "in a finish", "diffuse, ambient, emission or a finish keyword");
+    }
+  }
+  return f;
+}
+
+TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block) {
+  EvalLevel level(ev, word);
+  Cursor c(ev, block);
+  auto t = std::make_shared<TextureValue>(ev.pov.default_texture);
+  t->name.clear();
+  if (const Item* first = c.peek(); first && kind_of(*first->node) == ItemKind::expression) {
+    Item item = *c.next();
+    Value v = ev.evaluate(item);
+    const TextureRef* base = std::get_if<TextureRef>(&v);
+    if (!base) ev.fail(item, "expected a declared texture, found " + type_name(v));
+    *t = **base;
+  }
+  while (std::optional<Item> item = c.next())
+    if (!read_texture_item(ev, c, *item, *t)) misplaced(ev, *item, "in a texture", "pigment, finish or normal");
+  return t;
+}
+
+bool read_texture_item(Evaluator& ev, Cursor& c, const Item& item, TextureValue& t) {
+  std::string_view w = word_of(item);
+  if (w == "pigment") {
+    t.pigment = *read_pigment_block(ev, item, expect_block(ev, c, item));
+  } else if (w == "finish") {
+    t.finish = *read_finish_block(ev, item, expect_block(ev, c, item));
+  } else if (w == "normal" || w == "interior" || w == "photons" || w == "media") {
+    ignore_block(ev, c, item);
+  } else if (w == "scale" || w == "rotate" || w == "translate") {
+    need_item(ev, c, "the value after '" + std::string(w) + "'");  // moves texture detail, not shown yet
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void ignore_block(Evaluator& ev, Cursor& c, const Item& word) {
+  const std::string w(word_of(word));
+  expect_block(ev, c, word);
+  ev.warn_once(w, *word.node, word.context,
+               "'" + w + "' is ignored: thrifty shows diffuse reflection and emission only (reported once)");
+}
+
+void read_default(Evaluator& ev, const Item& block) {
+  Cursor c(ev, block);
+  TextureValue& d = ev.pov.default_texture;
+  while (std::optional<Item> item = c.next()) {
+    if (word_of(*item) == "texture") {
+      TextureRef t = read_texture_block(ev, *item, expect_block(ev, c, *item));
+      d = *t;
+    } else if (!read_texture_item(ev, c, *item, d)) {
+      misplaced(ev, *item, "in #default", "pigment, finish, normal or texture");
+    }
+  }
+  d.name.clear();
+  ev.pov.default_set = true;
+}
+
+MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::SourceLocation& where) {
+  const ColourValue& colour = t.pigment.colour;
+  if (colour.filter != 0 || colour.transmit != 0)
+    ev.warn_once("filter", where, "filter and transmit are dropped: thrifty draws opaque surfaces (reported once)");
+  glm::dvec3 rho = colour.rgb * t.finish.diffuse;
+  glm::dvec3 emission = colour.rgb * t.finish.emission;
+  if (t.finish.ambient_written && (t.finish.ambient.x > 0 || t.finish.ambient.y > 0 || t.finish.ambient.z > 0)) {
+    // POV-Ray 3.6 radiosity lets ambient surfaces light the scene; 3.7 has `emission` for that and ignores
+    // ambient under radiosity; without radiosity ambient only imitates the indirect light thrifty computes.
+    if (ev.pov.radiosity && ev.version() < 3.7) {
+      emission += colour.rgb * t.finish.ambient * ev.pov.ambient_light;
+    } else {
+      ev.warn_once("ambient", where,
+                   "'ambient' is ignored: thrifty computes the indirect light it imitates (it is a light only in "
+                   "a POV-Ray 3.6 radiosity scene; use 'emission') (reported once)");
+    }
+  }
+  if (rho.x >= 1 || rho.y >= 1 || rho.z >= 1 || rho.x < 0 || rho.y < 0 || rho.z < 0) {
+    ev.warn_once("reflectance", where,
+                 "pigment colour times finish diffuse is " + vector_text(rho) +
+                     ", outside [0, 1); clamped to [0, 0.999] (a surface cannot reflect more than it receives; "
+                     "reported once)");
+    rho = glm::clamp(rho, glm::dvec3(0.0), glm::dvec3(0.999));
+  }
+  emission = glm::clamp(emission, glm::dvec3(0.0), glm::dvec3(1e30));
+  std::string name = t.name;
+  if (name.empty()) name = t.pigment.name;
+  char key[400];
+  std::snprintf(key, sizeof key, "%a %a %a %a %a %a ", rho.x, rho.y, rho.z, emission.x, emission.y, emission.z);
+  auto& cached = ev.pov.materials[key + name];
+  if (!cached) {
+    auto m = std::make_shared<MaterialValue>();
+    m->material.name = name;
+    m->material.diffuse = glm::vec3(rho);
+    m->material.emission = glm::vec3(emission);
+    m->material.where = where;
+    cached = m;
+  }
+  return cached;
+}
+
+}  // namespace thrifty::lang

@@ -1,0 +1,106 @@
+// POV-Ray's light_source becomes emitting geometry whose intensity matches POV-Ray's at the camera's look_at point;
+// POV-Ray's plane becomes a square well beyond the scene.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "lang_test_util.h"
+
+namespace thrifty::lang {
+namespace {
+
+using testing::errors_of;
+
+const std::string kCamera = "camera { location <0, 0, -10> look_at <0, 0, 0> }\n";
+
+ParseResult parse(const std::string& text) { return parse_string(kCamera + text, "t.scene"); }
+
+glm::vec3 centre_of(const scene::Mesh& m) {
+  glm::vec3 sum(0.0f);
+  for (const glm::vec3& p : m.positions) sum += p;
+  return sum / float(m.positions.size());
+}
+
+// A point light is a sphere of radius d0 / 100 (d0: its distance to look_at) of radiance C d0^2 / r^2 = 10^4 C, so
+// its intensity pi r^2 L is pi C d0^2: the irradiance pi C at look_at that POV-Ray's pixel value C asks for.
+TEST(PovLights, PointLightMatchesAtLookAt) {
+  ParseResult r = parse("light_source { <0, 5, 0> color rgb <1, 0.5, 0.25> }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  ASSERT_EQ(r.scene.meshes.size(), 1u);
+  const scene::Mesh& m = r.scene.meshes[0];
+  const glm::vec3 c = centre_of(m);
+  EXPECT_NEAR(glm::length(c - glm::vec3(0, 5, 0)), 0.0f, 1e-4f);
+  float radius = 0;
+  for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(p - c));
+  EXPECT_NEAR(radius, 0.05f, 1e-4f);
+  const glm::vec3 e = r.scene.materials[m.material].emission;
+  EXPECT_NEAR(e.x, 1e4f, 1.0f);
+  EXPECT_NEAR(e.y, 5e3f, 1.0f);
+  EXPECT_NEAR(e.z, 2.5e3f, 1.0f);
+  EXPECT_EQ(r.scene.materials[m.material].diffuse, glm::vec3(0.0f));
+}
+
+// fade_distance / fade_power scale the intensity by POV-Ray's 2 / (1 + (d0 / fade_distance)^fade_power); the
+// light's transforms move it.
+TEST(PovLights, FadeAndTransform) {
+  ParseResult r = parse("light_source { <0, 1, 0>, rgb 1 fade_distance 5 fade_power 2 translate <0, 9, 0> }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const scene::Mesh& m = r.scene.meshes[0];
+  EXPECT_NEAR(centre_of(m).y, 10.0f, 1e-3f);
+  EXPECT_NEAR(r.scene.materials[m.material].emission.x, 1e4f * 2.0f / (1.0f + 4.0f), 1.0f);
+}
+
+// An area light is a rectangle of its axes shining both ways (two back-to-back quads), L = pi C d0^2 / A.
+TEST(PovLights, AreaLight) {
+  ParseResult r = parse("light_source { <0, 10, 0> rgb 1 area_light <2, 0, 0>, <0, 0, 1>, 4, 4 adaptive 1 jitter }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const scene::Mesh& m = r.scene.meshes[0];
+  EXPECT_EQ(m.triangle_count(), 4u);
+  EXPECT_NEAR(r.scene.materials[m.material].emission.x, std::numbers::pi * 100.0 / 2.0, 1e-3);
+}
+
+// A spotlight is a disc facing point_at, with one warning about its cone.
+TEST(PovLights, Spotlight) {
+  ParseResult r = parse("light_source { <0, 10, 0> rgb 1 spotlight point_at <0, 0, 0> radius 15 falloff 20 }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const scene::Mesh& m = r.scene.meshes[0];
+  const glm::vec3 a = m.positions[m.indices[0]], b = m.positions[m.indices[1]], c = m.positions[m.indices[2]];
+  EXPECT_LT(glm::normalize(glm::cross(b - a, c - a)).y, -0.99f);
+  ASSERT_EQ(r.diagnostics.items.size(), 1u);
+  EXPECT_EQ(r.diagnostics.items[0].message,
+            "a spotlight is an emitting disc facing point_at: its cone (radius, falloff, tightness) becomes the "
+            "disc's cosine falloff (reported once)");
+}
+
+// A light keyword thrifty does not know: one exact diagnostic.
+TEST(PovLights, UnknownKeyword) {
+  EXPECT_EQ(errors_of(kCamera + "light_source { <0, 10, 0> rgb 1 glow 2 }\n"),
+            R"txt(t.scene:2:33: error: unknown light_source keyword 'glow'
+  light_source { <0, 10, 0> rgb 1 glow 2 }
+                                  ^
+)txt");
+}
+
+// A plane is a square facing along its normal, through normalize(n) * d, centred under the scene and 20 scene
+// radii across each way; its appearance and transforms apply.
+TEST(PovPlanes, SquareWellBeyondTheScene) {
+  ParseResult r = parse("light_source { <0, 5, 0> rgb 1 }\nbox { <-1, 0, -1> <1, 2, 1> }\n"
+                        "plane { <0, 2, 0>, -1 pigment { rgb 0.5 } translate <0, 0.5, 0> }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const scene::Mesh& plane = r.scene.meshes[1];
+  ASSERT_EQ(plane.triangle_count(), 2u);
+  for (const glm::vec3& p : plane.positions) EXPECT_NEAR(p.y, -0.5f, 1e-4f);
+  const glm::vec3 a = plane.positions[plane.indices[0]], b = plane.positions[plane.indices[1]],
+                  c = plane.positions[plane.indices[2]];
+  EXPECT_GT(glm::normalize(glm::cross(b - a, c - a)).y, 0.99f);
+  float extent = 0;
+  for (const glm::vec3& p : plane.positions) extent = std::max(extent, std::abs(p.x));
+  EXPECT_GT(extent, 100.0f);  // the box, camera and light span about 11 units
+  EXPECT_NEAR(r.scene.materials[plane.material].diffuse.x, 0.3f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace thrifty::lang
