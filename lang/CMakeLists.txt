@@ -15,3 +15,5 @@ file(GLOB lang_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(thrifty_lang STATIC ${lang_sources})
 target_include_directories(thrifty_lang PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(thrifty_lang PUBLIC thrifty_scene PRIVATE pegtl assimp::assimp)
+# The standard includes thrifty ships (colors.inc and friends), searched after the -I folders.
+target_compile_definitions(thrifty_lang PRIVATE THRIFTY_STANDARD_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/scenes/include")

@@ -34,10 +34,11 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
       } else {
         b.camera_angle = degrees;
       }
-    } else {
+    } else if (!read_pov_camera_item(ev, c, *item, camera, b)) {
       misplaced(ev, *item, "in a camera", "location, look_at, up, fov or angle");
     }
   }
+  finish_pov_camera(ev, word, camera, b);
   glm::vec3 view = camera.look_at - camera.location;
   if (glm::length(view) == 0) ev.fail(word, "the camera looks at its own location");
   if (glm::length(glm::cross(camera.up, view)) <= 1e-6f * glm::length(camera.up) * glm::length(view))

@@ -172,6 +172,11 @@ std::optional<std::string> Evaluator::find_file(const std::string& name, const C
     fs::path folder = context.file ? fs::path(context.file->name).parent_path() : fs::path();
     candidates.push_back(folder / own);
     for (const std::string& dir : options.include_dirs) candidates.push_back(fs::path(dir) / own);
+    // Then thrifty's own standard includes, then an installed POV-Ray's include folder, as POV-Ray's library
+    // path finds them.
+    for (const char* dir : {THRIFTY_STANDARD_INCLUDE_DIR, "/usr/share/povray-3.7/include", "/usr/share/povray/include",
+                            "/usr/local/share/povray-3.7/include"})
+      candidates.push_back(fs::path(dir) / own);
   }
   std::error_code ec;
   for (const fs::path& c : candidates)
@@ -222,7 +227,8 @@ const SourceFile* Evaluator::load_include(const std::string& name, const Node& a
   std::optional<std::string> path = find_file(name, context);
   if (!path) {
     fail(at, context, "cannot find include file '" + name + "' (searched the including file's folder" +
-                          (options.include_dirs.empty() ? ")" : " and the -I folders)"));
+                          (options.include_dirs.empty() ? "" : ", the -I folders") +
+                          ", thrifty's standard includes and POV-Ray's include folder)");
   }
   for (const auto& f : files_)
     if (f->name == *path) return f.get();

@@ -150,10 +150,14 @@ Value Evaluator::variable(const Node& n, const Context& context) {
 Value Evaluator::member(const Node& n, const Context& context) {
   Value v = evaluate(*n.children[0], context);
   for (std::size_t i = 1; i < n.children.size(); ++i) {
-    const glm::dvec3* w = std::get_if<glm::dvec3>(&v);
-    if (!w) fail(*n.children[i], context, "'.x', '.y' and '.z' need a vector, found " + type_name(v));
-    char axis = n.children[i]->children.front()->string_view().front();
-    v = (*w)[axis - 'x'];
+    std::string_view part = n.children[i]->children.front()->string_view();
+    Five f;
+    if (std::holds_alternative<std::string>(v) || !as_five(v, f) || std::holds_alternative<double>(v) ||
+        std::holds_alternative<bool>(v))
+      fail(*n.children[i], context, "'." + std::string(part) + "' needs a vector or colour, found " + type_name(v));
+    const int k = part == "x" || part == "red" ? 0 : part == "y" || part == "green" ? 1
+                : part == "z" || part == "blue" ? 2 : part == "filter" ? 3 : 4;
+    v = f[k];
   }
   return v;
 }

@@ -92,6 +92,9 @@ struct kw_media : TAO_PEGTL_KEYWORD("media") {};
 struct kw_photons : TAO_PEGTL_KEYWORD("photons") {};
 struct kw_light_source : TAO_PEGTL_KEYWORD("light_source") {};
 struct kw_plane : TAO_PEGTL_KEYWORD("plane") {};
+struct kw_merge : TAO_PEGTL_KEYWORD("merge") {};
+struct kw_difference : TAO_PEGTL_KEYWORD("difference") {};
+struct kw_intersection : TAO_PEGTL_KEYWORD("intersection") {};
 
 /// A reserved statement word, kept as an item (its text says which).
 struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle, kw_material, kw_diffuse,
@@ -100,7 +103,8 @@ struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle
                      kw_union, kw_object, kw_translate, kw_rotate, kw_scale, kw_double_sided, kw_name, kw_settings,
                      kw_variant, kw_image, kw_radiosity, kw_gather, kw_global_settings, kw_pigment, kw_finish,
                      kw_texture, kw_normal, kw_interior, kw_ambient, kw_background, kw_fog, kw_media,
-                     kw_photons, kw_light_source, kw_plane> {};
+                     kw_photons, kw_light_source, kw_plane, kw_merge, kw_difference,
+                     kw_intersection> {};
 
 /// The colour words: `rgb v`, `rgbf v`, `rgbt v`, `rgbft v` (longest first), and `color` / `colour` with POV-Ray's
 /// `red R green G blue B filter F transmit T` items.
@@ -171,8 +175,12 @@ struct colour_expression : p::seq<token<kw_color>, p::must<colour_body>> {};
 struct primary : p::sor<token<number>, token<string_literal>, vector_literal, parenthesised, colour,
                         colour_expression, function_call,
                         token<constant>, macro_call, variable> {};
-struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z")> {};
-struct member : p::seq<token<p::one<'.'>>, p::must<token<component_name>>> {};
+/// `.x .y .z`, and POV-Ray's colour components `.red .green .blue .filter .transmit`. A '.' before a digit starts a
+/// number (`low_error_factor .5` is two items), never a member.
+struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z"),
+                               TAO_PEGTL_KEYWORD("red"), TAO_PEGTL_KEYWORD("green"), TAO_PEGTL_KEYWORD("blue"),
+                               TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit")> {};
+struct member : p::seq<p::one<'.'>, p::not_at<p::digit>, skip, p::must<token<component_name>>> {};
 struct postfix : p::seq<primary, p::star<member>> {};
 struct unary_operator : p::one<'-', '+', '!'> {};
 struct negation : p::seq<token<unary_operator>, p::must<operand>> {};
@@ -326,7 +334,8 @@ template <> inline constexpr Message error_message<vector_close> = "missing '>' 
 template <> inline constexpr Message error_message<open_paren> = "expected '('";
 template <> inline constexpr Message error_message<close_paren> = "missing ')'";
 template <> inline constexpr Message error_message<conditional_colon> = "missing ':' in 'c ? a : b'";
-template <> inline constexpr Message error_message<token<component_name>> = "expected x, y or z after '.'";
+template <> inline constexpr Message error_message<token<component_name>> =
+    "expected x, y, z, red, green, blue, filter or transmit after '.'";
 template <> inline constexpr Message error_message<close_brace> = kUnexpected;
 template <> inline constexpr Message error_message<end_directive> = kUnexpected;
 template <> inline constexpr Message error_message<end_of_file> = kUnexpected;

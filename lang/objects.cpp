@@ -23,7 +23,7 @@ struct Options {
 
 /// One modifier as written: applied after tessellation, in order.
 struct Modifier {
-  enum class Kind { translate, rotate, scale, material, double_sided, name } kind;
+  enum class Kind { translate, rotate, scale, material, double_sided, name, inverse } kind;
   glm::dvec3 v{0.0};
   MaterialRef material = nullptr;
   std::string text = {};
@@ -231,8 +231,20 @@ void add_look(Evaluator& ev, const PovLook& look, std::vector<Modifier>& out) {
 bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modifier>& out, PovLook& look) {
   std::string_view w = word_of(item);
   using K = Modifier::Kind;
+  const std::string flag = item.node->is(NodeKind::identifier) ? item.node->string() : std::string();
   if (read_look(ev, c, item, look)) {
     return true;
+  } else if (flag == "inverse") {
+    out.push_back({K::inverse});
+  } else if (flag == "hollow" || flag == "no_shadow" || flag == "no_image" || flag == "no_reflection" ||
+             flag == "no_radiosity" || flag == "double_illuminate" || flag == "sturm") {
+    // Flags of POV-Ray's ray tracer (media inside, shadow and visibility tricks): a diffuse solution has no use.
+    if (const Item* next = c.peek(); next && next->node->is(NodeKind::constant)) c.next();
+  } else if (flag == "bounded_by" || flag == "clipped_by") {
+    expect_block(ev, c, item);
+    if (flag == "clipped_by")
+      ev.warn_once(flag, *item.node, item.context, "clipped_by is not computed yet: the object is shown whole "
+                                                   "(reported once)");
   } else if (w == "translate") {
     out.push_back({K::translate, read_vector(ev, c, "the translation")});
   } else if (w == "rotate") {
@@ -270,6 +282,10 @@ void apply(ObjectValue& object, const Modifier& m, bool own) {
       case K::name:
         if (own || p.name.empty()) p.name = m.text;
         break;
+      case K::inverse:  // POV-Ray's inverse turns the solid inside out: the fronts face in
+        for (std::size_t i = 0; i + 2 < p.triangles.indices.size(); i += 3)
+          std::swap(p.triangles.indices[i + 1], p.triangles.indices[i + 2]);
+        break;
     }
   }
 }
@@ -291,11 +307,13 @@ bool read_option(Evaluator& ev, Cursor& c, std::string_view shape, std::string_v
 const char* kModifiers = "a modifier (material, translate, rotate, scale, double_sided, name)";
 
 ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
-  bool is_union = word_of(word) == "union";
+  const std::string kind(word_of(word));
+  const bool is_union = kind == "union" || kind == "merge" || kind == "difference" || kind == "intersection";
+  std::optional<std::size_t> first_child;  // meshes of the first child, for difference and intersection
   auto object = std::make_shared<ObjectValue>();
   std::vector<Modifier> modifiers;
   PovLook look;
-  std::string where = is_union ? "in a union" : "in an object";
+  std::string where = kind == "object" ? "in an object" : "in a " + kind;
   if (!is_union) {
     Item first = need_item(ev, c, "the object's name");
     Value v = ev.evaluate(first);
@@ -310,16 +328,30 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
       ObjectRef child = read_object(ev, *item, expect_block(ev, c, *item));
       ev.spend_triangles(triangles_of(*child), *item);
       object->meshes.insert(object->meshes.end(), child->meshes.begin(), child->meshes.end());
+      if (!first_child) first_child = object->meshes.size();
+    } else if (read_modifier(ev, c, *item, modifiers, look)) {
+      continue;
     } else if (is_union && kind_of(*item->node) == ItemKind::expression) {
       Value v = ev.evaluate(*item);
       const ObjectRef* o = std::get_if<ObjectRef>(&v);
       if (!o) ev.fail(*item, "expected an object " + where + ", found " + type_name(v));
       ev.spend_triangles(triangles_of(**o), *item);
       object->meshes.insert(object->meshes.end(), (*o)->meshes.begin(), (*o)->meshes.end());
-    } else if (!read_modifier(ev, c, *item, modifiers, look)) {
+      if (!first_child) first_child = object->meshes.size();
+    } else {
       misplaced(ev, *item, where, is_union ? "an object or a modifier" : kModifiers);
     }
   }
+  // CSG is not computed yet (a mesh-boolean library is the plan): difference and intersection show their first
+  // object whole, merge is a union with its inner surfaces kept.
+  if ((kind == "difference" || kind == "intersection") && first_child)
+    object->meshes.erase(object->meshes.begin() + std::ptrdiff_t(*first_child), object->meshes.end());
+  if (kind == "difference" || kind == "intersection" || kind == "merge")
+    ev.warn_once(kind, *word.node, word.context,
+                 kind == "merge" ? std::string("merge is read as union: the surfaces inside the merged solid stay "
+                                               "(reported once)")
+                                 : kind + " is not computed yet: thrifty shows its first object whole and drops "
+                                          "the others (reported once)");
   add_look(ev, look, modifiers);
   for (const Modifier& m : modifiers) apply(*object, m, false);
   return object;
@@ -331,7 +363,8 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
   EvalLevel level(ev, word);
   std::string shape(word_of(word));
   Cursor c(ev, block);
-  if (shape == "union" || shape == "object") return read_group(ev, word, c);
+  if (shape == "union" || shape == "object" || shape == "merge" || shape == "difference" || shape == "intersection")
+    return read_group(ev, word, c);
   Maker make = shape == "triangle" ? read_triangle(ev, c)
                : shape == "polygon" ? read_polygon(ev, c)
                : shape == "box"     ? read_box(ev, c)

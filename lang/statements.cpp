@@ -11,7 +11,7 @@ namespace thrifty::lang {
 
 bool is_object_word(std::string_view w) {
   for (std::string_view o : {"triangle", "polygon", "box", "sphere", "cylinder", "cone", "disc", "mesh", "union",
-                             "object", "plane"})
+                             "object", "plane", "merge", "difference", "intersection"})
     if (w == o) return true;
   return false;
 }

@@ -31,6 +31,8 @@ struct SceneBuilder {
   double emitted_power = 0.0;          ///< pi * L_e * A summed over the emitters so far, against kMaxEmittedPower
   std::vector<PendingLight> lights = {};       ///< POV-Ray light_sources, placed at the end
   std::vector<std::uint32_t> planes = {};      ///< meshes of POV-Ray planes, sized to the scene at the end
+  std::optional<glm::dvec3> camera_sky = {};       ///< POV-Ray's sky, the up direction of the camera being read
+  std::optional<glm::dvec3> camera_direction = {}; ///< POV-Ray's direction (its length with up's sets the fov)
 };
 
 /// Most power (pi * L_e * A, the brightest channel; emission is front-only) the emitters may give in
@@ -87,6 +89,12 @@ void read_settings(Evaluator& ev, const Item& block, const std::string& prefix, 
                    std::vector<scene::SettingAssignment>* record);
 /// Reads `variant "name" { ... }` after the word.
 void read_variant(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
+/// POV-Ray's camera items (pov_camera.cpp): right, direction, sky, the projection type (perspective only),
+/// rotate / translate, focal blur (ignored). False if the item is none of them.
+bool read_pov_camera_item(Evaluator& ev, Cursor& c, const Item& item, scene::Camera& camera, SceneBuilder& b);
+/// After the camera block: sky as the up direction, and POV-Ray's field of view from direction and up when
+/// neither fov nor angle was given but direction was.
+void finish_pov_camera(Evaluator& ev, const Item& word, scene::Camera& camera, SceneBuilder& b);
 /// Reads `camera { ... }` after the word (camera_block.cpp).
 void read_camera(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
 /// Reads the scene items of a cursor (statements.cpp).

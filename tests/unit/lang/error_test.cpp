@@ -265,7 +265,7 @@ TEST(Errors, BadMeshCount) {
 // An include file that does not exist: one exact diagnostic.
 TEST(Errors, MissingInclude) {
   EXPECT_EQ(errors_of(R"txt(#include "missing.inc")txt"),
-            R"txt(t.scene:3:1: error: cannot find include file 'missing.inc' (searched the including file's folder)
+            R"txt(t.scene:3:1: error: cannot find include file 'missing.inc' (searched the including file's folder, thrifty's standard includes and POV-Ray's include folder)
   #include "missing.inc"
   ^
 )txt");

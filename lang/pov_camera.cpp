@@ -1,0 +1,74 @@
+// POV-Ray's camera items on top of thrifty's location / look_at / up / fov / angle: right, direction, sky, the
+// projection (perspective only), rotate and translate, and focal blur (ignored with one warning).
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "lang/statements.h"
+
+namespace thrifty::lang {
+namespace {
+
+bool any_of(std::string_view w, std::initializer_list<std::string_view> list) {
+  for (std::string_view k : list)
+    if (w == k) return true;
+  return false;
+}
+
+void move_camera(scene::Camera& camera, SceneBuilder& b, const glm::mat4& m) {
+  camera.location = glm::vec3(m * glm::vec4(camera.location, 1.0f));
+  camera.look_at = glm::vec3(m * glm::vec4(camera.look_at, 1.0f));
+  camera.up = glm::vec3(m * glm::vec4(camera.up, 0.0f));
+  if (b.camera_sky) b.camera_sky = glm::dvec3(m * glm::vec4(glm::vec3(*b.camera_sky), 0.0f));
+}
+
+}  // namespace
+
+bool read_pov_camera_item(Evaluator& ev, Cursor& c, const Item& item, scene::Camera& camera, SceneBuilder& b) {
+  const std::string w = kind_of(*item.node) == ItemKind::word ? std::string(word_of(item))
+                        : item.node->is(NodeKind::identifier) ? item.node->string()
+                                                              : std::string();
+  if (w == "perspective") {
+  } else if (any_of(w, {"orthographic", "fisheye", "ultra_wide_angle", "omnimax", "panoramic", "spherical",
+                        "mesh_camera", "cylinder"})) {
+    ev.fail(item, "thrifty's camera is a perspective camera only; '" + w + "' is not supported");
+  } else if (w == "right") {
+    Item value = need_item(ev, c, "the camera's right vector");
+    const glm::dvec3 right = ev.vector(value, "after 'right'");
+    if (right.x < 0)
+      ev.warn_once("mirror", *item.node, item.context,
+                   "a negative 'right' (a mirrored image) is not supported yet: the image is not mirrored");
+  } else if (w == "direction") {
+    b.camera_direction = read_vector(ev, c, "the camera's direction");
+  } else if (w == "sky") {
+    b.camera_sky = read_vector(ev, c, "the camera's sky direction");
+  } else if (w == "rotate") {
+    move_camera(camera, b, rotate_matrix(glm::vec3(read_vector(ev, c, "the rotation (degrees about x, y, z)"))));
+  } else if (w == "translate") {
+    move_camera(camera, b, translate_matrix(glm::vec3(read_vector(ev, c, "the translation"))));
+  } else if (any_of(w, {"focal_point", "aperture", "blur_samples", "confidence", "variance"})) {
+    need_item(ev, c, "the value after '" + w + "'");
+    ev.warn_once("focal blur", *item.node, item.context, "focal blur is ignored: thrifty's camera is a pinhole");
+  } else if (w == "normal") {
+    ignore_block(ev, c, item);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void finish_pov_camera(Evaluator& ev, const Item& word, scene::Camera& camera, SceneBuilder& b) {
+  if (b.camera_sky) camera.up = glm::vec3(*b.camera_sky);
+  // Paper-independent: POV-Ray's image plane is `direction` away and `up` tall, so without an angle the vertical
+  // field of view is 2 atan(|up| / (2 |direction|)).
+  if (b.camera_direction && !b.camera_angle && camera.fov == scene::Camera{}.fov) {
+    const double length = glm::length(*b.camera_direction);
+    if (!(length > 0)) ev.fail(word, "the camera's direction must not be zero");
+    camera.fov = 2.0 * std::atan(0.5 * glm::length(glm::dvec3(camera.up)) / length) * 180.0 / std::numbers::pi;
+  }
+  b.camera_sky.reset();
+  b.camera_direction.reset();
+}
+
+}  // namespace thrifty::lang
