@@ -13,6 +13,7 @@ namespace thrifty::lang {
 namespace {
 
 using testing::errors_of;
+using testing::parse_snippet;
 
 const std::string kCamera = "camera { location <0, 0, -10> look_at <0, 0, 0> }\n";
 
@@ -100,6 +101,31 @@ TEST(PovPlanes, SquareWellBeyondTheScene) {
   for (const glm::vec3& p : plane.positions) extent = std::max(extent, std::abs(p.x));
   EXPECT_GT(extent, 100.0f);  // the box, camera and light span about 11 units
   EXPECT_NEAR(r.scene.materials[plane.material].diffuse.x, 0.3f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace thrifty::lang
+
+namespace thrifty::lang {
+namespace {
+
+using testing::parse_snippet;
+
+// The example POV-Ray scene parses with no error or warning: camera, a light_source and an emitting panel.
+TEST(PovScenes, ExampleRoomParsesCleanly) {
+  ParseResult r = parse_file(std::string(THRIFTY_SOURCE_DIR) + "/scenes/povray/room.pov");
+  EXPECT_EQ(r.diagnostics.format_all(), "");
+  EXPECT_TRUE(r.scene.camera);
+  EXPECT_EQ(r.scene.emitters().size(), 2u);
+}
+
+// #include "colors.inc" finds thrifty's own standard include without -I.
+TEST(PovScenes, StandardIncludesNeedNoFolder) {
+  ParseResult r = parse_snippet("#include \"colors.inc\"\n#include \"finish.inc\"\n#include \"rad_def.inc\"\n"
+                                "#debug Firebrick\nbox { 0, 1 pigment { Gray50 } finish { Dull } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.diagnostics.items.at(0).message, "<0.556863, 0.137255, 0.137255>");
+  EXPECT_NEAR(r.scene.materials[r.scene.meshes.back().material].diffuse.x, 0.3f, 1e-6f);
 }
 
 }  // namespace
