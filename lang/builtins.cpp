@@ -106,7 +106,7 @@ const std::vector<std::string_view>& reserved_words() {
       "vnormalize", "vdot", "vcross", "global_settings", "pigment", "finish", "texture", "normal", "interior",
       "ambient", "background", "fog", "media", "photons", "rgbf", "rgbt", "rgbft", "color", "colour", "red",
       "green", "blue", "filter", "transmit", "version", "clock", "clock_on", "image_width", "image_height", "light_source", "plane", "merge", "difference",
-      "intersection"};
+      "intersection", "sky_sphere"};
   return words;
 }
 

@@ -48,7 +48,8 @@ bool as_five(const Value& v, Five& out) {
   double scratch;
   if (const double* d = as_number(v, scratch)) out = {*d, *d, *d, *d, *d};
   else if (const glm::dvec3* w = std::get_if<glm::dvec3>(&v)) out = {w->x, w->y, w->z, 0.0, 0.0};
-  else if (const ColourValue* c = std::get_if<ColourValue>(&v)) out = {c->rgb.x, c->rgb.y, c->rgb.z, c->filter, c->transmit};
+  else if (const ColourValue* c = std::get_if<ColourValue>(&v))
+    out = {c->rgb.x, c->rgb.y, c->rgb.z, c->filter, c->transmit};
   else return false;
   return true;
 }

@@ -93,6 +93,7 @@ struct kw_photons : TAO_PEGTL_KEYWORD("photons") {};
 struct kw_light_source : TAO_PEGTL_KEYWORD("light_source") {};
 struct kw_plane : TAO_PEGTL_KEYWORD("plane") {};
 struct kw_merge : TAO_PEGTL_KEYWORD("merge") {};
+struct kw_sky_sphere : TAO_PEGTL_KEYWORD("sky_sphere") {};
 struct kw_difference : TAO_PEGTL_KEYWORD("difference") {};
 struct kw_intersection : TAO_PEGTL_KEYWORD("intersection") {};
 
@@ -104,7 +105,7 @@ struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle
                      kw_variant, kw_image, kw_radiosity, kw_gather, kw_global_settings, kw_pigment, kw_finish,
                      kw_texture, kw_normal, kw_interior, kw_ambient, kw_background, kw_fog, kw_media,
                      kw_photons, kw_light_source, kw_plane, kw_merge, kw_difference,
-                     kw_intersection> {};
+                     kw_intersection, kw_sky_sphere> {};
 
 /// The colour words: `rgb v`, `rgbf v`, `rgbt v`, `rgbft v` (longest first), and `color` / `colour` with POV-Ray's
 /// `red R green G blue B filter F transmit T` items.
@@ -353,7 +354,8 @@ template <> inline constexpr Message error_message<parameter> = "expected a para
 template <> inline constexpr Message error_message<colour_body> =
     "expected a colour after 'color' (a value, or red, green, blue, filter, transmit items)";
 template <> inline constexpr Message error_message<close_bracket> = "missing ']' to close the '['";
-template <> inline constexpr Message error_message<defined_name> = "expected a name (reserved words are never declared)";
+template <> inline constexpr Message error_message<defined_name> =
+    "expected a name (reserved words are never declared)";
 template <> inline constexpr Message error_message<name_condition> = "expected a name in parentheses: #ifdef (Name)";
 template <> inline constexpr Message error_message<range_comma> = "missing ',' in #range (low, high)";
 template <> inline constexpr Message error_message<range_condition> = "expected (low, high) after #range";
@@ -556,7 +558,8 @@ bool kind_if(const pt::node& n, NodeKind k, NodeKind& out) {
 NodeKind kind_of(const pt::node& n) {
   using K = NodeKind;
   K k = K::body;
-  (void)(kind_if<g::body>(n, K::body, k) || kind_if<g::block>(n, K::block, k) || kind_if<g::default_block>(n, K::block, k) ||
+  (void)(kind_if<g::body>(n, K::body, k) || kind_if<g::block>(n, K::block, k) ||
+         kind_if<g::default_block>(n, K::block, k) ||
          kind_if<g::close_brace>(n, K::close_brace, k) || kind_if<g::word>(n, K::word, k) ||
          kind_if<g::comma>(n, K::comma, k) || kind_if<g::number>(n, K::number, k) ||
          kind_if<g::string_literal>(n, K::string_literal, k) || kind_if<g::constant>(n, K::constant, k) ||

@@ -41,6 +41,7 @@ void evaluate(Evaluator& ev, SceneBuilder& builder, std::string_view text, const
   read_scene(ev, cursor, builder);
   place_lights(ev, builder);
   size_planes(ev, builder);
+  place_sky(ev, builder);
 }
 
 }  // namespace

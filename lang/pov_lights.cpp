@@ -144,12 +144,10 @@ void place_lights(Evaluator& ev, SceneBuilder& b) {
   }
 }
 
-// A plane was made as a unit square around its point nearest the origin; transforms kept it a square in the
-// plane. Here it becomes a square centred where the scene's centre projects onto it, 20 times the scene's
-// radius across each way, with its front unchanged.
-void size_planes(Evaluator& ev, SceneBuilder& b) {
-  if (b.planes.empty()) return;
-  glm::dvec3 lo(1e300), hi(-1e300);
+// Everything placed so far but the planes, and the camera: the box the planes and the sky are sized by.
+static void scene_bounds(const SceneBuilder& b, glm::dvec3& lo, glm::dvec3& hi) {
+  lo = glm::dvec3(1e300);
+  hi = glm::dvec3(-1e300);
   auto grow = [&](glm::dvec3 p) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
@@ -160,6 +158,48 @@ void size_planes(Evaluator& ev, SceneBuilder& b) {
   }
   if (b.scene.camera) grow(glm::dvec3(b.scene.camera->location));
   if (lo.x > hi.x) lo = hi = glm::dvec3(0.0);
+}
+
+void read_sky_sphere(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b) {
+  Cursor c(ev, expect_block(ev, outer, word));
+  TextureValue t;
+  bool pigment = false;
+  while (std::optional<Item> item = c.next()) {
+    if (word_of(*item) == "pigment") pigment = true;
+    if (!read_texture_item(ev, c, *item, t)) misplaced(ev, *item, "in a sky_sphere", "pigment");
+  }
+  b.sky_colour = pigment ? t.pigment.colour.rgb : glm::dvec3(0.0);
+  b.sky_where = ev.location(word);
+}
+
+// POV-Ray's sky_sphere shows its pigment wherever a ray leaves the scene: here a dome of radiance = the pigment
+// colour (a pixel shows it as it is), 40 scene radii round the scene's centre, facing in; it also lights the scene,
+// as POV-Ray's sky does in a radiosity render.
+void place_sky(Evaluator& ev, SceneBuilder& b) {
+  if (!b.sky_colour) return;
+  glm::dvec3 lo, hi;
+  scene_bounds(b, lo, hi);
+  const double radius = 40.0 * std::max(glm::length(hi - lo) / 2.0, 1.0);
+  ShapeResult dome = make_sphere(glm::vec3((lo + hi) / 2.0), float(radius), 3);
+  for (std::size_t i = 0; i + 2 < dome.triangles.indices.size(); i += 3)
+    std::swap(dome.triangles.indices[i + 1], dome.triangles.indices[i + 2]);
+  auto material = std::make_shared<MaterialValue>();
+  material->material.name = "sky_sphere";
+  material->material.diffuse = glm::vec3(0.0f);
+  material->material.emission = glm::vec3(glm::clamp(*b.sky_colour, glm::dvec3(0.0), glm::dvec3(1e30)));
+  material->material.where = b.sky_where;
+  ObjectValue object;
+  object.meshes.push_back({std::move(dome.triangles), material, false, "sky_sphere", b.sky_where});
+  add_object(ev, b, object);
+}
+
+// A plane was made as a unit square around its point nearest the origin; transforms kept it a square in the
+// plane. Here it becomes a square centred where the scene's centre projects onto it, 20 times the scene's
+// radius across each way, with its front unchanged.
+void size_planes(Evaluator& ev, SceneBuilder& b) {
+  if (b.planes.empty()) return;
+  glm::dvec3 lo, hi;
+  scene_bounds(b, lo, hi);
   const glm::dvec3 centre = (lo + hi) / 2.0;
   const double half = 20.0 * std::max(glm::length(hi - lo) / 2.0, 1.0);
   for (std::uint32_t index : b.planes) {

@@ -153,6 +153,8 @@ void read_scene(Evaluator& ev, Cursor& c, SceneBuilder& b) {
       read_settings(ev, expect_block(ev, c, *item), "", b.scene.settings, nullptr);
     } else if (w == "variant") {
       read_variant(ev, c, *item, b);
+    } else if (w == "sky_sphere") {
+      read_sky_sphere(ev, c, *item, b);
     } else if (w == "light_source") {
       read_light(ev, c, *item, b);
     } else if (w == "global_settings") {

@@ -31,6 +31,8 @@ struct SceneBuilder {
   double emitted_power = 0.0;          ///< pi * L_e * A summed over the emitters so far, against kMaxEmittedPower
   std::vector<PendingLight> lights = {};       ///< POV-Ray light_sources, placed at the end
   std::vector<std::uint32_t> planes = {};      ///< meshes of POV-Ray planes, sized to the scene at the end
+  std::optional<glm::dvec3> sky_colour = {};       ///< POV-Ray's sky_sphere: an emitting dome at the end
+  scene::SourceLocation sky_where = {};
   std::optional<glm::dvec3> camera_sky = {};       ///< POV-Ray's sky, the up direction of the camera being read
   std::optional<glm::dvec3> camera_direction = {}; ///< POV-Ray's direction (its length with up's sets the fov)
 };
@@ -78,6 +80,9 @@ MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::
 void read_light(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
 void place_lights(Evaluator& ev, SceneBuilder& builder);
 void size_planes(Evaluator& ev, SceneBuilder& builder);
+/// Reads `sky_sphere { pigment { ... } }` after the word; place_sky() makes it a dome beyond the scene.
+void read_sky_sphere(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
+void place_sky(Evaluator& ev, SceneBuilder& builder);
 /// Counts an emitting mesh's power against kMaxEmittedPower; fails at `where` past it.
 void check_power(Evaluator& ev, SceneBuilder& b, const scene::Mesh& mesh, const scene::SourceLocation& where);
 /// Reads POV-Ray's `global_settings { ... }` after the word (pov_statements.cpp).

@@ -111,6 +111,23 @@ namespace {
 
 using testing::parse_snippet;
 
+// A sky_sphere is a dome facing in, of radiance = its pigment colour, beyond the scene (and its planes).
+TEST(PovScenes, SkySphereIsAnEmittingDome) {
+  ParseResult r = parse_snippet("plane { y, -1 }\nsky_sphere { pigment { rgb <0.3, 0.5, 0.9> } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const scene::Mesh& dome = r.scene.meshes.back();
+  EXPECT_EQ(r.scene.materials[dome.material].emission, glm::vec3(0.3f, 0.5f, 0.9f));
+  const glm::vec3 a = dome.positions[dome.indices[0]], b = dome.positions[dome.indices[1]],
+                  c = dome.positions[dome.indices[2]];
+  glm::vec3 centre(0.0f);
+  for (const glm::vec3& p : dome.positions) centre += p / float(dome.positions.size());
+  EXPECT_LT(glm::dot(glm::cross(b - a, c - a), a - centre), 0.0f);  // faces in
+  float plane_extent = 0, dome_radius = glm::length(a - centre);
+  for (const glm::vec3& p : r.scene.meshes[1].positions)
+    plane_extent = std::max(plane_extent, glm::length(p - centre));
+  EXPECT_GT(dome_radius, plane_extent);
+}
+
 // The example POV-Ray scene parses with no error or warning: camera, a light_source and an emitting panel.
 TEST(PovScenes, ExampleRoomParsesCleanly) {
   ParseResult r = parse_file(std::string(THRIFTY_SOURCE_DIR) + "/scenes/povray/room.pov");
