@@ -18,6 +18,7 @@ ItemKind kind_of(const Node& n) {
   if (n.is(NodeKind::word)) return ItemKind::word;
   if (n.is(NodeKind::block)) return ItemKind::block;
   if (n.is(NodeKind::comma)) return ItemKind::comma;
+  if (n.is(NodeKind::bracket)) return ItemKind::bracket;
   return ItemKind::expression;
 }
 
@@ -110,6 +111,24 @@ void Evaluator::declare(const std::string& name, Value value, bool local) {
   globals_[name] = std::move(value);
 }
 
+bool Evaluator::undefine(const std::string& name) {
+  for (auto scope = locals_.rbegin(); scope != locals_.rend(); ++scope)
+    if (scope->erase(name)) return true;
+  return globals_.erase(name) || macros_.erase(name);
+}
+
+void Evaluator::warn_once(const std::string& kind, const Node& n, const Context& context, std::string message) {
+  if (warned_.insert(kind).second) report(scene::Severity::warning, n, context, std::move(message));
+}
+
+void Evaluator::warn_once(const std::string& kind, const scene::SourceLocation& where, std::string message) {
+  if (!warned_.insert(kind).second) return;
+  std::string line;
+  for (const auto& f : files_)
+    if (f->name == where.position.file && where.position.line) line = f->line(where.position.line);
+  diagnostics.items.push_back({scene::Severity::warning, where, std::move(message), std::move(line)});
+}
+
 std::string Evaluator::suggestion(std::string_view name) const {
   std::string best;
   std::size_t best_distance = name.size() <= 3 ? 2 : 3;
@@ -153,6 +172,11 @@ std::optional<std::string> Evaluator::find_file(const std::string& name, const C
     fs::path folder = context.file ? fs::path(context.file->name).parent_path() : fs::path();
     candidates.push_back(folder / own);
     for (const std::string& dir : options.include_dirs) candidates.push_back(fs::path(dir) / own);
+    // Then thrifty's own standard includes, then an installed POV-Ray's include folder, as POV-Ray's library
+    // path finds them.
+    for (const char* dir : {THRIFTY_STANDARD_INCLUDE_DIR, "/usr/share/povray-3.7/include", "/usr/share/povray/include",
+                            "/usr/local/share/povray-3.7/include"})
+      candidates.push_back(fs::path(dir) / own);
   }
   std::error_code ec;
   for (const fs::path& c : candidates)
@@ -203,7 +227,8 @@ const SourceFile* Evaluator::load_include(const std::string& name, const Node& a
   std::optional<std::string> path = find_file(name, context);
   if (!path) {
     fail(at, context, "cannot find include file '" + name + "' (searched the including file's folder" +
-                          (options.include_dirs.empty() ? ")" : " and the -I folders)"));
+                          (options.include_dirs.empty() ? "" : ", the -I folders") +
+                          ", thrifty's standard includes and POV-Ray's include folder)");
   }
   for (const auto& f : files_)
     if (f->name == *path) return f.get();
