@@ -17,6 +17,10 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
+#include "lang/numerics/counter_stream.h"
+#include "lang/numerics/hash.h"
+#include "lang/numerics/luminance.h"
+#include "lang/numerics/square_maps.h"
 #include "lang/parse.h"
 #include "lang/scene/progress.h"
 #include "solver/input_geometry.h"
@@ -29,14 +33,7 @@ using solver::NodeKind;
 
 namespace {
 
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-float uniform(std::uint64_t& state) { return static_cast<float>(mix(state++) >> 40) * 0x1.0p-24f; }
+using Stream = numerics::CounterStream;
 
 // True if p (in the input triangle's plane) lies inside surface node s.
 bool inside(const Node& s, glm::vec3 p) {
@@ -95,13 +92,10 @@ void dump_leaf(const solver::InputGeometry& geometry, const Owner& owner, NodeId
                   l.partial ? " partial" : "");
     }
   const float eps = geometry.tracer.epsilon();
-  glm::vec3 t = std::fabs(n.normal.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-  glm::vec3 u = glm::normalize(glm::cross(t, n.normal)), v = glm::cross(n.normal, u);
-  std::uint64_t rng = 777;
+  Stream rng(777, numerics::kGoldenGamma, 1);
   int covered = 0, uncovered = 0;
   for (int q = 0; q < 64; ++q) {
-    float r1 = uniform(rng), phi = 2 * glm::pi<float>() * uniform(rng), sr = std::sqrt(r1);
-    glm::vec3 d = sr * std::cos(phi) * u + sr * std::sin(phi) * v + std::sqrt(1 - r1) * n.normal;
+    glm::vec3 d = numerics::cosine_direction(n.normal, rng.uniform2());
     glm::vec3 x = n.centroid + eps * n.normal;
     solver::Hit hit = geometry.tracer.intersect(x, d);
     if (!hit.valid) continue;
@@ -158,7 +152,7 @@ int main(int argc, char** argv) {
 
   std::map<std::string, Tally> tallies;
   const float eps = geometry.tracer.epsilon();
-  std::uint64_t rng = 12345;
+  Stream rng(12345, numerics::kGoldenGamma, 1);
   for (NodeId r = 0; r < sol.nodes.size(); ++r) {
     const Node& rn = sol.nodes[r];
     auto links = sol.links_into(r);
@@ -169,15 +163,12 @@ int main(int argc, char** argv) {
       continue;
     }
     std::vector<int> hits(links.size(), 0);
-    glm::vec3 n = rn.normal;
-    glm::vec3 t = std::fabs(n.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-    glm::vec3 u = glm::normalize(glm::cross(t, n)), v = glm::cross(n, u);
+    const glm::vec3 n = rn.normal;
     for (int k = 0; k < rays; ++k) {
-      float a = uniform(rng), b = uniform(rng);
+      float a = rng.uniform(), b = rng.uniform();
       if (a + b > 1) a = 1 - a, b = 1 - b;
       glm::vec3 x = rn.corner[0] + a * (rn.corner[1] - rn.corner[0]) + b * (rn.corner[2] - rn.corner[0]);
-      float r1 = uniform(rng), phi = 2 * glm::pi<float>() * uniform(rng), sr = std::sqrt(r1);
-      glm::vec3 d = sr * std::cos(phi) * u + sr * std::sin(phi) * v + std::sqrt(1 - r1) * n;
+      glm::vec3 d = numerics::cosine_direction(n, rng.uniform2());
       solver::Hit hit = geometry.tracer.intersect(x + eps * n, d);
       if (!hit.valid) continue;
       const solver::InputTriangle& tri = geometry.triangles[hit.triangle];
@@ -191,7 +182,7 @@ int main(int argc, char** argv) {
       double truth = static_cast<double>(hits[l]) / rays;
       double fv = static_cast<double>(link.F) * link.V;
       const Node& s = sol.nodes[link.sender];
-      double Y = 0.2126 * s.B.x + 0.7152 * s.B.y + 0.0722 * s.B.z;
+      double Y = numerics::luminance(s.B);
       Tally& tally = tallies[kind_of(sol, link, rn)];
       tally.count += 1;
       tally.area_fv += rn.area * fv;
@@ -211,8 +202,8 @@ int main(int argc, char** argv) {
   double sum_area = 0, sum_ratio = 0;
   for (const Node& n : sol.nodes) {
     if (n.kind != NodeKind::surface || !n.is_leaf() || !(n.rho.y < 1.0f)) continue;
-    double exact = (0.2126 * n.Be.x + 0.7152 * n.Be.y + 0.0722 * n.Be.z) / (1.0 - n.rho.y);
-    double Y = 0.2126 * n.B.x + 0.7152 * n.B.y + 0.0722 * n.B.z;
+    double exact = numerics::luminance(n.Be) / (1.0 - n.rho.y);
+    double Y = numerics::luminance(n.B);
     if (!(exact > 0)) continue;
     // A face pressed against another (a board's bottom on the floor) exchanges nothing and is never seen: a ray
     // along its normal leaves the closed room or meets a back face at once.
