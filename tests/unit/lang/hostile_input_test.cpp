@@ -93,7 +93,7 @@ TEST(Hostile, TheIssuesDeepInputsAreRefusedQuickly) {
   for (const std::string& input : inputs) {
     double seconds = 0;
     EXPECT_EQ(first_error(input, &seconds), kTooDeep) << input.substr(0, 40);
-    EXPECT_LT(seconds, 1.0) << input.substr(0, 40);
+    EXPECT_LT(seconds, 10.0) << input.substr(0, 40);  // a guard against a hang, not a timing: ASan is slower
   }
 }
 
@@ -106,7 +106,7 @@ TEST(Hostile, VectorsReReadPerLevelStopAtTheBacktrackingBudget) {
   EXPECT_EQ(first_error(nested(30), &seconds),
             "vectors followed by an operator are nested too deeply here to parse in reasonable time; declare the "
             "inner vectors first");
-  EXPECT_LT(seconds, 1.0);
+  EXPECT_LT(seconds, 30.0);  // a guard against the hang (30 levels took hours), not a timing: ASan is slower
   EXPECT_EQ(first_error(nested(5)), "expected a number for a vector component, found a vector");
 }
 
@@ -115,9 +115,17 @@ TEST(Hostile, MacrosCannotStackDeeperThanTheEvaluationLimit) {
   std::string text = "#macro M(N)\n#if (N > 0)\n" + repeat("- ", 250) + "M(N - 1)" +
                      "\n#else\n0\n#end\n#end\n#declare A = M(5);\n";
   std::string errors = errors_of(kCameraAndLight + text);
-  EXPECT_EQ(errors.substr(0, errors.find('\n')),
-            "t.scene:5:39: error: nested too deeply: 1025 levels, counting the macro calls and include files that "
-            "lead here (at most 1024, and half the stack)");
+  const std::string first = errors.substr(0, errors.find('\n'));
+  const std::string tail = " levels, counting the macro calls and include files that lead here (at most 1024, and half "
+                           "the stack)";
+  // A build with larger frames (AddressSanitizer) reaches half the stack first, a few levels earlier.
+  if (first.find(": 1025 levels") == std::string::npos) {
+    EXPECT_EQ(first.rfind("t.scene:5:", 0), 0u) << first;
+    EXPECT_NE(first.find("error: nested too deeply: "), std::string::npos) << first;
+    EXPECT_EQ(first.substr(first.size() - tail.size()), tail) << first;
+  } else {
+    EXPECT_EQ(first, "t.scene:5:39: error: nested too deeply: 1025" + tail);
+  }
   EXPECT_NE(errors.find("t.scene:10:14: note: in macro 'M' called from here"), std::string::npos) << errors;
 }
 
