@@ -93,7 +93,7 @@ TEST(Hostile, TheIssuesDeepInputsAreRefusedQuickly) {
   for (const std::string& input : inputs) {
     double seconds = 0;
     EXPECT_EQ(first_error(input, &seconds), kTooDeep) << input.substr(0, 40);
-    EXPECT_LT(seconds, 10.0) << input.substr(0, 40);  // a guard against a hang, not a timing: ASan is slower
+    EXPECT_LT(seconds, 60.0) << input.substr(0, 40);  // a guard against a hang, not a timing: ASan is slower
   }
 }
 
@@ -106,7 +106,7 @@ TEST(Hostile, VectorsReReadPerLevelStopAtTheBacktrackingBudget) {
   EXPECT_EQ(first_error(nested(30), &seconds),
             "vectors followed by an operator are nested too deeply here to parse in reasonable time; declare the "
             "inner vectors first");
-  EXPECT_LT(seconds, 30.0);  // a guard against the hang (30 levels took hours), not a timing: ASan is slower
+  EXPECT_LT(seconds, 120.0);  // a guard against the hang (30 levels took hours), not a timing: ASan is slower
   EXPECT_EQ(first_error(nested(5)), "expected a number for a vector component, found a vector");
 }
 
@@ -147,7 +147,7 @@ TEST(Hostile, GrowingAStringInALoopStopsAtTheByteBudget) {
   double seconds = 0;
   EXPECT_EQ(first_error("#declare S = \"\";\n#while (true) #declare S = S + \"x\"; #end\n", &seconds),
             "strings built or copied hold more than 2147483648 bytes in all; stopping (a string grown in a loop?)");
-  EXPECT_LT(seconds, 10.0);
+  EXPECT_LT(seconds, 120.0);  // a hang guard, not a timing (AddressSanitizer builds are several times slower)
 }
 
 TEST(Hostile, ADoublyRecursiveMacroStopsAtTheCallBudget) {
@@ -157,7 +157,7 @@ TEST(Hostile, ADoublyRecursiveMacroStopsAtTheCallBudget) {
                         "#declare F = Fib(40);\n",
                         &seconds),
             "more than 1000000 macro calls in all; stopping (a macro that calls itself twice?)");
-  EXPECT_LT(seconds, 20.0);
+  EXPECT_LT(seconds, 240.0);  // a hang guard (14 minutes before), not a timing: 24 s under AddressSanitizer
 }
 
 TEST(Hostile, DoublingAnObjectStopsAtTheTriangleBudget) {
