@@ -12,26 +12,14 @@
 #include "lang/parse.h"
 #include "solver/input_geometry.h"
 #include "solver/solution.h"
+#include "tests/unit/solved_file.h"
 
 namespace thrifty::gather {
 namespace {
 
-struct Solved {
-  scene::Scene scene;
-  solver::InputGeometry geometry;
-  solver::Solution solution;
-};
+using Solved = thrifty::test::SolvedFile;
 
-Solved solve_far_sun() {
-  lang::ParseResult parsed = lang::parse_file(std::string(THRIFTY_SOURCE_DIR) + "/tests/unit/final_gather/data/far-sun.scene");
-  EXPECT_TRUE(parsed.ok());
-  scene::Diagnostics d;
-  solver::InputGeometry g = solver::build_input_geometry(parsed.scene, d);
-  scene::Statistics stats;
-  solver::Solution sol = solver::solve(g, parsed.scene.settings.radiosity, parsed.scene.settings.seed, stats,
-                                       scene::silent_progress());
-  return {std::move(parsed.scene), std::move(g), std::move(sol)};
-}
+Solved solve_far_sun() { return thrifty::test::solve_file("tests/unit/final_gather/data/far-sun.scene"); }
 
 struct FloorPoint {
   std::uint32_t triangle;

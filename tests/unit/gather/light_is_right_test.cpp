@@ -12,24 +12,14 @@
 #include "lang/parse.h"
 #include "solver/solution.h"
 #include "test_scenes.h"
+#include "tests/unit/solved_file.h"
 
 namespace thrifty::gather {
 namespace {
 
-struct Solved {
-  scene::Scene scene;
-  solver::InputGeometry geometry;
-  solver::Solution solution;
-};
+using Solved = thrifty::test::SolvedFile;
 
-Solved solve_file(const std::string& name) {
-  lang::ParseResult parsed = lang::parse_file(std::string(THRIFTY_SOURCE_DIR) + "/tests/unit/gather/data/" + name);
-  EXPECT_TRUE(parsed.ok()) << parsed.diagnostics.format_all();
-  solver::InputGeometry g = test::geometry_of(parsed.scene);
-  scene::Statistics stats;
-  solver::Solution sol = solver::solve(g, parsed.scene.settings.radiosity, 1, stats, scene::silent_progress());
-  return Solved{std::move(parsed.scene), std::move(g), std::move(sol)};
-}
+Solved solve_file(const std::string& name) { return thrifty::test::solve_file("tests/unit/gather/data/" + name, 1); }
 
 // The image of `method` at the scene's own settings, seen through `scene`'s camera (default: the solved one's).
 Image render_with(const Solved& s, scene::GatherMethod method, const scene::Scene* scene = nullptr) {
