@@ -16,4 +16,5 @@ target_link_libraries(cli_hostile_test PRIVATE GTest::gtest GTest::gtest_main)
 target_include_directories(cli_hostile_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_hostile_test PRIVATE THRIFTY_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(cli_hostile_test thrifty)
-gtest_discover_tests(cli_hostile_test PROPERTIES LABELS end_to_end DISCOVERY_TIMEOUT 60)
+# RUN_SERIAL: some cases time how fast a signal stops the run, which other tests running beside them upset.
+gtest_discover_tests(cli_hostile_test PROPERTIES LABELS end_to_end RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
