@@ -259,11 +259,14 @@ pid_t spawn(const test::TempDir& dir, const std::vector<std::string>& args) {
 }
 
 TEST(HostileCli, CtrlCDuringTheParseStopsWithinASecond) {
-  // Expect the first SIGINT during a long parse (within the budgets: 9 * 10^5 macro calls of 15 loop rounds each)
-  // to end the run within a second with exit 130, writing nothing.
+  // Expect the first SIGINT during a long parse (within the budgets: 9 * 10^5 macro calls of 15 loop rounds each,
+  // each round a dozen operations, so that the parse outlasts the 2 s before "parse ..." even on a fast, idle
+  // machine: it takes about 9 s here) to end the run within a second with exit 130, writing nothing.
   test::TempDir dir("hostile-parse-interrupt");
   write(dir.file("slow.scene"), kBox +
-                                    "#macro M(I) #local J = 0; #while (J < 15) #local J = J + 1; #end #end\n"
+                                    "#macro M(I) #local J = 0; #while (J < 15) #local J = J + 1;"
+                                    " #local K = sin(J) * cos(J) + sqrt(J * J + 1) - pow(J, 0.5) * (J + 1) / (J + 2);"
+                                    " #end #end\n"
                                     "#for (I, 1, 900000) M(I) #end\n");
   write(dir.file("out.png"), "previous");
   pid_t pid = spawn(dir, {"render", dir.file("slow.scene"), "-o", dir.file("out.png")});
