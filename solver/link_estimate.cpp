@@ -204,6 +204,10 @@ LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, con
   e.F = std::min(1.0f, sender * receiver / (glm::pi<float>() * dist * dist));
   float rr = r.radius + s.radius;
   if (dist <= rr) {
+    // Overlapping ends: the isotropic estimate means nothing. A cluster receiver pushes what it takes to its
+    // members along the direction from the sender's centroid, weighted by 1 / distance^2 to it, which diverges
+    // for members beside that centroid; such a link carries nothing until refinement splits it.
+    if (r.kind == NodeKind::cluster) e.F = 0.0f;
     e.Fmin = 0.0f;
     e.Fmax = 1.0f;
     return e;

@@ -22,6 +22,9 @@ enum class Action : std::uint8_t { keep, need_visibility, split_receiver, split_
 // are split while the light they could carry (their power per unit form factor, at F = 1) exceeds this share of
 // the refinement threshold.
 constexpr double kUnboundedShare = 1e-2;
+// Of a receiver whose links' errors sum past the threshold, the links with the largest errors move to its
+// children until what stays sums to at most this share of the threshold.
+constexpr double kReceiverKeepShare = 0.25;
 
 // The most links refinement may hold: this many per input triangle, and at least kMinLinkBudget.
 constexpr std::size_t kLinksPerTriangle = 64;
@@ -84,6 +87,22 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
   return s_ok ? Action::split_sender : Action::keep;
 }
 
+// A near cluster link with a cluster sender is split at the sender, the larger end if both are clusters: the
+// estimate that fails there is the cluster's, and a surface receiver split beside a cluster leaves the cluster as it
+// was (choose_split, which splits the larger end, cut a floor under a bookcase down to its finest level, and the
+// refinement ran into the link budget). A cluster receiver near a surface sender is split as any link is: there
+// the larger end is the one to cut, because the receiver's members need the sender's radiosity where they see it
+// (the short block of the Cornell box, split first, had its front face lit by the mean of the whole floor).
+Action split_near(const SolverState& state, const WorkLink& w) {
+  const std::vector<Node>& nodes = state.solution.nodes;
+  const Node& r = nodes[w.link.receiver];
+  const Node& s = nodes[w.link.sender];
+  const bool r_cluster = r.kind == NodeKind::cluster && r.child_count > 0;
+  const bool s_cluster = s.kind == NodeKind::cluster && s.child_count > 0;
+  if (!s_cluster) return choose_split(state, w);
+  return r_cluster && r.radius >= s.radius ? Action::split_receiver : Action::split_sender;
+}
+
 // The oracle's error of a traced link (docs/solver.md S3): a partial link may vary over [0, Fmax].
 double link_error(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
@@ -99,7 +118,7 @@ Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   // A cluster pushes what it receives to every surface inside; if some of them are hidden from the sender,
   // that would carry light through walls. So a partly visible cluster receiver is always split.
   if (l.partial && state.solution.nodes[l.receiver].kind == NodeKind::cluster) return Action::split_receiver;
-  if (near_cluster_link(state, l) && power_per_form_factor(state, w) > unbounded) return choose_split(state, w);
+  if (near_cluster_link(state, l) && power_per_form_factor(state, w) > unbounded) return split_near(state, w);
   return link_error(state, w) > state.threshold ? choose_split(state, w) : Action::keep;
 }
 
@@ -114,7 +133,7 @@ Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   const double unbounded = kUnboundedShare * state.threshold;
   if (l.receiver == l.sender) return power > unbounded ? Action::split_both : Action::need_visibility;
   if (near_cluster_link(state, l) && power > unbounded) {
-    Action split = choose_split(state, w);
+    Action split = split_near(state, w);
     if (split != Action::keep) return split;
   }
   const double light = emitter_error(state, w);
@@ -239,13 +258,33 @@ std::vector<WorkLink> over_receivers(SolverState& state, std::vector<WorkLink>& 
     if (kept[i].link.receiver != kept[i].link.sender) error[i] = link_error(state, kept[i]);
   });
   for (std::size_t i = 0; i < kept.size(); ++i) total[kept[i].link.receiver] += error[i];
-  std::vector<WorkLink> over, stay;
-  for (const WorkLink& w : kept) {
-    const NodeId r = w.link.receiver;
-    const bool split = state.solution.nodes[r].kind == NodeKind::surface && total[r] > state.threshold &&
-                       w.link.receiver != w.link.sender && splittable(state, r);
-    (split ? over : stay).push_back(w);
+  // Of an over receiver's links, those with the largest errors move to its children, until what stays sums to at
+  // most kReceiverKeepShare of the threshold: moving every link multiplied the cheap ones fourfold too, level after
+  // level (the bookcase furnace ran into the link budget).
+  std::vector<std::pair<NodeId, std::size_t>> candidates;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const NodeId r = kept[i].link.receiver;
+    if (state.solution.nodes[r].kind == NodeKind::surface && total[r] > state.threshold &&
+        kept[i].link.receiver != kept[i].link.sender && splittable(state, r))
+      candidates.emplace_back(r, i);
   }
+  std::sort(candidates.begin(), candidates.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    if (error[a.second] != error[b.second]) return error[a.second] > error[b.second];
+    return a.second < b.second;
+  });
+  std::vector<std::uint8_t> move(kept.size(), 0);
+  for (std::size_t k = 0; k < candidates.size();) {
+    const NodeId r = candidates[k].first;
+    double remaining = total[r];
+    for (; k < candidates.size() && candidates[k].first == r; ++k) {
+      if (remaining <= kReceiverKeepShare * state.threshold) continue;
+      move[candidates[k].second] = 1;
+      remaining -= error[candidates[k].second];
+    }
+  }
+  std::vector<WorkLink> over, stay;
+  for (std::size_t i = 0; i < kept.size(); ++i) (move[i] ? over : stay).push_back(kept[i]);
   // New children serially, in link order, so node ids never depend on scheduling.
   for (const WorkLink& w : over) split_surface(state, w.link.receiver);
   counters.splits += over.size();

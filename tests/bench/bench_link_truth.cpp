@@ -151,6 +151,8 @@ int main(int argc, char** argv) {
   for (std::uint32_t k = 0; k < sol.cluster_members.size(); ++k) owner.cluster_of[sol.cluster_members[k]] = k;
 
   std::map<std::string, Tally> tallies;
+  struct Worst { double deficit; NodeId r; solver::Link link; };
+  std::vector<Worst> worst;
   const float eps = geometry.tracer.epsilon();
   Stream rng(12345, numerics::kGoldenGamma, 1);
   for (NodeId r = 0; r < sol.nodes.size(); ++r) {
@@ -188,7 +190,15 @@ int main(int argc, char** argv) {
       tally.area_fv += rn.area * fv;
       tally.area_truth += rn.area * truth;
       tally.power_deficit += rn.area * (fv - truth) * Y;
+      if (std::getenv("TOP") && link.V == 0 && !link.partial) worst.push_back({rn.area * (fv - truth) * Y, r, link});
     }
+  }
+  std::sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.deficit < b.deficit; });
+  for (std::size_t k = 0; k < std::min<std::size_t>(worst.size(), std::getenv("TOP") ? std::atoi(std::getenv("TOP")) : 0); ++k) {
+    const auto& w = worst[k];
+    std::printf("blocked link %zu: excess %.3e F %.4f [%.4f %.4f]\n", k, w.deficit, w.link.F, w.link.Fmin, w.link.Fmax);
+    print_node("receiver", sol.nodes[w.r]);
+    print_node("sender", sol.nodes[w.link.sender]);
   }
   double total_area = 0;
   for (const auto& t : geometry.triangles) total_area += t.area;
