@@ -30,9 +30,21 @@ glm::vec3 on_triangle(const glm::vec3 (&c)[3], float u, float v) {
   return numerics::point_on_triangle({u, v}, c[0], c[1], c[2]);
 }
 
+// A sample point on triangle c, pulled towards its centroid so that it lies a few epsilons inside every edge. A
+// segment to a point on an edge where another face meets the triangle (the inside of a box's wall at its corner,
+// seen from outside) crosses that face within the epsilon the tracer trims at the segment's ends, and so passed
+// through the wall: a lamp inside a closed box lit the floor outside.
+glm::vec3 inside_point(const SolverState& state, const glm::vec3 (&c)[3], float u, float v) {
+  const glm::vec3 centre = (c[0] + c[1] + c[2]) / 3.0f;
+  const float reach = std::max({glm::length(c[0] - centre), glm::length(c[1] - centre), glm::length(c[2] - centre)});
+  const float pull = reach > 0.0f ? std::clamp(16.0f * state.geometry.tracer.epsilon() / reach, 1e-4f, 0.05f) : 0.0f;
+  const glm::vec3 p = on_triangle(c, u, v);
+  return centre + (1.0f - pull) * (p - centre);
+}
+
 SurfacePoint sample_node(const SolverState& state, NodeId id, float u, float v) {
   const Node& node = state.solution.nodes[id];
-  if (node.kind == NodeKind::surface) return {on_triangle(node.corner, u, v), node.normal};
+  if (node.kind == NodeKind::surface) return {inside_point(state, node.corner, u, v), node.normal};
   // A cluster end: choose a member triangle by area with u, then reuse the remainder of u inside it.
   const std::vector<double>& cdf = state.member_cdf;
   const double lo = cdf[node.first_member], hi = cdf[node.first_member + node.member_count];
@@ -42,7 +54,7 @@ SurfacePoint sample_node(const SolverState& state, NodeId id, float u, float v) 
   double width = cdf[k + 1] - cdf[k];
   float rest = width > 0.0 ? static_cast<float>(std::clamp((target - cdf[k]) / width, 0.0, 0.99999994)) : 0.5f;
   const InputTriangle& t = state.geometry.triangles[state.solution.cluster_members[k]];
-  return {on_triangle(t.p, rest, v), t.normal};
+  return {inside_point(state, t.p, rest, v), t.normal};
 }
 
 // Latin-hypercube strata in the unit square: u stratified in order, v through a hashed permutation.
