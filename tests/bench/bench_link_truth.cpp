@@ -3,7 +3,8 @@
 // receiver, measured with cosine-weighted rays from stratified points on the receiver. The deficit
 // A_r (F V - truth) B_s is summed by kind of link, so the kind of link that loses (or spreads) light shows.
 // For a furnace scene (one material everywhere) it also prints the leaves' B against the exact Be / (1 - rho)
-// and the darkest leaves; DUMP=k lists the links of the k-th darkest. docs/solver.md S6 has what it found.
+// and the darkest leaves; DUMP=k lists the links of the k-th darkest; TOP=k the k fully blocked links whose truth
+// says they lose the most (the worst of many links each measured by few rays: expect noise among them). docs/solver.md S6 has what it found.
 // Run: cmake --build build --target bench_link_truth && build/tests/bench/bench_link_truth SCENE [--rays N]
 //      [--error E] [--min-area A]
 #include <algorithm>
