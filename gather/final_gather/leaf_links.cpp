@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "gather/final_gather/sender_geometry.h"
+#include "lang/numerics/luminance.h"
 
 namespace thrifty::gather {
 namespace {
@@ -213,6 +214,9 @@ float penumbra_width(const solver::Node& s, glm::vec3 blocker, glm::vec3 receive
   return sender_diameter(s) * (cos_s / cos_r) * (d_br / d_sb);
 }
 
+// The least share of a triangle's unoccluded irradiance for which a sender's shaft is tested.
+constexpr float kShaftShare = 1e-3f;
+
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
                                          bool with_shafts) {
   const LeafReceiver r = leaf_receiver(solution, t);
@@ -233,11 +237,20 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
         leaf.F_spread = form_factor_spread(solution, link.sender, r, leaf.F);
         leaf.V_factor = visibility_factor(link, s, r);
       }
-      // docs/gather.md, "Shadows between the vertices": the HR link's rays (16 over a receiver that may be a whole
-      // cluster) and t's corners may all miss a shadow that lies inside t; an occupied shaft says V may vary.
-      if (with_shafts) leaf.shaft = shaft_occupied(solution, link.sender, r);
       out.push_back(leaf);
     }
+  }
+  // docs/gather.md, "Shadows between the vertices": the HR link's rays (16 over a receiver that may be a whole
+  // cluster) and t's corners may all miss a shadow that lies inside t; an occupied shaft says V may vary. The test
+  // walks the hierarchy, so it is made only for senders that could matter: one giving less than kShaftShare of
+  // t's unoccluded irradiance swings it by less than that even if a shadow hides it wholly, far below a JND
+  // (the candle scene spent 60 s of a 68 s gather on shafts of such senders, where brute's gather took 8 s).
+  if (with_shafts) {
+    float total = 0.0f;
+    for (const LeafLink& l : out) total += l.F * numerics::luminance(solution.nodes[l.sender].B);
+    for (LeafLink& l : out)
+      if (l.F * numerics::luminance(solution.nodes[l.sender].B) >= kShaftShare * total)
+        l.shaft = shaft_occupied(solution, l.sender, r);
   }
   std::sort(out.begin(), out.end(), [](const LeafLink& p, const LeafLink& q) { return p.sender < q.sender; });
   return out;
