@@ -6,7 +6,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
 
 packages=(cmake g++ pkg-config ninja-build libembree-dev libopenimageio-dev openimageio-tools tao-pegtl-dev
-          libglm-dev libtbb-dev libgtest-dev libgmock-dev libassimp-dev)
+          libglm-dev libtbb-dev libgtest-dev libgmock-dev libassimp-dev libcgal-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

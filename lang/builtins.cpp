@@ -106,7 +106,8 @@ const std::vector<std::string_view>& reserved_words() {
       "vnormalize", "vdot", "vcross", "global_settings", "pigment", "finish", "texture", "normal", "interior",
       "ambient", "background", "fog", "media", "photons", "rgbf", "rgbt", "rgbft", "color", "colour", "red",
       "green", "blue", "filter", "transmit", "version", "clock", "clock_on", "image_width", "image_height", "light_source", "plane", "merge", "difference",
-      "intersection", "sky_sphere"};
+      "intersection", "sky_sphere", "torus", "superellipsoid", "lathe", "sor", "prism", "mesh2",
+      "smooth_triangle"};
   return words;
 }
 

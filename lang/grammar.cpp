@@ -96,6 +96,13 @@ struct kw_merge : TAO_PEGTL_KEYWORD("merge") {};
 struct kw_sky_sphere : TAO_PEGTL_KEYWORD("sky_sphere") {};
 struct kw_difference : TAO_PEGTL_KEYWORD("difference") {};
 struct kw_intersection : TAO_PEGTL_KEYWORD("intersection") {};
+struct kw_torus : TAO_PEGTL_KEYWORD("torus") {};
+struct kw_superellipsoid : TAO_PEGTL_KEYWORD("superellipsoid") {};
+struct kw_lathe : TAO_PEGTL_KEYWORD("lathe") {};
+struct kw_sor : TAO_PEGTL_KEYWORD("sor") {};
+struct kw_prism : TAO_PEGTL_KEYWORD("prism") {};
+struct kw_mesh2 : TAO_PEGTL_KEYWORD("mesh2") {};
+struct kw_smooth_triangle : TAO_PEGTL_KEYWORD("smooth_triangle") {};
 
 /// A reserved statement word, kept as an item (its text says which).
 struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle, kw_material, kw_diffuse,
@@ -105,7 +112,8 @@ struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle
                      kw_variant, kw_image, kw_radiosity, kw_gather, kw_global_settings, kw_pigment, kw_finish,
                      kw_texture, kw_normal, kw_interior, kw_ambient, kw_background, kw_fog, kw_media,
                      kw_photons, kw_light_source, kw_plane, kw_merge, kw_difference,
-                     kw_intersection, kw_sky_sphere> {};
+                     kw_intersection, kw_sky_sphere, kw_torus, kw_superellipsoid, kw_lathe, kw_sor, kw_prism,
+                     kw_mesh2, kw_smooth_triangle> {};
 
 /// The colour words: `rgb v`, `rgbf v`, `rgbt v`, `rgbft v` (longest first), and `color` / `colour` with POV-Ray's
 /// `red R green G blue B filter F transmit T` items.

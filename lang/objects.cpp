@@ -10,26 +10,22 @@
 namespace thrifty::lang {
 namespace {
 
-constexpr int kDefaultSegments = 32;
-constexpr int kDefaultSubdivisions = 3;
 /// Most points of one polygon: its checks (the plane fit of a polygon that is not planar) take n^2 steps.
 constexpr std::size_t kMaxPolygonPoints = 4096;
 
-struct Options {
-  int subdivisions = kDefaultSubdivisions;
-  int segments = kDefaultSegments;
-  bool open = false;
-};
+using Options = ShapeOptions;
 
 /// One modifier as written: applied after tessellation, in order.
 struct Modifier {
-  enum class Kind { translate, rotate, scale, material, double_sided, name, inverse } kind;
+  enum class Kind { translate, rotate, scale, material, double_sided, name, inverse, clip } kind;
   glm::dvec3 v{0.0};
   MaterialRef material = nullptr;
   std::string text = {};
+  ObjectRef clipper = nullptr;  ///< clipped_by's object
+  Item at = {};                 ///< clipped_by's word, for errors
 };
 
-using Maker = std::function<ShapeResult(const Options&)>;
+using Maker = ShapeMaker;
 
 glm::vec3 f(glm::dvec3 v) { return glm::vec3(v); }
 
@@ -178,7 +174,8 @@ std::vector<glm::ivec3> face_list(Evaluator& ev, const std::vector<std::pair<glm
 }
 
 Maker read_mesh(Evaluator& ev, Cursor& c) {
-  Item first = need_item(ev, c, "vertex_vectors or file");
+  Item first = need_item(ev, c, "vertex_vectors, file or POV-Ray's triangle list");
+  if (word_of(first) == "triangle" || word_of(first) == "smooth_triangle") return read_triangle_list(ev, c, first);
   if (word_of(first) == "file") {
     Item name_item = need_item(ev, c, "the mesh file name");
     std::string name = ev.string(name_item, "after 'file'");
@@ -187,7 +184,8 @@ Maker read_mesh(Evaluator& ev, Cursor& c) {
                                     (ev.options.include_dirs.empty() ? ")" : " and the -I folders)"));
     return [path = *path, progress = ev.options.progress](const Options&) { return load_mesh_file(path, progress); };
   }
-  if (word_of(first) != "vertex_vectors") ev.fail(first, "expected 'vertex_vectors' or 'file' in a mesh");
+  if (word_of(first) != "vertex_vectors")
+    ev.fail(first, "expected 'vertex_vectors', 'file', 'triangle' or 'smooth_triangle' in a mesh");
   auto vertices = read_vector_list(ev, first, expect_block(ev, c, first));
   Item faces_word = need_item(ev, c, "face_indices");
   if (word_of(faces_word) != "face_indices") ev.fail(faces_word, "expected 'face_indices' after vertex_vectors");
@@ -227,6 +225,31 @@ void add_look(Evaluator& ev, const PovLook& look, std::vector<Modifier>& out) {
   out.push_back({Modifier::Kind::material, {}, texture_material(ev, *look.texture, ev.location(*look.at))});
 }
 
+// clipped_by { object }: the object to clip by, or null for POV-Ray's `clipped_by { bounded_by }` (ignored).
+ObjectRef read_clipper(Evaluator& ev, Cursor& outer, const Item& word) {
+  Cursor c(ev, expect_block(ev, outer, word));
+  ObjectRef clipper;
+  while (std::optional<Item> item = c.next()) {
+    if (clipper) ev.fail(*item, "clipped_by takes one object here (put several in an intersection)");
+    if (word_of(*item) == "bounded_by") {
+      ev.warn_once("clipped_by bounded_by", *item->node, item->context,
+                   "clipped_by { bounded_by } is ignored: bounded_by is not read (reported once)");
+      return nullptr;
+    }
+    if (is_object_word(word_of(*item))) {
+      clipper = read_object(ev, *item, expect_block(ev, c, *item));
+      continue;
+    }
+    if (kind_of(*item->node) != ItemKind::expression) misplaced(ev, *item, "in clipped_by", "an object");
+    Value v = ev.evaluate(*item);
+    const ObjectRef* o = std::get_if<ObjectRef>(&v);
+    if (!o) ev.fail(*item, "expected an object in clipped_by, found " + type_name(v));
+    clipper = *o;
+  }
+  if (!clipper) ev.fail(word, "clipped_by needs an object");
+  return clipper;
+}
+
 // A modifier, or false if the item is none. Reads the modifier's value from the cursor.
 bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modifier>& out, PovLook& look) {
   std::string_view w = word_of(item);
@@ -240,11 +263,12 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
              flag == "no_radiosity" || flag == "double_illuminate" || flag == "sturm") {
     // Flags of POV-Ray's ray tracer (media inside, shadow and visibility tricks): a diffuse solution has no use.
     if (const Item* next = c.peek(); next && next->node->is(NodeKind::constant)) c.next();
-  } else if (flag == "bounded_by" || flag == "clipped_by") {
+  } else if (flag == "inside_vector") {  // POV-Ray's inside test for meshes in CSG: the mesh's own closedness decides
+    read_vector(ev, c, "the inside_vector");
+  } else if (flag == "bounded_by") {
     expect_block(ev, c, item);
-    if (flag == "clipped_by")
-      ev.warn_once(flag, *item.node, item.context, "clipped_by is not computed yet: the object is shown whole "
-                                                   "(reported once)");
+  } else if (flag == "clipped_by") {
+    if (ObjectRef clipper = read_clipper(ev, c, item)) out.push_back({K::clip, {}, nullptr, {}, clipper, item});
   } else if (w == "translate") {
     out.push_back({K::translate, read_vector(ev, c, "the translation")});
   } else if (w == "rotate") {
@@ -268,8 +292,9 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
 }
 
 // Modifiers act in written order. `own`: the object's own material and name (else they fill in gaps only).
-void apply(ObjectValue& object, const Modifier& m, bool own) {
+void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
   using K = Modifier::Kind;
+  if (m.kind == K::clip) return clip_object(ev, m.at, object, *m.clipper);
   for (PendingMesh& p : object.meshes) {
     switch (m.kind) {
       case K::translate: transform(p.triangles, translate_matrix(f(m.v))); break;
@@ -282,6 +307,7 @@ void apply(ObjectValue& object, const Modifier& m, bool own) {
       case K::name:
         if (own || p.name.empty()) p.name = m.text;
         break;
+      case K::clip: break;
       case K::inverse:  // POV-Ray's inverse turns the solid inside out: the fronts face in
         for (std::size_t i = 0; i + 2 < p.triangles.indices.size(); i += 3)
           std::swap(p.triangles.indices[i + 1], p.triangles.indices[i + 2]);
@@ -291,12 +317,13 @@ void apply(ObjectValue& object, const Modifier& m, bool own) {
 }
 
 bool read_option(Evaluator& ev, Cursor& c, std::string_view shape, std::string_view w, Options& o) {
-  bool round = shape == "cylinder" || shape == "cone" || shape == "disc";
+  bool round = shape == "cylinder" || shape == "cone" || shape == "disc" || shape == "torus" ||
+               shape == "superellipsoid" || shape == "lathe" || shape == "sor" || shape == "prism";
   if (w == "subdivisions" && shape == "sphere") {
     o.subdivisions = read_integer(ev, c, "subdivisions", 0, 7);
   } else if (w == "segments" && round) {
     o.segments = read_integer(ev, c, "segments", 3, 4096);
-  } else if (w == "open" && round && shape != "disc") {
+  } else if (w == "open" && round && (shape == "cylinder" || shape == "cone" || shape == "sor" || shape == "prism")) {
     o.open = true;
   } else {
     return false;
@@ -309,7 +336,7 @@ const char* kModifiers = "a modifier (material, translate, rotate, scale, double
 ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
   const std::string kind(word_of(word));
   const bool is_union = kind == "union" || kind == "merge" || kind == "difference" || kind == "intersection";
-  std::optional<std::size_t> first_child;  // meshes of the first child, for difference and intersection
+  std::vector<std::size_t> starts;  // where each child's meshes start, for CSG
   auto object = std::make_shared<ObjectValue>();
   std::vector<Modifier> modifiers;
   PovLook look;
@@ -327,8 +354,8 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
     if (is_union && is_object_word(w)) {
       ObjectRef child = read_object(ev, *item, expect_block(ev, c, *item));
       ev.spend_triangles(triangles_of(*child), *item);
+      starts.push_back(object->meshes.size());
       object->meshes.insert(object->meshes.end(), child->meshes.begin(), child->meshes.end());
-      if (!first_child) first_child = object->meshes.size();
     } else if (read_modifier(ev, c, *item, modifiers, look)) {
       continue;
     } else if (is_union && kind_of(*item->node) == ItemKind::expression) {
@@ -336,24 +363,16 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
       const ObjectRef* o = std::get_if<ObjectRef>(&v);
       if (!o) ev.fail(*item, "expected an object " + where + ", found " + type_name(v));
       ev.spend_triangles(triangles_of(**o), *item);
+      starts.push_back(object->meshes.size());
       object->meshes.insert(object->meshes.end(), (*o)->meshes.begin(), (*o)->meshes.end());
-      if (!first_child) first_child = object->meshes.size();
     } else {
       misplaced(ev, *item, where, is_union ? "an object or a modifier" : kModifiers);
     }
   }
-  // CSG is not computed yet (a mesh-boolean library is the plan): difference and intersection show their first
-  // object whole, merge is a union with its inner surfaces kept.
-  if ((kind == "difference" || kind == "intersection") && first_child)
-    object->meshes.erase(object->meshes.begin() + std::ptrdiff_t(*first_child), object->meshes.end());
-  if (kind == "difference" || kind == "intersection" || kind == "merge")
-    ev.warn_once(kind, *word.node, word.context,
-                 kind == "merge" ? std::string("merge is read as union: the surfaces inside the merged solid stay "
-                                               "(reported once)")
-                                 : kind + " is not computed yet: thrifty shows its first object whole and drops "
-                                          "the others (reported once)");
+  // Each child's surface keeps its own material; the group's look then fills in the children without one.
+  if (kind == "difference" || kind == "intersection" || kind == "merge") compute_group_csg(ev, word, *object, starts);
   add_look(ev, look, modifiers);
-  for (const Modifier& m : modifiers) apply(*object, m, false);
+  for (const Modifier& m : modifiers) apply(ev, *object, m, false);
   return object;
 }
 
@@ -365,7 +384,9 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
   Cursor c(ev, block);
   if (shape == "union" || shape == "object" || shape == "merge" || shape == "difference" || shape == "intersection")
     return read_group(ev, word, c);
-  Maker make = shape == "triangle" ? read_triangle(ev, c)
+  std::optional<Maker> pov = read_pov_shape(ev, c, word);
+  Maker make = pov               ? *pov
+               : shape == "triangle" ? read_triangle(ev, c)
                : shape == "polygon" ? read_polygon(ev, c)
                : shape == "box"     ? read_box(ev, c)
                : shape == "sphere"  ? read_sphere(ev, c)
@@ -390,7 +411,7 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
   ev.spend_triangles(result.triangles.indices.size() / 3, word);
   auto object = std::make_shared<ObjectValue>();
   object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word), shape == "plane"});
-  for (const Modifier& m : modifiers) apply(*object, m, true);
+  for (const Modifier& m : modifiers) apply(ev, *object, m, true);
   return object;
 }
 

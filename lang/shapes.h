@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace thrifty::scene {
@@ -54,6 +55,30 @@ ShapeResult make_cylinder(glm::vec3 a, glm::vec3 b, float radius, int segments, 
 ShapeResult make_cone(glm::vec3 a, float ra, glm::vec3 b, float rb, int segments, bool open);
 /// Flat disc facing along `normal`.
 ShapeResult make_disc(glm::vec3 center, glm::vec3 normal, float radius, int segments);
+/// POV-Ray's torus round the y axis in the xz plane: `major` the radius of the tube's centre line, `minor` the
+/// tube's; `segments` round the axis, segments / 2 (at least 3) round the tube. Closed, facing out.
+ShapeResult make_torus(float major, float minor, int segments);
+/// POV-Ray's superellipsoid { <e, n> }: (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1, inside [-1, 1]^3, e and n in
+/// (0, 16]; `segments` round z, segments / 2 rows from pole to pole. Closed, facing out.
+ShapeResult make_superellipsoid(float e, float n, int segments);
+/// An outline of (radius, y) points swept round the y axis in `segments` steps (POV-Ray's lathe and sor once
+/// their splines are evaluated). An outline whose last point repeats its first, or whose ends lie on the axis,
+/// or with `cap_ends` (discs at both ends) is a closed surface facing out; otherwise it faces away from the axis.
+ShapeResult make_revolution(const std::vector<glm::dvec2>& outline, int segments, bool cap_ends);
+/// POV-Ray's prism: closed outlines in the xz plane (x, z), swept along y from h1 to h2; `conic` scales each
+/// outline by the height (conic_sweep, apex at the origin); `open` leaves out the caps. Outlines inside one another
+/// (holes) are refused. Closed unless `open`, facing out.
+ShapeResult make_prism(const std::vector<std::vector<glm::dvec2>>& outlines, float h1, float h2, bool conic,
+                       bool open);
+/// POV-Ray's spline kinds for lathe, prism and sor outlines.
+enum class SplineKind {
+  linear,  ///< straight segments through every point
+  cubic,   ///< Catmull-Rom through the points 2 .. n-1 (the first and last steer the ends)
+  bezier   ///< groups of four points: end, control, control, end
+};
+/// Evaluates a spline into a polyline, `steps` points per curved segment; an error names the count a kind needs.
+std::optional<std::string> spline_outline(SplineKind kind, const std::vector<glm::dvec2>& points, int steps,
+                                          std::vector<glm::dvec2>& out);
 /// POV-Ray mesh2: vertex_vectors and face_indices; checks indices are in range (face and index numbers in
 /// messages count from 0, as face_indices do) and coordinates are finite. Zero-area faces are dropped with a
 /// warning; a mesh left with no faces is an error.

@@ -11,7 +11,8 @@ namespace thrifty::lang {
 
 bool is_object_word(std::string_view w) {
   for (std::string_view o : {"triangle", "polygon", "box", "sphere", "cylinder", "cone", "disc", "mesh", "union",
-                             "object", "plane", "merge", "difference", "intersection"})
+                             "object", "plane", "merge", "difference", "intersection", "torus", "superellipsoid",
+                             "lathe", "sor", "prism", "mesh2", "smooth_triangle"})
     if (w == o) return true;
   return false;
 }

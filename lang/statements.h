@@ -2,6 +2,7 @@
 /// The statements of the language: objects, materials, camera, settings, and the scene they build.
 /// Private to lang/.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -41,12 +42,33 @@ struct SceneBuilder {
 /// all, so that the solver's sums of power stay finite in single precision (float overflows near 3.4e38).
 constexpr double kMaxEmittedPower = 1e34;
 
+/// How finely a shape is tessellated, and whether it is open (cylinder, cone, sor, prism without their caps).
+struct ShapeOptions {
+  int subdivisions = 3;  ///< sphere
+  int segments = 32;     ///< round shapes: steps round the axis
+  bool open = false;
+};
+/// A shape as read, tessellated once its options are known.
+using ShapeMaker = std::function<ShapeResult(const ShapeOptions&)>;
+/// POV-Ray's torus, superellipsoid, lathe, sor, prism and mesh2 after their word (pov_shapes.cpp); nullopt for
+/// any other word.
+std::optional<ShapeMaker> read_pov_shape(Evaluator& ev, Cursor& c, const Item& word);
+/// POV-Ray's mesh { triangle { } smooth_triangle { } ... } after its first item, a triangle word (pov_shapes.cpp).
+ShapeMaker read_triangle_list(Evaluator& ev, Cursor& c, const Item& first);
+
 /// True for the words that start an object: triangle polygon box sphere cylinder cone disc mesh union object.
 bool is_object_word(std::string_view word);
 /// The block item after `word`, or an error "expected '{' after 'sphere'".
 Item expect_block(Evaluator& ev, Cursor& c, const Item& word);
 /// Reads an object from its word and block (objects.cpp).
 ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block);
+/// POV-Ray's CSG (pov_csg.cpp, through lang/csg.h): replaces the meshes of a merge, intersection or difference
+/// (`word`), whose children start at the indices `starts`, by the result; each output triangle keeps the mesh
+/// (material, name, sides) of the child surface it lies on. Planes are half-spaces. Fails at `word` when a child
+/// is not a closed solid.
+void compute_group_csg(Evaluator& ev, const Item& word, ObjectValue& object, const std::vector<std::size_t>& starts);
+/// clipped_by: keeps the part of the object's surface inside `clipper`'s solid; fails at `word`.
+void clip_object(Evaluator& ev, const Item& word, ObjectValue& object, const ObjectValue& clipper);
 /// Reads `material { ... }` or `material Name` after the word `material` (materials.cpp).
 MaterialRef read_material(Evaluator& ev, Cursor& c, const Item& word);
 /// Reads a material block.

@@ -26,7 +26,8 @@ set(include_violations
     "screen_includes_facade|gather/screen/bad.h: #include <gather/final_gather/final_gather.h>"
     "image_includes_screen|gather/image/bad.cpp: #include <gather/screen/camera.h>"
     "final_gather_includes_screen|gather/final_gather/bad.cpp: #include <gather/screen/leaf_mesh_view.h>"
-    "openimageio_outside_image|gather/screen/bad.cpp: #include <OpenImageIO/imageio.h>")
+    "openimageio_outside_image|gather/screen/bad.cpp: #include <OpenImageIO/imageio.h>"
+    "cgal_outside_csg|lang/bad.cpp: #include <CGAL/...> outside lang/csg.cpp")
 foreach(v ${include_violations})
   string(REPLACE "|" ";" v "${v}")
   list(GET v 0 case)

@@ -2,7 +2,7 @@
 # Each library publishes a few headers; everything else in its folder is internal to it.
 #   lang/numerics : std and GLM only (and lang/numerics itself): the numerics kernel below every stage
 #   lang/scene    : std and GLM only (and lang/scene itself)
-#   lang          : never solver/ or gather/; its public headers never name PEGTL or assimp
+#   lang          : never solver/ or gather/; its public headers never name PEGTL or assimp; CGAL in lang/csg.cpp only
 #   solver        : from lang only lang/scene/ and lang/numerics/; never gather/; its public headers never name Embree
 #   gather        : from lang only lang/scene/ and lang/numerics/; from solver only its public headers; never
 #                   Embree, PEGTL, assimp; OpenImageIO only in gather/image/*.cpp. Inside gather the rooms include
@@ -91,6 +91,18 @@ foreach(h lang/parse.h lang/shapes.h solver/solution.h solver/input_geometry.h s
         set(bad 1)
       endif()
     endforeach()
+  endif()
+endforeach()
+
+# CGAL compiles slowly: only lang/csg.cpp may include it, behind lang/csg.h's plain triangle lists.
+file(GLOB_RECURSE all_sources ${ROOT}/lang/*.h ${ROOT}/lang/*.cpp ${ROOT}/solver/*.h ${ROOT}/solver/*.cpp
+     ${ROOT}/gather/*.h ${ROOT}/gather/*.cpp)
+foreach(f ${all_sources})
+  file(RELATIVE_PATH rel ${ROOT} ${f})
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*<CGAL/")
+  if(lines AND NOT rel STREQUAL "lang/csg.cpp")
+    message(SEND_ERROR "${rel}: #include <CGAL/...> outside lang/csg.cpp")
+    set(bad 1)
   endif()
 endforeach()
 

@@ -1,0 +1,203 @@
+// CSG through CGAL's corefinement (Polygon_mesh_processing), the one translation unit that includes CGAL: it
+// compiles slowly, so the rest of the language sees only lang/csg.h. The kernel is Epeck (exact predicates and
+// exact constructions): a difference of many windows chains its results, and only exact intermediate points keep
+// each step's input free of the self-intersections that rounding would make.
+#include "lang/csg.h"
+
+#include <array>
+#include <exception>
+#include <map>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/clip.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+namespace thrifty::lang {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Face = Mesh::Face_index;
+using Vertex = Mesh::Vertex_index;
+using TagMap = Mesh::Property_map<Face, std::uint32_t>;
+constexpr const char* kTagName = "f:thrifty_tag";
+
+TagMap tags_of(const Mesh& mesh) { return mesh.property_map<Face, std::uint32_t>(kTagName).first; }
+
+/// Keeps each face's tag through corefinement: a split face's parts inherit its tag, a copied face its source's.
+/// Copies of the visitor share one `pending` slot (CGAL passes visitors by value).
+struct TagVisitor : PMP::Corefinement::Default_visitor<Mesh> {
+  std::shared_ptr<std::uint32_t> pending = std::make_shared<std::uint32_t>(0);
+  void before_subface_creations(Face split, Mesh& mesh) { *pending = tags_of(mesh)[split]; }
+  void after_subface_created(Face created, Mesh& mesh) { tags_of(mesh)[created] = *pending; }
+  void after_face_copy(Face from, const Mesh& source, Face to, Mesh& target) {
+    tags_of(target)[to] = tags_of(source)[from];
+  }
+};
+
+/// A failure of one piece or step, carried up to the result.
+struct Failure {
+  std::string message;
+  std::uint32_t tag = 0;
+};
+
+/// The piece as a CGAL surface with its tag on every face, vertices welded where their coordinates are equal.
+Mesh to_mesh(const CsgPiece& piece) {
+  Mesh mesh;
+  TagMap tags = mesh.add_property_map<Face, std::uint32_t>(kTagName, 0).first;
+  std::map<std::array<float, 3>, Vertex> welded;
+  std::vector<Vertex> vertex_of(piece.triangles.positions.size());
+  for (std::size_t i = 0; i < vertex_of.size(); ++i) {
+    const glm::vec3 p = piece.triangles.positions[i];
+    auto [it, added] = welded.try_emplace({p.x, p.y, p.z});
+    if (added) it->second = mesh.add_vertex(Kernel::Point_3(p.x, p.y, p.z));
+    vertex_of[i] = it->second;
+  }
+  const std::vector<std::uint32_t>& index = piece.triangles.indices;
+  for (std::size_t t = 0; t + 2 < index.size(); t += 3) {
+    const Vertex a = vertex_of[index[t]], b = vertex_of[index[t + 1]], c = vertex_of[index[t + 2]];
+    if (a == b || b == c || a == c) continue;  // collapsed by the weld: no area
+    const Face f = mesh.add_face(a, b, c);
+    if (f == Mesh::null_face())
+      throw Failure{"is not a manifold surface (an edge is shared by more than two of its triangles, or two of "
+                    "them disagree in orientation)", piece.tag};
+    tags[f] = piece.tag;
+  }
+  return mesh;
+}
+
+/// Checks that the piece bounds a solid, as corefinement requires.
+void check_solid(const Mesh& mesh, std::uint32_t tag) {
+  std::size_t borders = 0;
+  for (auto h : mesh.halfedges())
+    if (mesh.is_border(h)) ++borders;
+  if (borders > 0)
+    throw Failure{"is not closed (" + std::to_string(borders) + " of its edges border a hole)", tag};
+  if (PMP::does_self_intersect(mesh)) throw Failure{"intersects itself", tag};
+  if (!PMP::does_bound_a_volume(mesh) || !PMP::is_outward_oriented(mesh))
+    throw Failure{"does not bound a volume (it faces inwards, as after inverse, or its parts are nested wrongly)",
+                  tag};
+}
+
+/// One boolean step into `a`, in place; `b` is corefined too.
+void combine(CsgOperation op, Mesh& a, Mesh& b, std::uint32_t tag) {
+  TagVisitor visitor;
+  const auto np = CGAL::parameters::visitor(visitor);
+  bool ok = op == CsgOperation::merge          ? PMP::corefine_and_compute_union(a, b, a, np)
+            : op == CsgOperation::intersection ? PMP::corefine_and_compute_intersection(a, b, a, np)
+                                               : PMP::corefine_and_compute_difference(a, b, a, np);
+  if (!ok)
+    throw Failure{"makes a result that is not a manifold surface (it touches another operand along an edge or "
+                  "at a point only)", tag};
+}
+
+/// The solid of an operand: its pieces checked and united.
+Mesh solid_of(const CsgOperand& operand) {
+  Mesh result;
+  bool first = true;
+  for (const CsgPiece& piece : operand) {
+    Mesh mesh = to_mesh(piece);
+    check_solid(mesh, piece.tag);
+    if (first) {
+      result = std::move(mesh);
+      first = false;
+    } else {
+      combine(CsgOperation::merge, result, mesh, piece.tag);
+    }
+  }
+  return result;
+}
+
+CsgResult to_result(Mesh& mesh) {
+  mesh.collect_garbage();
+  CsgResult result;
+  const TagMap tags = tags_of(mesh);
+  std::vector<std::uint32_t> index(mesh.number_of_vertices(), 0);
+  for (Vertex v : mesh.vertices()) {
+    const Kernel::Point_3& p = mesh.point(v);
+    index[v.idx()] = static_cast<std::uint32_t>(result.triangles.positions.size());
+    result.triangles.positions.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  for (Face f : mesh.faces()) {
+    std::array<std::uint32_t, 3> corner{};
+    int k = 0;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if (k < 3) corner[k++] = index[v.idx()];
+    const auto& p = result.triangles.positions;
+    if (k != 3 || is_degenerate_triangle(p[corner[0]], p[corner[1]], p[corner[2]])) {
+      ++result.dropped;
+      continue;
+    }
+    result.triangles.indices.insert(result.triangles.indices.end(), corner.begin(), corner.end());
+    result.tags.push_back(tags[f]);
+  }
+  return result;
+}
+
+CsgResult failed(const Failure& failure, std::size_t operand) {
+  CsgResult result;
+  result.error = failure.message;
+  result.error_operand = operand;
+  result.error_tag = failure.tag;
+  return result;
+}
+
+}  // namespace
+
+CsgResult compute_csg(CsgOperation op, const std::vector<CsgOperand>& operands) {
+  std::size_t at = 0;
+  try {
+    Mesh result = solid_of(operands.at(0));
+    for (at = 1; at < operands.size(); ++at) {
+      if (op != CsgOperation::merge && result.number_of_faces() == 0) break;  // nothing is left to cut
+      Mesh next = solid_of(operands[at]);
+      if (next.number_of_faces() == 0) continue;
+      if (result.number_of_faces() == 0) {
+        result = std::move(next);
+        continue;
+      }
+      combine(op, result, next, operands[at].front().tag);
+    }
+    return to_result(result);
+  } catch (const Failure& failure) {
+    return failed(failure, at);
+  } catch (const std::exception& e) {
+    return failed({std::string("could not be computed (CGAL: ") + e.what() + ")", 0}, at);
+  }
+}
+
+CsgResult clip_surface(const CsgOperand& surface, const CsgOperand& clipper) {
+  std::size_t at = 1;
+  try {
+    const Mesh solid = solid_of(clipper);
+    at = 0;
+    CsgResult all;
+    for (const CsgPiece& piece : surface) {
+      Mesh mesh = to_mesh(piece);
+      if (PMP::does_self_intersect(mesh)) throw Failure{"intersects itself", piece.tag};
+      Mesh cutter = solid;
+      TagVisitor visitor;
+      if (!PMP::clip(mesh, cutter, CGAL::parameters::visitor(visitor)))
+        throw Failure{"is clipped into a surface that is not manifold", piece.tag};
+      CsgResult part = to_result(mesh);
+      const auto offset = static_cast<std::uint32_t>(all.triangles.positions.size());
+      all.triangles.positions.insert(all.triangles.positions.end(), part.triangles.positions.begin(),
+                                     part.triangles.positions.end());
+      for (std::uint32_t i : part.triangles.indices) all.triangles.indices.push_back(offset + i);
+      all.tags.insert(all.tags.end(), part.tags.begin(), part.tags.end());
+      all.dropped += part.dropped;
+    }
+    return all;
+  } catch (const Failure& failure) {
+    return failed(failure, at);
+  } catch (const std::exception& e) {
+    return failed({std::string("could not be clipped (CGAL: ") + e.what() + ")", 0}, at);
+  }
+}
+
+}  // namespace thrifty::lang

@@ -1,0 +1,121 @@
+// POV-Ray's CSG in the language: difference, intersection, merge and clipped_by are computed, every surface keeps
+// the texture of the child it came from, planes are half-spaces, and children that bound no solid are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "lang_test_util.h"
+
+namespace thrifty::lang {
+namespace {
+
+using testing::errors_of;
+using testing::parse_snippet;
+
+double area_of(const scene::Mesh& m) {
+  double sum = 0.0;
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    const glm::dvec3 a(m.positions[m.indices[3 * t]]), b(m.positions[m.indices[3 * t + 1]]),
+        c(m.positions[m.indices[3 * t + 2]]);
+    sum += glm::length(glm::cross(b - a, c - a)) / 2.0;
+  }
+  return sum;
+}
+
+double volume_of(const scene::Mesh& m) {
+  double sum = 0.0;
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    const glm::dvec3 a(m.positions[m.indices[3 * t]]), b(m.positions[m.indices[3 * t + 1]]),
+        c(m.positions[m.indices[3 * t + 2]]);
+    sum += glm::dot(a, glm::cross(b, c)) / 6.0;
+  }
+  return sum;
+}
+
+/// The meshes after the snippet's light (mesh 0), by their diffuse red.
+const scene::Mesh* mesh_with_red(const ParseResult& r, float red) {
+  for (std::size_t i = 1; i < r.scene.meshes.size(); ++i)
+    if (std::abs(r.scene.materials[r.scene.meshes[i].material].diffuse.x - red) < 1e-4f) return &r.scene.meshes[i];
+  return nullptr;
+}
+
+// A wall minus a window: the wall's faces keep the wall's pigment, the window's reveal the window box's (what
+// POV-Ray shows), and the CSG's own pigment fills a child without one.
+TEST(PovCsg, DifferenceKeepsEachChildsTexture) {
+  ParseResult r = parse_snippet(
+      "difference {\n"
+      "  box { <0, 0, 0>, <4, 3, 0.2> pigment { rgb 0.5 } finish { diffuse 1 } }\n"
+      "  box { <1, 1, -1>, <2, 2, 1> pigment { rgb 0.25 } finish { diffuse 1 } }\n"
+      "  box { <3, 1, -1>, <3.5, 2, 1> }\n"
+      "  pigment { rgb 0.75 } finish { diffuse 1 }\n"
+      "  translate <0, 0, 5>\n"
+      "}\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  ASSERT_EQ(r.scene.meshes.size(), 4u);
+  const scene::Mesh* wall = mesh_with_red(r, 0.5f);
+  const scene::Mesh* window = mesh_with_red(r, 0.25f);
+  const scene::Mesh* slot = mesh_with_red(r, 0.75f);
+  ASSERT_TRUE(wall && window && slot);
+  EXPECT_NEAR(area_of(*window), 4 * 0.2, 1e-5);
+  EXPECT_NEAR(area_of(*slot), 3 * 0.2, 1e-5);
+  EXPECT_NEAR(area_of(*wall), 24 - 2 - 1 + 2.8, 1e-4);
+  EXPECT_NEAR(volume_of(*wall) + volume_of(*window) + volume_of(*slot), 2.4 - 0.2 - 0.1, 1e-4);
+  for (const glm::vec3& p : wall->positions) EXPECT_GE(p.z, 5.0f - 1e-5f);
+}
+
+// intersection { sphere plane }: the plane is the half-space behind its normal, so half the sphere stays, closed
+// by a disc on the plane that carries the plane's pigment.
+TEST(PovCsg, PlaneIsAHalfSpace) {
+  ParseResult r = parse_snippet(
+      "intersection { sphere { 0, 1 pigment { rgb 0.5 } } plane { y, 0 pigment { rgb 0.25 } } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  ASSERT_EQ(r.scene.meshes.size(), 3u);
+  const scene::Mesh* dome = mesh_with_red(r, 0.3f);
+  const scene::Mesh* cut = mesh_with_red(r, 0.15f);
+  ASSERT_TRUE(dome && cut);
+  for (const glm::vec3& p : dome->positions) EXPECT_LE(p.y, 1e-5f);
+  for (const glm::vec3& p : cut->positions) EXPECT_NEAR(p.y, 0.0f, 1e-5f);
+  EXPECT_NEAR(area_of(*cut), std::acos(-1.0), 0.05);
+}
+
+// merge removes the surfaces inside the merged solid: two overlapping cubes become one 1.5 x 1 x 1 box.
+TEST(PovCsg, MergeRemovesInnerSurfaces) {
+  ParseResult r = parse_snippet("merge { box { 0, 1 } box { <0.5, 0, 0>, <1.5, 1, 1> } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  double area = 0.0;
+  for (std::size_t i = 1; i < r.scene.meshes.size(); ++i) area += area_of(r.scene.meshes[i]);
+  EXPECT_NEAR(area, 8.0, 1e-5);
+}
+
+// clipped_by keeps the part of the surface inside the clipping solid, open (POV-Ray's clipped_by does not close).
+TEST(PovCsg, ClippedByKeepsTheSurfaceInside) {
+  ParseResult r = parse_snippet("box { 0, 1 clipped_by { plane { -x, -0.5 } } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  ASSERT_EQ(r.scene.meshes.size(), 2u);
+  EXPECT_NEAR(area_of(r.scene.meshes[1]), 3.0, 1e-5);
+  for (const glm::vec3& p : r.scene.meshes[1].positions) EXPECT_GE(p.x, 0.5f - 1e-5f);
+}
+
+// A child that bounds no solid is refused at the CSG, naming the child's place.
+TEST(PovCsg, OpenChildIsAnError) {
+  EXPECT_EQ(errors_of("difference {\n  box { 0, 1 }\n  disc { 0, y, 2 segments 8 }\n}\n"),
+            R"txt(t.scene:1:1: error: difference: the object at t.scene:3:3 is not closed (8 of its edges border a hole)
+  difference {
+  ^
+)txt");
+  EXPECT_EQ(errors_of("intersection { plane { y, 0 } plane { x, 0 } }\n"),
+            R"txt(t.scene:1:1: error: this intersection has only planes: its solid is unbounded
+  intersection { plane { y, 0 } plane { x, 0 } }
+  ^
+)txt");
+  EXPECT_EQ(errors_of("box { 0, 1 clipped_by { box { 0, 1 } sphere { 0, 1 } } }\n"),
+            R"txt(t.scene:1:38: error: clipped_by takes one object here (put several in an intersection)
+  box { 0, 1 clipped_by { box { 0, 1 } sphere { 0, 1 } } }
+                                       ^
+)txt");
+}
+
+}  // namespace
+}  // namespace thrifty::lang
