@@ -252,9 +252,11 @@ struct hash_default : directive_word<'d', 'e', 'f', 'a', 'u', 'l', 't'> {};
 struct declared_name : token<identifier> {};
 struct equals : token<p::one<'='>> {};
 struct semicolon : token<p::one<';'>> {};
-/// An object or material written out (`sphere { ... }`), or an expression ended by ';'.
+/// An object or material written out (`sphere { ... }`), a string (its ';' optional, as in POV-Ray 3.7), or an
+/// expression ended by ';'.
 struct declared_object : p::seq<token<word>, block, p::opt<token<p::one<';'>>>> {};
-struct declared_value : p::sor<declared_object, p::seq<expression, p::must<semicolon>>> {};
+struct declared_string : p::seq<p::at<p::one<'"'>>, expression, p::opt<semicolon>> {};
+struct declared_value : p::sor<declared_object, declared_string, p::seq<expression, p::must<semicolon>>> {};
 struct declare_kind : p::sor<hash_declare, hash_local> {};
 struct declare : p::seq<declare_kind, p::must<declared_name>, p::must<equals>, p::must<declared_value>> {};
 struct include : p::seq<hash_include, p::must<expression>> {};

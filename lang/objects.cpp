@@ -343,11 +343,15 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
   std::string where = kind == "object" ? "in an object" : "in a " + kind;
   if (!is_union) {
     Item first = need_item(ev, c, "the object's name");
-    Value v = ev.evaluate(first);
-    const ObjectRef* o = std::get_if<ObjectRef>(&v);
-    if (!o) ev.fail(first, "expected a declared object in 'object { ... }', found " + type_name(v));
-    ev.spend_triangles(triangles_of(**o), first);
-    *object = **o;
+    if (is_object_word(word_of(first))) {  // a macro that expands to an object, as POV-Ray's textual macros allow
+      *object = *read_object(ev, first, expect_block(ev, c, first));
+    } else {
+      Value v = ev.evaluate(first);
+      const ObjectRef* o = std::get_if<ObjectRef>(&v);
+      if (!o) ev.fail(first, "expected a declared object in 'object { ... }', found " + type_name(v));
+      ev.spend_triangles(triangles_of(**o), first);
+      *object = **o;
+    }
   }
   while (std::optional<Item> item = c.next()) {
     std::string_view w = word_of(*item);

@@ -1,0 +1,56 @@
+// thrifty's own textures.inc, metals.inc, golds.inc, glass.inc, woods.inc, stones.inc and shapes.inc: found without
+// -I, every name of the kind POV-Ray gives it (pigment, texture, material, colour, finish, object, macro), with
+// diffuse approximations of their colours.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lang_test_util.h"
+
+namespace thrifty::lang {
+namespace {
+
+using testing::parse_snippet;
+
+const std::string kIncludes =
+    "#include \"textures.inc\"\n#include \"metals.inc\"\n#include \"glass.inc\"\n#include \"woods.inc\"\n"
+    "#include \"stones.inc\"\n#include \"shapes.inc\"\n#include \"stones1.inc\"\n";
+
+glm::vec3 diffuse_of(const ParseResult& r, std::size_t mesh) {
+  return r.scene.materials[r.scene.meshes.at(mesh).material].diffuse;
+}
+
+TEST(PovIncludes, NamesHaveTheirKindsAndColours) {
+  // T_Brass_3B is brass shade 3 <0.58, 0.42, 0.2> under the finish B (diffuse 0.75); Jade is a pigment under the
+  // default finish (diffuse 0.6); glass reflects 0.1 of its tint; woods and stones are plain tones.
+  ParseResult r = parse_snippet(kIncludes +
+                                "sphere { 0, 1 texture { T_Brass_3B } }\n"
+                                "sphere { 0, 1 pigment { Jade } }\n"
+                                "sphere { 0, 1 material { M_Glass } }\n"
+                                "sphere { 0, 1 texture { T_Wood20 } }\n"
+                                "sphere { 0, 1 texture { T_Stone25 } }\n"
+                                "sphere { 0, 1 texture { T_Gold_5E } finish { F_Glass6 } pigment { P_WoodGrain3A } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_TRUE(r.diagnostics.items.empty()) << r.diagnostics.format_all();
+  EXPECT_NEAR(diffuse_of(r, 1).x, 0.58f * 0.75f, 1e-5f);
+  EXPECT_NEAR(diffuse_of(r, 1).z, 0.2f * 0.75f, 1e-5f);
+  EXPECT_NEAR(diffuse_of(r, 2).y, 0.55f * 0.6f, 1e-5f);
+  EXPECT_NEAR(diffuse_of(r, 3).x, 0.09f, 1e-5f);
+  for (std::size_t m : {4u, 5u}) EXPECT_GT(diffuse_of(r, m).x, 0.2f);
+  EXPECT_LT(diffuse_of(r, 6).x, 0.1f);  // the later finish { F_Glass6 } changes the gold texture's finish
+}
+
+TEST(PovIncludes, ShapesMacrosMakeObjects) {
+  // Round_Box gives three boxes, 8 spheres and 12 cylinders; Disk_Y is a capped cylinder from y = -1 to 1.
+  ParseResult r = parse_snippet(kIncludes + "object { Round_Box(<0, 0, 0>, <2, 1, 1>, 0.1, 1) }\n"
+                                            "object { Disk_Y }\nobject { Round_Cylinder(0, 2 * x, 0.5, 0.1, 0) }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.scene.meshes.size(), 1u + 23u + 1u + 4u);
+  for (const glm::vec3& p : r.scene.meshes[24].positions) EXPECT_LE(std::abs(p.y), 1.0f + 1e-6f);
+  // The rounded cylinder's rims lie across its axis (x): every rim point is within 0.5 of the axis.
+  for (std::size_t m = 27; m < 29; ++m)
+    for (const glm::vec3& p : r.scene.meshes[m].positions) EXPECT_LE(std::hypot(p.y, p.z), 0.5f + 1e-4f);
+}
+
+}  // namespace
+}  // namespace thrifty::lang
