@@ -12,6 +12,8 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -46,11 +48,7 @@ struct Failure {
   std::uint32_t tag = 0;
 };
 
-/// The piece as a CGAL surface with its tag on every face, vertices welded where their coordinates are equal.
-Mesh to_mesh(const CsgPiece& piece) {
-  Mesh mesh;
-  TagMap tags = mesh.add_property_map<Face, std::uint32_t>(kTagName, 0).first;
-  std::map<std::array<float, 3>, Vertex> welded;
+void add_piece(Mesh& mesh, TagMap& tags, std::map<std::array<float, 3>, Vertex>& welded, const CsgPiece& piece) {
   std::vector<Vertex> vertex_of(piece.triangles.positions.size());
   for (std::size_t i = 0; i < vertex_of.size(); ++i) {
     const glm::vec3 p = piece.triangles.positions[i];
@@ -68,8 +66,24 @@ Mesh to_mesh(const CsgPiece& piece) {
                     "them disagree in orientation)", piece.tag};
     tags[f] = piece.tag;
   }
+}
+
+/// The pieces as one CGAL surface with their tags on its faces, vertices welded where their coordinates are equal
+/// (so that the parts of a CSG result, one per material, join up again).
+Mesh to_mesh(const CsgPiece* pieces, std::size_t count) {
+  Mesh mesh;
+  TagMap tags = mesh.add_property_map<Face, std::uint32_t>(kTagName, 0).first;
+  std::map<std::array<float, 3>, Vertex> welded;
+  for (const CsgPiece* piece = pieces; piece != pieces + count; ++piece) add_piece(mesh, tags, welded, *piece);
+  // A CSG result's thin triangles may be exactly flat once read back (three collinear float points); CGAL counts a
+  // flat face as a self-intersection, so they are collapsed first, keeping the surface closed.
+  bool flat = false;
+  for (Face f : mesh.faces()) flat = flat || PMP::is_degenerate_triangle_face(f, mesh);
+  if (flat) PMP::remove_degenerate_faces(mesh);
   return mesh;
 }
+
+Mesh to_mesh(const CsgPiece& piece) { return to_mesh(&piece, 1); }
 
 /// Checks that the piece bounds a solid, as corefinement requires.
 void check_solid(const Mesh& mesh, std::uint32_t tag) {
@@ -96,8 +110,18 @@ void combine(CsgOperation op, Mesh& a, Mesh& b, std::uint32_t tag) {
                   "at a point only)", tag};
 }
 
-/// The solid of an operand: its pieces checked and united.
+/// The solid of an operand: its pieces as one closed surface if they make one (the parts of a CSG result), else
+/// each piece checked and the pieces united (a union's overlapping children).
 Mesh solid_of(const CsgOperand& operand) {
+  if (operand.size() > 1) {
+    try {
+      Mesh whole = to_mesh(operand.data(), operand.size());
+      check_solid(whole, operand.front().tag);
+      return whole;
+    } catch (const Failure&) {
+      // not one closed surface: unite the pieces one by one below, each of which must be closed
+    }
+  }
   Mesh result;
   bool first = true;
   for (const CsgPiece& piece : operand) {
@@ -113,23 +137,29 @@ Mesh solid_of(const CsgOperand& operand) {
   return result;
 }
 
+// Points in single precision, welded where they round to the same float, so that a triangle collapsing to an edge
+// or a point is dropped with its neighbours still closed round the welded vertex. Thin triangles that keep three
+// float corners stay: a later CSG step reads them exactly, and the scene drops them when it places the object.
 CsgResult to_result(Mesh& mesh) {
   mesh.collect_garbage();
   CsgResult result;
   const TagMap tags = tags_of(mesh);
+  std::map<std::array<float, 3>, std::uint32_t> welded;
   std::vector<std::uint32_t> index(mesh.number_of_vertices(), 0);
   for (Vertex v : mesh.vertices()) {
     const Kernel::Point_3& p = mesh.point(v);
-    index[v.idx()] = static_cast<std::uint32_t>(result.triangles.positions.size());
-    result.triangles.positions.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const glm::vec3 q(static_cast<float>(CGAL::to_double(p.x())), static_cast<float>(CGAL::to_double(p.y())),
+                      static_cast<float>(CGAL::to_double(p.z())));
+    auto [it, added] = welded.try_emplace({q.x, q.y, q.z}, static_cast<std::uint32_t>(result.triangles.positions.size()));
+    if (added) result.triangles.positions.push_back(q);
+    index[v.idx()] = it->second;
   }
   for (Face f : mesh.faces()) {
     std::array<std::uint32_t, 3> corner{};
     int k = 0;
     for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       if (k < 3) corner[k++] = index[v.idx()];
-    const auto& p = result.triangles.positions;
-    if (k != 3 || is_degenerate_triangle(p[corner[0]], p[corner[1]], p[corner[2]])) {
+    if (k != 3 || corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2]) {
       ++result.dropped;
       continue;
     }

@@ -35,7 +35,7 @@ struct CsgResult {
   std::optional<std::string> error;  ///< "is not closed (it has 4 border edges)", ...
   std::size_t error_operand = 0;     ///< with an error: the operand (from 0) at fault
   std::uint32_t error_tag = 0;       ///< with an error: the tag of the piece at fault
-  std::size_t dropped = 0;           ///< output triangles too thin to keep in single precision
+  std::size_t dropped = 0;           ///< output triangles that collapse to an edge or a point in single precision
 };
 
 /// Computes `op` over `operands` (at least one) with exact predicates and constructions. Each piece must be a

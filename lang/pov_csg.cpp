@@ -32,6 +32,15 @@ std::optional<std::pair<glm::dvec3, glm::dvec3>> solid_bounds(const std::vector<
   return std::pair{lo, hi};
 }
 
+// An intersection of planes only (POV-Ray's regular solids): a cube round the origin ten times wider than the
+// planes' farthest distance from it bounds the half-spaces, so a closed polyhedron comes out whole.
+std::pair<glm::dvec3, glm::dvec3> plane_bounds(const std::vector<PendingMesh>& meshes) {
+  double reach = 1.0;
+  for (const PendingMesh& m : meshes)
+    for (const glm::vec3& p : m.triangles.positions) reach = std::max(reach, double(glm::length(p)));
+  return {glm::dvec3(-10.0 * reach), glm::dvec3(10.0 * reach)};
+}
+
 // POV-Ray's plane bounds the half-space behind its normal. In CSG it becomes a box whose front face lies on the
 // plane and which reaches well past `lo`, `hi` (the solids it is combined with) everywhere behind the plane; as a
 // surface to clip, it is that front face alone.
@@ -109,8 +118,8 @@ void compute_group_csg(Evaluator& ev, const Item& word, ObjectValue& object, con
   const std::string kind(word_of(word));
   if (starts.empty()) return;
   std::vector<PendingMesh>& meshes = object.meshes;
-  const auto bounds = solid_bounds(meshes);
-  if (!bounds && kind != "merge") ev.fail(word, "this " + kind + " has only planes: its solid is unbounded");
+  auto bounds = solid_bounds(meshes);
+  if (!bounds) bounds = plane_bounds(meshes);
   std::vector<CsgOperand> operands;
   std::vector<PendingMesh> kept;  // a merge's planes: a half-space has no surface to merge but its plane
   for (std::size_t k = 0; k < starts.size(); ++k) {
@@ -138,8 +147,8 @@ void compute_group_csg(Evaluator& ev, const Item& word, ObjectValue& object, con
 void clip_object(Evaluator& ev, const Item& word, ObjectValue& object, const ObjectValue& clipper) {
   std::vector<PendingMesh> all = object.meshes;
   all.insert(all.end(), clipper.meshes.begin(), clipper.meshes.end());
-  const auto bounds = solid_bounds(all);
-  if (!bounds) ev.fail(word, "clipped_by: a plane clipped by planes only is unbounded");
+  auto bounds = solid_bounds(all);
+  if (!bounds) bounds = plane_bounds(all);
   const CsgOperand surface = operand_of(all, 0, object.meshes.size(), bounds, false);
   const CsgOperand solid = operand_of(all, object.meshes.size(), all.size(), bounds);
   if (solid.empty()) ev.fail(word, "clipped_by needs an object");

@@ -166,6 +166,14 @@ void read_sky_sphere(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilde
   bool pigment = false;
   while (std::optional<Item> item = c.next()) {
     if (word_of(*item) == "pigment") pigment = true;
+    if (kind_of(*item->node) == ItemKind::expression) {  // a declared sky (skies.inc declares them as pigments)
+      Value v = ev.evaluate(*item);
+      const PigmentRef* p = std::get_if<PigmentRef>(&v);
+      if (!p) ev.fail(*item, "expected a pigment in a sky_sphere, found " + type_name(v));
+      t.pigment = **p;
+      pigment = true;
+      continue;
+    }
     if (!read_texture_item(ev, c, *item, t)) misplaced(ev, *item, "in a sky_sphere", "pigment");
   }
   b.sky_colour = pigment ? t.pigment.colour.rgb : glm::dvec3(0.0);

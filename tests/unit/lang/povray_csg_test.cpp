@@ -80,6 +80,33 @@ TEST(PovCsg, PlaneIsAHalfSpace) {
   EXPECT_NEAR(area_of(*cut), std::acos(-1.0), 0.05);
 }
 
+// An intersection of planes only is the polyhedron they bound (POV-Ray's regular solids): six planes, a cube.
+TEST(PovCsg, IntersectionOfPlanesIsAPolyhedron) {
+  ParseResult r = parse_snippet("intersection { plane { x, 1 } plane { -x, 1 } plane { y, 1 } plane { -y, 1 }\n"
+                                "               plane { z, 1 } plane { -z, 1 } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  double area = 0.0, volume = 0.0;
+  for (std::size_t i = 1; i < r.scene.meshes.size(); ++i) area += area_of(r.scene.meshes[i]), volume += volume_of(r.scene.meshes[i]);
+  EXPECT_NEAR(area, 24.0, 1e-4);
+  EXPECT_NEAR(volume, 8.0, 1e-4);
+}
+
+// A CSG result is a closed child of the next CSG, even where its thin triangles collapse in single precision
+// (POV-Ray's rounded-cube idiom: a box cut by two crossing cylinders).
+TEST(PovCsg, NestedResultsStayClosed) {
+  ParseResult r = parse_snippet(
+      "intersection {\n"
+      "  intersection { box { -1, 1 scale <1, 1, 0.95> } cylinder { -x, x, 1 scale 1.15 } }\n"
+      "  cylinder { -y, y, 1 scale 1.15 }\n"
+      "  scale <1, 1.5, 1>\n"
+      "}\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  double volume = 0.0;
+  for (std::size_t i = 1; i < r.scene.meshes.size(); ++i) volume += volume_of(r.scene.meshes[i]);
+  EXPECT_GT(volume, 0.8 * 2 * 2 * 1.9 * 1.5);
+  EXPECT_LT(volume, 2 * 2 * 1.9 * 1.5);
+}
+
 // merge removes the surfaces inside the merged solid: two overlapping cubes become one 1.5 x 1 x 1 box.
 TEST(PovCsg, MergeRemovesInnerSurfaces) {
   ParseResult r = parse_snippet("merge { box { 0, 1 } box { <0.5, 0, 0>, <1.5, 1, 1> } }\n");
@@ -103,11 +130,6 @@ TEST(PovCsg, OpenChildIsAnError) {
   EXPECT_EQ(errors_of("difference {\n  box { 0, 1 }\n  disc { 0, y, 2 segments 8 }\n}\n"),
             R"txt(t.scene:1:1: error: difference: the object at t.scene:3:3 is not closed (8 of its edges border a hole)
   difference {
-  ^
-)txt");
-  EXPECT_EQ(errors_of("intersection { plane { y, 0 } plane { x, 0 } }\n"),
-            R"txt(t.scene:1:1: error: this intersection has only planes: its solid is unbounded
-  intersection { plane { y, 0 } plane { x, 0 } }
   ^
 )txt");
   EXPECT_EQ(errors_of("box { 0, 1 clipped_by { box { 0, 1 } sphere { 0, 1 } } }\n"),

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "lang_test_util.h"
 
 namespace thrifty::lang {
@@ -50,6 +52,30 @@ TEST(PovIncludes, ShapesMacrosMakeObjects) {
   // The rounded cylinder's rims lie across its axis (x): every rim point is within 0.5 of the axis.
   for (std::size_t m = 27; m < 29; ++m)
     for (const glm::vec3& p : r.scene.meshes[m].positions) EXPECT_LE(std::hypot(p.y, p.z), 0.5f + 1e-4f);
+}
+
+TEST(PovIncludes, SkiesAndRegularSolids) {
+  // sky_sphere { S_Cloud1 } takes skies.inc's declared sky; shapes2.inc's solids are closed polyhedra (the
+  // octahedron |x| + |y| + |z| <= 1 holds 4 / 3).
+  ParseResult r = parse_snippet("#include \"skies.inc\"\n#include \"shapes2.inc\"\nsky_sphere { S_Cloud1 }\n"
+                                "object { Octahedron }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  double volume = 0.0;
+  std::size_t sky = 0;
+  for (std::size_t i = 1; i < r.scene.meshes.size(); ++i) {  // mesh 0: the snippet's light
+    const scene::Mesh& m = r.scene.meshes[i];
+    if (r.scene.materials[m.material].name == "sky_sphere") {
+      ++sky;
+      EXPECT_NEAR(r.scene.materials[m.material].emission.x, 0.65f, 1e-5f);
+      continue;
+    }
+    for (std::size_t t = 0; t < m.triangle_count(); ++t)
+      volume += glm::dot(glm::dvec3(m.positions[m.indices[3 * t]]),
+                         glm::cross(glm::dvec3(m.positions[m.indices[3 * t + 1]]),
+                                    glm::dvec3(m.positions[m.indices[3 * t + 2]]))) / 6.0;
+  }
+  EXPECT_EQ(sky, 1u);
+  EXPECT_NEAR(volume, 4.0 / 3.0, 1e-4);
 }
 
 }  // namespace
