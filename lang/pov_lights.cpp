@@ -80,6 +80,8 @@ void read_light(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b)
       read_number(ev, c, "the area light's first count");
       read_comma(c);
       read_number(ev, c, "the area light's second count");
+    } else if (w == "photons" || w == "media") {  // caustics and media, which a diffuse solution has no use for
+      ignore_block(ev, c, *item);
     } else if (is_name(*item, "looks_like") || is_name(*item, "projected_through")) {
       expect_block(ev, c, *item);
       ev.warn_once("looks_like", *item->node, item->context,

@@ -76,6 +76,15 @@ TEST(PovLights, Spotlight) {
             "disc's cosine falloff (reported once)");
 }
 
+// photons { } in a light is ignored with the one warning every photons block gives.
+TEST(PovLights, PhotonsBlockIsIgnored) {
+  ParseResult r = parse("light_source { <0, 10, 0> rgb 1 photons { reflection on } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  ASSERT_EQ(r.diagnostics.items.size(), 1u);
+  EXPECT_EQ(r.diagnostics.items[0].message,
+            "'photons' is ignored: thrifty shows diffuse reflection and emission only (reported once)");
+}
+
 // A light keyword thrifty does not know: one exact diagnostic.
 TEST(PovLights, UnknownKeyword) {
   EXPECT_EQ(errors_of(kCamera + "light_source { <0, 10, 0> rgb 1 glow 2 }\n"),
