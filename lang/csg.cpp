@@ -139,7 +139,7 @@ Mesh solid_of(const CsgOperand& operand) {
 
 // Points in single precision, welded where they round to the same float, so that a triangle collapsing to an edge
 // or a point is dropped with its neighbours still closed round the welded vertex. Thin triangles that keep three
-// float corners stay: a later CSG step reads them exactly, and the scene drops them when it places the object.
+// float corners stay: a later CSG step reads them exactly, and the solver ignores them (with its warning).
 CsgResult to_result(Mesh& mesh) {
   mesh.collect_garbage();
   CsgResult result;

@@ -103,13 +103,7 @@ void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
     scene::Mesh mesh;
     mesh.name = p.name;
     mesh.positions = p.triangles.positions;
-    // CSG results may hold triangles too thin for a normal in single precision: they are dropped here.
-    for (std::size_t t = 0; t + 2 < p.triangles.indices.size(); t += 3) {
-      const std::uint32_t a = p.triangles.indices[t], b = p.triangles.indices[t + 1], c = p.triangles.indices[t + 2];
-      if (!is_degenerate_triangle(mesh.positions[a], mesh.positions[b], mesh.positions[c]))
-        mesh.indices.insert(mesh.indices.end(), {a, b, c});
-    }
-    if (mesh.indices.empty()) continue;
+    mesh.indices = p.triangles.indices;
     mesh.double_sided = p.double_sided;
     mesh.where = p.where;
     if (!p.material && ev.pov.default_set) {
