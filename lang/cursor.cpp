@@ -162,6 +162,10 @@ void Cursor::declare(const Node& n, const Context& context) {
     Item word{value.children[0].get(), context};
     Item block{value.children[1].get(), context};
     Value v = read_declared_object(ev_, word, block);
+    if (value.children.size() > 2)
+      ev_.warn_once("layered texture", *value.children[2], context,
+                    "a layered texture shows its first (bottom) layer only: thrifty draws no transparency "
+                    "(reported once)");
     if (auto* m = std::get_if<MaterialRef>(&v); m && (*m)->material.name.empty()) {
       auto named = std::make_shared<MaterialValue>(**m);
       named->material.name = name;

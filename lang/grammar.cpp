@@ -252,9 +252,11 @@ struct hash_default : directive_word<'d', 'e', 'f', 'a', 'u', 'l', 't'> {};
 struct declared_name : token<identifier> {};
 struct equals : token<p::one<'='>> {};
 struct semicolon : token<p::one<';'>> {};
-/// An object or material written out (`sphere { ... }`), a string (its ';' optional, as in POV-Ray 3.7), or an
+/// An object or material written out (`sphere { ... }`; a layered texture), a string (its ';' optional, as in POV-Ray 3.7), or an
 /// expression ended by ';'.
-struct declared_object : p::seq<token<word>, block, p::opt<token<p::one<';'>>>> {};
+/// POV-Ray's layered texture (`texture { } texture { } ...`) is one declared value: its further layers follow.
+struct declared_object : p::seq<token<word>, block, p::star<p::at<kw_texture>, token<word>, block>,
+                                p::opt<token<p::one<';'>>>> {};
 struct declared_string : p::seq<p::at<p::one<'"'>>, expression, p::opt<semicolon>> {};
 struct declared_value : p::sor<declared_object, declared_string, p::seq<expression, p::must<semicolon>>> {};
 struct declare_kind : p::sor<hash_declare, hash_local> {};

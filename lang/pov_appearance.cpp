@@ -59,10 +59,15 @@ ColourValue colour_of(Evaluator& ev, const Item& item, const Value& v, std::stri
 }
 
 // The colours of a colour_map / pigment_map: `[value colour]` or `[value pigment]` entries (or the old
-// `[v1, v2 colour1 colour2]`); numbers are the entries' places, the rest colours.
+// `[v1, v2 colour1 colour2]`), or a declared map, which thrifty's includes declare as a pigment of its mean;
+// numbers are the entries' places, the rest colours.
 void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out) {
   Cursor c(ev, block);
   while (std::optional<Item> entry = c.next()) {
+    if (kind_of(*entry->node) == ItemKind::expression) {  // a declared map (woodmaps.inc declares them as pigments)
+      out.push_back(colour_of(ev, *entry, ev.evaluate(*entry), "in a map"));
+      continue;
+    }
     if (kind_of(*entry->node) != ItemKind::bracket) misplaced(ev, *entry, "in a map", "'[value colour]' entries");
     Cursor e(ev, *entry);
     while (std::optional<Item> item = e.next()) {

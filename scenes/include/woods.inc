@@ -3,6 +3,7 @@
 // light-to-dark tones, not the mean of POV-Ray's pattern.
 #ifndef (Woods_inc_Temp)
 #declare Woods_inc_Temp = version;
+#include "woodmaps.inc"
 #declare P_WoodGrain1A = pigment { color rgb <0.55, 0.33, 0.17> }
 #declare P_WoodGrain1B = pigment { color rgb <0.72, 0.52, 0.32> }
 #declare P_WoodGrain2A = pigment { color rgb <0.45, 0.26, 0.13> }

@@ -54,6 +54,27 @@ TEST(PovIncludes, ShapesMacrosMakeObjects) {
     for (const glm::vec3& p : r.scene.meshes[m].positions) EXPECT_LE(std::hypot(p.y, p.z), 0.5f + 1e-4f);
 }
 
+TEST(PovIncludes, DeclaredColourMapsFromWoodmaps) {
+  // woods.inc brings woodmaps.inc: color_map { M_Wood1A } takes a declared map; a pattern shows its mean.
+  ParseResult r = parse_snippet("#include \"woods.inc\"\n"
+                                "sphere { 0, 1 pigment { wood color_map { M_Wood1A } } finish { diffuse 1 } }\n"
+                                "sphere { 0, 1 pigment { P_WoodGrain18A color_map { M_Wood1B } } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  ASSERT_EQ(r.diagnostics.items.size(), 1u);  // the pattern's one warning
+  EXPECT_NEAR(diffuse_of(r, 1).x, 0.72f, 1e-5f);
+}
+
+TEST(PovIncludes, LayeredDeclaredTextureShowsItsBottomLayer) {
+  // POV-Ray's woods demos declare two-layer textures; the bottom layer is shown, with one warning.
+  ParseResult r = parse_snippet("#declare T = texture { pigment { rgb 0.5 } }\n    texture { pigment { rgb 0.2 } }\n"
+                                "sphere { 0, 1 texture { T } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_NEAR(diffuse_of(r, 1).x, 0.3f, 1e-6f);
+  EXPECT_EQ(r.diagnostics.format_all(),
+            "t.scene:4:5: warning: a layered texture shows its first (bottom) layer only: thrifty draws no "
+            "transparency (reported once)\n      texture { pigment { rgb 0.2 } }\n      ^\n");
+}
+
 TEST(PovIncludes, SkiesAndRegularSolids) {
   // sky_sphere { S_Cloud1 } takes skies.inc's declared sky; shapes2.inc's solids are closed polyhedra (the
   // octahedron |x| + |y| + |z| <= 1 holds 4 / 3).
