@@ -80,6 +80,8 @@ void read_light(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b)
       read_number(ev, c, "the area light's first count");
       read_comma(c);
       read_number(ev, c, "the area light's second count");
+    } else if (w == "photons" || w == "media") {  // caustics and media, which a diffuse solution has no use for
+      ignore_block(ev, c, *item);
     } else if (is_name(*item, "looks_like") || is_name(*item, "projected_through")) {
       expect_block(ev, c, *item);
       ev.warn_once("looks_like", *item->node, item->context,
@@ -166,6 +168,14 @@ void read_sky_sphere(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilde
   bool pigment = false;
   while (std::optional<Item> item = c.next()) {
     if (word_of(*item) == "pigment") pigment = true;
+    if (kind_of(*item->node) == ItemKind::expression) {  // a declared sky (skies.inc declares them as pigments)
+      Value v = ev.evaluate(*item);
+      const PigmentRef* p = std::get_if<PigmentRef>(&v);
+      if (!p) ev.fail(*item, "expected a pigment in a sky_sphere, found " + type_name(v));
+      t.pigment = **p;
+      pigment = true;
+      continue;
+    }
     if (!read_texture_item(ev, c, *item, t)) misplaced(ev, *item, "in a sky_sphere", "pigment");
   }
   b.sky_colour = pigment ? t.pigment.colour.rgb : glm::dvec3(0.0);
