@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -251,6 +252,25 @@ int main(int argc, char** argv) {
                 n.normal.x, n.normal.y, n.normal.z, n.input_triangle, surface_links, surface_fv, cluster_links,
                 cluster_fv);
     if (dump == static_cast<int>(k)) dump_leaf(geometry, owner, id);
+  }
+  if (const char* probe = std::getenv("PROBE")) {  // PROBE="x y z": the leaf nearest that point, dumped
+    glm::vec3 at(0.0f);
+    std::sscanf(probe, "%f %f %f", &at.x, &at.y, &at.z);
+    NodeId best = solver::kNoNode;
+    float best_d = std::numeric_limits<float>::infinity();
+    for (NodeId id = 0; id < sol.nodes.size(); ++id) {
+      const Node& n = sol.nodes[id];
+      if (n.kind != NodeKind::surface || !n.is_leaf()) continue;
+      float d = glm::length(n.centroid - at);
+      if (d < best_d) best_d = d, best = id;
+    }
+    if (best != solver::kNoNode) {
+      const Node& n = sol.nodes[best];
+      std::printf("probe: leaf %u at (%.3f %.3f %.3f) n (%.2f %.2f %.2f) B/exact %.3f\n", best, n.centroid.x, n.centroid.y,
+                  n.centroid.z, n.normal.x, n.normal.y, n.normal.z,
+                  numerics::luminance(n.B) * (1.0 - n.rho.y) / numerics::luminance(n.Be));
+      dump_leaf(geometry, owner, best);
+    }
   }
   if (sum_area > 0)
     std::printf("furnace leaves: area-weighted B / exact %.4f, darkest 1%% of area %.4f, 5%% %.4f\n",
