@@ -19,7 +19,7 @@ endif()
 set(bad 0)
 
 set(lang_public "^lang/(parse|shapes)\\.h$|^lang/scene/")
-set(solver_public "^solver/(solution|input_geometry|ray_tracer|form_factor)\\.h$")
+set(solver_public "^solver/(solution|solution_file|input_geometry|ray_tracer|form_factor)\\.h$")
 set(below_stages "^lang/(scene|numerics)/")
 set(private_deps "^(tao/|embree|assimp/)")
 set(private_deps_oiio "^(tao/|embree|assimp/|OpenImageIO/)")
@@ -76,7 +76,7 @@ check(DIR gather/cli FORBIDDEN "${private_deps_oiio}" LANG "${lang_public}" SOLV
       GATHER "^gather/(cli/|image/|render\\.h$)")
 
 # Public headers of lang and solver must not name their private dependencies, directly.
-foreach(h lang/parse.h lang/shapes.h solver/solution.h solver/input_geometry.h solver/ray_tracer.h
+foreach(h lang/parse.h lang/shapes.h solver/solution.h solver/solution_file.h solver/input_geometry.h solver/ray_tracer.h
           solver/form_factor.h)
   if(EXISTS ${ROOT}/${h})
     file(STRINGS ${ROOT}/${h} lines REGEX "^[ \t]*#[ \t]*include.*(tao/|assimp/|embree|OpenImageIO/)")
@@ -86,7 +86,7 @@ foreach(h lang/parse.h lang/shapes.h solver/solution.h solver/input_geometry.h s
     endif()
     file(STRINGS ${ROOT}/${h} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"(lang|solver)/")
     foreach(line ${lines})
-      if(NOT line MATCHES "lang/scene/|lang/(parse|shapes)\\.h|solver/(solution|input_geometry|ray_tracer|form_factor)\\.h")
+      if(NOT line MATCHES "lang/scene/|lang/(parse|shapes)\\.h|solver/(solution|solution_file|input_geometry|ray_tracer|form_factor)\\.h")
         message(SEND_ERROR "${h}: a public header includes an internal one: ${line}")
         set(bad 1)
       endif()

@@ -22,6 +22,7 @@ int dispatch(const Options& options) {
     case Command::render: return run_render(options.render);
     case Command::check: return run_check(options.render);
     case Command::compare: return run_compare(options.compare);
+    case Command::solve: return run_solve(options.render);
     case Command::none: break;
   }
   return kExitBadInput;

@@ -17,6 +17,8 @@ int run(int argc, char** argv);
 int run_render(const RenderOptions& options);
 /// `thrifty check`: parse, validate, print a summary and the settings in force to stdout.
 int run_check(const RenderOptions& options);
+/// `thrifty solve`: parse, solve, write the solution file atomically (and keep it in the cache folder, if any).
+int run_solve(const RenderOptions& options);
 /// `thrifty compare`: print RMSE and CIELAB Delta E of two images to stdout; optionally write a difference image.
 int run_compare(const CompareOptions& options);
 

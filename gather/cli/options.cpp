@@ -15,6 +15,7 @@ const char* command_name(Command c) {
     case Command::render: return "render";
     case Command::check: return "check";
     case Command::compare: return "compare";
+    case Command::solve: return "solve";
     case Command::none: break;
   }
   return "";
@@ -24,6 +25,7 @@ std::optional<Command> command_from(std::string_view word) {
   if (word == "render") return Command::render;
   if (word == "check") return Command::check;
   if (word == "compare") return Command::compare;
+  if (word == "solve") return Command::solve;
   return std::nullopt;
 }
 
@@ -120,17 +122,24 @@ std::string render_option(const Word& w, std::string value, Options& o) {
     if (!v || *v < 0 || *v > (1LL << 53))
       return "option '--seed' expects an integer in [0, 2^53], got '" + value + "'";
     r.seed = static_cast<std::uint64_t>(*v);
+  } else if (n == "--solution") {
+    r.solution = value;
+  } else if (n == "--cache") {
+    if (value.empty()) return "option '--cache' needs a folder";
+    r.cache = value;
   }
   return "";
 }
 
 bool render_takes_value(Command c, const std::string& n) {
   if (n == "-D" || n == "--define" || n == "-I" || n == "--include" || n == "--variant" || n == "--set") return true;
-  return c == Command::render &&
-         (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--reference");
+  if (c == Command::solve) return n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--cache";
+  return c == Command::render && (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" ||
+                                  n == "--reference" || n == "--solution" || n == "--cache");
 }
 
 bool render_flag(Command c, const std::string& n, RenderOptions& r) {
+  if (c == Command::solve && (n == "-q" || n == "--quiet")) return r.quiet = true;
   if (c != Command::render) return false;
   if (n == "-q" || n == "--quiet") return r.quiet = true;
   if (n == "--mesh") return r.mesh = true;
@@ -224,6 +233,10 @@ ParsedArguments parse_arguments(const std::vector<std::string>& args) {
   if (!o.help) out.error = missing_positional(o.command, o);
   if (out.ok() && !o.help && !o.render.reference.empty() && o.render.variant != "all")
     out.error = "option '--reference' needs '--variant all'";
+  if (out.ok() && !o.help && o.command == Command::solve && o.render.variant == "all")
+    out.error = "'thrifty solve' writes one solution: '--variant' takes a name, not 'all'";
+  if (out.ok() && !o.help && !o.render.solution.empty() && !o.render.cache.empty())
+    out.error = "options '--solution' and '--cache' exclude each other";
   return out;
 }
 

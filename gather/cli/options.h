@@ -12,9 +12,9 @@
 
 namespace thrifty::cli {
 
-enum class Command { none, render, check, compare };
+enum class Command { none, render, check, compare, solve };
 
-/// `thrifty render FILE.scene ...`
+/// `thrifty render FILE.scene ...` (also check and solve, which use fewer of them)
 struct RenderOptions {
   std::string scene_file;
   std::string output;                                         ///< -o; empty: settings image.output
@@ -28,6 +28,8 @@ struct RenderOptions {
   bool quiet = false;
   bool mesh = false;                                          ///< also write OUT-mesh.png
   bool samples_image = false;                                 ///< also write OUT-samples.exr
+  std::string solution;                                       ///< --solution FILE: render from it, do not solve
+  std::string cache;                                          ///< --cache DIR (render, solve): the setting radiosity.cache
 };
 
 /// `thrifty compare A B ...`
@@ -41,7 +43,7 @@ struct Options {
   Command command = Command::none;
   bool help = false;     ///< --help, alone or after a command
   bool version = false;  ///< --version
-  RenderOptions render;  ///< render and check (check uses scene_file, defines, include_dirs)
+  RenderOptions render;  ///< render, check and solve (check uses scene_file, defines, include_dirs, variant, sets)
   CompareOptions compare;
 };
 

@@ -96,6 +96,29 @@ solver::InputGeometry input_geometry(const scene::Scene& scene, int threads, Con
   return geometry;
 }
 
+// Before any render: loads --solution and checks it against every job that uses a solution, and makes sure every
+// cache folder can be used. Returns the refusal (exit status 2) or nullopt.
+std::optional<std::string> prepare_solutions(const std::vector<RenderJob>& jobs, const solver::InputGeometry& geometry,
+                                             const RenderOptions& options, HeldSolution& held) {
+  for (const RenderJob& job : jobs) {
+    if (job.settings.gather.method == scene::GatherMethod::path) continue;
+    const scene::Settings& s = job.settings;
+    if (!options.solution.empty()) {
+      solver::SolutionKey key = solver::solution_key(geometry, s.radiosity, s.seed);
+      if (!held.valid) {
+        if (auto e = load_solution_file(options.solution, key, options.scene_file, held))
+          return variant_prefix(job.variant) + *e;
+      } else if (held.key != key) {
+        return variant_prefix(job.variant) + options.solution + " was solved from other " +
+               solver::differing_parts(held.key, key) + " than this variant's";
+      }
+    } else if (!s.solution_cache.empty()) {
+      if (auto e = prepare_cache_folder(s.solution_cache)) return variant_prefix(job.variant) + *e;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int run_render(const RenderOptions& options) {
@@ -130,10 +153,11 @@ int run_render(const RenderOptions& options) {
   if (geometry_errors) return kExitBadInput;
   shared.set("time.geometry", geometry_clock.seconds());
   shared.set("input.triangles", static_cast<double>(geometry.triangles.size()));
-  SolutionCache cache;
+  HeldSolution held;
+  if (auto refused = prepare_solutions(*jobs, geometry, options, held)) return print_error(*refused), kExitBadInput;
   std::vector<JobResult> results;
   for (const RenderJob& job : *jobs) {
-    results.push_back(run_job(job, scene, geometry, options, shared, run_clock, cache, progress));
+    results.push_back(run_job(job, scene, geometry, options, shared, run_clock, held, progress));
     if (results.back().status == kExitInterrupted) return interrupted();
     if (results.back().status != kExitOk) return results.back().status;
   }

@@ -13,40 +13,6 @@
 namespace thrifty::cli {
 namespace {
 
-bool same_radiosity(const scene::RadiositySettings& a, const scene::RadiositySettings& b) {
-  return a.error == b.error && a.min_area == b.min_area && a.shadow_rays == b.shadow_rays &&
-         a.iterations == b.iterations && a.clustering == b.clustering;
-}
-
-// The solution for this job: the cached one if it was solved with the same settings, else a new solve.
-const solver::Solution* solution_for(const RenderJob& job, const solver::InputGeometry& geometry,
-                                     SolutionCache& cache, scene::Statistics& stats, ConsoleProgress& progress) {
-  if (job.settings.gather.method == scene::GatherMethod::path) return nullptr;
-  const scene::Settings& s = job.settings;
-  if (cache.valid && cache.seed == s.seed && same_radiosity(cache.settings, s.radiosity)) {
-    for (const auto& [key, value] : cache.stats.entries()) stats.set(key, value);
-    stats.set("radiosity.reused", 1);
-    return &cache.solution;
-  }
-  cache.valid = false;
-  scene::Statistics solve_stats;
-  scene::Stopwatch clock;
-  progress.begin("radiosity", 0);
-  cache.solution = solver::solve(geometry, s.radiosity, s.seed, solve_stats, progress);
-  progress.end();
-  solve_stats.set("time.radiosity", clock.seconds());
-  solve_stats.set("solution.nodes", static_cast<double>(cache.solution.nodes.size()));
-  solve_stats.set("solution.links", static_cast<double>(cache.solution.links.size()));
-  solve_stats.set("solution.leaf_triangles", static_cast<double>(cache.solution.leaf_mesh.triangle_count()));
-  for (const auto& [key, value] : solve_stats.entries()) stats.set(key, value);
-  if (progress.cancelled()) return &cache.solution;
-  cache.valid = true;
-  cache.settings = s.radiosity;
-  cache.seed = s.seed;
-  cache.stats = std::move(solve_stats);
-  return &cache.solution;
-}
-
 // Stages the image and the files beside it; returns an error message or nullopt.
 std::optional<std::string> write_outputs(const RenderJob& job, const gather::RenderOutput& out,
                                          const RenderOptions& options, ConsoleProgress& progress,
@@ -68,7 +34,7 @@ std::optional<std::string> write_outputs(const RenderJob& job, const gather::Ren
 
 JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver::InputGeometry& geometry,
                   const RenderOptions& options, const scene::Statistics& shared, const scene::Stopwatch& run_clock,
-                  SolutionCache& cache, ConsoleProgress& progress) {
+                  HeldSolution& held, ConsoleProgress& progress) {
   JobResult result;
   scene::Stopwatch clock;
   scene::Statistics stats = shared;
@@ -76,7 +42,9 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
   if (job.settings.threads > 0)
     threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(job.settings.threads));
   stats.set("threads", job.settings.threads);
-  const solver::Solution* solution = solution_for(job, geometry, cache, stats, progress);
+  const solver::Solution* solution = nullptr;
+  if (job.settings.gather.method != scene::GatherMethod::path)
+    solution = obtain_solution(job.settings, geometry, held, stats, progress);
   if (progress.cancelled()) return {kExitInterrupted};
   gather::RenderRequest request{&scene, job.settings, &geometry, solution, options.mesh};
   scene::Stopwatch gather_clock;

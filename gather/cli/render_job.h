@@ -6,6 +6,7 @@
 #include "gather/cli/console_progress.h"
 #include "gather/cli/options.h"
 #include "gather/cli/output_names.h"
+#include "gather/cli/solution_store.h"
 #include "gather/image/image.h"
 #include "lang/scene/scene.h"
 #include "lang/scene/statistics.h"
@@ -23,15 +24,6 @@ struct RenderJob {
   std::string label() const { return variant ? variant->name : std::string("base"); }
 };
 
-/// The last radiosity solution, reused by the next job whose radiosity settings and seed are the same.
-struct SolutionCache {
-  bool valid = false;
-  scene::RadiositySettings settings;
-  std::uint64_t seed = 0;
-  solver::Solution solution;
-  scene::Statistics stats;  ///< the "hr.*" figures and "time.radiosity" of the solve
-};
-
 /// What a finished job reports for the --variant all table and comparison sheet.
 struct JobResult {
   int status = 0;                       ///< exit status; 0 if every file was written
@@ -41,11 +33,11 @@ struct JobResult {
   gather::Image image;                  ///< the rendered radiance, kept for the comparison sheet
 };
 
-/// Runs one job: solve (unless method path, or reused from `cache`), gather, then write the image, the optional
-/// mesh and sample images, and the statistics, each atomically. Writes nothing if interrupted (status 130).
+/// Runs one job: obtain the solution (unless method path; from `held`, the cache folder or a solve), gather, then
+/// write the image, the optional mesh and sample images, and the statistics, each atomically. Writes nothing if interrupted (status 130).
 /// `shared` holds the figures of the whole run so far (parse, geometry, scene counts); `run_clock` times the run.
 JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver::InputGeometry& geometry,
                   const RenderOptions& options, const scene::Statistics& shared, const scene::Stopwatch& run_clock,
-                  SolutionCache& cache, ConsoleProgress& progress);
+                  HeldSolution& held, ConsoleProgress& progress);
 
 }  // namespace thrifty::cli

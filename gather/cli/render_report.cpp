@@ -9,12 +9,14 @@ std::string phase_times(const scene::Statistics& stats) {
   std::string out;
   const char* phases[][2] = {{"time.parse", "parse"},
                              {"time.geometry", "geometry"},
-                             {"time.radiosity", "radiosity"},
+                             {"time.radiosity", "radiosity solved"},
+                             {"time.solution.load", "solution loaded"},
+                             {"time.solution.save", "solution saved"},
                              {"time.gather", "gather"},
                              {"time.write", "writing"}};
   for (const auto& [key, name] : phases)
     if (stats.has(key)) out += (out.empty() ? "" : ", ") + std::string(name) + format(" %.2f s", stats.get(key));
-  if (stats.get("radiosity.reused") > 0) out += " (radiosity reused)";
+  if (stats.get("radiosity.reused") > 0) out += " (solution reused from the previous render)";
   return out;
 }
 

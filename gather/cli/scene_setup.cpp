@@ -63,6 +63,7 @@ std::optional<scene::Settings> settings_in_force(const scene::Scene& scene, cons
     }
   if (options.seed) s.seed = *options.seed;
   if (options.threads) s.threads = *options.threads;
+  if (!options.cache.empty()) s.solution_cache = options.cache;
   return s;
 }
 

@@ -24,7 +24,7 @@ std::optional<lang::ParseResult> load_scene(const RenderOptions& options, Consol
 std::optional<std::vector<const scene::Variant*>> select_variants(const scene::Scene& scene,
                                                                    const std::string& selection, std::string& error);
 
-/// The settings in force for the base (variant == nullptr) or a variant, with --set, --seed and --threads
+/// The settings in force for the base (variant == nullptr) or a variant, with --set, --seed, --threads and --cache
 /// applied. Returns nullopt and sets `error` (naming the key) if a --set is refused.
 std::optional<scene::Settings> settings_in_force(const scene::Scene& scene, const scene::Variant* variant,
                                                  const RenderOptions& options, std::string& error);

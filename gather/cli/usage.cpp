@@ -6,6 +6,7 @@ namespace {
 
 constexpr std::string_view kGeneral =
     "usage: thrifty render FILE.scene [options]      render an image\n"
+    "       thrifty solve FILE.scene [-o OUT.sol] [options]   solve the radiosity and write the solution file\n"
     "       thrifty check FILE.scene [options]       parse, validate, print a summary and the settings in force\n"
     "       thrifty compare A B [--diff OUT] [--scale S]   RMSE and CIELAB Delta E between two images\n"
     "       thrifty --help | --version | COMMAND --help\n"
@@ -27,8 +28,25 @@ constexpr std::string_view kRender =
     "  --seed N             seed of every random choice\n"
     "  --mesh               also write OUT-mesh.png, the leaf mesh over the radiosity image\n"
     "  --samples-image      also write OUT-samples.exr (red: visibility, green: form-factor samples / N)\n"
+    "  --solution FILE      render from a solution file (thrifty solve) instead of solving; refused if it\n"
+    "                       was solved from other geometry, materials or radiosity settings\n"
+    "  --cache DIR          keep solutions in DIR by their hash and reuse them (the setting radiosity.cache)\n"
     "  -q, --quiet          print only errors and warnings\n"
     "writes OUT and OUT.stats.json (OUT without its extension), each atomically\n";
+
+constexpr std::string_view kSolve =
+    "usage: thrifty solve FILE.scene [options]\n"
+    "  -o OUT.sol           the solution file; default: the setting image.output with extension .sol\n"
+    "  --variant NAME       solve with a variant's radiosity settings and seed\n"
+    "  -D Name=value        declare Name before the scene is read\n"
+    "  -I DIR               search DIR for included files\n"
+    "  --set key=value      override a setting\n"
+    "  --threads N          worker threads (0: every core)\n"
+    "  --seed N             seed of every random choice\n"
+    "  --cache DIR          also keep the solution in DIR (or take it from there)\n"
+    "  -q, --quiet          print only errors and warnings\n"
+    "writes OUT.sol atomically: the hierarchy, the links and the leaf mesh with its radiosity, and the hashes of\n"
+    "the geometry, materials and radiosity settings it was solved from; thrifty render --solution reads it\n";
 
 constexpr std::string_view kCheck =
     "usage: thrifty check FILE.scene [options]\n"
@@ -53,6 +71,7 @@ std::string usage_text(Command command) {
     case Command::render: return std::string(kRender);
     case Command::check: return std::string(kCheck);
     case Command::compare: return std::string(kCompare);
+    case Command::solve: return std::string(kSolve);
     case Command::none: break;
   }
   return std::string(kGeneral);

@@ -118,6 +118,8 @@ const std::vector<Entry>& entries() {
               [](Settings& s) -> int& { return s.radiosity.iterations; }, 1, 1000),
       boolean("radiosity.clustering", "on", "cluster hierarchy over the input (off: link every input pair)",
               [](Settings& s) -> bool& { return s.radiosity.clustering; }),
+      text("radiosity.cache", "\"\"", "folder of solution files found by their hash (empty: solve every run)",
+           [](Settings& s) -> std::string& { return s.solution_cache; }),
       choice<GatherMethod>("gather.method", "thrifty | brute | radiosity | path", "thrifty",
                            "how the image is computed from the radiosity solution",
                            [](Settings& s) -> GatherMethod& { return s.gather.method; },

@@ -49,6 +49,8 @@ struct Settings {
   int threads = 0;          ///< 0: all cores
   std::uint64_t seed = 1;
   std::string reference;    ///< name of the variant the others are compared with (empty: none)
+  std::string solution_cache;  ///< radiosity.cache: folder of solution files found by their hash (empty: none);
+                               ///< relative to the working directory; not part of any solution's hash
 };
 
 /// A value written for a setting: a number, a boolean, or a word / string ("thrifty", "out.exr").

@@ -18,3 +18,10 @@ target_compile_definitions(cli_hostile_test PRIVATE THRIFTY_BINARY_DIR="${PROJEC
 add_dependencies(cli_hostile_test thrifty)
 # RUN_SERIAL: some cases time how fast a signal stops the run, which other tests running beside them upset.
 gtest_discover_tests(cli_hostile_test PROPERTIES LABELS end_to_end RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+
+# thrifty solve, render --solution and --cache through the built binary (issue 11).
+add_executable(cli_solution_test solution_cli_test.cpp)
+target_link_libraries(cli_solution_test PRIVATE thrifty_cli GTest::gtest GTest::gtest_main)
+target_compile_definitions(cli_solution_test PRIVATE THRIFTY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(cli_solution_test thrifty)
+gtest_discover_tests(cli_solution_test PROPERTIES LABELS end_to_end DISCOVERY_TIMEOUT 60)

@@ -13,14 +13,13 @@
 #include <sys/wait.h>
 
 #include "gather/image/image_io.h"
+#include "tests/unit/cli/run_thrifty.h"
 #include "tests/unit/temp_dir.h"
 
 extern char** environ;
 
 namespace thrifty::cli {
 namespace {
-
-const std::string kThrifty = THRIFTY_BINARY_DIR "/thrifty";
 
 // A closed box lit from the ceiling, tiny and quick.
 const std::string kBox =
@@ -32,39 +31,6 @@ const std::string kBox =
     "box { <-1, 0, 1>, <1, 2, 1.01> material { diffuse 0.5 } }\n"
     "polygon { <-0.3, 1.99, -0.3>, <0.3, 1.99, -0.3>, <0.3, 1.99, 0.3>, <-0.3, 1.99, 0.3>"
     " material { emission 5 } }\n";
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs thrifty in `dir` with `args` (shell words), capturing stdout and stderr.
-Outcome run(const test::TempDir& dir, const std::string& args) {
-  std::string command = "cd '" + dir.path().string() + "' && '" + kThrifty + "' " + args + " > .stdout 2> .stderr";
-  int raw = std::system(command.c_str());
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_all(dir.file(".stdout"));
-  r.err = read_all(dir.file(".stderr"));
-  std::filesystem::remove(dir.file(".stdout"));
-  std::filesystem::remove(dir.file(".stderr"));
-  return r;
-}
-
-void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
-
-bool has_temporary(const test::TempDir& dir) {
-  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
-  return false;
-}
 
 TEST(EndToEnd, RenderWritesImageAndStatistics) {
   // A good scene renders: exit 0, an image of the set size, statistics with the run's times, no temporaries.

@@ -1,0 +1,147 @@
+// thrifty solve, render --solution and --cache, run as the built binary: a loaded solution renders the same
+// pixels as a solve in process; a solution of other input is refused, saying which part differs; the cache solves
+// only when what the solution depends on changed.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "gather/image/image_io.h"
+#include "tests/unit/cli/run_thrifty.h"
+
+namespace thrifty::cli {
+namespace {
+
+// A lit box with a block in it; the base renders with thrifty, the variants with the other solution methods.
+std::string box_scene(const std::string& camera = "<0, 1, -3.5>", const std::string& block = "0.7, 0.3, 0.2",
+                      const std::string& lamp_y = "1.99") {
+  return "camera { location " + camera +
+         " look_at <0, 0.8, 0> fov 45 }\n"
+         "settings { image { width 20 height 14 output \"box.exr\" } gather { samples 24 }"
+         " radiosity { error 0.02 shadow_rays 4 } }\n"
+         "variant \"radiosity\" { gather { method radiosity } }\n"
+         "variant \"brute\" { gather { method brute } }\n"
+         "box { <-1, 0, -1>, <1, 2, 1> material { diffuse 0.7 } double_sided }\n"
+         "box { <-0.4, 0, -0.2>, <0.2, 0.6, 0.4> material { diffuse rgb <" +
+         block +
+         "> } }\n"
+         "polygon { <-0.3, " +
+         lamp_y + ", -0.3>, <0.3, " + lamp_y + ", -0.3>, <0.3, " + lamp_y + ", 0.3>, <-0.3, " + lamp_y +
+         ", 0.3> material { emission 5 } }\n";
+}
+
+std::vector<float> pixels_of(const std::string& path) {
+  gather::ReadImageResult r = gather::read_image(path);
+  EXPECT_TRUE(r.ok()) << path << ": " << r.error;
+  std::vector<float> out;
+  for (const auto& p : r.image.pixels) out.insert(out.end(), {p.x, p.y, p.z});
+  return out;
+}
+
+bool stats_say(const test::TempDir& dir, const std::string& stats_file, const std::string& entry) {
+  return read_all(dir.file(stats_file)).find(entry) != std::string::npos;
+}
+
+TEST(SolutionCli, LoadedSolutionRendersTheSamePixelsForEveryMethod) {
+  // thrifty, brute and radiosity from a loaded solution give bit-identical images to a solve in the same process.
+  test::TempDir dir("sol-identical");
+  write(dir.file("s.scene"), box_scene());
+  Outcome solved = run(dir, "render s.scene --variant all -o direct.exr -q");
+  ASSERT_EQ(solved.status, 0) << solved.err;
+  Outcome written = run(dir, "solve s.scene -o s.sol");
+  ASSERT_EQ(written.status, 0) << written.err;
+  EXPECT_NE(written.err.find("thrifty: wrote s.sol ("), std::string::npos) << written.err;
+  Outcome loaded = run(dir, "render s.scene --variant all --solution s.sol -o loaded.exr");
+  ASSERT_EQ(loaded.status, 0) << loaded.err;
+  EXPECT_NE(loaded.err.find("solution loaded"), std::string::npos) << loaded.err;
+  for (std::string name : {"", "-radiosity", "-brute"}) {
+    std::vector<float> a = pixels_of(dir.file("direct" + name + ".exr")),
+                       b = pixels_of(dir.file("loaded" + name + ".exr"));
+    ASSERT_EQ(a.size(), 20u * 14u * 3u);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << "method" << name;
+  }
+  EXPECT_TRUE(stats_say(dir, "loaded.stats.json", "\"radiosity.loaded\": 1"));
+  EXPECT_FALSE(stats_say(dir, "loaded.stats.json", "\"time.radiosity\""));
+  EXPECT_TRUE(stats_say(dir, "loaded.stats.json", "\"solution.file_bytes\""));
+  EXPECT_TRUE(stats_say(dir, "direct.stats.json", "\"radiosity.solved\": 1"));
+}
+
+TEST(SolutionCli, SolutionOfOtherInputIsRefusedSayingWhichPart) {
+  // Moving the lamp, recolouring the block, or a finer radiosity error: exit 2, the part named, nothing written.
+  test::TempDir dir("sol-refused");
+  write(dir.file("s.scene"), box_scene());
+  ASSERT_EQ(run(dir, "solve s.scene -o s.sol -q").status, 0);
+  write(dir.file("moved.scene"), box_scene("<0, 1, -3.5>", "0.7, 0.3, 0.2", "1.98"));
+  write(dir.file("recoloured.scene"), box_scene("<0, 1, -3.5>", "0.2, 0.3, 0.7"));
+  const std::string advice = "; solve again (thrifty solve) or render without --solution\n";
+  Outcome moved = run(dir, "render moved.scene --solution s.sol -q");
+  EXPECT_EQ(moved.status, 2);
+  EXPECT_EQ(moved.err, "thrifty: s.sol was solved from other geometry than moved.scene" + advice);
+  Outcome recoloured = run(dir, "render recoloured.scene --solution s.sol -q");
+  EXPECT_EQ(recoloured.status, 2);
+  EXPECT_EQ(recoloured.err, "thrifty: s.sol was solved from other materials than recoloured.scene" + advice);
+  Outcome finer = run(dir, "render s.scene --solution s.sol --set radiosity.error=0.01 -q");
+  EXPECT_EQ(finer.status, 2);
+  EXPECT_EQ(finer.err, "thrifty: s.sol was solved from other radiosity settings or seed than s.scene" + advice);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("box.exr")));
+  EXPECT_FALSE(has_temporary(dir));
+  // The camera and the gather settings are not part of the solution: a new view renders from it.
+  write(dir.file("view.scene"), box_scene("<0.5, 1.2, -3>"));
+  Outcome view = run(dir, "render view.scene --solution s.sol --set gather.jnd=3 -q");
+  EXPECT_EQ(view.status, 0) << view.err;
+}
+
+TEST(SolutionCli, DamagedFilesAreRefused) {
+  // A truncated, a bit-flipped and a foreign file: exit 2 with the reason; the previous image stays.
+  test::TempDir dir("sol-damaged");
+  write(dir.file("s.scene"), box_scene());
+  ASSERT_EQ(run(dir, "solve s.scene -o s.sol -q").status, 0);
+  write(dir.file("box.exr"), "previous");
+  std::string bytes = read_all(dir.file("s.sol"));
+  write(dir.file("cut.sol"), bytes.substr(0, bytes.size() / 2));
+  bytes[bytes.size() / 3] ^= 0x04;
+  write(dir.file("flipped.sol"), bytes);
+  write(dir.file("foreign.sol"), "P6\n1 1\n255\nabc");
+  for (std::string name : {"cut.sol", "flipped.sol"}) {
+    Outcome r = run(dir, "render s.scene --solution " + name + " -q");
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_EQ(r.err, "thrifty: " + name + " is corrupt or truncated (its checksum does not match)\n");
+  }
+  Outcome foreign = run(dir, "render s.scene --solution foreign.sol -q");
+  EXPECT_EQ(foreign.status, 2);
+  EXPECT_EQ(foreign.err, "thrifty: foreign.sol is not a thrifty solution file\n");
+  Outcome missing = run(dir, "render s.scene --solution none.sol -q");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err, "thrifty: cannot read none.sol: no such file\n");
+  EXPECT_EQ(read_all(dir.file("box.exr")), "previous");
+}
+
+TEST(SolutionCli, CacheSolvesOnlyWhenTheSolutionChanges) {
+  // First run solves and stores; a new camera or gather setting loads; a new material solves again.
+  test::TempDir dir("sol-cache");
+  write(dir.file("s.scene"), box_scene());
+  Outcome first = run(dir, "render s.scene --cache cache");
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.err.find("radiosity solved"), std::string::npos) << first.err;
+  EXPECT_TRUE(stats_say(dir, "box.stats.json", "\"time.solution.save\""));
+  write(dir.file("s.scene"), box_scene("<0.4, 1.1, -3.2>"));
+  Outcome view = run(dir, "render s.scene --set radiosity.cache=cache --set gather.samples=16");
+  ASSERT_EQ(view.status, 0) << view.err;
+  EXPECT_NE(view.err.find("solution loaded"), std::string::npos) << view.err;
+  EXPECT_TRUE(stats_say(dir, "box.stats.json", "\"radiosity.loaded\": 1"));
+  write(dir.file("s.scene"), box_scene("<0.4, 1.1, -3.2>", "0.1, 0.8, 0.1"));
+  Outcome recoloured = run(dir, "render s.scene --cache cache");
+  ASSERT_EQ(recoloured.status, 0) << recoloured.err;
+  EXPECT_NE(recoloured.err.find("radiosity solved"), std::string::npos) << recoloured.err;
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.file("cache"))) files += e.path().extension() == ".sol";
+  EXPECT_EQ(files, 2);
+  // thrifty solve finds the cached solution too.
+  Outcome solve = run(dir, "solve s.scene --cache cache -o again.sol");
+  ASSERT_EQ(solve.status, 0) << solve.err;
+  EXPECT_NE(solve.err.find("solution loaded from the cache"), std::string::npos) << solve.err;
+}
+
+}  // namespace
+}  // namespace thrifty::cli
