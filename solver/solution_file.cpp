@@ -126,17 +126,23 @@ class Reader {
     float x = f32(), y = f32(), z = f32();
     return {x, y, z};
   }
+  /// Records whether a small code (an enum, flags) is at most `largest`: every file has one encoding only.
+  void note_enum(std::uint8_t code, std::uint8_t largest) { codes_ok_ = codes_ok_ && code <= largest; }
   bool all_finite() const { return finite_; }
+  bool codes_ok() const { return codes_ok_; }
 
  private:
   std::span<const std::uint8_t> bytes_;
   std::size_t at_ = 0;
   bool finite_ = true;
+  bool codes_ok_ = true;
 };
 
 Node read_node(Reader& r) {
   Node n;
-  n.kind = r.u8() == 0 ? NodeKind::cluster : NodeKind::surface;
+  std::uint8_t kind = r.u8();
+  n.kind = kind == 0 ? NodeKind::cluster : NodeKind::surface;
+  r.note_enum(kind, 1);
   n.parent = r.u32(), n.first_child = r.u32(), n.child_count = r.u32();
   n.input_triangle = r.u32(), n.first_member = r.u32(), n.member_count = r.u32();
   for (glm::vec3& c : n.corner) c = r.vec3();
@@ -150,6 +156,7 @@ Link read_link(Reader& r) {
   l.receiver = r.u32(), l.sender = r.u32();
   l.F = r.f32(), l.Fmin = r.f32(), l.Fmax = r.f32(), l.V = r.f32();
   std::uint8_t flags = r.u8();
+  r.note_enum(flags, 3);
   l.partial = (flags & 1) != 0;
   l.has_blocker = (flags & 2) != 0;
   l.blocker = r.vec3();
@@ -185,7 +192,11 @@ std::string read_arrays(Reader& r, const Counts& c, Solution& s) {
   if (!(e = read_array(r, c.positions, 12, "vertex radiosities", m.vertex_B, vec3)).empty()) return e;
   if (!(e = read_array(r, c.indices, 4, "vertex indices", m.indices, u32)).empty()) return e;
   if (!(e = read_array(r, c.elements, 4, "leaf elements", m.element, u32)).empty()) return e;
-  auto u8 = [](Reader& rd) { return rd.u8(); };
+  auto u8 = [](Reader& rd) {
+    std::uint8_t flag = rd.u8();
+    rd.note_enum(flag, 1);
+    return flag;
+  };
   return read_array(r, c.elements, 1, "front-only flags", m.front_only, u8);
 }
 
@@ -353,6 +364,7 @@ DecodedSolution decode_solution(std::span<const std::uint8_t> bytes) {
   std::string e = read_arrays(r, c, out.solution);
   if (e.empty() && r.left() != 0) e = "is corrupt: " + std::to_string(r.left()) + " bytes follow its last array";
   if (e.empty() && !r.all_finite()) e = "is corrupt: it holds a number that is not finite";
+  if (e.empty() && !r.codes_ok()) e = "is corrupt: it holds a node kind or flag that does not exist";
   if (e.empty() && out.solution.leaf_mesh.vertex_B.size() != out.solution.leaf_mesh.positions.size())
     e = "is corrupt: its leaf mesh has vertices without radiosity";
   if (e.empty()) e = validate(out.solution, out.key.triangles);

@@ -18,9 +18,10 @@ foreach(scene ${degenerate_scenes})
 endforeach()
 
 # Every input a fuzzer once crashed or hung on must now give a clean result.
-thrifty_unit_test(fuzz_regression_test SOURCES regression_test.cpp LIBS thrifty_lang)
+thrifty_unit_test(fuzz_regression_test SOURCES regression_test.cpp LIBS thrifty_lang thrifty_solver)
 
-option(THRIFTY_FUZZ "Build the libFuzzer targets fuzz_scene_parser and fuzz_mesh_file (clang only)" OFF)
+option(THRIFTY_FUZZ "Build the libFuzzer targets fuzz_scene_parser, fuzz_mesh_file, fuzz_solution_file (clang only)"
+       OFF)
 if(THRIFTY_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "THRIFTY_FUZZ needs clang: configure with CC=clang CXX=clang++ (see tests/fuzz/run.sh)")
@@ -29,9 +30,9 @@ if(THRIFTY_FUZZ)
     message(FATAL_ERROR "THRIFTY_FUZZ needs -DTHRIFTY_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link, "
                         "so the libraries under test carry coverage and sanitizer checks (see tests/fuzz/run.sh)")
   endif()
-  foreach(target fuzz_scene_parser fuzz_mesh_file)
+  foreach(target fuzz_scene_parser fuzz_mesh_file fuzz_solution_file)
     add_executable(${target} ${target}.cpp)
-    target_link_libraries(${target} PRIVATE thrifty_lang)
+    target_link_libraries(${target} PRIVATE thrifty_lang thrifty_solver)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()

@@ -8,6 +8,7 @@
 
 #include "lang/parse.h"
 #include "lang/shapes.h"
+#include "solver/solution_file.h"
 
 namespace thrifty::lang {
 namespace {
@@ -78,6 +79,26 @@ TEST(FuzzRegressions, DroppedMeshFacesAreReported) {
   EXPECT_NE(r.diagnostics.format_all().find("t.scene:3:1: warning: dropped 1 zero-area face (first: face 1)"),
             std::string::npos)
       << r.diagnostics.format_all();
+}
+
+// The solution-file seeds decode; every saved solution-reader input decodes or is refused with a reason.
+TEST(FuzzRegressions, SavedSolutionInputsGiveCleanResults) {
+  std::vector<fs::path> seeds;
+  for (const auto& e : fs::directory_iterator(kRegressions.parent_path() / "corpus" / "solution"))
+    seeds.push_back(e.path());
+  ASSERT_FALSE(seeds.empty());
+  for (const fs::path& path : seeds) {
+    std::string text = read_all(path);
+    std::vector<std::uint8_t> bytes(text.begin(), text.end());
+    solver::DecodedSolution d = solver::decode_solution(bytes);
+    EXPECT_TRUE(d.ok()) << path << ": " << d.error;
+  }
+  for (const fs::path& path : saved_inputs(".sol")) {
+    std::string text = read_all(path);
+    std::vector<std::uint8_t> bytes(text.begin(), text.end());
+    solver::DecodedSolution d = solver::decode_solution(bytes);
+    if (!d.ok()) EXPECT_FALSE(d.error.empty()) << path;
+  }
 }
 
 }  // namespace

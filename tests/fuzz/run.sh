@@ -5,13 +5,13 @@
 #
 # Usage: tests/fuzz/run.sh [seconds per target, default 60]
 # Environment: THRIFTY_FUZZ_BUILD (build folder, default build-fuzz next to the sources),
-#              THRIFTY_FUZZ_TARGETS (default "fuzz_scene_parser fuzz_mesh_file").
+#              THRIFTY_FUZZ_TARGETS (default "fuzz_scene_parser fuzz_mesh_file fuzz_solution_file").
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 seconds=${1:-60}
 build=${THRIFTY_FUZZ_BUILD:-"$root/build-fuzz"}
-targets=${THRIFTY_FUZZ_TARGETS:-"fuzz_scene_parser fuzz_mesh_file"}
+targets=${THRIFTY_FUZZ_TARGETS:-"fuzz_scene_parser fuzz_mesh_file fuzz_solution_file"}
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -28,6 +28,7 @@ for target in $targets; do
   case $target in
     fuzz_scene_parser) seeds="$here/corpus/scene"; extra=(-dict="$here/scene.dict"); suffix=.scene ;;
     fuzz_mesh_file)    seeds="$here/corpus/mesh"; extra=(); suffix=.mesh ;;
+    fuzz_solution_file) seeds="$here/corpus/solution"; extra=(); suffix=.sol ;;
     *) echo "run.sh: unknown target $target" >&2; exit 2 ;;
   esac
   work="$build/fuzz/$target"

@@ -26,7 +26,8 @@ scene::Scene lit_box(glm::vec3 block_corner = glm::vec3(0.5f), glm::vec3 block_c
 
 scene::RadiositySettings quick() {
   scene::RadiositySettings r;
-  r.min_area = 0.02;
+  r.min_area = 0.1;
+  r.error = 0.01;
   r.shadow_rays = 4;
   return r;
 }
@@ -53,6 +54,9 @@ void put_u32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t v) 
   for (int i = 0; i < 4; ++i) bytes[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
+// A 64-bit linear congruential step (Knuth's MMIX constants), enough to scatter damage over a file.
+std::uint64_t lcg_step(std::uint64_t s) { return s * 6364136223846793005ull + 1442695040888963407ull; }
+
 constexpr std::size_t kCountsAt = 8 + 4 + 24 + 8;  // magic, version, three hashes, triangles and root
 constexpr std::size_t kNodesAt = kCountsAt + 64;
 
@@ -60,6 +64,7 @@ TEST(SolutionFile, RoundTripKeepsEverythingBitForBit) {
   // Decoding and encoding again gives the same bytes: every field the file holds came back unchanged.
   const Solved& s = solved();
   EXPECT_GT(s.solution.links.size(), 50u);
+  EXPECT_LT(s.bytes.size(), 400000u);  // small enough for the damage tests below to stay fast
   DecodedSolution d = decode_solution(s.bytes);
   ASSERT_TRUE(d.ok()) << d.error;
   EXPECT_EQ(d.key, s.key);
@@ -101,7 +106,7 @@ TEST(SolutionFile, KeyPartsChangeOnlyWithWhatTheyCover) {
 TEST(SolutionFile, EveryTruncationIsRefused) {
   // A file cut short anywhere is refused: by its header, or by the checksum over what is left.
   const std::vector<std::uint8_t>& bytes = solved().bytes;
-  for (std::size_t n = 0; n < bytes.size(); n += (n < 200 ? 1 : 331)) {
+  for (std::size_t n = 0; n < bytes.size(); n += (n < 200 ? 1 : bytes.size() / 300)) {
     DecodedSolution d = decode_solution(std::span<const std::uint8_t>(bytes).first(n));
     ASSERT_FALSE(d.ok()) << n;
     EXPECT_TRUE(d.solution.nodes.empty());
@@ -113,7 +118,7 @@ TEST(SolutionFile, EveryTruncationIsRefused) {
 TEST(SolutionFile, FlippedBitsAreRefusedByTheChecksum) {
   // One flipped bit anywhere after the version (header, arrays, the checksum itself) fails the checksum.
   std::vector<std::uint8_t> bytes = solved().bytes;
-  for (std::size_t at = 12; at < bytes.size(); at += 97) {
+  for (std::size_t at = 12; at < bytes.size(); at += bytes.size() / 300) {
     bytes[at] ^= 0x10;
     DecodedSolution d = decode_solution(bytes);
     EXPECT_EQ(d.error, "is corrupt or truncated (its checksum does not match)") << at;
@@ -151,6 +156,33 @@ TEST(SolutionFile, CraftedIndicesAreRefused) {
   put_u32(bytes, kNodesAt + 1 + 24, 0x7fc00000);  // the first corner's x: a NaN
   reseal(bytes);
   EXPECT_EQ(decode_solution(bytes).error, "is corrupt: it holds a number that is not finite");
+}
+
+TEST(SolutionFile, ResealedRandomDamageIsDecodedOrRefused) {
+  // 1000 files with a few random bytes changed, each resealed: every one decodes to a solution that encodes back
+  // to the same bytes, or is refused with a reason (under ASan: no out-of-range access).
+  scene::RadiositySettings coarse = quick();
+  coarse.min_area = 1.0;
+  const InputGeometry& g = solved().geometry;
+  const std::vector<std::uint8_t> good = encode_solution(solve_quietly(g, coarse), solution_key(g, coarse, 1));
+  ASSERT_LT(good.size(), 60000u);
+  std::uint64_t state = 12345;
+  auto next = [&] { return state = lcg_step(state); };
+  int refused = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    std::vector<std::uint8_t> bytes = good;
+    const int changes = 1 + static_cast<int>(next() % 4);
+    for (int c = 0; c < changes; ++c) bytes[next() % (bytes.size() - 8)] = static_cast<std::uint8_t>(next());
+    reseal(bytes);
+    DecodedSolution d = decode_solution(bytes);
+    if (d.ok()) {
+      ASSERT_EQ(encode_solution(d.solution, d.key), bytes) << trial;
+    } else {
+      ASSERT_FALSE(d.error.empty());
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 100);  // indices and counts are a good part of the file
 }
 
 }  // namespace
