@@ -174,7 +174,7 @@ void render_final_gather(const RenderRequest& request, const LeafMeshView& view,
 
 std::string missing_input(const RenderRequest& request) {
   if (!request.scene) return "no scene to render";
-  if (!request.scene->camera) return "the scene has no camera";
+  if (!request.camera && !request.scene->camera) return "the scene has no camera";
   if (!request.geometry) return "no input geometry";
   bool needs_solution = request.settings.gather.method != scene::GatherMethod::path;
   if (needs_solution && !request.solution) return "this method needs a radiosity solution";
@@ -195,7 +195,8 @@ RenderOutput render(const RenderRequest& request, scene::Progress& progress) {
     out.figures.error = true;
     return out;
   }
-  Frame frame{Camera(*request.scene->camera, width, height), width, height, std::max(1, settings.gather.antialias),
+  const scene::Camera& eye = request.camera ? *request.camera : *request.scene->camera;
+  Frame frame{Camera(eye, width, height), width, height, std::max(1, settings.gather.antialias),
               settings.seed};
   std::unique_ptr<LeafMeshView> view;
   bool needs_view = settings.gather.method != scene::GatherMethod::path || request.want_mesh;

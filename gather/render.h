@@ -60,6 +60,7 @@ struct RenderRequest {
   const solver::InputGeometry* geometry = nullptr;
   const solver::Solution* solution = nullptr;      ///< may be null for method path
   bool want_mesh = false;
+  const scene::Camera* camera = nullptr;           ///< the camera to render from; null: scene->camera
 };
 
 /// Renders with settings.gather.method. Deterministic per pixel whatever the thread count (threads are set by

@@ -1,20 +1,43 @@
-// camera { location <v> look_at <v> [up <v>] [fov F | angle A] }
+// camera ["name"] { location <v> look_at <v> [up <v>] [fov F | angle A] }
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "lang/statements.h"
 
 namespace thrifty::lang {
 
-void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b) {
+namespace {
+
+// `camera "name"`: the name, refused if empty or used before; "" for the unnamed camera, refused if a second.
+std::string camera_name(Evaluator& ev, Cursor& outer, const Item& word, const SceneBuilder& b) {
+  const Item* next = outer.peek();
+  if (next && kind_of(*next->node) != ItemKind::block) {
+    Item name_item = need_item(ev, outer, "the camera's name");
+    std::string name = ev.string(name_item, "for the camera's name");
+    if (name.empty() || name == "all") ev.fail(name_item, "a camera's name must not be empty or 'all'");
+    if (const scene::Camera* first = b.scene.find_camera(name))
+      ev.fail(name_item, "camera '" + name + "' is defined twice (the first is at " + first->where.position.file + ":" +
+                             std::to_string(first->where.position.line) + ")");
+    return name;
+  }
   if (b.scene.camera) {
     const scene::SourcePosition& p = b.scene.camera->where.position;
-    ev.fail(word, "a second camera (the first is at " + p.file + ":" + std::to_string(p.line) + ")");
+    ev.fail(word, "a second unnamed camera (the first is at " + p.file + ":" + std::to_string(p.line) +
+                      "); name the others: camera \"side\" { ... }");
   }
-  Cursor c(ev, expect_block(ev, outer, word));
+  return "";
+}
+
+}  // namespace
+
+void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b) {
   scene::Camera camera;
+  camera.name = camera_name(ev, outer, word, b);
+  Cursor c(ev, expect_block(ev, outer, word));
   camera.where = ev.location(word);
+  // A named camera's `angle` waits for the image size like the unnamed one's, in a list of its own.
+  std::optional<double> unnamed_angle = b.camera_angle;
+  if (!camera.name.empty()) b.camera_angle.reset();
   while (std::optional<Item> item = c.next()) {
     std::string_view w = word_of(*item);
     if (w == "location") {
@@ -43,7 +66,13 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
   if (glm::length(view) == 0) ev.fail(word, "the camera looks at its own location");
   if (glm::length(glm::cross(camera.up, view)) <= 1e-6f * glm::length(camera.up) * glm::length(view))
     ev.fail(word, "the camera's up direction is parallel to its view direction");
-  b.scene.camera = camera;
+  if (camera.name.empty()) {
+    b.scene.camera = camera;
+    return;
+  }
+  if (b.camera_angle) b.named_camera_angles.emplace_back(b.scene.named_cameras.size(), *b.camera_angle);
+  b.camera_angle = unnamed_angle;
+  b.scene.named_cameras.push_back(camera);
 }
 
 }  // namespace thrifty::lang

@@ -25,6 +25,9 @@ double vertical_fov(double horizontal_degrees, const scene::ImageSettings& image
 void finish(SceneBuilder& b, scene::Diagnostics& diagnostics) {
   scene::Scene& s = b.scene;
   if (s.camera && b.camera_angle) s.camera->fov = vertical_fov(*b.camera_angle, s.settings.image);
+  for (const auto& [index, angle] : b.named_camera_angles)
+    s.named_cameras[index].fov = vertical_fov(angle, s.settings.image);
+  if (!s.camera && !s.named_cameras.empty()) s.camera = s.named_cameras.front();
   if (!s.camera) diagnostics.error(file_location(s.file), "the scene has no camera");
   if (s.emitters().empty())
     diagnostics.warning(file_location(s.file), "no object emits light (no material has emission); the image "

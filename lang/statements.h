@@ -35,6 +35,7 @@ struct SceneBuilder {
   scene::SourceLocation sky_where = {};
   std::optional<glm::dvec3> camera_sky = {};       ///< POV-Ray's sky, the up direction of the camera being read
   std::optional<glm::dvec3> camera_direction = {}; ///< POV-Ray's direction (its length with up's sets the fov)
+  std::vector<std::pair<std::size_t, double>> named_camera_angles = {};  ///< (index in named_cameras, `angle`)
 };
 
 /// Most power (pi * L_e * A, the brightest channel; emission is front-only) the emitters may give in

@@ -1,10 +1,10 @@
 // `thrifty check`: parse and validate, then print what the scene holds and every setting in force.
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <string>
-
-#include <unistd.h>
 
 #include "gather/cli/commands.h"
 #include "gather/cli/interrupt.h"
@@ -27,13 +27,24 @@ std::string camera_text(const std::optional<scene::Camera>& c) {
          ", fov " + fov;
 }
 
+// One line per named camera, for --camera NAME.
+std::string named_cameras_text(const scene::Scene& scene) {
+  std::string out;
+  for (const scene::Camera& c : scene.named_cameras) {
+    std::string quoted = "\"" + c.name + "\"";
+    out += "  camera " + quoted + std::string(quoted.size() < 12 ? 12 - quoted.size() : 1, ' ') + camera_text(c) + "\n";
+  }
+  return out;
+}
+
 std::string counts_text(const scene::Scene& scene) {
   std::string names;
   for (const scene::Variant& v : scene.variants) names += (names.empty() ? ": " : ", ") + v.name;
   return "  objects    " + std::to_string(scene.meshes.size()) + "\n  triangles  " +
          std::to_string(scene.triangle_count()) + "\n  emitters   " + std::to_string(scene.emitters().size()) +
          "\n  materials  " + std::to_string(scene.materials.size()) + "\n  variants   " +
-         std::to_string(scene.variants.size()) + names + "\n  camera     " + camera_text(scene.camera) + "\n";
+         std::to_string(scene.variants.size()) + names + "\n  camera     " + camera_text(scene.camera) + "\n" +
+         named_cameras_text(scene);
 }
 
 // Every setting of the table with its value; '*' and the default mark the changed ones.

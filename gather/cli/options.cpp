@@ -122,6 +122,8 @@ std::string render_option(const Word& w, std::string value, Options& o) {
     if (!v || *v < 0 || *v > (1LL << 53))
       return "option '--seed' expects an integer in [0, 2^53], got '" + value + "'";
     r.seed = static_cast<std::uint64_t>(*v);
+  } else if (n == "--camera") {
+    r.camera = value;
   } else if (n == "--solution") {
     r.solution = value;
   } else if (n == "--cache") {
@@ -135,7 +137,7 @@ bool render_takes_value(Command c, const std::string& n) {
   if (n == "-D" || n == "--define" || n == "-I" || n == "--include" || n == "--variant" || n == "--set") return true;
   if (c == Command::solve) return n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--cache";
   return c == Command::render && (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" ||
-                                  n == "--reference" || n == "--solution" || n == "--cache");
+                                  n == "--reference" || n == "--solution" || n == "--cache" || n == "--camera");
 }
 
 bool render_flag(Command c, const std::string& n, RenderOptions& r) {
@@ -235,6 +237,9 @@ ParsedArguments parse_arguments(const std::vector<std::string>& args) {
     out.error = "option '--reference' needs '--variant all'";
   if (out.ok() && !o.help && o.command == Command::solve && o.render.variant == "all")
     out.error = "'thrifty solve' writes one solution: '--variant' takes a name, not 'all'";
+  if (out.ok() && !o.help && o.render.camera == "all" && o.render.variant == "all")
+    out.error = "'--camera all' and '--variant all' exclude each other: the comparison sheet compares the variants "
+                "of one camera";
   if (out.ok() && !o.help && !o.render.solution.empty() && !o.render.cache.empty())
     out.error = "options '--solution' and '--cache' exclude each other";
   return out;

@@ -30,6 +30,7 @@ struct RenderOptions {
   bool samples_image = false;                                 ///< also write OUT-samples.exr
   std::string solution;                                       ///< --solution FILE: render from it, do not solve
   std::string cache;                                          ///< --cache DIR (render, solve): the setting radiosity.cache
+  std::string camera;                                         ///< --camera NAME or "all"; empty: the default camera
 };
 
 /// `thrifty compare A B ...`

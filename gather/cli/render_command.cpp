@@ -1,9 +1,9 @@
 // `thrifty render`: parse -> settings -> checks up front -> input geometry -> per job: solve, gather, write.
-#include <optional>
-#include <set>
-
 #include <tbb/global_control.h>
 #include <unistd.h>
+
+#include <optional>
+#include <set>
 
 #include "gather/cli/atomic_file.h"
 #include "gather/cli/commands.h"
@@ -34,21 +34,28 @@ std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const
                                                 std::string& error) {
   auto variants = select_variants(scene, options.variant, error);
   if (!variants) return std::nullopt;
+  auto cameras = select_cameras(scene, options.camera, error);
+  if (!cameras) return std::nullopt;
   std::vector<RenderJob> jobs;
   std::set<std::string> written;
+  // Variants outside, cameras inside: the cameras of one variant share its solution, solved once.
   for (const scene::Variant* v : *variants) {
     std::optional<scene::Settings> s = settings_in_force(scene, v, options, error);
     if (!s) return (error = variant_prefix(v) + error), std::nullopt;
     if (auto absurd = refuse_absurd(*s)) return (error = variant_prefix(v) + *absurd), std::nullopt;
     if (auto big = refuse_too_big(*s, options.mesh, options.samples_image))
       return (error = variant_prefix(v) + *big), std::nullopt;
-    RenderJob job{v, *s, output_paths_for(image_path_for(options.output, *s, v))};
-    for (const auto& [path, image] : files_of(job, options)) {
-      if (auto bad = check_output_path(path, image)) return (error = variant_prefix(v) + *bad), std::nullopt;
-      if (!written.insert(path).second)
-        return (error = variant_prefix(v) + "writes '" + path + "' like an earlier render"), std::nullopt;
+    for (const scene::Camera* camera : *cameras) {
+      std::string image = image_path_for(options.output, *s, v);
+      if (camera) image = with_suffix(image, camera->name);
+      RenderJob job{v, *s, output_paths_for(image), camera};
+      for (const auto& [path, is_image] : files_of(job, options)) {
+        if (auto bad = check_output_path(path, is_image)) return (error = variant_prefix(v) + *bad), std::nullopt;
+        if (!written.insert(path).second)
+          return (error = variant_prefix(v) + "writes '" + path + "' like an earlier render"), std::nullopt;
+      }
+      jobs.push_back(std::move(job));
     }
-    jobs.push_back(std::move(job));
   }
   return jobs;
 }

@@ -46,7 +46,7 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
   if (job.settings.gather.method != scene::GatherMethod::path)
     solution = obtain_solution(job.settings, geometry, held, stats, progress);
   if (progress.cancelled()) return {kExitInterrupted};
-  gather::RenderRequest request{&scene, job.settings, &geometry, solution, options.mesh};
+  gather::RenderRequest request{&scene, job.settings, &geometry, solution, options.mesh, job.camera};
   scene::Stopwatch gather_clock;
   progress.begin("gather", 0);
   gather::RenderOutput out = gather::render(request, progress);

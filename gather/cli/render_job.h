@@ -19,9 +19,12 @@ struct RenderJob {
   const scene::Variant* variant = nullptr;  ///< null: the base settings
   scene::Settings settings;                 ///< in force: variant, --set, --seed, --threads applied
   OutputPaths paths;
+  const scene::Camera* camera = nullptr;    ///< a named camera (--camera); null: the scene's default camera
 
   /// "base" or the variant's name.
   std::string label() const { return variant ? variant->name : std::string("base"); }
+  /// label(), then the camera's name if one was chosen: "fast / top".
+  std::string full_label() const { return camera ? label() + " / " + camera->name : label(); }
 };
 
 /// What a finished job reports for the --variant all table and comparison sheet.

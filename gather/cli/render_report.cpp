@@ -41,6 +41,7 @@ std::string summary_paragraph(const RenderJob& job, const scene::Statistics& sta
   std::string out = "thrifty: wrote " + job.paths.image + " (" + std::to_string(s.image.width) + " x " +
                     std::to_string(s.image.height) + ", " + std::string(scene::to_string(s.gather.method));
   if (job.variant) out += ", variant " + job.variant->name;
+  if (job.camera) out += ", camera " + job.camera->name;
   out += ") in" + format(" %.2f s: ", stats.get("time.total")) + phase_times(stats) + "; " + sizes(stats) + ".";
   if (stats.get("samples.visibility_per_point") > 0 || stats.get("samples.form_factor_per_point") > 0) {
     double N = s.gather.samples;
@@ -61,7 +62,7 @@ std::string variant_table(const std::vector<RenderJob>& jobs, const std::vector<
                     (with_delta_e ? "dE mean  " : "") + "image\n";
   for (std::size_t i = 0; i < jobs.size() && i < results.size(); ++i) {
     char row[512];
-    std::snprintf(row, sizeof row, "%-20s %7.2f   %13.1f  %14.1f  ", jobs[i].label().c_str(), results[i].seconds,
+    std::snprintf(row, sizeof row, "%-20s %7.2f   %13.1f  %14.1f  ", jobs[i].full_label().c_str(), results[i].seconds,
                   results[i].visibility_per_point, results[i].form_factor_per_point);
     out += row;
     if (with_delta_e) {

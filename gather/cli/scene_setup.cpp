@@ -1,10 +1,10 @@
 #include "gather/cli/scene_setup.h"
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-
-#include <unistd.h>
 
 #include "lang/scene/statistics.h"
 
@@ -14,8 +14,7 @@ void print_error(std::string_view message) {
   std::fprintf(stderr, "thrifty: %.*s\n", static_cast<int>(message.size()), message.data());
 }
 
-std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress,
-                                            double& seconds) {
+std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress, double& seconds) {
   lang::ParseOptions parse_options;
   parse_options.include_dirs = options.include_dirs;
   parse_options.defines = options.defines;
@@ -37,7 +36,7 @@ std::optional<lang::ParseResult> load_scene(const RenderOptions& options, Consol
 }
 
 std::optional<std::vector<const scene::Variant*>> select_variants(const scene::Scene& scene,
-                                                                   const std::string& selection, std::string& error) {
+                                                                  const std::string& selection, std::string& error) {
   std::vector<const scene::Variant*> out;
   if (selection.empty()) return std::vector<const scene::Variant*>{nullptr};
   if (selection == "all") {
@@ -50,6 +49,23 @@ std::optional<std::vector<const scene::Variant*>> select_variants(const scene::S
   for (const scene::Variant& v : scene.variants) names += (names.empty() ? "" : ", ") + v.name;
   error = "unknown variant '" + selection + "'; " +
           (names.empty() ? std::string("the scene has no variants") : "the scene has: " + names);
+  return std::nullopt;
+}
+
+std::optional<std::vector<const scene::Camera*>> select_cameras(const scene::Scene& scene, const std::string& selection,
+                                                                std::string& error) {
+  if (selection.empty()) return std::vector<const scene::Camera*>{nullptr};
+  std::vector<const scene::Camera*> out;
+  if (selection == "all") {
+    if (scene.camera && scene.camera->name.empty()) out.push_back(nullptr);
+    for (const scene::Camera& c : scene.named_cameras) out.push_back(&c);
+    return out;
+  }
+  if (const scene::Camera* c = scene.find_camera(selection)) return std::vector<const scene::Camera*>{c};
+  std::string names;
+  for (const scene::Camera& c : scene.named_cameras) names += (names.empty() ? "" : ", ") + c.name;
+  error = "unknown camera '" + selection + "'; " +
+          (names.empty() ? std::string("the scene has no named cameras") : "the scene has: " + names);
   return std::nullopt;
 }
 
@@ -70,7 +86,8 @@ std::optional<scene::Settings> settings_in_force(const scene::Scene& scene, cons
 std::optional<std::string> refuse_absurd(const scene::Settings& s) {
   constexpr std::uint64_t kMostSamples = std::uint64_t(1) << 31;
   std::uint64_t aa = static_cast<std::uint64_t>(s.gather.antialias);
-  std::uint64_t samples = static_cast<std::uint64_t>(s.image.width) * static_cast<std::uint64_t>(s.image.height) * aa * aa;
+  std::uint64_t samples =
+      static_cast<std::uint64_t>(s.image.width) * static_cast<std::uint64_t>(s.image.height) * aa * aa;
   if (samples <= kMostSamples) return std::nullopt;
   return "image.width * image.height * gather.antialias^2 = " + std::to_string(s.image.width) + " * " +
          std::to_string(s.image.height) + " * " + std::to_string(aa) + "^2 = " + std::to_string(samples) +

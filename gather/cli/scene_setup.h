@@ -24,6 +24,12 @@ std::optional<lang::ParseResult> load_scene(const RenderOptions& options, Consol
 std::optional<std::vector<const scene::Variant*>> select_variants(const scene::Scene& scene,
                                                                    const std::string& selection, std::string& error);
 
+/// The cameras to render for --camera: "" the default (returned as a single nullptr), a named camera, or "all":
+/// the unnamed camera (nullptr, if the scene has one) and every named one in file order. On an unknown name,
+/// returns nullopt and sets `error`, listing the names.
+std::optional<std::vector<const scene::Camera*>> select_cameras(const scene::Scene& scene,
+                                                                 const std::string& selection, std::string& error);
+
 /// The settings in force for the base (variant == nullptr) or a variant, with --set, --seed, --threads and --cache
 /// applied. Returns nullopt and sets `error` (naming the key) if a --set is refused.
 std::optional<scene::Settings> settings_in_force(const scene::Scene& scene, const scene::Variant* variant,

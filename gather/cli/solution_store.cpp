@@ -18,7 +18,7 @@ void set_solution_counts(const solver::Solution& s, scene::Statistics& stats) {
 
 void solve_into(const scene::Settings& s, const solver::InputGeometry& geometry, const solver::SolutionKey& key,
                 HeldSolution& held, ConsoleProgress& progress) {
-  held = HeldSolution{};
+  held = HeldSolution{.solves = held.solves + 1};
   scene::Stopwatch clock;
   progress.begin("radiosity", 0);
   held.solution = solver::solve(geometry, s.radiosity, s.seed, held.stats, progress);
@@ -38,7 +38,6 @@ bool load_from_cache(const std::string& path, const solver::SolutionKey& key, He
   if (!std::filesystem::exists(path, ec)) return false;
   if (auto why = load_solution_file(path, key, path, held)) {
     progress.message("thrifty: warning: cache: " + *why + "; solving again\n");
-    held = HeldSolution{};
     return false;
   }
   return true;
@@ -73,7 +72,7 @@ std::optional<std::string> load_solution_file(const std::string& path, const sol
   if (decoded.key != key)
     return path + " was solved from other " + solver::differing_parts(decoded.key, key) + " than " + scene_file +
            "; solve again (thrifty solve) or render without --solution";
-  held = HeldSolution{};
+  held = HeldSolution{.solves = held.solves};
   held.solution = std::move(decoded.solution);
   held.key = key;
   held.valid = true;
@@ -124,6 +123,7 @@ const solver::Solution* obtain_solution(const scene::Settings& settings, const s
     }
   }
   for (const auto& [k, value] : held.stats.entries()) stats.set(k, value);
+  stats.set("run.solves", held.solves);
   if (held.used) stats.set("radiosity.reused", 1);
   held.used = true;
   return &held.solution;

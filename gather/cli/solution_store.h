@@ -25,6 +25,7 @@ struct HeldSolution {
   /// "time.solution.save" when a file was read or written; "radiosity.solved" or "radiosity.loaded" = 1.
   scene::Statistics stats;
   bool used = false;  ///< a render has used it already: the next one reports "radiosity.reused"
+  int solves = 0;     ///< solves in this run so far (kept across solutions): "run.solves"
 };
 
 /// The whole of a regular file; nullopt and `error` ("cannot read PATH: why") otherwise.

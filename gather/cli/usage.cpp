@@ -28,6 +28,8 @@ constexpr std::string_view kRender =
     "  --seed N             seed of every random choice\n"
     "  --mesh               also write OUT-mesh.png, the leaf mesh over the radiosity image\n"
     "  --samples-image      also write OUT-samples.exr (red: visibility, green: form-factor samples / N)\n"
+    "  --camera NAME|all    render a named camera (output gets -NAME before the extension), or the\n"
+    "                       unnamed camera and every named one, all from one solution\n"
     "  --solution FILE      render from a solution file (thrifty solve) instead of solving; refused if it\n"
     "                       was solved from other geometry, materials or radiosity settings\n"
     "  --cache DIR          keep solutions in DIR by their hash and reuse them (the setting radiosity.cache)\n"
@@ -54,7 +56,7 @@ constexpr std::string_view kCheck =
     "  -I DIR               search DIR for included files\n"
     "  --variant NAME       show the settings of a variant\n"
     "  --set key=value      override a setting, as thrifty render would\n"
-    "prints counts of objects, triangles, emitters, materials and variants, the camera, and every setting\n"
+    "prints counts of objects, triangles, emitters, materials and variants, the cameras, and every setting\n"
     "with its value ('*' marks a value changed from the default)\n";
 
 constexpr std::string_view kCompare =

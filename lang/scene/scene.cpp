@@ -21,4 +21,10 @@ const Variant* Scene::find_variant(std::string_view name) const {
   return nullptr;
 }
 
+const Camera* Scene::find_camera(std::string_view name) const {
+  for (const Camera& c : named_cameras)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
 }  // namespace thrifty::scene

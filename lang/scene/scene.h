@@ -42,6 +42,7 @@ struct Camera {
   glm::vec3 look_at{0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   double fov = 45.0;  ///< vertical field of view in degrees
+  std::string name;   ///< `camera "name" { ... }`; empty for the unnamed, default camera
   SourceLocation where;
 };
 
@@ -50,7 +51,8 @@ struct Scene {
   std::string file;                   ///< the main scene file
   std::vector<Material> materials;
   std::vector<Mesh> meshes;
-  std::optional<Camera> camera;       ///< a render needs one; `check` reports its absence
+  std::optional<Camera> camera;       ///< the default camera: the unnamed one, else the first named; a render needs one
+  std::vector<Camera> named_cameras;  ///< `camera "name" { ... }`, in file order
   Settings settings;                  ///< the base settings, defaults overridden by the file's settings block
   std::vector<Variant> variants;      ///< in file order
 
@@ -59,6 +61,8 @@ struct Scene {
   std::vector<std::uint32_t> emitters() const;
   /// The variant of that name, or nullptr.
   const Variant* find_variant(std::string_view name) const;
+  /// The named camera of that name, or nullptr.
+  const Camera* find_camera(std::string_view name) const;
 };
 
 }  // namespace thrifty::scene

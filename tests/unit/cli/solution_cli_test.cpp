@@ -143,5 +143,30 @@ TEST(SolutionCli, CacheSolvesOnlyWhenTheSolutionChanges) {
   EXPECT_NE(solve.err.find("solution loaded from the cache"), std::string::npos) << solve.err;
 }
 
+TEST(SolutionCli, EveryCameraRendersFromOneSolve) {
+  // --camera all renders the unnamed camera and each named one, OUT-NAME.ext, after a single solve; the views
+  // differ; --camera NAME with --variant NAME names the variant first; check lists the cameras.
+  test::TempDir dir("sol-cameras");
+  write(dir.file("s.scene"), box_scene() + "camera \"side\" { location <0.9, 1.2, -0.9> look_at <0, 0.5, 0.3> }\n" +
+                                 "camera \"top\" { location <0, 1.9, 0> look_at 0 up z fov 80 }\n");
+  Outcome all = run(dir, "render s.scene --camera all -o v.exr");
+  ASSERT_EQ(all.status, 0) << all.err;
+  for (std::string name : {"v.exr", "v-side.exr", "v-top.exr"}) EXPECT_TRUE(std::filesystem::exists(dir.file(name)));
+  EXPECT_TRUE(stats_say(dir, "v-top.stats.json", "\"run.solves\": 1,"));
+  EXPECT_TRUE(stats_say(dir, "v-top.stats.json", "\"radiosity.reused\": 1"));
+  EXPECT_NE(all.err.find("base / top"), std::string::npos) << all.err;
+  EXPECT_NE(pixels_of(dir.file("v.exr")), pixels_of(dir.file("v-side.exr")));
+  Outcome one = run(dir, "render s.scene --camera side --variant brute -q");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("box-brute-side.exr")));
+  Outcome unknown = run(dir, "render s.scene --camera front -q");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_EQ(unknown.err, "thrifty: unknown camera 'front'; the scene has: side, top\n");
+  Outcome check = run(dir, "check s.scene");
+  EXPECT_NE(check.out.find("  camera \"top\"       location <0, 1.9, 0>, look_at <0, 0, 0>, up <0, 0, 1>, fov 80\n"),
+            std::string::npos)
+      << check.out;
+}
+
 }  // namespace
 }  // namespace thrifty::cli

@@ -358,9 +358,23 @@ TEST(Errors, RefusedChoice) {
 // Two cameras: one exact diagnostic.
 TEST(Errors, SecondCamera) {
   EXPECT_EQ(errors_of(R"txt(camera { location -z look_at 0 })txt"),
-            R"txt(t.scene:3:1: error: a second camera (the first is at t.scene:1)
+            R"txt(t.scene:3:1: error: a second unnamed camera (the first is at t.scene:1); name the others: camera "side" { ... }
   camera { location -z look_at 0 }
   ^
+)txt");
+}
+
+// Two cameras of one name, and a camera named 'all': exact diagnostics at the name.
+TEST(Errors, NamedCameraTwiceOrAll) {
+  EXPECT_EQ(errors_of(R"txt(camera "top" { location 5*y look_at 0 up z } camera "top" { location y look_at 0 up z })txt"),
+            R"txt(t.scene:3:53: error: camera 'top' is defined twice (the first is at t.scene:3)
+  camera "top" { location 5*y look_at 0 up z } camera "top" { location y look_at 0 up z }
+                                                      ^
+)txt");
+  EXPECT_EQ(errors_of(R"txt(camera "all" { location y look_at 0 up z })txt"),
+            R"txt(t.scene:3:8: error: a camera's name must not be empty or 'all'
+  camera "all" { location y look_at 0 up z }
+         ^
 )txt");
 }
 

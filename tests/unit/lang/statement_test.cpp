@@ -33,6 +33,34 @@ TEST(Statements, Camera) {
   EXPECT_DOUBLE_EQ(d.scene.camera->fov, 45);
 }
 
+// Named cameras: kept in file order beside the unnamed default, each with its own angle; without an unnamed
+// camera the first named one is the default.
+TEST(Statements, NamedCameras) {
+  ParseResult r = parse_string("camera \"side\" { location 5*x look_at 0 angle 90 }\n"
+                               "camera { location -5*z look_at 0 angle 60 }\n"
+                               "#declare Top = \"top\";\n"
+                               "camera Top { location 5*y look_at 0 up z fov 20 }\n"
+                               "settings { image { width 400 height 300 } }",
+                               "t.scene");
+  ASSERT_TRUE(r.scene.camera);
+  EXPECT_EQ(r.scene.camera->name, "");
+  EXPECT_EQ(r.scene.camera->location, glm::vec3(0, 0, -5));
+  EXPECT_NEAR(r.scene.camera->fov, 2 * std::atan(0.75 * std::tan(M_PI / 6)) * 180 / M_PI, 1e-9);
+  ASSERT_EQ(r.scene.named_cameras.size(), 2u);
+  EXPECT_EQ(r.scene.named_cameras[0].name, "side");
+  EXPECT_NEAR(r.scene.named_cameras[0].fov, 2 * std::atan(0.75) * 180 / M_PI, 1e-9);
+  EXPECT_EQ(r.scene.named_cameras[1].name, "top");
+  EXPECT_DOUBLE_EQ(r.scene.named_cameras[1].fov, 20);
+  ASSERT_TRUE(r.scene.find_camera("top"));
+  EXPECT_EQ(r.scene.find_camera("top")->location, glm::vec3(0, 5, 0));
+  EXPECT_FALSE(r.scene.find_camera("front"));
+  ParseResult named_only = parse_string("camera \"a\" { location -5*z look_at 0 }\n"
+                                        "camera \"b\" { location 5*x look_at 0 }",
+                                        "t.scene");
+  ASSERT_TRUE(named_only.scene.camera);
+  EXPECT_EQ(named_only.scene.camera->name, "a");
+}
+
 // Materials: inline, declared by name in both forms, and the default grey for objects with none.
 TEST(Statements, Materials) {
   ParseResult r = parse_snippet(
