@@ -88,11 +88,11 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
   }
   if (n.is(NodeKind::string_literal)) return unescape(n.string_view());
   if (n.is(NodeKind::constant)) {
-    // POV-Ray's identifiers: the #version in force, the animation clock (0: thrifty renders single frames), and
-    // the image size set so far (a later settings block or --set may still change it).
+    // POV-Ray's identifiers: the #version in force, the animation clock (0 and clock_on false outside
+    // `thrifty render --frames`), and the image size set so far (a later settings block or --set may still change it).
     if (n.string_view() == "version") return version_;
-    if (n.string_view() == "clock") return 0.0;
-    if (n.string_view() == "clock_on") return false;
+    if (n.string_view() == "clock") return options.clock.value_or(0.0);
+    if (n.string_view() == "clock_on") return options.clock.has_value();
     if (n.string_view() == "image_width") return double(scene.settings.image.width);
     if (n.string_view() == "image_height") return double(scene.settings.image.height);
     return constant(n.string_view());

@@ -18,6 +18,8 @@ struct ParseOptions {
   /// Polled while reading, parsing, evaluating and loading meshes: once cancelled (Ctrl-C) the parse stops within
   /// a fraction of a second with ParseResult::interrupted set. Not owned; may be null.
   const scene::Progress* progress = nullptr;
+  /// The identifier `clock` of an animation frame (`thrifty render --frames`); unset: clock is 0, clock_on false.
+  std::optional<double> clock;
 };
 
 struct ParseResult {

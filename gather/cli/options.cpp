@@ -37,8 +37,7 @@ std::optional<long long> integer_from(std::string_view text) {
 }
 
 std::optional<double> number_from(std::string_view text) {
-  if (text.empty() || std::string_view("+-.0123456789").find(text[0]) == std::string_view::npos)
-    return std::nullopt;
+  if (text.empty() || std::string_view("+-.0123456789").find(text[0]) == std::string_view::npos) return std::nullopt;
   std::string s(text);
   char* end = nullptr;
   double v = std::strtod(s.c_str(), &end);
@@ -119,9 +118,18 @@ std::string render_option(const Word& w, std::string value, Options& o) {
   } else if (n == "--seed") {
     auto v = integer_from(value);
     // The same range as the setting `seed`, whose values are exact in double precision.
-    if (!v || *v < 0 || *v > (1LL << 53))
-      return "option '--seed' expects an integer in [0, 2^53], got '" + value + "'";
+    if (!v || *v < 0 || *v > (1LL << 53)) return "option '--seed' expects an integer in [0, 2^53], got '" + value + "'";
     r.seed = static_cast<std::uint64_t>(*v);
+  } else if (n == "--frames") {
+    auto v = integer_from(value);
+    if (!v || *v < 1 || *v > 100000) return "option '--frames' expects an integer in [1, 100000], got '" + value + "'";
+    r.frames = static_cast<int>(*v);
+  } else if (n == "--clock") {
+    std::size_t colon = value.find(':');
+    std::optional<double> a = colon == std::string::npos ? std::nullopt : number_from(value.substr(0, colon));
+    std::optional<double> b = colon == std::string::npos ? std::nullopt : number_from(value.substr(colon + 1));
+    if (!a || !b) return "option '--clock' expects A:B, two numbers, got '" + value + "'";
+    r.clock_from = *a, r.clock_to = *b, r.clock_given = true;
   } else if (n == "--camera") {
     r.camera = value;
   } else if (n == "--solution") {
@@ -136,8 +144,9 @@ std::string render_option(const Word& w, std::string value, Options& o) {
 bool render_takes_value(Command c, const std::string& n) {
   if (n == "-D" || n == "--define" || n == "-I" || n == "--include" || n == "--variant" || n == "--set") return true;
   if (c == Command::solve) return n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--cache";
-  return c == Command::render && (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" ||
-                                  n == "--reference" || n == "--solution" || n == "--cache" || n == "--camera");
+  return c == Command::render &&
+         (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--reference" ||
+          n == "--solution" || n == "--cache" || n == "--camera" || n == "--frames" || n == "--clock");
 }
 
 bool render_flag(Command c, const std::string& n, RenderOptions& r) {
@@ -238,8 +247,13 @@ ParsedArguments parse_arguments(const std::vector<std::string>& args) {
   if (out.ok() && !o.help && o.command == Command::solve && o.render.variant == "all")
     out.error = "'thrifty solve' writes one solution: '--variant' takes a name, not 'all'";
   if (out.ok() && !o.help && o.render.camera == "all" && o.render.variant == "all")
-    out.error = "'--camera all' and '--variant all' exclude each other: the comparison sheet compares the variants "
-                "of one camera";
+    out.error =
+        "'--camera all' and '--variant all' exclude each other: the comparison sheet compares the variants "
+        "of one camera";
+  if (out.ok() && !o.help && o.render.clock_given && o.render.frames == 0)
+    out.error = "option '--clock' needs '--frames'";
+  if (out.ok() && !o.help && o.render.frames > 0 && o.render.variant == "all")
+    out.error = "'--frames' and '--variant all' exclude each other: render the frames of one variant at a time";
   if (out.ok() && !o.help && !o.render.solution.empty() && !o.render.cache.empty())
     out.error = "options '--solution' and '--cache' exclude each other";
   return out;

@@ -31,6 +31,9 @@ struct RenderOptions {
   std::string solution;                                       ///< --solution FILE: render from it, do not solve
   std::string cache;                                          ///< --cache DIR (render, solve): the setting radiosity.cache
   std::string camera;                                         ///< --camera NAME or "all"; empty: the default camera
+  int frames = 0;                                             ///< --frames N: an animation of N frames (0: one picture)
+  double clock_from = 0.0, clock_to = 1.0;                    ///< --clock A:B, clock of the first and last frame
+  bool clock_given = false;                                   ///< --clock was given (it needs --frames)
 };
 
 /// `thrifty compare A B ...`

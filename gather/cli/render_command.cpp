@@ -2,6 +2,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <optional>
 #include <set>
 
@@ -28,10 +29,10 @@ std::vector<std::pair<std::string, bool>> files_of(const RenderJob& job, const R
   return files;
 }
 
-// Resolves every job's settings and output paths, refusing bad ones before any work starts: every file any job
-// writes must be writable and written by that job only.
+// Resolves every job's settings and output paths (with the frame's number last), refusing bad ones before any
+// work starts: every file any job writes must be writable and written by that job only.
 std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const RenderOptions& options,
-                                                std::string& error) {
+                                                const std::string& frame_suffix, std::string& error) {
   auto variants = select_variants(scene, options.variant, error);
   if (!variants) return std::nullopt;
   auto cameras = select_cameras(scene, options.camera, error);
@@ -48,6 +49,7 @@ std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const
     for (const scene::Camera* camera : *cameras) {
       std::string image = image_path_for(options.output, *s, v);
       if (camera) image = with_suffix(image, camera->name);
+      if (!frame_suffix.empty()) image = with_suffix(image, frame_suffix);
       RenderJob job{v, *s, output_paths_for(image), camera};
       for (const auto& [path, is_image] : files_of(job, options)) {
         if (auto bad = check_output_path(path, is_image)) return (error = variant_prefix(v) + *bad), std::nullopt;
@@ -117,7 +119,7 @@ std::optional<std::string> prepare_solutions(const std::vector<RenderJob>& jobs,
           return variant_prefix(job.variant) + *e;
       } else if (held.key != key) {
         return variant_prefix(job.variant) + options.solution + " was solved from other " +
-               solver::differing_parts(held.key, key) + " than this variant's";
+               solver::differing_parts(held.key, key) + " than " + options.scene_file + " here";
       }
     } else if (!s.solution_cache.empty()) {
       if (auto e = prepare_cache_folder(s.solution_cache)) return variant_prefix(job.variant) + *e;
@@ -126,42 +128,89 @@ std::optional<std::string> prepare_solutions(const std::vector<RenderJob>& jobs,
   return std::nullopt;
 }
 
-}  // namespace
+// Refuses a scene a render cannot start from; returns the message or nullopt. Warns of a scene without light.
+std::optional<std::string> unrenderable(const scene::Scene& scene, const RenderOptions& options,
+                                        ConsoleProgress* progress) {
+  if (!scene.camera) return options.scene_file + ": the scene has no camera; a render needs one";
+  if (scene.triangle_count() == 0) return options.scene_file + ": the scene has no triangles to render";
+  if (progress && scene.emitters().empty())
+    progress->message("thrifty: warning: " + options.scene_file + ": no object emits light; the image will be black\n");
+  return std::nullopt;
+}
 
-int run_render(const RenderOptions& options) {
-  scene::Stopwatch run_clock;
-  ConsoleProgress progress(options.quiet, ::isatty(STDERR_FILENO) == 1);
-  InterruptGuard guard(progress);
+// One frame of --frames (or the only picture): its clock and the suffix of its outputs.
+struct Frame {
+  std::optional<double> clock;  ///< unset: no --frames, clock 0
+  std::string suffix;           ///< "0007", or empty
+  int index = 0;
+};
+
+std::vector<Frame> frames_of(const RenderOptions& options) {
+  if (options.frames <= 0) return {Frame{}};
+  std::vector<Frame> out;
+  const int digits = std::max<int>(4, static_cast<int>(std::to_string(options.frames - 1).size()));
+  for (int i = 0; i < options.frames; ++i) {
+    double t = options.frames == 1 ? 0.0 : static_cast<double>(i) / (options.frames - 1);
+    std::string number = std::to_string(i);
+    out.push_back({options.clock_from + t * (options.clock_to - options.clock_from),
+                   std::string(static_cast<std::size_t>(digits) - number.size(), '0') + number, i});
+  }
+  return out;
+}
+
+std::string frame_prefix(const Frame& f) {
+  if (!f.clock) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, "frame %d (clock %g): ", f.index, *f.clock);
+  return text;
+}
+
+// --frames, before anything is rendered: every frame parses and plans its outputs, so that a mistake in any
+// frame stops the run with nothing written. Returns the exit status (kExitOk to go on).
+int check_every_frame(const RenderOptions& options, const std::vector<Frame>& frames, ConsoleProgress& progress) {
+  for (const Frame& f : frames) {
+    lang::ParseOptions parse{options.include_dirs, options.defines, &progress, f.clock};
+    lang::ParseResult parsed = lang::parse_file(options.scene_file, parse);
+    if (progress.cancelled()) return interrupted();
+    if (!parsed.ok()) {
+      print_error(frame_prefix(f) + "the scene has errors:");
+      std::fputs(parsed.diagnostics.format_all().c_str(), stderr);
+      return kExitBadInput;
+    }
+    std::string error;
+    if (auto why = unrenderable(parsed.scene, options, nullptr))
+      return print_error(frame_prefix(f) + *why), kExitBadInput;
+    if (!plan_jobs(parsed.scene, options, f.suffix, error)) return print_error(frame_prefix(f) + error), kExitBadInput;
+  }
+  return kExitOk;
+}
+
+// Parses, plans and renders one frame (or the only picture); `held` carries the solution to the next frame.
+int render_frame(const RenderOptions& options, const Frame& frame, const scene::Stopwatch& run_clock,
+                 HeldSolution& held, ConsoleProgress& progress) {
   double parse_seconds = 0.0;
-  std::optional<lang::ParseResult> parsed = load_scene(options, progress, parse_seconds);
+  std::optional<lang::ParseResult> parsed = load_scene(options, progress, parse_seconds, frame.clock);
   if (progress.cancelled()) return interrupted();
   if (!parsed) return kExitBadInput;
   const scene::Scene& scene = parsed->scene;
-  if (!scene.camera) {
-    print_error(options.scene_file + ": the scene has no camera; a render needs one");
-    return kExitBadInput;
-  }
-  if (scene.triangle_count() == 0) {
-    print_error(options.scene_file + ": the scene has no triangles to render");
-    return kExitBadInput;
-  }
-  if (scene.emitters().empty())
-    progress.message("thrifty: warning: " + options.scene_file + ": no object emits light; the image will be black\n");
+  if (auto why = unrenderable(scene, options, frame.index == 0 ? &progress : nullptr))
+    return print_error(frame_prefix(frame) + *why), kExitBadInput;
   std::string error;
-  std::optional<std::vector<RenderJob>> jobs = plan_jobs(scene, options, error);
-  if (!jobs) return print_error(error), kExitBadInput;
+  std::optional<std::vector<RenderJob>> jobs = plan_jobs(scene, options, frame.suffix, error);
+  if (!jobs) return print_error(frame_prefix(frame) + error), kExitBadInput;
   std::optional<SheetPlan> sheet;
   if (options.variant == "all" && !(sheet = plan_sheet(*jobs, options, error)))
     return print_error(error), kExitBadInput;
   scene::Statistics shared = scene_figures(scene, parse_seconds);
+  if (frame.clock) shared.set("frame", frame.index), shared.set("clock", *frame.clock);
   scene::Stopwatch geometry_clock;
   bool geometry_errors = false;
   solver::InputGeometry geometry = input_geometry(scene, jobs->front().settings.threads, progress, geometry_errors);
   if (geometry_errors) return kExitBadInput;
   shared.set("time.geometry", geometry_clock.seconds());
   shared.set("input.triangles", static_cast<double>(geometry.triangles.size()));
-  HeldSolution held;
-  if (auto refused = prepare_solutions(*jobs, geometry, options, held)) return print_error(*refused), kExitBadInput;
+  if (auto refused = prepare_solutions(*jobs, geometry, options, held))
+    return print_error(frame_prefix(frame) + *refused), kExitBadInput;
   std::vector<JobResult> results;
   for (const RenderJob& job : *jobs) {
     results.push_back(run_job(job, scene, geometry, options, shared, run_clock, held, progress));
@@ -179,6 +228,21 @@ int run_render(const RenderOptions& options) {
       written ? delta_e_column(written->entries, sheet->reference) : std::vector<std::string>();
   if (jobs->size() > 1) progress.message(variant_table(*jobs, results, delta_e));
   if (written) progress.message(written->summary);
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& options) {
+  scene::Stopwatch run_clock;
+  ConsoleProgress progress(options.quiet, ::isatty(STDERR_FILENO) == 1);
+  InterruptGuard guard(progress);
+  const std::vector<Frame> frames = frames_of(options);
+  if (options.frames > 0)
+    if (int status = check_every_frame(options, frames, progress); status != kExitOk) return status;
+  HeldSolution held;
+  for (const Frame& frame : frames)
+    if (int status = render_frame(options, frame, run_clock, held, progress); status != kExitOk) return status;
   return kExitOk;
 }
 

@@ -14,8 +14,10 @@ void print_error(std::string_view message) {
   std::fprintf(stderr, "thrifty: %.*s\n", static_cast<int>(message.size()), message.data());
 }
 
-std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress, double& seconds) {
+std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress, double& seconds,
+                                            std::optional<double> frame_clock) {
   lang::ParseOptions parse_options;
+  parse_options.clock = frame_clock;
   parse_options.include_dirs = options.include_dirs;
   parse_options.defines = options.defines;
   parse_options.progress = &progress;

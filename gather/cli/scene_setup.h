@@ -15,9 +15,9 @@ namespace thrifty::cli {
 
 /// Parses options.scene_file inside a "parse" progress phase and prints every diagnostic to stderr. Returns
 /// nullopt if there were errors (already printed) or the parse was interrupted (progress.cancelled(), nothing
-/// printed). `seconds` gets the parse time.
+/// printed). `seconds` gets the parse time. `frame_clock`: the identifier clock of an animation frame.
 std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress,
-                                            double& seconds);
+                                            double& seconds, std::optional<double> frame_clock = {});
 
 /// The variants to render for --variant: none ("" selects the base only, returned as a single nullptr), one, or
 /// the base and all ("all"). On an unknown name, returns nullopt and sets `error`, listing the names.

@@ -13,7 +13,7 @@ namespace thrifty::cli {
 namespace {
 
 // A lit box with a block in it; the base renders with thrifty, the variants with the other solution methods.
-std::string box_scene(const std::string& camera = "<0, 1, -3.5>", const std::string& block = "0.7, 0.3, 0.2",
+std::string box_scene(const std::string& camera = "<0, 1, -0.9>", const std::string& block = "0.7, 0.3, 0.2",
                       const std::string& lamp_y = "1.99") {
   return "camera { location " + camera +
          " look_at <0, 0.8, 0> fov 45 }\n"
@@ -59,6 +59,9 @@ TEST(SolutionCli, LoadedSolutionRendersTheSamePixelsForEveryMethod) {
                        b = pixels_of(dir.file("loaded" + name + ".exr"));
     ASSERT_EQ(a.size(), 20u * 14u * 3u);
     ASSERT_EQ(a.size(), b.size());
+    float sum = 0.0f;
+    for (float v : a) sum += v;
+    EXPECT_GT(sum / static_cast<float>(a.size()), 0.05f) << "the box is lit and seen from inside" << name;
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << "method" << name;
   }
   EXPECT_TRUE(stats_say(dir, "loaded.stats.json", "\"radiosity.loaded\": 1"));
@@ -72,8 +75,8 @@ TEST(SolutionCli, SolutionOfOtherInputIsRefusedSayingWhichPart) {
   test::TempDir dir("sol-refused");
   write(dir.file("s.scene"), box_scene());
   ASSERT_EQ(run(dir, "solve s.scene -o s.sol -q").status, 0);
-  write(dir.file("moved.scene"), box_scene("<0, 1, -3.5>", "0.7, 0.3, 0.2", "1.98"));
-  write(dir.file("recoloured.scene"), box_scene("<0, 1, -3.5>", "0.2, 0.3, 0.7"));
+  write(dir.file("moved.scene"), box_scene("<0, 1, -0.9>", "0.7, 0.3, 0.2", "1.98"));
+  write(dir.file("recoloured.scene"), box_scene("<0, 1, -0.9>", "0.2, 0.3, 0.7"));
   const std::string advice = "; solve again (thrifty solve) or render without --solution\n";
   Outcome moved = run(dir, "render moved.scene --solution s.sol -q");
   EXPECT_EQ(moved.status, 2);
@@ -87,7 +90,7 @@ TEST(SolutionCli, SolutionOfOtherInputIsRefusedSayingWhichPart) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("box.exr")));
   EXPECT_FALSE(has_temporary(dir));
   // The camera and the gather settings are not part of the solution: a new view renders from it.
-  write(dir.file("view.scene"), box_scene("<0.5, 1.2, -3>"));
+  write(dir.file("view.scene"), box_scene("<0.5, 1.2, -0.8>"));
   Outcome view = run(dir, "render view.scene --solution s.sol --set gather.jnd=3 -q");
   EXPECT_EQ(view.status, 0) << view.err;
 }
@@ -125,12 +128,12 @@ TEST(SolutionCli, CacheSolvesOnlyWhenTheSolutionChanges) {
   ASSERT_EQ(first.status, 0) << first.err;
   EXPECT_NE(first.err.find("radiosity solved"), std::string::npos) << first.err;
   EXPECT_TRUE(stats_say(dir, "box.stats.json", "\"time.solution.save\""));
-  write(dir.file("s.scene"), box_scene("<0.4, 1.1, -3.2>"));
+  write(dir.file("s.scene"), box_scene("<0.4, 1.1, -0.8>"));
   Outcome view = run(dir, "render s.scene --set radiosity.cache=cache --set gather.samples=16");
   ASSERT_EQ(view.status, 0) << view.err;
   EXPECT_NE(view.err.find("solution loaded"), std::string::npos) << view.err;
   EXPECT_TRUE(stats_say(dir, "box.stats.json", "\"radiosity.loaded\": 1"));
-  write(dir.file("s.scene"), box_scene("<0.4, 1.1, -3.2>", "0.1, 0.8, 0.1"));
+  write(dir.file("s.scene"), box_scene("<0.4, 1.1, -0.8>", "0.1, 0.8, 0.1"));
   Outcome recoloured = run(dir, "render s.scene --cache cache");
   ASSERT_EQ(recoloured.status, 0) << recoloured.err;
   EXPECT_NE(recoloured.err.find("radiosity solved"), std::string::npos) << recoloured.err;
@@ -166,6 +169,39 @@ TEST(SolutionCli, EveryCameraRendersFromOneSolve) {
   EXPECT_NE(check.out.find("  camera \"top\"       location <0, 1.9, 0>, look_at <0, 0, 0>, up <0, 0, 1>, fov 80\n"),
             std::string::npos)
       << check.out;
+}
+
+TEST(SolutionCli, CameraPathSolvesOnceMovingObjectSolvesEveryFrame) {
+  // --frames 4: OUT-0000 ... OUT-0003 with clock 0 .. 1; a camera path keeps the solution (one solve), a lamp that
+  // moves changes the geometry hash and solves at every frame.
+  test::TempDir dir("sol-frames");
+  write(dir.file("path.scene"), box_scene("<-0.3 + 0.6 * clock, 1, -0.9>"));
+  Outcome path = run(dir, "render path.scene --frames 4 -o p.exr -q");
+  ASSERT_EQ(path.status, 0) << path.err;
+  for (std::string n : {"0000", "0001", "0002", "0003"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file("p-" + n + ".exr")));
+  EXPECT_TRUE(stats_say(dir, "p-0003.stats.json", "\"run.solves\": 1,"));
+  EXPECT_TRUE(stats_say(dir, "p-0003.stats.json", "\"clock\": 1,"));
+  EXPECT_NE(pixels_of(dir.file("p-0000.exr")), pixels_of(dir.file("p-0003.exr")));
+  write(dir.file("lamp.scene"), box_scene("<0, 1, -0.9>", "0.7, 0.3, 0.2", "1.99 - 0.2 * clock"));
+  Outcome lamp = run(dir, "render lamp.scene --frames 4 --clock 0:0.5 -o l.exr -q");
+  ASSERT_EQ(lamp.status, 0) << lamp.err;
+  EXPECT_TRUE(stats_say(dir, "l-0003.stats.json", "\"run.solves\": 4,"));
+  EXPECT_TRUE(stats_say(dir, "l-0001.stats.json", "\"clock\": 0.1666"));
+}
+
+TEST(SolutionCli, AMistakeInAnyFrameWritesNothing) {
+  // A scene that fails only at its last frame is refused before the first frame is rendered.
+  test::TempDir dir("sol-frame-error");
+  write(dir.file("late.scene"), box_scene() + "#if (clock > 0.9) #error \"too late\" #end\n");
+  Outcome r = run(dir, "render late.scene --frames 3 -o f.exr -q");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("thrifty: frame 2 (clock 1): the scene has errors:\nlate.scene:", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("error: too late"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("f-0000.exr")));
+  Outcome no_frames = run(dir, "render late.scene --clock 0:1");
+  EXPECT_EQ(no_frames.status, 2);
+  EXPECT_EQ(no_frames.err.rfind("thrifty: option '--clock' needs '--frames'\n", 0), 0u) << no_frames.err;
 }
 
 }  // namespace

@@ -106,6 +106,12 @@ TEST(PovDirectives, Identifiers) {
                                 "#debug clock #debug clock_on #debug image_width #debug image_height / 2\n");
   ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
   EXPECT_EQ(notes_of(r), "0 false 320 120 ");
+  // An animation frame (thrifty render --frames) sets the clock.
+  ParseOptions frame;
+  frame.clock = 0.25;
+  ParseResult f = parse_string(kCameraAndLight + "#debug clock #debug clock_on\n", "t.scene", frame);
+  ASSERT_TRUE(f.ok()) << f.diagnostics.format_all();
+  EXPECT_EQ(notes_of(f), "0.25 true ");
 }
 
 // Commas are optional between vector components and between arguments: these are the same shapes.
