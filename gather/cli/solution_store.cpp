@@ -112,6 +112,7 @@ const solver::Solution* obtain_solution(const scene::Settings& settings, const s
                                         HeldSolution& held, scene::Statistics& stats, ConsoleProgress& progress) {
   const solver::SolutionKey key = solver::solution_key(geometry, settings.radiosity, settings.seed);
   const std::string& dir = settings.solution_cache;
+  const bool reused = held.valid && held.key == key && held.used;
   if (!held.valid || held.key != key) {
     const std::string cached = dir.empty() ? std::string() : cache_path(dir, key);
     if (cached.empty() || !load_from_cache(cached, key, held, progress)) {
@@ -122,9 +123,11 @@ const solver::Solution* obtain_solution(const scene::Settings& settings, const s
           progress.message("thrifty: warning: solution cache: " + *e + "; the solution is not kept\n");
     }
   }
-  for (const auto& [k, value] : held.stats.entries()) stats.set(k, value);
+  // A reused solution cost this render nothing: its counts are copied, its times are not.
+  for (const auto& [k, value] : held.stats.entries())
+    if (!reused || k.rfind("time.", 0) != 0) stats.set(k, value);
   stats.set("run.solves", held.solves);
-  if (held.used) stats.set("radiosity.reused", 1);
+  if (reused) stats.set("radiosity.reused", 1);
   held.used = true;
   return &held.solution;
 }
