@@ -66,6 +66,37 @@ TEST(Options, ExactErrorTexts) {
             "option '--scale' expects a number in (0, 1e30], got '0'");
 }
 
+TEST(Options, SolutionCameraAndFrameOptions) {
+  // Issue 11: solve takes its options, render the new ones; combinations that cannot work are refused by name.
+  ParsedArguments solve = parse({"solve", "a.scene", "-o", "a.sol", "--cache", "c", "--variant", "fast", "-q"});
+  ASSERT_TRUE(solve.ok()) << solve.error;
+  EXPECT_EQ(solve.options.command, Command::solve);
+  EXPECT_EQ(solve.options.render.output, "a.sol");
+  EXPECT_EQ(solve.options.render.cache, "c");
+  ParsedArguments frames = parse({"render", "a.scene", "--frames", "24", "--clock", "-1:0.5", "--camera", "all"});
+  ASSERT_TRUE(frames.ok()) << frames.error;
+  EXPECT_EQ(frames.options.render.frames, 24);
+  EXPECT_EQ(frames.options.render.clock_from, -1.0);
+  EXPECT_EQ(frames.options.render.clock_to, 0.5);
+  EXPECT_EQ(frames.options.render.camera, "all");
+  EXPECT_EQ(parse({"render", "a.scene", "--frames", "0"}).error,
+            "option '--frames' expects an integer in [1, 100000], got '0'");
+  EXPECT_EQ(parse({"render", "a.scene", "--frames", "2", "--clock", "1"}).error,
+            "option '--clock' expects A:B, two numbers, got '1'");
+  EXPECT_EQ(parse({"render", "a.scene", "--clock", "0:1"}).error, "option '--clock' needs '--frames'");
+  EXPECT_EQ(parse({"render", "a.scene", "--frames", "2", "--variant", "all"}).error,
+            "'--frames' and '--variant all' exclude each other: render the frames of one variant at a time");
+  EXPECT_EQ(parse({"render", "a.scene", "--camera", "all", "--variant", "all"}).error,
+            "'--camera all' and '--variant all' exclude each other: the comparison sheet compares the variants of "
+            "one camera");
+  EXPECT_EQ(parse({"render", "a.scene", "--solution", "a.sol", "--cache", "c"}).error,
+            "options '--solution' and '--cache' exclude each other");
+  EXPECT_EQ(parse({"solve", "a.scene", "--variant", "all"}).error,
+            "'thrifty solve' writes one solution: '--variant' takes a name, not 'all'");
+  EXPECT_EQ(parse({"solve", "a.scene", "--solution", "a.sol"}).error, "unknown option '--solution' for 'thrifty solve'");
+  EXPECT_EQ(parse({"render", "a.scene", "--cache", ""}).error, "option '--cache' needs a folder");
+}
+
 TEST(Options, HelpAndVersion) {
   // --help works alone, after a command (even without its arguments), and as "help COMMAND".
   EXPECT_TRUE(parse({"--help"}).options.help);
