@@ -237,6 +237,9 @@ std::string check_links(const Solution& s) {
     previous = o;
   }
   if (previous != s.links.size()) return "is corrupt: its link index does not cover its links";
+  for (std::size_t i = 0; i + 1 < s.link_offsets.size(); ++i)
+    for (std::uint32_t k = s.link_offsets[i]; k < s.link_offsets[i + 1]; ++k)
+      if (s.links[k].receiver != i) return "is corrupt: a link is filed under another receiver";
   return "";
 }
 
@@ -251,8 +254,8 @@ std::string check_mesh(const Solution& s, std::uint32_t triangles) {
   for (std::uint32_t v : m.indices)
     if (v >= m.positions.size()) return "is corrupt: a leaf triangle names a vertex it does not have";
   for (NodeId e : m.element)
-    if (e >= s.nodes.size() || s.nodes[e].kind != NodeKind::surface)
-      return "is corrupt: a leaf triangle lies in no surface element";
+    if (e >= s.nodes.size() || s.nodes[e].kind != NodeKind::surface || !s.nodes[e].is_leaf())
+      return "is corrupt: a leaf triangle lies in no leaf element";
   return "";
 }
 
