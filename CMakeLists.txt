@@ -35,6 +35,7 @@ target_include_directories(pegtl SYSTEM INTERFACE ${PEGTL_INCLUDE_DIR})
 add_subdirectory(lang)
 add_subdirectory(solver)
 add_subdirectory(gather)
+add_subdirectory(export)
 
 enable_testing()
 add_subdirectory(tests)

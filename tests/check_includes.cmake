@@ -12,6 +12,8 @@
 #     gather/screen/       of gather only screen/, image/ and final_gather/costs.h
 #     gather/ (top)        render.h and the path tracer: any room but cli/
 #     gather/cli/          of gather only render.h and image/; lang and solver through their public headers only
+#   export        : the lit leaf mesh as a file (assimp private, its header never names it); of lang only lang/scene/
+#                   and lang/numerics/, of solver its public headers, of gather only gather/image/; used by the CLI
 # Usage: cmake -DROOT=<source dir> -P check_includes.cmake
 if(NOT ROOT)
   message(FATAL_ERROR "set -DROOT")
@@ -74,6 +76,8 @@ check(DIR gather SKIP "^gather/(cli|image|final_gather|screen)/" FORBIDDEN "${pr
       LANG "${below_stages}" SOLVER "${solver_public}" GATHER "^gather/(image|final_gather|screen)/|^gather/[a-z_]+\\.h$")
 check(DIR gather/cli FORBIDDEN "${private_deps_oiio}" LANG "${lang_public}" SOLVER "${solver_public}"
       GATHER "^gather/(cli/|image/|render\\.h$)")
+check(DIR export FORBIDDEN "^(tao/|embree|OpenImageIO/)" HEADER_FORBIDDEN "^assimp/" LANG "${below_stages}"
+      SOLVER "${solver_public}" GATHER "^gather/image/")
 
 # Public headers of lang and solver must not name their private dependencies, directly.
 foreach(h lang/parse.h lang/shapes.h solver/solution.h solver/solution_file.h solver/input_geometry.h solver/ray_tracer.h

@@ -23,6 +23,7 @@ int dispatch(const Options& options) {
     case Command::check: return run_check(options.render);
     case Command::compare: return run_compare(options.compare);
     case Command::solve: return run_solve(options.render);
+    case Command::export_mesh: return run_export(options.render);
     case Command::none: break;
   }
   return kExitBadInput;

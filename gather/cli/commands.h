@@ -19,6 +19,8 @@ int run_render(const RenderOptions& options);
 int run_check(const RenderOptions& options);
 /// `thrifty solve`: parse, solve, write the solution file atomically (and keep it in the cache folder, if any).
 int run_solve(const RenderOptions& options);
+/// `thrifty export`: the leaf mesh with its radiosity per vertex as .ply or .glb (from --solution, or solved).
+int run_export(const RenderOptions& options);
 /// `thrifty compare`: print RMSE and CIELAB Delta E of two images to stdout; optionally write a difference image.
 int run_compare(const CompareOptions& options);
 

@@ -16,6 +16,7 @@ const char* command_name(Command c) {
     case Command::check: return "check";
     case Command::compare: return "compare";
     case Command::solve: return "solve";
+    case Command::export_mesh: return "export";
     case Command::none: break;
   }
   return "";
@@ -26,6 +27,7 @@ std::optional<Command> command_from(std::string_view word) {
   if (word == "check") return Command::check;
   if (word == "compare") return Command::compare;
   if (word == "solve") return Command::solve;
+  if (word == "export") return Command::export_mesh;
   return std::nullopt;
 }
 
@@ -144,13 +146,15 @@ std::string render_option(const Word& w, std::string value, Options& o) {
 bool render_takes_value(Command c, const std::string& n) {
   if (n == "-D" || n == "--define" || n == "-I" || n == "--include" || n == "--variant" || n == "--set") return true;
   if (c == Command::solve) return n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--cache";
+  if (c == Command::export_mesh)
+    return n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--cache" || n == "--solution";
   return c == Command::render &&
          (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--reference" ||
           n == "--solution" || n == "--cache" || n == "--camera" || n == "--frames" || n == "--clock");
 }
 
 bool render_flag(Command c, const std::string& n, RenderOptions& r) {
-  if (c == Command::solve && (n == "-q" || n == "--quiet")) return r.quiet = true;
+  if ((c == Command::solve || c == Command::export_mesh) && (n == "-q" || n == "--quiet")) return r.quiet = true;
   if (c != Command::render) return false;
   if (n == "-q" || n == "--quiet") return r.quiet = true;
   if (n == "--mesh") return r.mesh = true;
@@ -246,6 +250,8 @@ ParsedArguments parse_arguments(const std::vector<std::string>& args) {
     out.error = "option '--reference' needs '--variant all'";
   if (out.ok() && !o.help && o.command == Command::solve && o.render.variant == "all")
     out.error = "'thrifty solve' writes one solution: '--variant' takes a name, not 'all'";
+  if (out.ok() && !o.help && o.command == Command::export_mesh && o.render.variant == "all")
+    out.error = "'thrifty export' writes one mesh: '--variant' takes a name, not 'all'";
   if (out.ok() && !o.help && o.render.camera == "all" && o.render.variant == "all")
     out.error =
         "'--camera all' and '--variant all' exclude each other: the comparison sheet compares the variants "

@@ -12,7 +12,7 @@
 
 namespace thrifty::cli {
 
-enum class Command { none, render, check, compare, solve };
+enum class Command { none, render, check, compare, solve, export_mesh };
 
 /// `thrifty render FILE.scene ...` (also check and solve, which use fewer of them)
 struct RenderOptions {

@@ -7,6 +7,7 @@ namespace {
 constexpr std::string_view kGeneral =
     "usage: thrifty render FILE.scene [options]      render an image\n"
     "       thrifty solve FILE.scene [-o OUT.sol] [options]   solve the radiosity and write the solution file\n"
+    "       thrifty export FILE.scene -o OUT.ply|OUT.glb [options]   the leaf mesh with its radiosity\n"
     "       thrifty check FILE.scene [options]       parse, validate, print a summary and the settings in force\n"
     "       thrifty compare A B [--diff OUT] [--scale S]   RMSE and CIELAB Delta E between two images\n"
     "       thrifty --help | --version | COMMAND --help\n"
@@ -53,6 +54,16 @@ constexpr std::string_view kSolve =
     "writes OUT.sol atomically: the hierarchy, the links and the leaf mesh with its radiosity, and the hashes of\n"
     "the geometry, materials and radiosity settings it was solved from; thrifty render --solution reads it\n";
 
+constexpr std::string_view kExport =
+    "usage: thrifty export FILE.scene -o OUT.ply|OUT.glb [options]\n"
+    "  -o OUT               .ply (8-bit display colours: exposure and sRGB, as a PNG shows them) or .glb\n"
+    "                       (glTF 2.0 binary, COLOR_0 linear); default: image.output with extension .ply\n"
+    "  --solution FILE      export a solution file's mesh (checked against the scene) instead of solving\n"
+    "  --cache DIR          take the solution from DIR if it is there (and keep it there)\n"
+    "  --variant NAME, -D Name=value, -I DIR, --set key=value, --threads N, --seed N, -q: as for render\n"
+    "writes the conforming leaf mesh (no T-vertices) with the radiance at each vertex, atomically, through\n"
+    "assimp's exporters; any glTF viewer or MeshLab shows it\n";
+
 constexpr std::string_view kCheck =
     "usage: thrifty check FILE.scene [options]\n"
     "  -D Name=value        declare Name before the scene is read\n"
@@ -77,6 +88,7 @@ std::string usage_text(Command command) {
     case Command::check: return std::string(kCheck);
     case Command::compare: return std::string(kCompare);
     case Command::solve: return std::string(kSolve);
+    case Command::export_mesh: return std::string(kExport);
     case Command::none: break;
   }
   return std::string(kGeneral);

@@ -204,5 +204,27 @@ TEST(SolutionCli, AMistakeInAnyFrameWritesNothing) {
   EXPECT_EQ(no_frames.err.rfind("thrifty: option '--clock' needs '--frames'\n", 0), 0u) << no_frames.err;
 }
 
+TEST(SolutionCli, ExportWritesTheLitMeshFromASolution) {
+  // thrifty export from a solution file writes .ply and .glb atomically; another extension, or a solution of other
+  // input, is refused with exit 2 and nothing written.
+  test::TempDir dir("sol-export");
+  write(dir.file("s.scene"), box_scene());
+  ASSERT_EQ(run(dir, "solve s.scene -o s.sol -q").status, 0);
+  Outcome ply = run(dir, "export s.scene --solution s.sol -o lit.ply");
+  ASSERT_EQ(ply.status, 0) << ply.err;
+  EXPECT_NE(ply.err.find("solution loaded"), std::string::npos) << ply.err;
+  EXPECT_EQ(read_all(dir.file("lit.ply")).rfind("ply\nformat ascii 1.0\n", 0), 0u);
+  ASSERT_EQ(run(dir, "export s.scene -o lit.glb -q").status, 0);
+  EXPECT_EQ(read_all(dir.file("lit.glb")).rfind("glTF", 0), 0u);
+  Outcome obj = run(dir, "export s.scene -o lit.obj -q");
+  EXPECT_EQ(obj.status, 2);
+  EXPECT_EQ(obj.err, "thrifty: cannot export lit.obj: the extension must be .ply or .glb\n");
+  write(dir.file("moved.scene"), box_scene("<0, 1, -0.9>", "0.7, 0.3, 0.2", "1.98"));
+  Outcome moved = run(dir, "export moved.scene --solution s.sol -o moved.glb -q");
+  EXPECT_EQ(moved.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("moved.glb")));
+  EXPECT_FALSE(has_temporary(dir));
+}
+
 }  // namespace
 }  // namespace thrifty::cli
