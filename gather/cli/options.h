@@ -12,9 +12,9 @@
 
 namespace thrifty::cli {
 
-enum class Command { none, render, check, compare };
+enum class Command { none, render, check, compare, solve, export_mesh };
 
-/// `thrifty render FILE.scene ...`
+/// `thrifty render FILE.scene ...` (also check and solve, which use fewer of them)
 struct RenderOptions {
   std::string scene_file;
   std::string output;                                         ///< -o; empty: settings image.output
@@ -28,6 +28,12 @@ struct RenderOptions {
   bool quiet = false;
   bool mesh = false;                                          ///< also write OUT-mesh.png
   bool samples_image = false;                                 ///< also write OUT-samples.exr
+  std::string solution;                                       ///< --solution FILE: render from it, do not solve
+  std::string cache;                                          ///< --cache DIR (render, solve): the setting radiosity.cache
+  std::string camera;                                         ///< --camera NAME or "all"; empty: the default camera
+  int frames = 0;                                             ///< --frames N: an animation of N frames (0: one picture)
+  double clock_from = 0.0, clock_to = 1.0;                    ///< --clock A:B, clock of the first and last frame
+  bool clock_given = false;                                   ///< --clock was given (it needs --frames)
 };
 
 /// `thrifty compare A B ...`
@@ -41,7 +47,7 @@ struct Options {
   Command command = Command::none;
   bool help = false;     ///< --help, alone or after a command
   bool version = false;  ///< --version
-  RenderOptions render;  ///< render and check (check uses scene_file, defines, include_dirs)
+  RenderOptions render;  ///< render, check and solve (check uses scene_file, defines, include_dirs, variant, sets)
   CompareOptions compare;
 };
 

@@ -1,9 +1,10 @@
 // `thrifty render`: parse -> settings -> checks up front -> input geometry -> per job: solve, gather, write.
-#include <optional>
-#include <set>
-
 #include <tbb/global_control.h>
 #include <unistd.h>
+
+#include <cstdio>
+#include <optional>
+#include <set>
 
 #include "gather/cli/atomic_file.h"
 #include "gather/cli/commands.h"
@@ -28,27 +29,35 @@ std::vector<std::pair<std::string, bool>> files_of(const RenderJob& job, const R
   return files;
 }
 
-// Resolves every job's settings and output paths, refusing bad ones before any work starts: every file any job
-// writes must be writable and written by that job only.
+// Resolves every job's settings and output paths (with the frame's number last), refusing bad ones before any
+// work starts: every file any job writes must be writable and written by that job only.
 std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const RenderOptions& options,
-                                                std::string& error) {
+                                                const std::string& frame_suffix, std::string& error) {
   auto variants = select_variants(scene, options.variant, error);
   if (!variants) return std::nullopt;
+  auto cameras = select_cameras(scene, options.camera, error);
+  if (!cameras) return std::nullopt;
   std::vector<RenderJob> jobs;
   std::set<std::string> written;
+  // Variants outside, cameras inside: the cameras of one variant share its solution, solved once.
   for (const scene::Variant* v : *variants) {
     std::optional<scene::Settings> s = settings_in_force(scene, v, options, error);
     if (!s) return (error = variant_prefix(v) + error), std::nullopt;
     if (auto absurd = refuse_absurd(*s)) return (error = variant_prefix(v) + *absurd), std::nullopt;
     if (auto big = refuse_too_big(*s, options.mesh, options.samples_image))
       return (error = variant_prefix(v) + *big), std::nullopt;
-    RenderJob job{v, *s, output_paths_for(image_path_for(options.output, *s, v))};
-    for (const auto& [path, image] : files_of(job, options)) {
-      if (auto bad = check_output_path(path, image)) return (error = variant_prefix(v) + *bad), std::nullopt;
-      if (!written.insert(path).second)
-        return (error = variant_prefix(v) + "writes '" + path + "' like an earlier render"), std::nullopt;
+    for (const scene::Camera* camera : *cameras) {
+      std::string image = image_path_for(options.output, *s, v);
+      if (camera) image = with_suffix(image, camera->name);
+      if (!frame_suffix.empty()) image = with_suffix(image, frame_suffix);
+      RenderJob job{v, *s, output_paths_for(image), camera};
+      for (const auto& [path, is_image] : files_of(job, options)) {
+        if (auto bad = check_output_path(path, is_image)) return (error = variant_prefix(v) + *bad), std::nullopt;
+        if (!written.insert(path).second)
+          return (error = variant_prefix(v) + "writes '" + path + "' like an earlier render"), std::nullopt;
+      }
+      jobs.push_back(std::move(job));
     }
-    jobs.push_back(std::move(job));
   }
   return jobs;
 }
@@ -96,44 +105,115 @@ solver::InputGeometry input_geometry(const scene::Scene& scene, int threads, Con
   return geometry;
 }
 
-}  // namespace
+// Before any render: loads --solution and checks it against every job that uses a solution, and makes sure every
+// cache folder can be used. Returns the refusal (exit status 2) or nullopt.
+std::optional<std::string> prepare_solutions(const std::vector<RenderJob>& jobs, const solver::InputGeometry& geometry,
+                                             const RenderOptions& options, HeldSolution& held) {
+  for (const RenderJob& job : jobs) {
+    if (job.settings.gather.method == scene::GatherMethod::path) continue;
+    const scene::Settings& s = job.settings;
+    if (!options.solution.empty()) {
+      solver::SolutionKey key = solver::solution_key(geometry, s.radiosity, s.seed);
+      if (!held.valid) {
+        if (auto e = load_solution_file(options.solution, key, options.scene_file, held))
+          return variant_prefix(job.variant) + *e;
+      } else if (held.key != key) {
+        return variant_prefix(job.variant) + options.solution + " was solved from other " +
+               solver::differing_parts(held.key, key) + " than " + options.scene_file + " here";
+      }
+    } else if (!s.solution_cache.empty()) {
+      if (auto e = prepare_cache_folder(s.solution_cache)) return variant_prefix(job.variant) + *e;
+    }
+  }
+  return std::nullopt;
+}
 
-int run_render(const RenderOptions& options) {
-  scene::Stopwatch run_clock;
-  ConsoleProgress progress(options.quiet, ::isatty(STDERR_FILENO) == 1);
-  InterruptGuard guard(progress);
+// Refuses a scene a render cannot start from; returns the message or nullopt. Warns of a scene without light.
+std::optional<std::string> unrenderable(const scene::Scene& scene, const RenderOptions& options,
+                                        ConsoleProgress* progress) {
+  if (!scene.camera) return options.scene_file + ": the scene has no camera; a render needs one";
+  if (scene.triangle_count() == 0) return options.scene_file + ": the scene has no triangles to render";
+  if (progress && scene.emitters().empty())
+    progress->message("thrifty: warning: " + options.scene_file + ": no object emits light; the image will be black\n");
+  return std::nullopt;
+}
+
+// One frame of --frames (or the only picture): its clock and the suffix of its outputs.
+struct Frame {
+  std::optional<double> clock;  ///< unset: no --frames, clock 0
+  std::string suffix;           ///< "0007", or empty
+  int index = 0;
+};
+
+std::vector<Frame> frames_of(const RenderOptions& options) {
+  if (options.frames <= 0) return {Frame{}};
+  std::vector<Frame> out;
+  const int digits = std::max<int>(4, static_cast<int>(std::to_string(options.frames - 1).size()));
+  for (int i = 0; i < options.frames; ++i) {
+    double t = options.frames == 1 ? 0.0 : static_cast<double>(i) / (options.frames - 1);
+    std::string number = std::to_string(i);
+    out.push_back({options.clock_from + t * (options.clock_to - options.clock_from),
+                   std::string(static_cast<std::size_t>(digits) - number.size(), '0') + number, i});
+  }
+  return out;
+}
+
+std::string frame_prefix(const Frame& f) {
+  if (!f.clock) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, "frame %d (clock %g): ", f.index, *f.clock);
+  return text;
+}
+
+// --frames, before anything is rendered: every frame parses and plans its outputs, so that a mistake in any
+// frame stops the run with nothing written. Returns the exit status (kExitOk to go on).
+int check_every_frame(const RenderOptions& options, const std::vector<Frame>& frames, ConsoleProgress& progress) {
+  for (const Frame& f : frames) {
+    lang::ParseOptions parse{options.include_dirs, options.defines, &progress, f.clock};
+    lang::ParseResult parsed = lang::parse_file(options.scene_file, parse);
+    if (progress.cancelled()) return interrupted();
+    if (!parsed.ok()) {
+      print_error(frame_prefix(f) + "the scene has errors:");
+      std::fputs(parsed.diagnostics.format_all().c_str(), stderr);
+      return kExitBadInput;
+    }
+    std::string error;
+    if (auto why = unrenderable(parsed.scene, options, nullptr))
+      return print_error(frame_prefix(f) + *why), kExitBadInput;
+    if (!plan_jobs(parsed.scene, options, f.suffix, error)) return print_error(frame_prefix(f) + error), kExitBadInput;
+  }
+  return kExitOk;
+}
+
+// Parses, plans and renders one frame (or the only picture); `held` carries the solution to the next frame.
+int render_frame(const RenderOptions& options, const Frame& frame, const scene::Stopwatch& run_clock,
+                 HeldSolution& held, ConsoleProgress& progress) {
   double parse_seconds = 0.0;
-  std::optional<lang::ParseResult> parsed = load_scene(options, progress, parse_seconds);
+  std::optional<lang::ParseResult> parsed = load_scene(options, progress, parse_seconds, frame.clock);
   if (progress.cancelled()) return interrupted();
   if (!parsed) return kExitBadInput;
   const scene::Scene& scene = parsed->scene;
-  if (!scene.camera) {
-    print_error(options.scene_file + ": the scene has no camera; a render needs one");
-    return kExitBadInput;
-  }
-  if (scene.triangle_count() == 0) {
-    print_error(options.scene_file + ": the scene has no triangles to render");
-    return kExitBadInput;
-  }
-  if (scene.emitters().empty())
-    progress.message("thrifty: warning: " + options.scene_file + ": no object emits light; the image will be black\n");
+  if (auto why = unrenderable(scene, options, frame.index == 0 ? &progress : nullptr))
+    return print_error(frame_prefix(frame) + *why), kExitBadInput;
   std::string error;
-  std::optional<std::vector<RenderJob>> jobs = plan_jobs(scene, options, error);
-  if (!jobs) return print_error(error), kExitBadInput;
+  std::optional<std::vector<RenderJob>> jobs = plan_jobs(scene, options, frame.suffix, error);
+  if (!jobs) return print_error(frame_prefix(frame) + error), kExitBadInput;
   std::optional<SheetPlan> sheet;
   if (options.variant == "all" && !(sheet = plan_sheet(*jobs, options, error)))
     return print_error(error), kExitBadInput;
   scene::Statistics shared = scene_figures(scene, parse_seconds);
+  if (frame.clock) shared.set("frame", frame.index), shared.set("clock", *frame.clock);
   scene::Stopwatch geometry_clock;
   bool geometry_errors = false;
   solver::InputGeometry geometry = input_geometry(scene, jobs->front().settings.threads, progress, geometry_errors);
   if (geometry_errors) return kExitBadInput;
   shared.set("time.geometry", geometry_clock.seconds());
   shared.set("input.triangles", static_cast<double>(geometry.triangles.size()));
-  SolutionCache cache;
+  if (auto refused = prepare_solutions(*jobs, geometry, options, held))
+    return print_error(frame_prefix(frame) + *refused), kExitBadInput;
   std::vector<JobResult> results;
   for (const RenderJob& job : *jobs) {
-    results.push_back(run_job(job, scene, geometry, options, shared, run_clock, cache, progress));
+    results.push_back(run_job(job, scene, geometry, options, shared, run_clock, held, progress));
     if (results.back().status == kExitInterrupted) return interrupted();
     if (results.back().status != kExitOk) return results.back().status;
   }
@@ -148,6 +228,21 @@ int run_render(const RenderOptions& options) {
       written ? delta_e_column(written->entries, sheet->reference) : std::vector<std::string>();
   if (jobs->size() > 1) progress.message(variant_table(*jobs, results, delta_e));
   if (written) progress.message(written->summary);
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& options) {
+  scene::Stopwatch run_clock;
+  ConsoleProgress progress(options.quiet, ::isatty(STDERR_FILENO) == 1);
+  InterruptGuard guard(progress);
+  const std::vector<Frame> frames = frames_of(options);
+  if (options.frames > 0)
+    if (int status = check_every_frame(options, frames, progress); status != kExitOk) return status;
+  HeldSolution held;
+  for (const Frame& frame : frames)
+    if (int status = render_frame(options, frame, run_clock, held, progress); status != kExitOk) return status;
   return kExitOk;
 }
 

@@ -6,6 +6,7 @@
 #include "gather/cli/console_progress.h"
 #include "gather/cli/options.h"
 #include "gather/cli/output_names.h"
+#include "gather/cli/solution_store.h"
 #include "gather/image/image.h"
 #include "lang/scene/scene.h"
 #include "lang/scene/statistics.h"
@@ -18,18 +19,12 @@ struct RenderJob {
   const scene::Variant* variant = nullptr;  ///< null: the base settings
   scene::Settings settings;                 ///< in force: variant, --set, --seed, --threads applied
   OutputPaths paths;
+  const scene::Camera* camera = nullptr;    ///< a named camera (--camera); null: the scene's default camera
 
   /// "base" or the variant's name.
   std::string label() const { return variant ? variant->name : std::string("base"); }
-};
-
-/// The last radiosity solution, reused by the next job whose radiosity settings and seed are the same.
-struct SolutionCache {
-  bool valid = false;
-  scene::RadiositySettings settings;
-  std::uint64_t seed = 0;
-  solver::Solution solution;
-  scene::Statistics stats;  ///< the "hr.*" figures and "time.radiosity" of the solve
+  /// label(), then the camera's name if one was chosen: "fast / top".
+  std::string full_label() const { return camera ? label() + " / " + camera->name : label(); }
 };
 
 /// What a finished job reports for the --variant all table and comparison sheet.
@@ -41,11 +36,11 @@ struct JobResult {
   gather::Image image;                  ///< the rendered radiance, kept for the comparison sheet
 };
 
-/// Runs one job: solve (unless method path, or reused from `cache`), gather, then write the image, the optional
-/// mesh and sample images, and the statistics, each atomically. Writes nothing if interrupted (status 130).
+/// Runs one job: obtain the solution (unless method path; from `held`, the cache folder or a solve), gather, then
+/// write the image, the optional mesh and sample images, and the statistics, each atomically. Writes nothing if interrupted (status 130).
 /// `shared` holds the figures of the whole run so far (parse, geometry, scene counts); `run_clock` times the run.
 JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver::InputGeometry& geometry,
                   const RenderOptions& options, const scene::Statistics& shared, const scene::Stopwatch& run_clock,
-                  SolutionCache& cache, ConsoleProgress& progress);
+                  HeldSolution& held, ConsoleProgress& progress);
 
 }  // namespace thrifty::cli

@@ -15,16 +15,22 @@ namespace thrifty::cli {
 
 /// Parses options.scene_file inside a "parse" progress phase and prints every diagnostic to stderr. Returns
 /// nullopt if there were errors (already printed) or the parse was interrupted (progress.cancelled(), nothing
-/// printed). `seconds` gets the parse time.
+/// printed). `seconds` gets the parse time. `frame_clock`: the identifier clock of an animation frame.
 std::optional<lang::ParseResult> load_scene(const RenderOptions& options, ConsoleProgress& progress,
-                                            double& seconds);
+                                            double& seconds, std::optional<double> frame_clock = {});
 
 /// The variants to render for --variant: none ("" selects the base only, returned as a single nullptr), one, or
 /// the base and all ("all"). On an unknown name, returns nullopt and sets `error`, listing the names.
 std::optional<std::vector<const scene::Variant*>> select_variants(const scene::Scene& scene,
                                                                    const std::string& selection, std::string& error);
 
-/// The settings in force for the base (variant == nullptr) or a variant, with --set, --seed and --threads
+/// The cameras to render for --camera: "" the default (returned as a single nullptr), a named camera, or "all":
+/// the unnamed camera (nullptr, if the scene has one) and every named one in file order. On an unknown name,
+/// returns nullopt and sets `error`, listing the names.
+std::optional<std::vector<const scene::Camera*>> select_cameras(const scene::Scene& scene,
+                                                                 const std::string& selection, std::string& error);
+
+/// The settings in force for the base (variant == nullptr) or a variant, with --set, --seed, --threads and --cache
 /// applied. Returns nullopt and sets `error` (naming the key) if a --set is refused.
 std::optional<scene::Settings> settings_in_force(const scene::Scene& scene, const scene::Variant* variant,
                                                  const RenderOptions& options, std::string& error);
