@@ -87,22 +87,6 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
   return s_ok ? Action::split_sender : Action::keep;
 }
 
-// A near cluster link with a cluster sender is split at the sender, the larger end if both are clusters: the
-// estimate that fails there is the cluster's, and a surface receiver split beside a cluster leaves the cluster as it
-// was (choose_split, which splits the larger end, cut a floor under a bookcase down to its finest level, and the
-// refinement ran into the link budget). A cluster receiver near a surface sender is split as any link is: there
-// the larger end is the one to cut, because the receiver's members need the sender's radiosity where they see it
-// (the short block of the Cornell box, split first, had its front face lit by the mean of the whole floor).
-Action split_near(const SolverState& state, const WorkLink& w) {
-  const std::vector<Node>& nodes = state.solution.nodes;
-  const Node& r = nodes[w.link.receiver];
-  const Node& s = nodes[w.link.sender];
-  const bool r_cluster = r.kind == NodeKind::cluster && r.child_count > 0;
-  const bool s_cluster = s.kind == NodeKind::cluster && s.child_count > 0;
-  if (!s_cluster) return choose_split(state, w);
-  return r_cluster && r.radius >= s.radius ? Action::split_receiver : Action::split_sender;
-}
-
 // The oracle's error of a traced link (docs/solver.md S3): a partial link may vary over [0, Fmax].
 double link_error(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
@@ -118,7 +102,7 @@ Action decide_with_visibility(const SolverState& state, const WorkLink& w) {
   // A cluster pushes what it receives to every surface inside; if some of them are hidden from the sender,
   // that would carry light through walls. So a partly visible cluster receiver is always split.
   if (l.partial && state.solution.nodes[l.receiver].kind == NodeKind::cluster) return Action::split_receiver;
-  if (near_cluster_link(state, l) && power_per_form_factor(state, w) > unbounded) return split_near(state, w);
+  if (near_cluster_link(state, l) && power_per_form_factor(state, w) > unbounded) return choose_split(state, w);
   return link_error(state, w) > state.threshold ? choose_split(state, w) : Action::keep;
 }
 
@@ -133,7 +117,7 @@ Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   const double unbounded = kUnboundedShare * state.threshold;
   if (l.receiver == l.sender) return power > unbounded ? Action::split_both : Action::need_visibility;
   if (near_cluster_link(state, l) && power > unbounded) {
-    Action split = split_near(state, w);
+    Action split = choose_split(state, w);
     if (split != Action::keep) return split;
   }
   const double light = emitter_error(state, w);
