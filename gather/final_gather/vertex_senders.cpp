@@ -153,7 +153,10 @@ std::size_t drop_invisible_senders(const VertexAdjacency& adjacency, std::vector
     keep[v].assign(l.senders.size(), 1);
     if (!known.empty() && !known[v]) return;
     for (std::size_t i = 0; i < l.senders.size(); ++i) {
-      if (!l.invisible[i]) continue;
+      // docs/gather.md, "Shadows between the vertices": a sender whose shaft is occupied may be seen between the
+      // vertices though none of them sees it (sun through a window onto a floor triangle whose corners all lie in
+      // the wall's shadow): it stays, for the oracle to swing and the shader to trace where the point's shaft is.
+      if (!l.invisible[i] || l.senders[i].shaft) continue;
       bool seen = false;
       for (std::uint32_t u : adjacency.ring(static_cast<std::uint32_t>(v))) seen = seen || visible_at(u, l.senders[i].sender);
       keep[v][i] = seen ? 1 : 0;

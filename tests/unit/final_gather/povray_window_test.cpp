@@ -30,8 +30,8 @@ bool locate(const solver::Solution& sol, float x, float z, std::uint32_t& triang
   return false;
 }
 
-TEST(PovWindow, SunlightReachesTheFloorThroughTheHoleOnly) {
-  thrifty::test::SolvedFile s = thrifty::test::solve_file("tests/unit/final_gather/data/window-room.pov", 1);
+void expect_sun_through_the_hole_only(const char* path) {
+  thrifty::test::SolvedFile s = thrifty::test::solve_file(path, 1);
   // The sun is 45 degrees up along +x: through the window (y 1 to 2 in the wall at x = 2.9 to 3) it lights the
   // floor for x in about [1.1, 2], |z| < 0.5. POV-Ray shows rho * C * cos(45 deg) = 0.56 * 0.707 there.
   for (scene::GatherMethod method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
@@ -52,6 +52,16 @@ TEST(PovWindow, SunlightReachesTheFloorThroughTheHoleOnly) {
                                                                     {0.5f, 0.0f}, {2.6f, 0.0f}})
       EXPECT_LT(radiance(x, z), lit / 5.0f) << x << ", " << z << " " << scene::to_string(method);
   }
+}
+
+TEST(PovWindow, SunlightReachesTheFloorThroughTheHoleOnly) {
+  expect_sun_through_the_hole_only("tests/unit/final_gather/data/window-room.pov");
+}
+
+TEST(PovWindow, ACoarseFloorWhoseCornersAreAllInShadowStillShowsTheSunPatch) {
+  // The floor may not be split (min_area): thrifty dropped the sun at every corner as invisible, though the
+  // triangles' shafts to it are occupied, and showed no patch at all (0.00004 where brute shows 0.39).
+  expect_sun_through_the_hole_only("tests/unit/final_gather/data/window-room-coarse.pov");
 }
 
 }  // namespace
