@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lang/csg.h"
-#include "tests/unit/shapes/measure.h"
+#include "tests/unit/lang/shapes/measure.h"
 
 namespace thrifty::lang {
 namespace {

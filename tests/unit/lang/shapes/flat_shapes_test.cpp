@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/unit/shapes/measure.h"
+#include "tests/unit/lang/shapes/measure.h"
 
 namespace thrifty::lang {
 namespace {
