@@ -84,6 +84,10 @@ struct Solution {
   }
 };
 
+/// The leaf below surface node `id` that holds p (a point in its plane): down the quadtree, each time into the
+/// child that holds p best (a point on an edge between two children belongs to either). `id` itself if a leaf.
+NodeId leaf_containing(const Solution& solution, NodeId id, glm::vec3 p);
+
 /// Computes the hierarchical radiosity solution with clustering. Deterministic for a given seed whatever the
 /// thread count. Fills `stats` under "hr.*" (counts, seconds). Returns early with a partial solution if
 /// `progress.cancelled()`.

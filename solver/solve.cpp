@@ -4,6 +4,7 @@
 #include "solver/hierarchy.h"
 #include "solver/leaf_mesh.h"
 #include "solver/refine.h"
+#include "solver/seen_parts.h"
 #include "solver/solution.h"
 #include "solver/transport.h"
 #include "solver/visibility.h"
@@ -89,22 +90,27 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
     index_links(links, sol.nodes.size(), offsets);
     refine_seconds += refine_clock.seconds();
     scene::Stopwatch solve_clock;
-    solve_links(state, links, offsets, kSweepTolerance, kMaxSweeps, progress);
+    solve_links(state, links, offsets, SeenParts{}, kSweepTolerance, kMaxSweeps, progress);
     solve_seconds += solve_clock.seconds();
     ++rounds;
     progress.advance(1);
     if (counters.splits == splits_before && rounds > 1) break;  // the links are stable: B has converged
   }
   // The rounds warm-start from the previous B, so light that a coarse link of an early round let through a wall
-  // (a link later split) would only decay, never vanish. One cold solve on the final links removes it.
-  if (rounds > 1 && !progress.cancelled()) {
+  // (a link later split) would only decay, never vanish. One cold solve on the final links removes it; in it, a
+  // link carries the B of the sender's leaves that its receiver sees, not the sender's mean (S6).
+  const double round_visibility_seconds = counters.visibility_seconds;
+  if (rounds > 0 && !progress.cancelled()) {
+    scene::Stopwatch seen_clock;
+    const SeenParts seen = find_seen_parts(state, links);
+    counters.shadow_rays += seen.rays;
+    counters.visibility_seconds += seen_clock.seconds();
     scene::Stopwatch solve_clock;
     reset_to_emission(state);
-    solve_links(state, links, offsets, kSweepTolerance, kMaxSweeps, progress);
+    solve_links(state, links, offsets, seen, kSweepTolerance, kMaxSweeps, progress);
     solve_seconds += solve_clock.seconds();
   }
   progress.end();
-  const double round_visibility_seconds = counters.visibility_seconds;
   scene::Stopwatch blocker_clock;
   counters.shadow_rays += find_blockers(state, links);
   counters.visibility_seconds += blocker_clock.seconds();

@@ -14,13 +14,14 @@ namespace thrifty::solver {
 namespace {
 
 // Paper 2 / docs/solver.md S3, gather: H_r = sum over links into r of F * V * B_s (front emission only).
-void gather(std::vector<Node>& nodes, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets) {
+// With seen parts, a link carries the B of the sender's leaves that its receiver sees (docs/solver.md S6).
+void gather(std::vector<Node>& nodes, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
+            const SeenParts& seen) {
   tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t r) {
     glm::vec3 H(0.0f);
     for (std::uint32_t k = offsets[r]; k < offsets[r + 1]; ++k) {
       const WorkLink& w = links[k];
-      const Node& s = nodes[w.link.sender];
-      H += (w.link.F * w.link.V) * s.B;
+      H += (w.link.F * w.link.V) * seen.sender_B(nodes, k, w.link.sender);
     }
     nodes[r].H = H;
   });
@@ -63,8 +64,9 @@ Side side_towards(const Node& node, const NodeExtra& extra, glm::vec3 d) {
 class ClusterPush {
  public:
   ClusterPush(const SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
-              std::vector<glm::vec3>& received)
-      : nodes_(state.solution.nodes), extra_(state.extra), links_(links), offsets_(offsets), received_(received) {}
+              const SeenParts& seen, std::vector<glm::vec3>& received)
+      : nodes_(state.solution.nodes), extra_(state.extra), links_(links), offsets_(offsets), seen_(seen),
+        received_(received) {}
 
   void run(NodeId root) {
     received_.assign(nodes_.size(), glm::vec3(0.0f));
@@ -96,7 +98,7 @@ class ClusterPush {
       const WorkLink& l = links_[k];
       const Node& s = nodes_[l.link.sender];
       glm::vec3 d = s.centroid - node.centroid;
-      glm::vec3 w = (4.0f * l.link.F * l.link.V * glm::dot(d, d)) * s.B;
+      glm::vec3 w = (4.0f * l.link.F * l.link.V * glm::dot(d, d)) * seen_.sender_B(nodes_, k, l.link.sender);
       if (!(w.x > 0.0f || w.y > 0.0f || w.z > 0.0f)) continue;
       file(c, {s.centroid, w}, linear);
     }
@@ -136,6 +138,7 @@ class ClusterPush {
   const std::vector<NodeExtra>& extra_;
   const std::vector<WorkLink>& links_;
   const std::vector<std::uint32_t>& offsets_;
+  const SeenParts& seen_;
   std::vector<glm::vec3>& received_;
   std::vector<Arrival> pending_;
 };
@@ -145,11 +148,11 @@ class ClusterPush {
 // area-weighted mean. Children always follow their parent in `nodes`.
 // Returns the largest change of a leaf's Y(B) and the largest leaf Y(B).
 std::pair<float, float> push_pull(SolverState& state, const std::vector<WorkLink>& links,
-                                  const std::vector<std::uint32_t>& offsets, std::vector<glm::vec3>& pushed,
-                                  std::vector<glm::vec3>& area_B) {
+                                  const std::vector<std::uint32_t>& offsets, const SeenParts& seen,
+                                  std::vector<glm::vec3>& pushed, std::vector<glm::vec3>& area_B) {
   std::vector<Node>& nodes = state.solution.nodes;
   const std::size_t n = nodes.size();
-  ClusterPush(state, links, offsets, pushed).run(state.solution.root);
+  ClusterPush(state, links, offsets, seen, pushed).run(state.solution.root);
   area_B.assign(n, glm::vec3(0.0f));
   float change = 0.0f, largest = 0.0f;
   for (std::size_t i = 0; i < n; ++i) {
@@ -194,13 +197,13 @@ void reset_to_emission(SolverState& state) {
 }
 
 int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
-                double tolerance, int max_sweeps, const scene::Progress& progress) {
+                const SeenParts& seen, double tolerance, int max_sweeps, const scene::Progress& progress) {
   std::vector<Node>& nodes = state.solution.nodes;
   std::vector<glm::vec3> pushed, area_B;
   int sweeps = 0;
   while (sweeps < max_sweeps && !progress.cancelled()) {
-    gather(nodes, links, offsets);
-    auto [change, largest] = push_pull(state, links, offsets, pushed, area_B);
+    gather(nodes, links, offsets, seen);
+    auto [change, largest] = push_pull(state, links, offsets, seen, pushed, area_B);
     ++sweeps;
     if (!(change > tolerance * largest)) break;
   }

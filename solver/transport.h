@@ -6,6 +6,7 @@
 
 #include "lang/scene/progress.h"
 #include "solver/refine.h"
+#include "solver/seen_parts.h"
 #include "solver/solver_state.h"
 
 namespace thrifty::solver {
@@ -16,10 +17,11 @@ void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vect
 
 /// Repeats gather and push-pull until the largest change of a leaf's Y(B) falls below `tolerance` times the
 /// largest leaf Y(B), or `max_sweeps` is reached. Updates Node::H (gathered at each node's level) and Node::B.
-/// A cluster's links reach each input triangle inside with that triangle's own cosine.
+/// A cluster's links reach each input triangle inside with that triangle's own cosine. A link with seen parts
+/// (`seen`, same order as `links`; may be empty) carries the B of the leaves its receiver sees, not the mean.
 /// Returns the number of sweeps.
 int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
-                double tolerance, int max_sweeps, const scene::Progress& progress);
+                const SeenParts& seen, double tolerance, int max_sweeps, const scene::Progress& progress);
 
 /// Sets every leaf's B back to its Be and every parent's to the area-weighted mean, H to 0: the start of a cold
 /// solve. Serial.

@@ -23,6 +23,7 @@ struct Stream : numerics::CounterStream {
 struct SurfacePoint {
   glm::vec3 p;
   glm::vec3 n;
+  std::uint32_t triangle = 0;  ///< the input triangle it lies on
 };
 
 // Heitz (2019) low-distortion map of the unit square onto a triangle; it keeps strata compact.
@@ -44,7 +45,7 @@ glm::vec3 inside_point(const SolverState& state, const glm::vec3 (&c)[3], float 
 
 SurfacePoint sample_node(const SolverState& state, NodeId id, float u, float v) {
   const Node& node = state.solution.nodes[id];
-  if (node.kind == NodeKind::surface) return {inside_point(state, node.corner, u, v), node.normal};
+  if (node.kind == NodeKind::surface) return {inside_point(state, node.corner, u, v), node.normal, node.input_triangle};
   // A cluster end: choose a member triangle by area with u, then reuse the remainder of u inside it.
   const std::vector<double>& cdf = state.member_cdf;
   const double lo = cdf[node.first_member], hi = cdf[node.first_member + node.member_count];
@@ -53,8 +54,9 @@ SurfacePoint sample_node(const SolverState& state, NodeId id, float u, float v) 
   std::size_t k = static_cast<std::size_t>(std::upper_bound(begin, end, target) - cdf.begin()) - 1;
   double width = cdf[k + 1] - cdf[k];
   float rest = width > 0.0 ? static_cast<float>(std::clamp((target - cdf[k]) / width, 0.0, 0.99999994)) : 0.5f;
-  const InputTriangle& t = state.geometry.triangles[state.solution.cluster_members[k]];
-  return {inside_point(state, t.p, rest, v), t.normal};
+  const std::uint32_t triangle = state.solution.cluster_members[k];
+  const InputTriangle& t = state.geometry.triangles[triangle];
+  return {inside_point(state, t.p, rest, v), t.normal, triangle};
 }
 
 // Latin-hypercube strata in the unit square: u stratified in order, v through a hashed permutation.
@@ -140,9 +142,10 @@ float kernel(const SurfacePoint& x, const SurfacePoint& y) {
   return c / (d2 * d2);
 }
 
-// The link's sample pairs that face each other, receiver point first, with each pair's kernel. Returns their
-// number.
-int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out, float* weight) {
+// The link's sample pairs that face each other, receiver point first, with each pair's kernel and (if asked)
+// the input triangle of its sender point. Returns their number.
+int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out, float* weight,
+                 std::uint32_t* sender_triangle = nullptr) {
   const int n = std::clamp(state.settings.shadow_rays, 1, kMaxShadowRays);
   Stream stream(mix(mix(state.seed) ^ (static_cast<std::uint64_t>(r) << 32 | s)));
   float ur[kMaxShadowRays], vr[kMaxShadowRays], us[kMaxShadowRays], vs[kMaxShadowRays];
@@ -154,8 +157,10 @@ int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out, flo
     SurfacePoint y = sample_node(state, s, us[i], vs[i]);
     if (!faces(x, y.p) || !faces(y, x.p)) continue;
     weight[count] = kernel(x, y);
+    if (sender_triangle) sender_triangle[count] = y.triangle;
     out[count++] = {x.p, y.p};
   }
+  // The fallback pair's sender point has no triangle recorded: open_sender_points reports none for it.
   if (count == 0 && fallback_pair(state, r, s, out[0])) weight[count++] = 1.0f;
   return count;
 }
@@ -207,6 +212,25 @@ BlockerEstimate nearest_blocker(const SolverState& state, NodeId r, NodeId s) {
     }
   }
   return e;
+}
+
+int open_sender_points(const SolverState& state, NodeId r, NodeId s, bool trace, SenderPoint* out,
+                       std::uint32_t& traced) {
+  Segment segments[kMaxShadowRays];
+  std::uint8_t blocked[kMaxShadowRays];
+  float weight[kMaxShadowRays];
+  std::uint32_t triangle[kMaxShadowRays];
+  std::fill(triangle, triangle + kMaxShadowRays, kNoNode);
+  int count = facing_pairs(state, r, s, segments, weight, triangle);
+  traced = trace ? static_cast<std::uint32_t>(count) : 0u;
+  if (count == 0) return 0;
+  std::fill(blocked, blocked + count, std::uint8_t(0));
+  if (trace)
+    state.geometry.tracer.occluded(std::span<const Segment>(segments, count), std::span<std::uint8_t>(blocked, count));
+  int open = 0;
+  for (int i = 0; i < count; ++i)
+    if (!blocked[i] && triangle[i] != kNoNode) out[open++] = {segments[i].to, triangle[i], weight[i]};
+  return open;
 }
 
 }  // namespace thrifty::solver

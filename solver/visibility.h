@@ -21,6 +21,19 @@ struct VisibilityEstimate {
 /// For a cluster end the points lie on its input triangles, chosen by area.
 VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeId s);
 
+/// An unblocked sample pair's sender end: where it lies, on which input triangle, and the pair's kernel weight.
+struct SenderPoint {
+  glm::vec3 p{0.0f};
+  std::uint32_t triangle = 0;
+  float weight = 0.0f;
+};
+
+/// The link's sample pairs (the same ones as estimate_visibility), traced again if `trace` (else all count as
+/// open): writes the sender ends of the unblocked ones to `out` (room for kMaxShadowRays); `traced` gets the rays
+/// cast. Returns their number.
+int open_sender_points(const SolverState& state, NodeId r, NodeId s, bool trace, SenderPoint* out,
+                       std::uint32_t& traced);
+
 struct BlockerEstimate {
   bool valid = false;
   glm::vec3 point{0.0f};    ///< world space: the blocking hit nearest the receiver over all blocked rays

@@ -82,6 +82,12 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
     float G = solver::point_to_point_kernel(r.x, r.n, out.y, node.normal);
     out.contribution = node.B * (G * node.area);
     out.weight = G;
+    // docs/gather.md, "The part of a sender a point sees": the leaf under y may be brighter or darker than the
+    // sender's mean, and the open samples say which parts this point sees.
+    const float Y = numerics::luminance(node.B);
+    out.seen_Y = 1.0f;
+    if (!node.is_leaf() && Y > 0.0f)
+      out.seen_Y = numerics::luminance(solution_.nodes[solver::leaf_containing(solution_, s, out.y)].B) / Y;
     return out;
   }
   // docs/gather.md G7: the first coordinate picks a member by power, its remainder places the point.
@@ -93,22 +99,28 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   float pdf = (cdf[i] - lo) / cdf.back() / m.area;
   out.y = numerics::point_on_triangle(u, m.corner[0], m.corner[1], m.corner[2]);
   float G = solver::point_to_point_kernel(r.x, r.n, out.y, m.normal);
-  out.contribution = pdf > 0.0f ? m.B * (G / pdf) : glm::vec3(0.0f);
+  // The B of the member's leaf at y, not the member's mean: the power-weighted V then weights what is seen.
+  const glm::vec3 B = solution_.nodes[solver::leaf_containing(solution_, solution_.triangle_root[
+                                          solution_.cluster_members[node.first_member + i]], out.y)].B;
+  out.contribution = pdf > 0.0f ? B * (G / pdf) : glm::vec3(0.0f);
   out.weight = numerics::luminance(out.contribution);
+  out.seen_Y = 1.0f;
   return out;
 }
 
-void SenderSampler::add_shadow_ray(glm::vec3 y, float weight, const ReceiverPoint& r, SamplerScratch& scratch) const {
+void SenderSampler::add_shadow_ray(glm::vec3 y, float weight, float seen_Y, const ReceiverPoint& r,
+                                   SamplerScratch& scratch) const {
   glm::vec3 from = r.x + tracer_.epsilon() * r.n;
   scratch.segments.push_back({from, from + kShadowLength * (y - from)});
   scratch.weights.push_back(weight);
+  scratch.seen_Y.push_back(seen_Y);
 }
 
 void SenderSampler::add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const {
   const ScrambledSobol sequence = sequence_of(q.sender);
   for (std::uint32_t k = 0, n = sample_count(q.N); k < n; ++k) {
     Sample smp = sample(q.sender, sequence, k, r);
-    add_shadow_ray(smp.y, sample_weight(k, q.N) * smp.weight, r, scratch);
+    add_shadow_ray(smp.y, sample_weight(k, q.N) * smp.weight, smp.seen_Y, r, scratch);
   }
 }
 
@@ -123,6 +135,7 @@ glm::vec3 SenderSampler::sampled_irradiance(const SenderRequest& q, const Receiv
     float w = sample_weight(k, q.N);
     sum += w * smp.contribution;
     if (q.want_V) scratch.points.push_back(smp.y), scratch.point_weights.push_back(w * smp.weight);
+    if (q.want_V) scratch.point_seen.push_back(smp.seen_Y);
   }
   return sum / q.N;
 }
@@ -134,6 +147,7 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
   auto t0 = std::chrono::steady_clock::now();
   scratch.points.clear();
   scratch.point_weights.clear();
+  scratch.point_seen.clear();
   scratch.kept.assign(requests.size() + 1, 0);
   for (std::size_t i = 0; i < requests.size(); ++i) {
     const SenderRequest& q = requests[i];
@@ -154,6 +168,7 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
   t0 = std::chrono::steady_clock::now();
   scratch.segments.clear();
   scratch.weights.clear();
+  scratch.seen_Y.clear();
   scratch.first.assign(requests.size() + 1, 0);
   for (std::size_t i = 0; i < requests.size(); ++i) {
     scratch.first[i] = static_cast<std::uint32_t>(scratch.segments.size());
@@ -163,20 +178,23 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
       continue;
     }
     for (std::uint32_t k = scratch.kept[i]; k < scratch.kept[i + 1]; ++k)
-      add_shadow_ray(scratch.points[k], scratch.point_weights[k], r, scratch);
+      add_shadow_ray(scratch.points[k], scratch.point_weights[k], scratch.point_seen[k], r, scratch);
   }
   scratch.first[requests.size()] = static_cast<std::uint32_t>(scratch.segments.size());
   scratch.blocked.assign(scratch.segments.size(), 0);
   if (!scratch.segments.empty()) tracer_.occluded(scratch.segments, scratch.blocked);
   counts.visibility += static_cast<double>(scratch.segments.size());
   for (std::size_t i = 0; i < requests.size(); ++i) {
-    double all = 0.0, seen = 0.0;
+    double all = 0.0, seen = 0.0, seen_Y = 0.0;
     for (std::uint32_t k = scratch.first[i]; k < scratch.first[i + 1]; ++k) {
       all += scratch.weights[k];
-      if (!scratch.blocked[k]) seen += scratch.weights[k];
+      if (!scratch.blocked[k]) seen += scratch.weights[k], seen_Y += scratch.weights[k] * scratch.seen_Y[k];
     }
     out[i].V_valid = all > 0.0;
     out[i].V = out[i].V_valid ? static_cast<float>(seen / all) : 0.0f;
+    // docs/gather.md, "The part of a sender a point sees": a surface sender's B_s F, scaled by the brightness of
+    // the leaves its open samples reach over the sender's mean.
+    if (requests[i].want_F && seen > 0.0) out[i].Eu *= static_cast<float>(seen_Y / seen);
   }
   timers.visibility += seconds_since(t0);
 }

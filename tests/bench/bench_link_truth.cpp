@@ -60,7 +60,23 @@ struct Owner {
 
 struct Tally {
   double count = 0, area_fv = 0, area_truth = 0, power_deficit = 0;
+  double seen_excess = 0;  // A_r (F V Y(B_s) - mean over the rays of Y(B) of the leaf each ray meets)
+  double received = 0;     // A_r F V Y(B_s): the power the links bring
+  double child_excess = 0; // as seen_excess, had each link priced its rays with the B of the sender's child hit
 };
+
+// The leaf of input triangle `triangle` that holds p: down its quadtree, into the child that holds p.
+NodeId leaf_at(const solver::Solution& sol, std::uint32_t triangle, glm::vec3 p) {
+  NodeId id = sol.triangle_root[triangle];
+  while (id != solver::kNoNode && !sol.nodes[id].is_leaf()) {
+    const Node& n = sol.nodes[id];
+    NodeId next = n.first_child;  // a point on an edge shared by two children: either will do
+    for (std::uint32_t c = 0; c < n.child_count; ++c)
+      if (inside(sol.nodes[n.first_child + c], p)) next = n.first_child + c;
+    id = next;
+  }
+  return id;
+}
 
 std::string kind_of(const solver::Solution& sol, const solver::Link& l, const Node& r) {
   const Node& s = sol.nodes[l.sender];
@@ -167,6 +183,8 @@ int main(int argc, char** argv) {
       continue;
     }
     std::vector<int> hits(links.size(), 0);
+    std::vector<double> seen(links.size(), 0.0);  // sum over the rays of Y(B) at the leaf each meets
+    std::vector<double> seen_child(links.size(), 0.0);  // the same with the B of the sender's child it meets
     const glm::vec3 n = rn.normal;
     for (int k = 0; k < rays; ++k) {
       float a = rng.uniform(), b = rng.uniform();
@@ -178,8 +196,17 @@ int main(int argc, char** argv) {
       const solver::InputTriangle& tri = geometry.triangles[hit.triangle];
       if (glm::dot(tri.normal, d) > 0) continue;  // a back face: it sends nothing
       glm::vec3 p = x + eps * n + hit.t * d;
+      NodeId leaf = leaf_at(sol, hit.triangle, p);
+      double Yhit = leaf == solver::kNoNode ? 0.0 : numerics::luminance(sol.nodes[leaf].B);
       for (std::size_t l = 0; l < links.size(); ++l)
-        if (owner.holds(links[l].sender, hit.triangle, p)) ++hits[l];
+        if (owner.holds(links[l].sender, hit.triangle, p)) {
+          ++hits[l], seen[l] += Yhit;
+          const Node& sn = sol.nodes[links[l].sender];
+          NodeId child = links[l].sender;
+          for (std::uint32_t c = 0; c < sn.child_count; ++c)
+            if (owner.holds(sn.first_child + c, hit.triangle, p)) child = sn.first_child + c;
+          seen_child[l] += numerics::luminance(sol.nodes[child].B);
+        }
     }
     for (std::size_t l = 0; l < links.size(); ++l) {
       const solver::Link& link = links[l];
@@ -192,6 +219,9 @@ int main(int argc, char** argv) {
       tally.area_fv += rn.area * fv;
       tally.area_truth += rn.area * truth;
       tally.power_deficit += rn.area * (fv - truth) * Y;
+      tally.seen_excess += rn.area * (fv * Y - seen[l] / rays);
+      tally.received += rn.area * fv * Y;
+      tally.child_excess += rn.area * (seen_child[l] - seen[l]) / rays;
       if (std::getenv("TOP") && link.V == 0 && !link.partial) worst.push_back({rn.area * (fv - truth) * Y, r, link});
     }
   }
@@ -205,9 +235,20 @@ int main(int argc, char** argv) {
   double total_area = 0;
   for (const auto& t : geometry.triangles) total_area += t.area;
   std::printf("%s: %zu links, total area %.3f\n", argv[1], sol.links.size(), total_area);
-  std::printf("%-30s %9s %12s %12s %14s\n", "kind", "links", "sum A F V", "sum A truth", "power excess");
-  for (const auto& [k, t] : tallies)
-    std::printf("%-30s %9.0f %12.5f %12.5f %14.5f\n", k.c_str(), t.count, t.area_fv, t.area_truth, t.power_deficit);
+  // "power excess" prices each link's F V error with the sender's mean B; "seen excess" compares the link's F V
+  // Y(B_s) with the B of the leaves its rays actually meet, so it also shows where the part of a sender a receiver
+  // sees is brighter or darker than the sender's mean (a cluster whose lit outside hides a dark inside).
+  std::printf("%-30s %9s %12s %12s %14s %14s %14s\n", "kind", "links", "sum A F V", "sum A truth", "power excess",
+              "seen excess", "child excess");
+  Tally all;
+  for (const auto& [k, t] : tallies) {
+    std::printf("%-30s %9.0f %12.5f %12.5f %14.5f %14.5f %14.5f\n", k.c_str(), t.count, t.area_fv, t.area_truth,
+                t.power_deficit, t.seen_excess, t.child_excess);
+    all.power_deficit += t.power_deficit, all.seen_excess += t.seen_excess, all.received += t.received;
+    all.child_excess += t.child_excess;
+  }
+  std::printf("%-30s %9s %12s %12s %14.5f %14.5f %14.5f  of %.5f received by surfaces\n", "all", "", "", "",
+              all.power_deficit, all.seen_excess, all.child_excess, all.received);
   // For a furnace (one material everywhere): the leaves' B against the exact Be / (1 - rho).
   std::vector<std::pair<double, double>> leaves;  // (B / exact, area)
   std::vector<std::pair<double, NodeId>> darkest;
@@ -271,6 +312,63 @@ int main(int argc, char** argv) {
                   numerics::luminance(n.B) * (1.0 - n.rho.y) / numerics::luminance(n.Be));
       dump_leaf(geometry, owner, best);
     }
+  }
+  if (std::getenv("LEAF_TRUTH")) {
+    // Every leaf's irradiance against the truth given the solution's own B: cosine-weighted rays from stratified
+    // points on the leaf, each priced with the B of the leaf it meets (0 on a back face). The reflected power
+    // rho (H_true - H) is summed by object (the `name` of its mesh, else its line), largest loss first.
+    const int n_rays = std::atoi(std::getenv("LEAF_TRUTH"));
+    std::map<std::string, std::pair<double, double>> by_object;  // name -> (loss, true reflected power)
+    double loss = 0, truth_power = 0;
+    for (NodeId id = 0; id < sol.nodes.size(); ++id) {
+      const Node& n = sol.nodes[id];
+      if (n.kind != NodeKind::surface || !n.is_leaf() || !(n.rho.y > 0)) continue;
+      double sum = 0;
+      for (int k = 0; k < n_rays; ++k) {
+        float a = rng.uniform(), b = rng.uniform();
+        if (a + b > 1) a = 1 - a, b = 1 - b;
+        glm::vec3 x = n.corner[0] + a * (n.corner[1] - n.corner[0]) + b * (n.corner[2] - n.corner[0]);
+        glm::vec3 d = numerics::cosine_direction(n.normal, rng.uniform2());
+        solver::Hit hit = geometry.tracer.intersect(x + eps * n.normal, d);
+        if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) > 0) continue;
+        NodeId leaf = leaf_at(sol, hit.triangle, x + eps * n.normal + hit.t * d);
+        if (leaf != solver::kNoNode) sum += sol.nodes[leaf].B.y;
+      }
+      const double H_true = sum / n_rays, H = (n.B.y - n.Be.y) / n.rho.y;
+      const scene::Mesh& mesh = parsed.scene.meshes[geometry.triangles[n.input_triangle].mesh];
+      std::string name = mesh.name.empty() ? "line " + std::to_string(mesh.where.position.line) : mesh.name;
+      auto& t = by_object[name];
+      t.first += n.area * n.rho.y * (H_true - H);
+      t.second += n.area * n.rho.y * H_true;
+      loss += n.area * n.rho.y * (H_true - H);
+      truth_power += n.area * n.rho.y * H_true;
+    }
+    std::vector<std::pair<double, std::string>> order;
+    for (const auto& [k, v] : by_object) order.push_back({-v.first, k});
+    std::sort(order.begin(), order.end());
+    std::printf("leaf truth (%d rays a leaf): reflected power lost %.4f of %.4f (%.2f%%); by object:\n", n_rays, loss,
+                truth_power, 100 * loss / truth_power);
+    for (std::size_t k = 0; k < std::min<std::size_t>(order.size(), 12); ++k) {
+      const auto& v = by_object[order[k].second];
+      std::printf("  %-28s lost %.4f of %.4f (%.1f%% of its own, %.2f%% of all)\n", order[k].second.c_str(), v.first,
+                  v.second, 100 * v.first / v.second, 100 * v.first / truth_power);
+    }
+  }
+  {
+    // In a closed room every watt that leaves a surface lands on one: sum A H over the leaves must equal sum A B.
+    // H is read back from B = Be + rho H (green channel; leaves with rho = 0, the lamps, receive little).
+    double arrived = 0, left = 0;
+    for (const Node& n : sol.nodes) {
+      if (n.kind != NodeKind::surface || !n.is_leaf()) continue;
+      left += n.area * n.B.y;
+      if (n.rho.y > 0) arrived += n.area * (n.B.y - n.Be.y) / n.rho.y;
+    }
+    std::printf("closed-room balance: sum A H / sum A B = %.4f (1 in a closed room)\n", arrived / left);
+    // With one reflectance everywhere a closed room holds sum A B = sum A Be / (1 - rho) exactly.
+    double emitted = 0;
+    for (const auto& t : geometry.triangles) emitted += t.area * t.Be.y;
+    std::printf("sum A B / (sum A Be / (1 - rho)) = %.4f (1 in a closed room of one reflectance rho = %.3f)\n",
+                left * (1 - geometry.triangles[0].rho.y) / emitted, geometry.triangles[0].rho.y);
   }
   if (sum_area > 0)
     std::printf("furnace leaves: area-weighted B / exact %.4f, darkest 1%% of area %.4f, 5%% %.4f\n",

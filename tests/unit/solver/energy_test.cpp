@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "solver/form_factor.h"
 #include "test_scenes.h"
 
 namespace thrifty::solver {
@@ -21,6 +22,7 @@ double parallel_unit_squares() {
 
 struct Absorbed {
   double light = 0, grey = 0;
+  double grey_to_light = 0;  ///< sum over the grey leaves of B A F(leaf -> light square), F from its centroid
 };
 
 // Power absorbed by each square, (1 - rho) H A summed over the leaves, H taken from B = Be + rho H.
@@ -40,6 +42,11 @@ Absorbed absorbed_power(float rho_light, float rho_grey, float Le) {
     if (n.kind != NodeKind::surface || !n.is_leaf()) continue;
     double H = (n.B.x - n.Be.x) / n.rho.x;
     (g.triangles[n.input_triangle].mesh == 0 ? a.light : a.grey) += (1.0 - n.rho.x) * H * n.area;
+    if (g.triangles[n.input_triangle].mesh != 1) continue;
+    double F = 0;  // the light square, two triangles, seen from this leaf's centroid
+    for (const InputTriangle& t : g.triangles)
+      if (t.mesh == 0) F += point_to_triangle_form_factor(n.centroid, n.normal, t.p[0], t.p[1], t.p[2]);
+    a.grey_to_light += n.B.x * n.area * F;
   }
   return a;
 }
@@ -62,7 +69,11 @@ TEST(Energy, EmittedEqualsAbsorbedPlusEscapingWithInterreflection) {
   double B1 = P / (1 - rho * rho * F * F), B2 = rho * F * B1;
   double escaping = (B1 + B2) * (1 - F);
   EXPECT_NEAR(a.grey, (1 - rho) * F * B1, 0.01 * (1 - rho) * F * B1);
-  EXPECT_NEAR(a.light, (1 - rho) * F * B2, 0.01 * (1 - rho) * F * B2);
+  // The grey square's B is far from uniform (its middle faces the light): the light absorbs (1 - rho) times what
+  // each grey leaf sends it, B A F(leaf -> light), more than F times the grey mean (docs/solver.md S6, the part
+  // of a sender a receiver sees: the light's middle sees the grey's bright middle best).
+  EXPECT_NEAR(a.light, (1 - rho) * a.grey_to_light, 0.01 * (1 - rho) * a.grey_to_light);
+  EXPECT_GT(a.grey_to_light, F * B2);
   EXPECT_NEAR(a.light + a.grey + escaping, P, 0.01 * P);
 }
 

@@ -1,0 +1,41 @@
+#pragma once
+/// The parts of a sender that a link's receiver sees (docs/solver.md S6, "The part of a sender a receiver sees").
+/// A link carries F V B_s, with B_s the sender's mean; but a receiver that sees only part of a sender sees the lit
+/// part (the wall beside a bookcase, not the strip behind it; a bookcase's outside, not the books in its shadow),
+/// so the mean under-states what arrives; and a near receiver weights the parts of the sender near it more. For
+/// every link whose sender has leaves below it, the open shadow-ray pairs name the leaves they end on, each with
+/// its kernel weight; the transport then uses their weighted B. Built once the links are final; deterministic
+/// (per link, no shared state).
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "solver/refine.h"
+#include "solver/solver_state.h"
+
+namespace thrifty::solver {
+
+struct SeenLeaf {
+  NodeId leaf = kNoNode;
+  float weight = 0.0f;  ///< share of the link's open kernel weight; a link's shares sum to 1
+};
+
+struct SeenParts {
+  std::vector<std::uint32_t> offsets;  ///< per link (same order as the links), size links + 1; empty if none
+  std::vector<SeenLeaf> leaves;
+  std::uint64_t rays = 0;              ///< shadow rays traced to find them
+
+  /// The radiosity the link's receiver sees of its sender: the weighted B of the seen leaves, or B_s.
+  glm::vec3 sender_B(const std::vector<Node>& nodes, std::size_t link, NodeId sender) const {
+    if (offsets.empty() || offsets[link] == offsets[link + 1]) return nodes[sender].B;
+    glm::vec3 B(0.0f);
+    for (std::uint32_t k = offsets[link]; k < offsets[link + 1]; ++k) B += leaves[k].weight * nodes[leaves[k].leaf].B;
+    return B;
+  }
+};
+
+/// The seen leaves of every link with some visibility whose sender is not a leaf.
+SeenParts find_seen_parts(const SolverState& state, const std::vector<WorkLink>& links);
+
+}  // namespace thrifty::solver
