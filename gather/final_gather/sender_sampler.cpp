@@ -72,6 +72,16 @@ glm::vec3 SenderSampler::unoccluded_estimate(solver::NodeId s, const ReceiverPoi
   return sampled_irradiance({s, N, true, false}, r, unused);
 }
 
+// docs/gather.md, "The part of a sender a point sees": Y(B) of the leaf under y over Y(B) of the surface node the
+// sample was priced with (a surface sender, or a cluster's member triangle): the leaf may be brighter or darker
+// than that mean, and the open samples say which parts this point sees.
+float SenderSampler::seen_ratio(solver::NodeId surface, glm::vec3 y) const {
+  const solver::Node& node = solution_.nodes[surface];
+  const float Y = numerics::luminance(node.B);
+  if (node.is_leaf() || !(Y > 0.0f)) return 1.0f;
+  return numerics::luminance(solution_.nodes[solver::leaf_containing(solution_, surface, y)].B) / Y;
+}
+
 SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k,
                                             const ReceiverPoint& r) const {
   const solver::Node& node = solution_.nodes[s];
@@ -82,12 +92,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
     float G = solver::point_to_point_kernel(r.x, r.n, out.y, node.normal);
     out.contribution = node.B * (G * node.area);
     out.weight = G;
-    // docs/gather.md, "The part of a sender a point sees": the leaf under y may be brighter or darker than the
-    // sender's mean, and the open samples say which parts this point sees.
-    const float Y = numerics::luminance(node.B);
-    out.seen_Y = 1.0f;
-    if (!node.is_leaf() && Y > 0.0f)
-      out.seen_Y = numerics::luminance(solution_.nodes[solver::leaf_containing(solution_, s, out.y)].B) / Y;
+    out.seen_Y = seen_ratio(s, out.y);
     return out;
   }
   // docs/gather.md G7: the first coordinate picks a member by power, its remainder places the point.
@@ -99,12 +104,9 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   float pdf = (cdf[i] - lo) / cdf.back() / m.area;
   out.y = numerics::point_on_triangle(u, m.corner[0], m.corner[1], m.corner[2]);
   float G = solver::point_to_point_kernel(r.x, r.n, out.y, m.normal);
-  // The B of the member's leaf at y, not the member's mean: the power-weighted V then weights what is seen.
-  const glm::vec3 B = solution_.nodes[solver::leaf_containing(solution_, solution_.triangle_root[
-                                          solution_.cluster_members[node.first_member + i]], out.y)].B;
-  out.contribution = pdf > 0.0f ? B * (G / pdf) : glm::vec3(0.0f);
+  out.contribution = pdf > 0.0f ? m.B * (G / pdf) : glm::vec3(0.0f);
   out.weight = numerics::luminance(out.contribution);
-  out.seen_Y = 1.0f;
+  out.seen_Y = seen_ratio(solution_.triangle_root[solution_.cluster_members[node.first_member + i]], out.y);
   return out;
 }
 
@@ -192,8 +194,8 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
     }
     out[i].V_valid = all > 0.0;
     out[i].V = out[i].V_valid ? static_cast<float>(seen / all) : 0.0f;
-    // docs/gather.md, "The part of a sender a point sees": a surface sender's B_s F, scaled by the brightness of
-    // the leaves its open samples reach over the sender's mean.
+    // docs/gather.md, "The part of a sender a point sees": the unoccluded term, priced with the means of the
+    // sender (or of a cluster's members), scaled by the brightness of the leaves its open samples reach over them.
     if (requests[i].want_F && seen > 0.0) out[i].Eu *= static_cast<float>(seen_Y / seen);
   }
   timers.visibility += seconds_since(t0);

@@ -39,7 +39,7 @@ struct SamplerScratch {
   std::vector<std::uint8_t> blocked;
   std::vector<std::uint32_t> first;
   std::vector<glm::vec3> points;         ///< sample points kept from the F estimate for the shadow rays
-  std::vector<float> seen_Y;             ///< per shadow ray: Sample::seen_Y of its point (1 for clusters)
+  std::vector<float> seen_Y;             ///< per shadow ray: Sample::seen_Y of its point
   std::vector<float> point_weights;      ///<   and their visibility weights
   std::vector<float> point_seen;         ///<   and their Sample::seen_Y
   std::vector<std::uint32_t> kept;       ///< request i's kept points are [kept[i], kept[i + 1])
@@ -74,9 +74,10 @@ class SenderSampler {
     glm::vec3 y;
     glm::vec3 contribution;  ///< B(y) G(x, y) / pdf(y) (W/m^2 RGB per unit weight)
     float weight;            ///< its luminance share, the weight of the visibility ratio
-    float seen_Y = 0.0f;     ///< surface sender: Y(B) of the leaf at y, over Y of the sender's mean B
+    float seen_Y = 1.0f;     ///< Y(B) of the leaf at y over Y(B) of the node it was priced with
   };
   Sample sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k, const ReceiverPoint& r) const;
+  float seen_ratio(solver::NodeId surface, glm::vec3 y) const;
   ScrambledSobol sequence_of(solver::NodeId s) const { return ScrambledSobol(numerics::hash_combine(seed_, s)); }
   void add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const;
   void add_shadow_ray(glm::vec3 y, float weight, float seen_Y, const ReceiverPoint& r,

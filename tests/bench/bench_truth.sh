@@ -4,7 +4,7 @@
 # CIELAB Delta E (thrifty compare), and the seconds.
 # docs/results.md holds what it printed.
 #   [THRIFTY=path/to/thrifty] tests/bench/bench_truth.sh [--size WxH] [--spp N] [--out DIR] [SCENE...]
-# Defaults: 80x60, 1024 spp, DIR /tmp/thrifty-truth, the scenes in scenes/ and the furnaces of the tests.
+# Defaults: 80x60, 1024 spp (64 bounces), DIR /tmp/thrifty-truth, the scenes in scenes/ and the furnaces of the tests.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 thrifty=${THRIFTY:-"$root/build/thrifty"}
@@ -48,7 +48,8 @@ echo "| scene | method | mean / path | mean Delta E | p99 Delta E | seconds |"
 echo "|---|---|---|---|---|---|"
 for scene in "${scenes[@]}"; do
   base=$(basename "$scene" .scene)
-  render "$scene" "$base-path" path --set "gather.path_samples=$spp"
+  # The reference runs to 64 bounces: at the default 16 a room of reflectance 0.78 loses 1.3% in the tail.
+  render "$scene" "$base-path" path --set "gather.path_samples=$spp" --set gather.path_depth=64
   path_mean=$(mean_of "$out/$base-path.exr")
   echo "| $base | path ($spp spp) | mean $path_mean | | | $(cat "$out/$base-path.seconds") |"
   for method in radiosity brute thrifty-link thrifty-vertex; do

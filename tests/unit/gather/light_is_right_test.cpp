@@ -88,6 +88,25 @@ TEST(LightIsRight, FurnishedFurnaceSolutionBalancesItsEnergy) {
   EXPECT_NEAR(got / exact, 1.0, 0.01);
 }
 
+TEST(LightIsRight, LitRoomSolutionBalancesItsEnergy) {
+  // A lit closed room of one reflectance everywhere (lamp, block, shelf board): sum A B = sum A Be / (1 - rho)
+  // within 1%, though B is far from uniform. Links that carried their sender's mean B got 1.155 here: the ceiling
+  // over the lamp is very bright, and the lamp hides that spot from most of the room, yet every receiver linked
+  // to a coarse piece of ceiling took the piece's mean. Carrying the B of the leaves each receiver sees: 0.993
+  // (docs/solver.md S6, the part of a sender a receiver sees).
+  const Solved s = solve_file("lit-room.scene");
+  const float rho = 0.78f;
+  double got = 0.0, emitted = 0.0;
+  for (const solver::Node& n : s.solution.nodes)
+    if (n.kind == solver::NodeKind::surface && n.is_leaf()) got += n.area * numerics::luminance(n.B);
+  for (const solver::InputTriangle& t : s.geometry.triangles) {
+    ASSERT_NEAR(numerics::luminance(t.rho), rho, 1e-6f);
+    emitted += t.area * numerics::luminance(t.Be);
+  }
+  ASSERT_GT(emitted, 0.0);
+  EXPECT_NEAR(got * (1.0 - rho) / emitted, 1.0, 0.01);
+}
+
 TEST(LightIsRight, DoubleSidedPartitionKeepsTheUnlitSideBlack) {
   // The lamp stands behind a double-sided partition: the camera's side gets no light with any method (below
   // 0.1% of the lit side's mean), while the lit side shows the lamp's light on the partition.
