@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
+#include "lang/numerics/square_maps.h"
 #include "solver/visibility.h"
 
 namespace thrifty::solver {
@@ -34,7 +36,45 @@ std::uint32_t parts_of(const SolverState& state, const Link& l, std::vector<Seen
   return traced;
 }
 
+// Probes per leaf for its exposed share: a 4 x 4 stratified grid.
+constexpr int kExposedProbes = 16;
+
+// True if the point p on a surface with normal n lies pressed against another surface: a ray along n meets a
+// surface within a few epsilons, or the back of one (p is inside a closed object).
+bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n) {
+  const float eps = geometry.tracer.epsilon();
+  const Hit hit = geometry.tracer.intersect(p + eps * n, n);
+  if (!hit.valid) return false;
+  return hit.t < 10.0f * eps || glm::dot(geometry.triangles[hit.triangle].normal, n) > 0.0f;
+}
+
 }  // namespace
+
+std::vector<float> exposed_shares(const SolverState& state) {
+  const std::vector<Node>& nodes = state.solution.nodes;
+  std::vector<float> share(nodes.size(), 1.0f);
+  tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t i) {
+    const Node& n = nodes[i];
+    if (n.kind != NodeKind::surface || !n.is_leaf()) return;
+    int open = 0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        glm::vec2 u((a + 0.5f) / 4.0f, (b + 0.5f) / 4.0f);
+        glm::vec3 p = numerics::point_on_triangle(u, n.corner[0], n.corner[1], n.corner[2]);
+        open += pressed(state.geometry, p, n.normal) ? 0 : 1;
+      }
+    share[i] = static_cast<float>(open) / kExposedProbes;
+  });
+  // Parents: the area-weighted share of their children (children follow their parent).
+  std::vector<double> exposed_area(nodes.size(), 0.0);
+  for (std::size_t i = nodes.size(); i-- > 0;) {
+    const Node& n = nodes[i];
+    if (n.kind != NodeKind::surface) continue;
+    if (!n.is_leaf() && n.area > 0.0f) share[i] = static_cast<float>(exposed_area[i] / n.area);
+    if (n.parent != kNoNode && nodes[n.parent].kind == NodeKind::surface) exposed_area[n.parent] += n.area * share[i];
+  }
+  return share;
+}
 
 SeenParts find_seen_parts(const SolverState& state, const std::vector<WorkLink>& links) {
   std::vector<std::vector<SeenLeaf>> per_link(links.size());

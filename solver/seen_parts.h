@@ -25,6 +25,7 @@ struct SeenParts {
   std::vector<std::uint32_t> offsets;  ///< per link (same order as the links), size links + 1; empty if none
   std::vector<SeenLeaf> leaves;
   std::uint64_t rays = 0;              ///< shadow rays traced to find them
+  std::vector<float> exposed;          ///< per node, exposed_shares(); empty: every node wholly exposed
 
   /// The radiosity the link's receiver sees of its sender: the weighted B of the seen leaves, or B_s.
   glm::vec3 sender_B(const std::vector<Node>& nodes, std::size_t link, NodeId sender) const {
@@ -34,6 +35,12 @@ struct SeenParts {
     return B;
   }
 };
+
+/// The share of each surface node's area that is not pressed against another surface (the floor under a block, a
+/// board under a book): what a leaf's links average over includes that hidden part, where no light arrives, so the
+/// light of the part that exists is the average over this share (docs/solver.md S6, "Leaves across a contact").
+/// Per node (clusters 1); 1 for a node no probe finds pressed. Deterministic.
+std::vector<float> exposed_shares(const SolverState& state);
 
 /// The seen leaves of every link with some visibility whose sender is not a leaf.
 SeenParts find_seen_parts(const SolverState& state, const std::vector<WorkLink>& links);

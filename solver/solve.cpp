@@ -102,7 +102,8 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
   const double round_visibility_seconds = counters.visibility_seconds;
   if (rounds > 0 && !progress.cancelled()) {
     scene::Stopwatch seen_clock;
-    const SeenParts seen = find_seen_parts(state, links);
+    SeenParts seen = find_seen_parts(state, links);
+    seen.exposed = exposed_shares(state);
     counters.shadow_rays += seen.rays;
     counters.visibility_seconds += seen_clock.seconds();
     scene::Stopwatch solve_clock;

@@ -159,9 +159,13 @@ std::pair<float, float> push_pull(SolverState& state, const std::vector<WorkLink
     Node& node = nodes[i];
     if (node.kind == NodeKind::cluster) continue;
     const bool under_surface = node.parent != kNoNode && nodes[node.parent].kind == NodeKind::surface;
-    pushed[i] = node.H + (under_surface ? pushed[node.parent] : pushed[i]);
+    // docs/solver.md S6, leaves across a contact: a node's links average over its pressed part too, where no light
+    // arrives; the part that exists takes that average over its exposed share.
+    const float share = seen.exposed.empty() ? 1.0f : seen.exposed[i];
+    const glm::vec3 own = share > 0.0f ? node.H / share : glm::vec3(0.0f);
+    pushed[i] = own + (under_surface ? pushed[node.parent] : pushed[i]);
     if (!node.is_leaf()) continue;
-    glm::vec3 B = node.Be + node.rho * pushed[i];
+    glm::vec3 B = share > 0.0f ? node.Be + node.rho * pushed[i] : node.Be;
     change = std::max(change, std::fabs(luminance(B) - luminance(node.B)));
     largest = std::max(largest, luminance(B));
     node.B = B;
