@@ -39,13 +39,14 @@ std::uint32_t parts_of(const SolverState& state, const Link& l, std::vector<Seen
 // Probes per leaf for its exposed share: a 4 x 4 stratified grid.
 constexpr int kExposedProbes = 16;
 
-// True if the point p on a surface with normal n lies pressed against another surface: a ray along n meets a
-// surface within a few epsilons, or the back of one (p is inside a closed object).
+// True if the point p on a surface with normal n lies pressed against another surface: a ray along n meets the
+// back of a surface first, so p is inside a closed object (the floor under a block: the ray passes the block's
+// bottom, level with the floor, and meets its top from inside). A face a small gap from another is not pressed
+// (the ray meets that face's front): it has links across the gap, and calling it pressed would multiply what
+// they bring (work-and-rest diverged with a distance rule).
 bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n) {
-  const float eps = geometry.tracer.epsilon();
-  const Hit hit = geometry.tracer.intersect(p + eps * n, n);
-  if (!hit.valid) return false;
-  return hit.t < 10.0f * eps || glm::dot(geometry.triangles[hit.triangle].normal, n) > 0.0f;
+  const Hit hit = geometry.tracer.intersect(p + geometry.tracer.epsilon() * n, n);
+  return hit.valid && glm::dot(geometry.triangles[hit.triangle].normal, n) > 0.0f;
 }
 
 }  // namespace

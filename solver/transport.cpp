@@ -37,6 +37,9 @@ struct Arrival {
 
 enum class Side : std::uint8_t { front, back, both };
 
+// The least exposed share a node's irradiance is divided by (docs/solver.md S6, leaves across a contact).
+constexpr float kLeastExposedShare = 0.25f;
+
 // A subtree takes an arrival into its matrix only while its bounding radius is below this fraction of the
 // distance to the sender, squared: then direction and distance from its centroid are within about 1 degree and
 // 4% of every member's own.
@@ -161,8 +164,10 @@ std::pair<float, float> push_pull(SolverState& state, const std::vector<WorkLink
     const bool under_surface = node.parent != kNoNode && nodes[node.parent].kind == NodeKind::surface;
     // docs/solver.md S6, leaves across a contact: a node's links average over its pressed part too, where no light
     // arrives; the part that exists takes that average over its exposed share.
+    // The share is floored at kLeastExposedShare: a few probes cannot say how little of a leaf is left, and an
+    // estimate off by a probe must not multiply the light it brings many times.
     const float share = seen.exposed.empty() ? 1.0f : seen.exposed[i];
-    const glm::vec3 own = share > 0.0f ? node.H / share : glm::vec3(0.0f);
+    const glm::vec3 own = share > 0.0f ? node.H / std::max(share, kLeastExposedShare) : glm::vec3(0.0f);
     pushed[i] = own + (under_surface ? pushed[node.parent] : pushed[i]);
     if (!node.is_leaf()) continue;
     glm::vec3 B = share > 0.0f ? node.Be + node.rho * pushed[i] : node.Be;

@@ -2,6 +2,7 @@
 // everywhere, a double-sided partition keeps the side no light reaches black, and the solution's energy balances.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -105,6 +106,24 @@ TEST(LightIsRight, LitRoomSolutionBalancesItsEnergy) {
   }
   ASSERT_GT(emitted, 0.0);
   EXPECT_NEAR(got * (1.0 - rho) / emitted, 1.0, 0.01);
+}
+
+TEST(LightIsRight, AFurnishedRoomSolvesToBoundedRadiosity) {
+  // No leaf of a diffuse scene can be brighter than max Be / (1 - max rho): the irradiance at a point is at most
+  // the largest B in the scene. work-and-rest (tables, chairs, shelves, faces a fraction of a millimetre apart)
+  // diverged to 1e15 when a face a small gap from another counted as pressed and its irradiance was divided by
+  // its exposed share (docs/solver.md S6, leaves across a contact).
+  const Solved s = thrifty::test::solve_file("scenes/work-and-rest.scene", 1);
+  float Be = 0.0f, rho = 0.0f;
+  for (const solver::InputTriangle& t : s.geometry.triangles)
+    Be = std::max(Be, numerics::luminance(t.Be)), rho = std::max(rho, numerics::luminance(t.rho));
+  ASSERT_LT(rho, 1.0f);
+  const float bound = Be / (1.0f - rho);
+  for (const solver::Node& n : s.solution.nodes) {
+    if (n.kind != solver::NodeKind::surface || !n.is_leaf()) continue;
+    ASSERT_TRUE(std::isfinite(numerics::luminance(n.B)));
+    ASSERT_LE(numerics::luminance(n.B), 1.001f * bound);
+  }
 }
 
 TEST(LightIsRight, DoubleSidedPartitionKeepsTheUnlitSideBlack) {
