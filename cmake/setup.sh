@@ -6,7 +6,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
 
 packages=(cmake g++ pkg-config ninja-build libembree-dev libopenimageio-dev openimageio-tools tao-pegtl-dev
-          libglm-dev libtbb-dev libgtest-dev libgmock-dev libassimp-dev libcgal-dev)
+          libglm-dev libtbb-dev libgtest-dev libgmock-dev libassimp-dev libcgal-dev
+          libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -24,6 +24,7 @@ int dispatch(const Options& options) {
     case Command::compare: return run_compare(options.compare);
     case Command::solve: return run_solve(options.render);
     case Command::export_mesh: return run_export(options.render);
+    case Command::merge: return run_merge(options.merge);
     case Command::none: break;
   }
   return kExitBadInput;

@@ -21,6 +21,8 @@ int run_check(const RenderOptions& options);
 int run_solve(const RenderOptions& options);
 /// `thrifty export`: the leaf mesh with its radiosity per vertex as .ply or .glb (from --solution, or solved).
 int run_export(const RenderOptions& options);
+/// `thrifty merge`: stitch the part files of `render --tile I/N` into one image and its statistics, atomically.
+int run_merge(const MergeOptions& options);
 /// `thrifty compare`: print RMSE and CIELAB Delta E of two images to stdout; optionally write a difference image.
 int run_compare(const CompareOptions& options);
 

@@ -17,6 +17,7 @@ const char* command_name(Command c) {
     case Command::compare: return "compare";
     case Command::solve: return "solve";
     case Command::export_mesh: return "export";
+    case Command::merge: return "merge";
     case Command::none: break;
   }
   return "";
@@ -28,6 +29,7 @@ std::optional<Command> command_from(std::string_view word) {
   if (word == "compare") return Command::compare;
   if (word == "solve") return Command::solve;
   if (word == "export") return Command::export_mesh;
+  if (word == "merge") return Command::merge;
   return std::nullopt;
 }
 
@@ -132,6 +134,17 @@ std::string render_option(const Word& w, std::string value, Options& o) {
     std::optional<double> b = colon == std::string::npos ? std::nullopt : number_from(value.substr(colon + 1));
     if (!a || !b) return "option '--clock' expects A:B, two numbers, got '" + value + "'";
     r.clock_from = *a, r.clock_to = *b, r.clock_given = true;
+  } else if (n == "--tile") {
+    std::size_t slash = value.find('/');
+    auto i = slash == std::string::npos ? std::nullopt : integer_from(value.substr(0, slash));
+    auto count = slash == std::string::npos ? std::nullopt : integer_from(value.substr(slash + 1));
+    if (!i || !count || *count < 1 || *count > 16384 || *i < 0 || *i >= *count)
+      return "option '--tile' expects I/N with 0 <= I < N <= 16384 (tile I of N, from 0), got '" + value + "'";
+    r.tile_index = static_cast<int>(*i), r.tile_count = static_cast<int>(*count);
+  } else if (n == "--tile-size") {
+    auto v = integer_from(value);
+    if (!v || *v < 1 || *v > 16384) return "option '--tile-size' expects an integer in [1, 16384], got '" + value + "'";
+    r.tile_size = static_cast<int>(*v);
   } else if (n == "--camera") {
     r.camera = value;
   } else if (n == "--solution") {
@@ -150,7 +163,8 @@ bool render_takes_value(Command c, const std::string& n) {
     return n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--cache" || n == "--solution";
   return c == Command::render &&
          (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--reference" ||
-          n == "--solution" || n == "--cache" || n == "--camera" || n == "--frames" || n == "--clock");
+          n == "--solution" || n == "--cache" || n == "--camera" || n == "--frames" || n == "--clock" ||
+          n == "--tile" || n == "--tile-size");
 }
 
 bool render_flag(Command c, const std::string& n, RenderOptions& r) {
@@ -176,6 +190,10 @@ std::string compare_option(const Word& w, const std::string& value, CompareOptio
 
 std::string positional(Command c, const std::string& word, Options& o) {
   std::string who = std::string("'thrifty ") + command_name(c) + "'";
+  if (c == Command::merge) {
+    if (o.merge.output.empty()) return (o.merge.output = word), "";
+    return o.merge.parts.push_back(word), "";
+  }
   if (c == Command::compare) {
     if (o.compare.a.empty()) return (o.compare.a = word), "";
     if (o.compare.b.empty()) return (o.compare.b = word), "";
@@ -188,6 +206,7 @@ std::string positional(Command c, const std::string& word, Options& o) {
 std::string missing_positional(Command c, const Options& o) {
   std::string who = std::string("'thrifty ") + command_name(c) + "'";
   if (c == Command::compare && o.compare.b.empty()) return who + " needs two images";
+  if (c == Command::merge) return o.merge.parts.empty() ? who + " needs an output image and at least one part" : "";
   if (c != Command::compare && o.render.scene_file.empty()) return who + " needs a scene file";
   return "";
 }
@@ -196,7 +215,7 @@ std::string missing_positional(Command c, const Options& o) {
 std::string command_option(Command c, Word w, ArgumentReader& reader, Options& o) {
   if (w.name == "-h" || w.name == "--help") return (o.help = true), "";
   bool compare_value = c == Command::compare && (w.name == "--diff" || w.name == "--scale");
-  bool takes_value = compare_value || (c != Command::compare && render_takes_value(c, w.name));
+  bool takes_value = compare_value || (c != Command::compare && c != Command::merge && render_takes_value(c, w.name));
   if (!takes_value) {
     if (!w.value && render_flag(c, w.name, o.render)) return "";
     if (w.value && w.name.rfind("--", 0) == 0 && render_flag(c, w.name, o.render))
@@ -260,6 +279,10 @@ ParsedArguments parse_arguments(const std::vector<std::string>& args) {
     out.error = "option '--clock' needs '--frames'";
   if (out.ok() && !o.help && o.render.frames > 0 && o.render.variant == "all")
     out.error = "'--frames' and '--variant all' exclude each other: render the frames of one variant at a time";
+  if (out.ok() && !o.help && o.render.tile_count > 0 && o.render.variant == "all")
+    out.error = "'--tile' and '--variant all' exclude each other: merge the tiles of one variant at a time";
+  if (out.ok() && !o.help && o.render.tile_count > 0 && (o.render.mesh || o.render.samples_image))
+    out.error = "'--tile' writes a part file only: '--mesh' and '--samples-image' need the whole image";
   if (out.ok() && !o.help && !o.render.solution.empty() && !o.render.cache.empty())
     out.error = "options '--solution' and '--cache' exclude each other";
   return out;

@@ -12,7 +12,7 @@
 
 namespace thrifty::cli {
 
-enum class Command { none, render, check, compare, solve, export_mesh };
+enum class Command { none, render, check, compare, solve, export_mesh, merge };
 
 /// `thrifty render FILE.scene ...` (also check and solve, which use fewer of them)
 struct RenderOptions {
@@ -34,6 +34,14 @@ struct RenderOptions {
   int frames = 0;                                             ///< --frames N: an animation of N frames (0: one picture)
   double clock_from = 0.0, clock_to = 1.0;                    ///< --clock A:B, clock of the first and last frame
   bool clock_given = false;                                   ///< --clock was given (it needs --frames)
+  int tile_index = 0, tile_count = 0;                         ///< --tile I/N: render only tile I of N (0: all)
+  int tile_size = 64;                                         ///< --tile-size S: the tiles of an mpirun render
+};
+
+/// `thrifty merge OUT PART...`
+struct MergeOptions {
+  std::string output;
+  std::vector<std::string> parts;
 };
 
 /// `thrifty compare A B ...`
@@ -49,6 +57,7 @@ struct Options {
   bool version = false;  ///< --version
   RenderOptions render;  ///< render, check and solve (check uses scene_file, defines, include_dirs, variant, sets)
   CompareOptions compare;
+  MergeOptions merge;
 };
 
 /// Options, or an error message (without the usage text, which the caller prints after it).

@@ -7,9 +7,11 @@
 #include <set>
 
 #include "gather/cli/atomic_file.h"
+#include "gather/cli/cluster.h"
 #include "gather/cli/commands.h"
 #include "gather/cli/comparison_sheet.h"
 #include "gather/cli/interrupt.h"
+#include "gather/cli/mpi_render.h"
 #include "gather/cli/render_job.h"
 #include "gather/cli/render_report.h"
 #include "gather/cli/scene_setup.h"
@@ -29,6 +31,21 @@ std::vector<std::pair<std::string, bool>> files_of(const RenderJob& job, const R
   return files;
 }
 
+// Tiles (--tile, mpirun) need a render whose pixels do not depend on their neighbours' tiles, and a band of
+// rows for every farm tile.
+std::optional<std::string> refuse_split(const scene::Settings& s, const RenderOptions& options) {
+  const bool split = options.tile_count > 0 || cluster::size() > 1;
+  const bool gathers = s.gather.method == scene::GatherMethod::thrifty || s.gather.method == scene::GatherMethod::brute;
+  if (split && gathers && s.gather.coherence > 0)
+    return std::string("gather.coherence interpolates across the whole image and does not split into tiles yet; ") +
+           "render it in one process, or set gather.coherence=0";
+  if (options.tile_count > s.image.height)
+    return "--tile " + std::to_string(options.tile_index) + "/" + std::to_string(options.tile_count) +
+           ": the image has only " + std::to_string(s.image.height) + " rows, and each tile is a band of rows; " +
+           "split it into at most " + std::to_string(s.image.height) + " tiles";
+  return std::nullopt;
+}
+
 // Resolves every job's settings and output paths (with the frame's number last), refusing bad ones before any
 // work starts: every file any job writes must be writable and written by that job only.
 std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const RenderOptions& options,
@@ -46,11 +63,12 @@ std::optional<std::vector<RenderJob>> plan_jobs(const scene::Scene& scene, const
     if (auto absurd = refuse_absurd(*s)) return (error = variant_prefix(v) + *absurd), std::nullopt;
     if (auto big = refuse_too_big(*s, options.mesh, options.samples_image))
       return (error = variant_prefix(v) + *big), std::nullopt;
+    if (auto split = refuse_split(*s, options)) return (error = variant_prefix(v) + *split), std::nullopt;
     for (const scene::Camera* camera : *cameras) {
       std::string image = image_path_for(options.output, *s, v);
       if (camera) image = with_suffix(image, camera->name);
       if (!frame_suffix.empty()) image = with_suffix(image, frame_suffix);
-      RenderJob job{v, *s, output_paths_for(image), camera};
+      RenderJob job{v, *s, output_paths_for(image), camera, std::nullopt};
       for (const auto& [path, is_image] : files_of(job, options)) {
         if (auto bad = check_output_path(path, is_image)) return (error = variant_prefix(v) + *bad), std::nullopt;
         if (!written.insert(path).second)
@@ -198,6 +216,7 @@ int render_frame(const RenderOptions& options, const Frame& frame, const scene::
   std::string error;
   std::optional<std::vector<RenderJob>> jobs = plan_jobs(scene, options, frame.suffix, error);
   if (!jobs) return print_error(frame_prefix(frame) + error), kExitBadInput;
+  for (RenderJob& job : *jobs) job.clock = frame.clock;
   std::optional<SheetPlan> sheet;
   if (options.variant == "all" && !(sheet = plan_sheet(*jobs, options, error)))
     return print_error(error), kExitBadInput;
@@ -231,9 +250,7 @@ int render_frame(const RenderOptions& options, const Frame& frame, const scene::
   return kExitOk;
 }
 
-}  // namespace
-
-int run_render(const RenderOptions& options) {
+int run_render_here(const RenderOptions& options) {
   scene::Stopwatch run_clock;
   ConsoleProgress progress(options.quiet, ::isatty(STDERR_FILENO) == 1);
   InterruptGuard guard(progress);
@@ -244,6 +261,31 @@ int run_render(const RenderOptions& options) {
   for (const Frame& frame : frames)
     if (int status = render_frame(options, frame, run_clock, held, progress); status != kExitOk) return status;
   return kExitOk;
+}
+
+}  // namespace
+
+// Under mpirun every rank starts here: rank 0 runs the command, the others serve it (gather/cli/mpi_render.h).
+int run_render(const RenderOptions& options) {
+  if (cluster::start() == 1) return run_render_here(options);
+  int status = kExitOk;
+  if (cluster::rank() != 0) {
+    status = serve_renders(options);
+  } else if (options.tile_count > 0) {
+    print_error("'--tile' is for farm jobs, one process each; under mpirun the ranks share the tiles themselves");
+    stop_every_rank(status = kExitBadInput);
+  } else {
+    try {
+      status = run_render_here(options);
+    } catch (const std::exception& e) {
+      // The other ranks wait in a collective call that will never come: end the whole job.
+      print_error(std::string("internal error: ") + e.what());
+      cluster::abort_all(kExitInternal);
+    }
+    stop_every_rank(status);
+  }
+  cluster::finish();
+  return status;
 }
 
 }  // namespace thrifty::cli

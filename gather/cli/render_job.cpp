@@ -5,7 +5,10 @@
 #include <tbb/global_control.h>
 
 #include "gather/cli/atomic_file.h"
+#include "gather/cli/cluster.h"
 #include "gather/cli/commands.h"
+#include "gather/cli/farm.h"
+#include "gather/cli/mpi_render.h"
 #include "gather/cli/render_report.h"
 #include "gather/cli/scene_setup.h"
 #include "gather/render.h"
@@ -42,15 +45,27 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
   if (job.settings.threads > 0)
     threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(job.settings.threads));
   stats.set("threads", job.settings.threads);
+  // Under mpirun the other ranks read the scene while rank 0 obtains the solution, then receive it.
+  const bool every_rank = cluster::size() > 1;
+  if (every_rank) announce_job(job);
   const solver::Solution* solution = nullptr;
   if (job.settings.gather.method != scene::GatherMethod::path)
     solution = obtain_solution(job.settings, geometry, held, stats, progress);
+  if (every_rank) broadcast_solution(solution, held.key, progress.cancelled(), stats);
   if (progress.cancelled()) return {kExitInterrupted};
   gather::RenderRequest request{&scene, job.settings, &geometry, solution, options.mesh, job.camera};
+  if (options.tile_count > 0) return render_farm_tile(job, request, options, clock, progress);
   scene::Stopwatch gather_clock;
-  progress.begin("gather", 0);
-  gather::RenderOutput out = gather::render(request, progress);
-  progress.end();
+  gather::RenderOutput out;
+  if (every_rank) {
+    int status = kExitOk;
+    out = render_on_every_rank(request, options.tile_size, stats, progress, status);
+    if (status != kExitOk) return {status};
+  } else {
+    progress.begin("gather", 0);
+    out = gather::render(request, progress);
+    progress.end();
+  }
   gather::add_to_statistics(out.figures, stats);
   stats.set("time.gather", gather_clock.seconds());
   if (progress.cancelled()) return {kExitInterrupted};

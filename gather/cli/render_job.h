@@ -1,6 +1,7 @@
 #pragma once
 /// One render of `thrifty render`: the base or one variant, from resolved settings to the files it writes.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "gather/cli/console_progress.h"
@@ -20,6 +21,7 @@ struct RenderJob {
   scene::Settings settings;                 ///< in force: variant, --set, --seed, --threads applied
   OutputPaths paths;
   const scene::Camera* camera = nullptr;    ///< a named camera (--camera); null: the scene's default camera
+  std::optional<double> clock;              ///< the frame's clock (--frames); unset: one picture
 
   /// "base" or the variant's name.
   std::string label() const { return variant ? variant->name : std::string("base"); }

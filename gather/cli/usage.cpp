@@ -10,6 +10,7 @@ constexpr std::string_view kGeneral =
     "       thrifty export FILE.scene -o OUT.ply|OUT.glb [options]   the leaf mesh with its radiosity\n"
     "       thrifty check FILE.scene [options]       parse, validate, print a summary and the settings in force\n"
     "       thrifty compare A B [--diff OUT] [--scale S]   RMSE and CIELAB Delta E between two images\n"
+    "       thrifty merge OUT PART...                stitch the part files of render --tile into one image\n"
     "       thrifty --help | --version | COMMAND --help\n"
     "exit status: 0 success, 1 internal failure, 2 bad input, 130 interrupted\n";
 
@@ -37,6 +38,9 @@ constexpr std::string_view kRender =
     "  --solution FILE      render from a solution file (thrifty solve) instead of solving; refused if it\n"
     "                       was solved from other geometry, materials or radiosity settings\n"
     "  --cache DIR          keep solutions in DIR by their hash and reuse them (the setting radiosity.cache)\n"
+    "  --tile I/N           render only tile I of N (bands of rows, I from 0) into OUT.tile-I-of-N.part;\n"
+    "                       thrifty merge stitches the parts\n"
+    "  --tile-size S        under mpirun: the ranks render S x S tiles (default 64)\n"
     "  -q, --quiet          print only errors and warnings\n"
     "writes OUT and OUT.stats.json (OUT without its extension), each atomically\n";
 
@@ -80,6 +84,12 @@ constexpr std::string_view kCompare =
     "prints the RMSE of the radiance and the mean, 99th percentile and largest CIELAB Delta E\n"
     "(linear sRGB, exposure 1, D65); .png and .jpg are read through the inverse sRGB curve\n";
 
+constexpr std::string_view kMerge =
+    "usage: thrifty merge OUT PART...\n"
+    "stitches the part files written by thrifty render --tile I/N into OUT (any image format) and\n"
+    "OUT.stats.json, atomically; refuses parts of another scene, other settings or another split, and names\n"
+    "the missing tiles\n";
+
 }  // namespace
 
 std::string usage_text(Command command) {
@@ -89,6 +99,7 @@ std::string usage_text(Command command) {
     case Command::compare: return std::string(kCompare);
     case Command::solve: return std::string(kSolve);
     case Command::export_mesh: return std::string(kExport);
+    case Command::merge: return std::string(kMerge);
     case Command::none: break;
   }
   return std::string(kGeneral);
