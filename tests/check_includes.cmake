@@ -11,7 +11,8 @@
 #     gather/final_gather/ of gather only final_gather/ and image/
 #     gather/screen/       of gather only screen/, image/ and final_gather/costs.h
 #     gather/ (top)        render.h and the path tracer: any room but cli/
-#     gather/cli/          of gather only render.h and image/; lang and solver through their public headers only
+#     gather/cli/          of gather only render.h, tiled_render.h and image/; lang and solver through their public
+#                          headers only; MPI (<mpi.h>) only in gather/cli/mpi_transport.cpp
 #   export        : the lit leaf mesh as a file (assimp private, its header never names it); of lang only lang/scene/
 #                   and lang/numerics/, of solver its public headers, of gather only gather/image/; used by the CLI
 # Usage: cmake -DROOT=<source dir> -P check_includes.cmake
@@ -75,7 +76,7 @@ check(DIR gather/screen FORBIDDEN "${private_deps_oiio}" LANG "${below_stages}" 
 check(DIR gather SKIP "^gather/(cli|image|final_gather|screen)/" FORBIDDEN "${private_deps_oiio}"
       LANG "${below_stages}" SOLVER "${solver_public}" GATHER "^gather/(image|final_gather|screen)/|^gather/[a-z_]+\\.h$")
 check(DIR gather/cli FORBIDDEN "${private_deps_oiio}" LANG "${lang_public}" SOLVER "${solver_public}"
-      GATHER "^gather/(cli/|image/|render\\.h$)")
+      GATHER "^gather/(cli/|image/|render\\.h$|tiled_render\\.h$)")
 check(DIR export FORBIDDEN "^(tao/|embree|OpenImageIO/)" HEADER_FORBIDDEN "^assimp/" LANG "${below_stages}"
       SOLVER "${solver_public}" GATHER "^gather/image/")
 
@@ -106,6 +107,16 @@ foreach(f ${all_sources})
   file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*<CGAL/")
   if(lines AND NOT rel STREQUAL "lang/csg.cpp")
     message(SEND_ERROR "${rel}: #include <CGAL/...> outside lang/csg.cpp")
+    set(bad 1)
+  endif()
+endforeach()
+
+# MPI stays in one file behind gather/cli/cluster.h, so that the binary builds and runs the same without it.
+foreach(f ${all_sources})
+  file(RELATIVE_PATH rel ${ROOT} ${f})
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]mpi")
+  if(lines AND NOT rel STREQUAL "gather/cli/mpi_transport.cpp")
+    message(SEND_ERROR "${rel}: #include <mpi.h> outside gather/cli/mpi_transport.cpp")
     set(bad 1)
   endif()
 endforeach()

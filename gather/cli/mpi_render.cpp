@@ -1,6 +1,7 @@
 #include "gather/cli/mpi_render.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include <tbb/global_control.h>
 
@@ -62,6 +63,9 @@ void serve_one(const RenderOptions& options, const cluster::Ticket& ticket) {
   scene::Stopwatch clock;
   WorkerJob w;
   prepare_worker_job(options, ticket, w);
+  // The tests' way to make one rank fail where rank 0 does not (tests/unit/cli/mpi_cli_test.cpp).
+  if (const char* failing = std::getenv("THRIFTY_TEST_FAIL_RANK"); failing && std::atoi(failing) == cluster::rank())
+    w.error = "failing on request (THRIFTY_TEST_FAIL_RANK)";
   double seconds = 0.0;
   std::vector<std::uint8_t> bytes = cluster::broadcast_bytes({}, seconds);
   if (bytes.empty() || bytes[0] == kSkip) return;

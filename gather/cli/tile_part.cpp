@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <span>
 
-#include "lang/numerics/hash.h"
 #include "solver/solution_file.h"
 
 namespace thrifty::cli {
@@ -13,19 +12,20 @@ namespace {
 constexpr char kMagic[] = "thrifty-part\n";  // 13 bytes and a version word
 constexpr std::uint32_t kPartVersion = 1;
 
-std::uint64_t hash_text(std::uint64_t h, std::string_view text) {
-  for (unsigned char c : text) h = numerics::stream_key(h, c);
-  return numerics::stream_key(h, text.size());
-}
-
-std::uint64_t hash_vec(std::uint64_t h, const glm::vec3& v) {
-  for (int i = 0; i < 3; ++i) {
-    std::uint32_t bits = 0;
-    std::memcpy(&bits, &v[i], sizeof bits);
-    h = numerics::stream_key(h, bits);
-  }
+// FNV-1a over bytes: stable on every machine of a farm, which is all a part's identity needs.
+std::uint64_t hash_bytes(std::uint64_t h, const void* data, std::size_t size) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
   return h;
 }
+
+// A text and its length, so that ("ab", "c") and ("a", "bc") differ.
+std::uint64_t hash_text(std::uint64_t h, std::string_view text) {
+  const std::uint64_t size = text.size();
+  return hash_bytes(hash_bytes(h, text.data(), text.size()), &size, sizeof size);
+}
+
+std::uint64_t hash_vec(std::uint64_t h, const glm::vec3& v) { return hash_bytes(h, &v[0], 3 * sizeof(float)); }
 
 // Settings that do not change a pixel: the thread count and where files go.
 bool ignored_setting(std::string_view key) {
@@ -99,7 +99,7 @@ PartIdentity part_identity(const solver::InputGeometry& geometry, const scene::S
                            const scene::Camera& camera, int count) {
   PartIdentity id;
   id.scene_hash = solver::solution_key(geometry, settings.radiosity, settings.seed).combined();
-  std::uint64_t h = 0x7468726966747931ull;
+  std::uint64_t h = 0xcbf29ce484222325ull;  // the FNV offset basis
   for (const scene::SettingInfo& info : scene::setting_table())
     if (!ignored_setting(info.key)) h = hash_text(hash_text(h, info.key), scene::setting_text(settings, info.key));
   h = hash_vec(hash_vec(hash_vec(h, camera.location), camera.look_at), camera.up);

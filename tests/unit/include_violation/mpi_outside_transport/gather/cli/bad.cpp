@@ -1,0 +1,2 @@
+// Breaks one rule: MPI outside gather/cli/mpi_transport.cpp.
+#include <mpi.h>
