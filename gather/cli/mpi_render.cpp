@@ -126,12 +126,15 @@ void broadcast_solution(const solver::Solution* solution, const solver::Solution
 
 gather::RenderOutput render_on_every_rank(const gather::RenderRequest& request, int tile_size,
                                           scene::Statistics& stats, ConsoleProgress& progress, int& status) {
+  // One progress line for the job: "gather", with the preparation and the tiles of every rank inside it.
+  progress.begin("gather", 0);
   scene::Stopwatch clock;
   gather::TiledRender render(request, progress);
   std::vector<gather::PixelRect> queue = tile_queue(render.width(), render.height(), tile_size);
   const double prepare_seconds = clock.seconds();
-  progress.begin("gather", queue.size());
+  progress.begin("tiles", queue.size());
   cluster::Harvest harvest = cluster::render_tiles_everywhere(render, queue, prepare_seconds, progress);
+  progress.end();
   progress.end();
   status = harvest.status;
   if (status != kExitOk) print_error(harvest.error);

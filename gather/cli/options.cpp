@@ -134,6 +134,13 @@ std::string render_option(const Word& w, std::string value, Options& o) {
     std::optional<double> b = colon == std::string::npos ? std::nullopt : number_from(value.substr(colon + 1));
     if (!a || !b) return "option '--clock' expects A:B, two numbers, got '" + value + "'";
     r.clock_from = *a, r.clock_to = *b, r.clock_given = true;
+  } else if (n == "--frame-range") {
+    std::size_t colon = value.find(':');
+    auto a = colon == std::string::npos ? std::nullopt : integer_from(value.substr(0, colon));
+    auto b = colon == std::string::npos ? std::nullopt : integer_from(value.substr(colon + 1));
+    if (!a || !b || *a < 0 || *b < *a || *b >= 100000)
+      return "option '--frame-range' expects A:B, frame numbers with 0 <= A <= B, got '" + value + "'";
+    r.frame_first = static_cast<int>(*a), r.frame_last = static_cast<int>(*b);
   } else if (n == "--tile") {
     std::size_t slash = value.find('/');
     auto i = slash == std::string::npos ? std::nullopt : integer_from(value.substr(0, slash));
@@ -164,7 +171,7 @@ bool render_takes_value(Command c, const std::string& n) {
   return c == Command::render &&
          (n == "-o" || n == "--output" || n == "--threads" || n == "--seed" || n == "--reference" ||
           n == "--solution" || n == "--cache" || n == "--camera" || n == "--frames" || n == "--clock" ||
-          n == "--tile" || n == "--tile-size");
+          n == "--tile" || n == "--tile-size" || n == "--frame-range");
 }
 
 bool render_flag(Command c, const std::string& n, RenderOptions& r) {
@@ -279,6 +286,12 @@ ParsedArguments parse_arguments(const std::vector<std::string>& args) {
     out.error = "option '--clock' needs '--frames'";
   if (out.ok() && !o.help && o.render.frames > 0 && o.render.variant == "all")
     out.error = "'--frames' and '--variant all' exclude each other: render the frames of one variant at a time";
+  if (out.ok() && !o.help && o.render.frame_last >= 0 && o.render.frames == 0)
+    out.error = "option '--frame-range' needs '--frames'";
+  if (out.ok() && !o.help && o.render.frame_last >= o.render.frames && o.render.frames > 0)
+    out.error = "option '--frame-range' " + std::to_string(o.render.frame_first) + ":" +
+                std::to_string(o.render.frame_last) + " reaches past the last frame, " +
+                std::to_string(o.render.frames - 1) + " (frames are numbered from 0)";
   if (out.ok() && !o.help && o.render.tile_count > 0 && o.render.variant == "all")
     out.error = "'--tile' and '--variant all' exclude each other: merge the tiles of one variant at a time";
   if (out.ok() && !o.help && o.render.tile_count > 0 && (o.render.mesh || o.render.samples_image))

@@ -34,6 +34,7 @@ struct RenderOptions {
   int frames = 0;                                             ///< --frames N: an animation of N frames (0: one picture)
   double clock_from = 0.0, clock_to = 1.0;                    ///< --clock A:B, clock of the first and last frame
   bool clock_given = false;                                   ///< --clock was given (it needs --frames)
+  int frame_first = 0, frame_last = -1;                      ///< --frame-range A:B: render only frames A to B (-1: all)
   int tile_index = 0, tile_count = 0;                         ///< --tile I/N: render only tile I of N (0: all)
   int tile_size = 64;                                         ///< --tile-size S: the tiles of an mpirun render
 };

@@ -163,11 +163,14 @@ struct Frame {
   int index = 0;
 };
 
+// The frames of --frames N, or of its --frame-range A:B (the same clocks and names as in the whole sequence).
 std::vector<Frame> frames_of(const RenderOptions& options) {
   if (options.frames <= 0) return {Frame{}};
   std::vector<Frame> out;
   const int digits = std::max<int>(4, static_cast<int>(std::to_string(options.frames - 1).size()));
-  for (int i = 0; i < options.frames; ++i) {
+  const int first = options.frame_last >= 0 ? options.frame_first : 0;
+  const int last = options.frame_last >= 0 ? options.frame_last : options.frames - 1;
+  for (int i = first; i <= last; ++i) {
     double t = options.frames == 1 ? 0.0 : static_cast<double>(i) / (options.frames - 1);
     std::string number = std::to_string(i);
     out.push_back({options.clock_from + t * (options.clock_to - options.clock_from),

@@ -35,6 +35,7 @@ constexpr std::string_view kRender =
     "  --frames N           render N animation frames, OUT-0000.ext ...; the scene is read per frame\n"
     "                       with clock from A to B; the radiosity is solved again only when it changes\n"
     "  --clock A:B          clock of the first and the last frame (default 0:1)\n"
+    "  --frame-range A:B    with --frames: render only frames A to B (from 0), e.g. one chunk of a job array\n"
     "  --solution FILE      render from a solution file (thrifty solve) instead of solving; refused if it\n"
     "                       was solved from other geometry, materials or radiosity settings\n"
     "  --cache DIR          keep solutions in DIR by their hash and reuse them (the setting radiosity.cache)\n"

@@ -128,5 +128,27 @@ TEST(FarmTiles, BadTileIsRefusedBeforeAnyWork) {
     EXPECT_NE(e.path().extension(), ".part") << e.path();
 }
 
+TEST(FarmTiles, FrameRangeRendersOneChunkOfTheSequence) {
+  // A job array's chunk: frames 1 and 2 of 3, with the clocks and names of the whole sequence, the same bytes.
+  test::TempDir dir("farm-frames");
+  std::string scene = box_scene();
+  scene.replace(scene.find("location <0, 1, -0.9>"), 21, "location <0.2 * clock, 1, -0.9>");
+  write(dir.file("s.scene"), scene);
+  ASSERT_EQ(run(dir, "render s.scene --frames 3 -o all.pfm -q").status, 0);
+  Outcome chunk = run(dir, "render s.scene --frames 3 --frame-range 1:2 -o chunk.pfm -q");
+  ASSERT_EQ(chunk.status, 0) << chunk.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("chunk-0000.pfm")));
+  for (std::string f : {"0001", "0002"})
+    EXPECT_EQ(read_all(dir.file("chunk-" + f + ".pfm")), read_all(dir.file("all-" + f + ".pfm"))) << f;
+  EXPECT_NE(read_all(dir.file("all-0001.pfm")), read_all(dir.file("all-0002.pfm")));
+  Outcome past = run(dir, "render s.scene --frames 3 --frame-range 2:3");
+  EXPECT_EQ(past.status, 2);
+  EXPECT_EQ(past.err.substr(0, past.err.find('\n')),
+            "thrifty: option '--frame-range' 2:3 reaches past the last frame, 2 (frames are numbered from 0)");
+  Outcome alone = run(dir, "render s.scene --frame-range 0:1");
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_EQ(alone.err.substr(0, alone.err.find('\n')), "thrifty: option '--frame-range' needs '--frames'");
+}
+
 }  // namespace
 }  // namespace thrifty::cli
