@@ -157,3 +157,33 @@ TEST(Options, TypedValuesReachTheSettingsTable) {
 
 }  // namespace
 }  // namespace thrifty::cli
+
+namespace thrifty::cli {
+namespace {
+
+TEST(Options, TileFrameRangeAndMerge) {
+  ParsedArguments p = parse_arguments({"render", "a.scene", "--tile", "2/7", "--tile-size=16", "--frames", "10",
+                                       "--frame-range", "3:5"});
+  ASSERT_TRUE(p.ok()) << p.error;
+  EXPECT_EQ(p.options.render.tile_index, 2);
+  EXPECT_EQ(p.options.render.tile_count, 7);
+  EXPECT_EQ(p.options.render.tile_size, 16);
+  EXPECT_EQ(p.options.render.frame_first, 3);
+  EXPECT_EQ(p.options.render.frame_last, 5);
+  ParsedArguments m = parse_arguments({"merge", "out.exr", "a.part", "b.part"});
+  ASSERT_TRUE(m.ok()) << m.error;
+  EXPECT_EQ(m.options.command, Command::merge);
+  EXPECT_EQ(m.options.merge.output, "out.exr");
+  EXPECT_EQ(m.options.merge.parts, (std::vector<std::string>{"a.part", "b.part"}));
+  EXPECT_EQ(parse_arguments({"merge", "out.exr"}).error, "'thrifty merge' needs an output image and at least one part");
+  EXPECT_EQ(parse_arguments({"render", "a.scene", "--tile-size", "0"}).error,
+            "option '--tile-size' expects an integer in [1, 16384], got '0'");
+  EXPECT_EQ(parse_arguments({"render", "a.scene", "--tile", "0/2", "--mesh"}).error,
+            "'--tile' writes a part file only: '--mesh' and '--samples-image' need the whole image");
+  EXPECT_EQ(parse_arguments({"render", "a.scene", "--frames", "4", "--frame-range", "3:2"}).error,
+            "option '--frame-range' expects A:B, frame numbers with 0 <= A <= B, got '3:2'");
+  EXPECT_EQ(parse_arguments({"merge", "out.exr", "--quiet"}).error, "unknown option '--quiet' for 'thrifty merge'");
+}
+
+}  // namespace
+}  // namespace thrifty::cli
