@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -143,11 +142,12 @@ class Dispatcher {
   }
 
  private:
+  // Only the serving thread writes the other ranks' entries and the failure; rank 0's own entries are its main
+  // thread's. The first failure wins.
   void receive(int from, Report r) {
     harvest_.ranks[static_cast<std::size_t>(from)] = r.figures;
     points_[static_cast<std::size_t>(from)] = r.points;
     if (r.status != 0) {
-      std::lock_guard<std::mutex> lock(harvest_mutex);
       if (harvest_.status == 0) harvest_.status = r.status, harvest_.error = "rank " + std::to_string(from) + ": " + r.error;
       stop();
     }
@@ -157,9 +157,6 @@ class Dispatcher {
       progress_.advance(1);
     }
   }
-
- public:
-  std::mutex harvest_mutex;
 
  private:
   Harvest& harvest_;
