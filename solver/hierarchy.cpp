@@ -1,12 +1,16 @@
 #include "solver/hierarchy.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
+#include <tbb/parallel_for.h>
+
+#include "solver/ordered.h"
 
 namespace thrifty::solver {
 namespace {
@@ -221,31 +225,69 @@ bool splittable(const SolverState& state, NodeId id) {
   return node.area * 0.25 >= state.settings.min_area && state.extra[id].level < kMaxSurfaceLevel;
 }
 
-void split_surface(SolverState& state, NodeId id) {
+namespace {
+
+// Writes surface `id`'s four midpoint children at nodes[first, first + 4), which exist already.
+void write_children(SolverState& state, NodeId id, NodeId first) {
   std::vector<Node>& nodes = state.solution.nodes;
-  if (nodes[id].kind != NodeKind::surface || !nodes[id].is_leaf()) return;
   const Node parent = nodes[id];
   const glm::vec3 p0 = parent.corner[0], p1 = parent.corner[1], p2 = parent.corner[2];
   const glm::vec3 m01 = 0.5f * (p0 + p1), m12 = 0.5f * (p1 + p2), m20 = 0.5f * (p2 + p0);
   // Midpoint split; the centre child keeps the parent's winding: (m12, m20, m01) is a rotation of (m01, m12, m20).
   const glm::vec3 corners[4][3] = {{p0, m01, m20}, {m01, p1, m12}, {m20, m12, p2}, {m12, m20, m01}};
-  NodeId first = static_cast<NodeId>(nodes.size());
   nodes[id].first_child = first;
   nodes[id].child_count = 4;
   NodeExtra child_extra = state.extra[id];
   child_extra.level = static_cast<std::uint8_t>(child_extra.level + 1);
-  for (const auto& c : corners) {
+  for (NodeId k = 0; k < 4; ++k) {
     Node child = parent;
     child.parent = id;
     child.first_child = kNoNode;
     child.child_count = 0;
-    for (int k = 0; k < 3; ++k) child.corner[k] = c[k];
+    for (int j = 0; j < 3; ++j) child.corner[j] = corners[k][j];
     child.area = 0.25f * parent.area;
     child.H = glm::vec3(0.0f);
     set_surface_bounds(child);
-    nodes.push_back(child);
-    state.extra.push_back(child_extra);
+    nodes[first + k] = child;
+    state.extra[first + k] = child_extra;
   }
+}
+
+bool splits(const std::vector<Node>& nodes, NodeId id) {
+  return id != kNoNode && nodes[id].kind == NodeKind::surface && nodes[id].is_leaf();
+}
+
+}  // namespace
+
+void split_surface(SolverState& state, NodeId id) {
+  std::vector<Node>& nodes = state.solution.nodes;
+  if (!splits(nodes, id)) return;
+  const NodeId first = static_cast<NodeId>(nodes.size());
+  nodes.resize(first + 4);
+  state.extra.resize(first + 4);
+  write_children(state, id, first);
+}
+
+void split_surfaces(SolverState& state, const std::vector<NodeId>& targets) {
+  std::vector<Node>& nodes = state.solution.nodes;
+  // The first request for a node, in target order, is the one that splits it: the smallest index claims it.
+  std::vector<std::uint32_t> claim(nodes.size(), kNoNode);
+  tbb::parallel_for(std::size_t(0), targets.size(), [&](std::size_t i) {
+    if (!splits(nodes, targets[i])) return;
+    std::atomic_ref<std::uint32_t> slot(claim[targets[i]]);
+    std::uint32_t seen = slot.load(std::memory_order_relaxed);
+    while (i < seen && !slot.compare_exchange_weak(seen, static_cast<std::uint32_t>(i), std::memory_order_relaxed)) {
+    }
+  });
+  std::vector<std::size_t> first = ordered_offsets(targets.size(), [&](std::size_t i) -> std::size_t {
+    return splits(nodes, targets[i]) && claim[targets[i]] == i ? 4 : 0;
+  });
+  const std::size_t old_size = nodes.size();
+  nodes.resize(old_size + first.back());
+  state.extra.resize(old_size + first.back());
+  tbb::parallel_for(std::size_t(0), targets.size(), [&](std::size_t i) {
+    if (first[i + 1] != first[i]) write_children(state, targets[i], static_cast<NodeId>(old_size + first[i]));
+  });
 }
 
 float node_size(const Node& node, bool compare_areas) { return compare_areas ? node.area : node.radius; }

@@ -19,6 +19,10 @@ bool splittable(const SolverState& state, NodeId id);
 /// Gives a surface node its four midpoint children (appended contiguously) unless it has them already.
 void split_surface(SolverState& state, NodeId id);
 
+/// The same as split_surface(state, targets[i]) for i = 0, 1, ... in turn (kNoNode entries skipped): the same
+/// nodes get the same ids. The children are written in parallel. `targets` names nodes that exist already.
+void split_surfaces(SolverState& state, const std::vector<NodeId>& targets);
+
 /// The size compared to pick the side of a link to split: the area when both ends are surfaces, else the
 /// bounding radius.
 float node_size(const Node& node, bool compare_areas);

@@ -11,6 +11,7 @@
 #include "lang/scene/statistics.h"
 #include "solver/hierarchy.h"
 #include "solver/link_estimate.h"
+#include "solver/ordered.h"
 #include "solver/visibility.h"
 
 namespace thrifty::solver {
@@ -181,9 +182,9 @@ std::uint32_t child_pair_count(const SolverState& state, const WorkLink& w, Acti
 std::vector<WorkLink> split_links(const SolverState& state, const std::vector<WorkLink>& work,
                                   const std::vector<Action>& action) {
   const std::size_t n = work.size();
-  std::vector<std::size_t> offset(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    offset[i + 1] = offset[i] + (action[i] >= Action::split_receiver ? child_pair_count(state, work[i], action[i]) : 0);
+  const std::vector<std::size_t> offset = ordered_offsets(n, [&](std::size_t i) -> std::size_t {
+    return action[i] >= Action::split_receiver ? child_pair_count(state, work[i], action[i]) : 0;
+  });
   std::vector<WorkLink> next(offset[n]);
   std::vector<std::uint8_t> usable(offset[n], 0);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
@@ -196,11 +197,26 @@ std::vector<WorkLink> split_links(const SolverState& state, const std::vector<Wo
       usable[offset[i] + k] = ok ? 1 : 0;
     }
   });
-  std::size_t out = 0;
-  for (std::size_t k = 0; k < next.size(); ++k)
-    if (usable[k]) next[out++] = next[k];
-  next.resize(out);
-  return next;
+  return ordered_compact(next, [&](std::size_t k) { return usable[k] != 0; });
+}
+
+// The node each link's action splits, kNoNode where it splits none (a cluster, or a self-link, splits nothing
+// new: its children exist).
+std::vector<NodeId> split_targets(const std::vector<WorkLink>& work, const std::vector<Action>& action) {
+  std::vector<NodeId> targets(work.size(), kNoNode);
+  tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
+    if (action[i] == Action::split_receiver) targets[i] = work[i].link.receiver;
+    if (action[i] == Action::split_sender) targets[i] = work[i].link.sender;
+  });
+  return targets;
+}
+
+// Appends the links that are not split to `kept`, in order, and counts the others.
+void keep_unsplit(const std::vector<WorkLink>& work, const std::vector<Action>& action, std::vector<WorkLink>& kept,
+                  RefineCounters& counters) {
+  std::vector<WorkLink> stay = ordered_compact(work, [&](std::size_t i) { return action[i] < Action::split_receiver; });
+  counters.splits += work.size() - stay.size();
+  kept.insert(kept.end(), stay.begin(), stay.end());
 }
 
 }  // namespace
@@ -267,12 +283,13 @@ std::vector<WorkLink> over_receivers(SolverState& state, std::vector<WorkLink>& 
       remaining -= error[candidates[k].second];
     }
   }
-  std::vector<WorkLink> over, stay;
-  for (std::size_t i = 0; i < kept.size(); ++i) (move[i] ? over : stay).push_back(kept[i]);
-  // New children serially, in link order, so node ids never depend on scheduling.
-  for (const WorkLink& w : over) split_surface(state, w.link.receiver);
+  std::vector<WorkLink> over = ordered_compact(kept, [&](std::size_t i) { return move[i] != 0; });
+  kept = ordered_compact(kept, [&](std::size_t i) { return move[i] == 0; });
+  // New children in link order (split_surfaces), so node ids never depend on scheduling.
+  std::vector<NodeId> targets(over.size());
+  for (std::size_t i = 0; i < over.size(); ++i) targets[i] = over[i].link.receiver;
+  split_surfaces(state, targets);
   counters.splits += over.size();
-  kept = std::move(stay);
   return over;
 }
 
@@ -300,13 +317,9 @@ void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounte
           state.solution.nodes[work[i].link.receiver].kind == NodeKind::surface)
         action[i] = Action::keep;
     });
-    // New surface children are made here, serially and in link order, so node ids never depend on scheduling.
-    for (std::size_t i = 0; i < work.size(); ++i) {
-      if (action[i] == Action::split_receiver) split_surface(state, work[i].link.receiver);
-      if (action[i] == Action::split_sender) split_surface(state, work[i].link.sender);
-      if (action[i] >= Action::split_receiver) ++counters.splits;
-      else kept.push_back(work[i]);
-    }
+    // New surface children are numbered in link order (split_surfaces), so node ids never depend on scheduling.
+    split_surfaces(state, split_targets(work, action));
+    keep_unsplit(work, action, kept, counters);
     work = split_links(state, work, action);
     if (work.empty() && !stop) {
       std::vector<WorkLink> over = over_receivers(state, kept, counters);

@@ -40,7 +40,7 @@ std::uint64_t find_blockers(const SolverState& state, std::vector<WorkLink>& lin
 
 void publish_links(Solution& sol, const std::vector<WorkLink>& links, std::vector<std::uint32_t> offsets) {
   sol.links.resize(links.size());
-  for (std::size_t i = 0; i < links.size(); ++i) sol.links[i] = links[i].link;
+  tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) { sol.links[i] = links[i].link; });
   sol.link_offsets = std::move(offsets);
   sol.link_offsets.resize(sol.nodes.size() + 1, sol.link_offsets.empty() ? 0u : sol.link_offsets.back());
 }

@@ -9,6 +9,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 namespace thrifty::solver {
 namespace {
@@ -54,12 +55,19 @@ Side side_towards(const Node& node, const NodeExtra& extra, glm::vec3 d) {
   return Side::both;
 }
 
+// A cluster subtree with at least this many input triangles hands its children to parallel tasks (ClusterPush,
+// PushPull); below it, the tasks would cost more than the work they share.
+constexpr std::uint32_t kParallelMembers = 256;
+
 // Paper 2 / docs/solver.md S3, push of a cluster's irradiance to its surfaces. A cluster gathers the mean over its
 // members' orientations; pushing that mean down as is lit a sphere's unlit side and darkened its lit one. So each
 // arrival travels down the cluster tree and every input triangle takes its own cosine and distance. An arrival
 // that every surface of a small, distant subtree faces is linear in the normal there: it is summed into the
 // subtree's matrix (rows RGB, columns xyz), with the direction and distance from the subtree's centroid. The
 // others travel further down one by one.
+// Sibling subtrees are independent: each reads only its parent's matrix and pending arrivals, in their fixed
+// order, and writes only its own input triangles' `received`; so large subtrees run as parallel tasks, each on its
+// own copy of the arrivals, and every sum is taken in the same order as on one thread.
 class ClusterPush {
  public:
   ClusterPush(const SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
@@ -68,14 +76,14 @@ class ClusterPush {
 
   void run(NodeId root) {
     received_.assign(nodes_.size(), glm::vec3(0.0f));
-    pending_.clear();
-    if (root != kNoNode && nodes_[root].kind == NodeKind::cluster) visit(root, glm::mat3(0.0f), 0);
+    std::vector<Arrival> pending;
+    if (root != kNoNode && nodes_[root].kind == NodeKind::cluster) visit(root, glm::mat3(0.0f), pending, 0);
   }
 
  private:
   // Files arrival `a` at cluster `c`: into the matrix, onto the pending list, or nowhere (every surface faces
-  // away).
-  void file(NodeId c, const Arrival& a, glm::mat3& linear) {
+  // away). `a` is copied first: it may be an element of `pending`.
+  void file(NodeId c, const Arrival a, glm::mat3& linear, std::vector<Arrival>& pending) const {
     glm::vec3 d = a.y - nodes_[c].centroid;
     float d2 = glm::dot(d, d);
     if (!(d2 > 0.0f)) return;
@@ -83,14 +91,14 @@ class ClusterPush {
     switch (side_towards(nodes_[c], extra_[c], d)) {
       case Side::front:
         if (nodes_[c].radius * nodes_[c].radius <= kLinearRadius2 * d2) linear += glm::outerProduct(a.w / d2, d);
-        else pending_.push_back(a);
+        else pending.push_back(a);
         break;
-      case Side::both: pending_.push_back(a); break;
+      case Side::both: pending.push_back(a); break;
       case Side::back: break;
     }
   }
 
-  void add_own_links(NodeId c, glm::mat3& linear) {
+  void add_own_links(NodeId c, glm::mat3& linear, std::vector<Arrival>& pending) const {
     const Node& node = nodes_[c];
     for (std::uint32_t k = offsets_[c]; k < offsets_[c + 1]; ++k) {
       const WorkLink& l = links_[k];
@@ -98,36 +106,51 @@ class ClusterPush {
       glm::vec3 d = s.centroid - node.centroid;
       glm::vec3 w = (4.0f * l.link.F * l.link.V * glm::dot(d, d)) * s.B;
       if (!(w.x > 0.0f || w.y > 0.0f || w.z > 0.0f)) continue;
-      file(c, {s.centroid, w}, linear);
+      file(c, {s.centroid, w}, linear, pending);
     }
   }
 
-  void visit(NodeId c, glm::mat3 linear, std::size_t first) {
-    add_own_links(c, linear);
-    const std::size_t last = pending_.size();
+  // Cluster `c` with its matrix; its own pending arrivals are pending[first, end).
+  void visit(NodeId c, glm::mat3 linear, std::vector<Arrival>& pending, std::size_t first) const {
+    add_own_links(c, linear, pending);
+    const std::size_t last = pending.size();
     const Node& node = nodes_[c];
+    if (node.member_count >= kParallelMembers) {
+      tbb::parallel_for(std::uint32_t(0), node.child_count, [&](std::uint32_t i) {
+        std::vector<Arrival> own(pending.begin() + static_cast<std::ptrdiff_t>(first),
+                                 pending.begin() + static_cast<std::ptrdiff_t>(last));
+        visit_child(node.first_child + i, linear, own, 0, own.size());
+      });
+      return;
+    }
     for (std::uint32_t i = 0; i < node.child_count; ++i) {
-      const NodeId child = node.first_child + i;
-      const Node& ch = nodes_[child];
-      if (ch.kind == NodeKind::surface) {
-        received_[child] = at_surface(ch, linear, first, last);
-        continue;
-      }
-      glm::mat3 child_linear = linear;
-      for (std::size_t k = first; k < last; ++k) file(child, pending_[k], child_linear);
-      visit(child, child_linear, last);
-      pending_.resize(last);
+      visit_child(node.first_child + i, linear, pending, first, last);
+      pending.resize(last);
     }
   }
 
-  glm::vec3 at_surface(const Node& s, const glm::mat3& linear, std::size_t first, std::size_t last) const {
+  // A child of a cluster whose arrivals are pending[first, last).
+  void visit_child(NodeId child, const glm::mat3& linear, std::vector<Arrival>& pending, std::size_t first,
+                   std::size_t last) const {
+    const Node& ch = nodes_[child];
+    if (ch.kind == NodeKind::surface) {
+      received_[child] = at_surface(ch, linear, pending, first, last);
+      return;
+    }
+    glm::mat3 child_linear = linear;
+    for (std::size_t k = first; k < last; ++k) file(child, pending[k], child_linear, pending);
+    visit(child, child_linear, pending, last);
+  }
+
+  glm::vec3 at_surface(const Node& s, const glm::mat3& linear, const std::vector<Arrival>& pending,
+                       std::size_t first, std::size_t last) const {
     glm::vec3 H = linear * s.normal;
     for (std::size_t k = first; k < last; ++k) {
-      glm::vec3 d = pending_[k].y - s.centroid;
+      glm::vec3 d = pending[k].y - s.centroid;
       float d2 = glm::dot(d, d);
       if (!(d2 > 0.0f)) continue;
       float c = glm::dot(s.normal, d) / std::sqrt(d2);
-      H += (std::max(0.0f, c) / d2) * pending_[k].w;
+      H += (std::max(0.0f, c) / d2) * pending[k].w;
     }
     return glm::max(H, glm::vec3(0.0f));
   }
@@ -137,49 +160,115 @@ class ClusterPush {
   const std::vector<WorkLink>& links_;
   const std::vector<std::uint32_t>& offsets_;
   std::vector<glm::vec3>& received_;
-  std::vector<Arrival> pending_;
+};
+
+// The largest change of a leaf's Y(B) and the largest leaf Y(B) of a sweep. std::max keeps the first argument
+// when the other is NaN, and a maximum does not depend on the order it is taken in, so subtrees may combine in
+// any order.
+struct Settle {
+  float change = 0.0f, largest = 0.0f;
+  void add(const Settle& o) {
+    change = std::max(change, o.change);
+    largest = std::max(largest, o.largest);
+  }
 };
 
 // Paper 2 / docs/solver.md S3, push-pull: surfaces push their irradiance down as is, input triangles take what
 // their clusters received along their own normal (ClusterPush), leaves take B = Be + rho * H, parents pull the
-// area-weighted mean. Children always follow their parent in `nodes`.
-// Returns the largest change of a leaf's Y(B) and the largest leaf Y(B).
+// area-weighted mean. A subtree touches only its own nodes, so large cluster subtrees run as parallel tasks. A
+// parent sums its children from the last to the first, the order of the serial sweep this replaced (node order
+// backwards), so B is bit-identical to it.
+class PushPull {
+ public:
+  PushPull(std::vector<Node>& nodes, const std::vector<glm::vec3>& received) : nodes_(nodes), received_(received) {}
+
+  Settle run(NodeId root) { return root == kNoNode ? Settle{} : cluster(root); }
+
+ private:
+  Settle cluster(NodeId c) {
+    const Node& node = nodes_[c];
+    Settle settle;
+    if (node.member_count >= kParallelMembers) {
+      std::vector<Settle> part(node.child_count);
+      tbb::parallel_for(std::uint32_t(0), node.child_count, [&](std::uint32_t i) { part[i] = child(node.first_child + i); });
+      for (const Settle& p : part) settle.add(p);
+    } else {
+      for (std::uint32_t i = 0; i < node.child_count; ++i) settle.add(child(node.first_child + i));
+    }
+    pull(c);
+    return settle;
+  }
+
+  Settle child(NodeId id) {
+    return nodes_[id].kind == NodeKind::cluster ? cluster(id) : surface(id, received_[id]);
+  }
+
+  // Surface `id` with the irradiance pushed from above it.
+  Settle surface(NodeId id, glm::vec3 above) {
+    Node& node = nodes_[id];
+    const glm::vec3 pushed = node.H + above;
+    Settle settle;
+    if (node.is_leaf()) {
+      glm::vec3 B = node.Be + node.rho * pushed;
+      settle.change = std::fabs(luminance(B) - luminance(node.B));
+      settle.largest = luminance(B);
+      node.B = B;
+      return settle;
+    }
+    for (std::uint32_t i = 0; i < node.child_count; ++i) settle.add(surface(node.first_child + i, pushed));
+    pull(id);
+    return settle;
+  }
+
+  void pull(NodeId id) {
+    Node& node = nodes_[id];
+    glm::vec3 area_B(0.0f);
+    for (std::uint32_t i = node.child_count; i-- > 0;) {
+      const Node& ch = nodes_[node.first_child + i];
+      area_B += ch.area * ch.B;
+    }
+    if (node.child_count > 0) node.B = area_B / node.area;
+  }
+
+  std::vector<Node>& nodes_;
+  const std::vector<glm::vec3>& received_;
+};
+
+// One push-pull of the current H; returns the largest change of a leaf's Y(B) and the largest leaf Y(B).
 std::pair<float, float> push_pull(SolverState& state, const std::vector<WorkLink>& links,
-                                  const std::vector<std::uint32_t>& offsets, std::vector<glm::vec3>& pushed,
-                                  std::vector<glm::vec3>& area_B) {
-  std::vector<Node>& nodes = state.solution.nodes;
-  const std::size_t n = nodes.size();
-  ClusterPush(state, links, offsets, pushed).run(state.solution.root);
-  area_B.assign(n, glm::vec3(0.0f));
-  float change = 0.0f, largest = 0.0f;
-  for (std::size_t i = 0; i < n; ++i) {
-    Node& node = nodes[i];
-    if (node.kind == NodeKind::cluster) continue;
-    const bool under_surface = node.parent != kNoNode && nodes[node.parent].kind == NodeKind::surface;
-    pushed[i] = node.H + (under_surface ? pushed[node.parent] : pushed[i]);
-    if (!node.is_leaf()) continue;
-    glm::vec3 B = node.Be + node.rho * pushed[i];
-    change = std::max(change, std::fabs(luminance(B) - luminance(node.B)));
-    largest = std::max(largest, luminance(B));
-    node.B = B;
-  }
-  for (std::size_t i = n; i-- > 0;) {
-    Node& node = nodes[i];
-    if (!node.is_leaf()) node.B = area_B[i] / node.area;
-    if (node.parent != kNoNode) area_B[node.parent] += node.area * node.B;
-  }
-  return {change, largest};
+                                  const std::vector<std::uint32_t>& offsets, std::vector<glm::vec3>& received) {
+  ClusterPush(state, links, offsets, received).run(state.solution.root);
+  Settle settle = PushPull(state.solution.nodes, received).run(state.solution.root);
+  return {settle.change, settle.largest};
 }
 
 }  // namespace
 
 void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vector<std::uint32_t>& offsets) {
-  std::sort(links.begin(), links.end(), [](const WorkLink& a, const WorkLink& b) {
-    return a.link.receiver != b.link.receiver ? a.link.receiver < b.link.receiver : a.link.sender < b.link.sender;
+  // Sorted by (receiver, sender, position): a total order, so the parallel sort gives one answer whatever the
+  // thread count. Links are unique per (receiver, sender), so the position never decides in practice, and the
+  // order is the one std::sort gave before.
+  struct Key {
+    std::uint64_t pair;
+    std::uint32_t at;
+    bool operator<(const Key& o) const { return pair != o.pair ? pair < o.pair : at < o.at; }
+  };
+  const std::size_t n = links.size();
+  std::vector<Key> keys(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    keys[i] = {(std::uint64_t(links[i].link.receiver) << 32) | links[i].link.sender, static_cast<std::uint32_t>(i)};
   });
+  tbb::parallel_sort(keys.begin(), keys.end());
+  std::vector<WorkLink> sorted(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { sorted[i] = links[keys[i].at]; });
+  links = std::move(sorted);
+  // offsets[r] is the first link into a receiver >= r; each entry is written by exactly one i.
   offsets.assign(node_count + 1, 0);
-  for (const WorkLink& w : links) ++offsets[w.link.receiver + 1];
-  for (std::size_t i = 0; i < node_count; ++i) offsets[i + 1] += offsets[i];
+  tbb::parallel_for(std::size_t(0), n + 1, [&](std::size_t i) {
+    const std::size_t from = i == 0 ? 0 : std::size_t(links[i - 1].link.receiver) + 1;
+    const std::size_t to = i == n ? node_count : std::size_t(links[i].link.receiver);
+    for (std::size_t r = from; r <= to; ++r) offsets[r] = static_cast<std::uint32_t>(i);
+  });
 }
 
 void reset_to_emission(SolverState& state) {
@@ -196,11 +285,11 @@ void reset_to_emission(SolverState& state) {
 int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
                 double tolerance, int max_sweeps, const scene::Progress& progress) {
   std::vector<Node>& nodes = state.solution.nodes;
-  std::vector<glm::vec3> pushed, area_B;
+  std::vector<glm::vec3> received;
   int sweeps = 0;
   while (sweeps < max_sweeps && !progress.cancelled()) {
     gather(nodes, links, offsets);
-    auto [change, largest] = push_pull(state, links, offsets, pushed, area_B);
+    auto [change, largest] = push_pull(state, links, offsets, received);
     ++sweeps;
     if (!(change > tolerance * largest)) break;
   }

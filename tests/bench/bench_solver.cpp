@@ -1,13 +1,22 @@
 // Solver scaling: a room with an n x n grid of small boxes for growing n, and a "library" hall with 83 long thin
 // area lights and about 100k triangles. Prints, per scene, the hierarchy and link counts and the solve time.
-// Run: cmake --build build --target bench_solver && build/tests/bench/bench_solver [--quick]
+// `--threads-scaling` solves room-48, scenes/library.scene and (with `--mesh`) a floor of 10^6 triangles with 1
+// and then 2 TBB threads back to back, so the ratio of one run is measured on the same load.
+// Run: cmake --build build --target bench_solver && build/tests/bench/bench_solver [--quick] [--threads N]
+//      build/tests/bench/bench_solver --threads-scaling [--mesh] [--skip-library] [--threads N: only N]
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <optional>
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include "lang/parse.h"
 #include "lang/scene/scene.h"
 #include "solver/input_geometry.h"
 #include "solver/solution.h"
@@ -88,35 +97,140 @@ scene::Scene library() {
   return s;
 }
 
-void run(const char* name, const scene::Scene& s, const scene::RadiositySettings& settings) {
-  scene::Diagnostics diagnostics;
-  solver::InputGeometry g = solver::build_input_geometry(s, diagnostics);
+// A 10 x 3 x 10 room lit by one ceiling panel over a floor of `cells` x `cells` x 2 small triangles, gently
+// waved so that they are not all coplanar (the 10^6-triangle case of issue 14 at cells = 708).
+scene::Scene mesh_floor(int cells) {
+  scene::Scene s;
+  std::uint32_t white = material(s, glm::vec3(0.6f)), lamp = material(s, glm::vec3(0.0f), glm::vec3(5.0f));
+  box(mesh(s, white), glm::vec3(0), glm::vec3(10, 3, 10), true);
+  quad(mesh(s, lamp), {4, 2.99f, 4}, {2, 0, 0}, {0, 0, 2}, glm::vec3(0, -1, 0));
+  scene::Mesh& m = mesh(s, white);
+  const float h = 9.0f / cells;
+  for (int i = 0; i <= cells; ++i)
+    for (int j = 0; j <= cells; ++j) {
+      float x = 0.5f + h * i, z = 0.5f + h * j;
+      m.positions.emplace_back(x, 0.05f + 0.04f * std::sin(1.7f * x) * std::cos(1.3f * z), z);
+    }
+  for (int i = 0; i < cells; ++i)
+    for (int j = 0; j < cells; ++j) {
+      auto a = static_cast<std::uint32_t>(i * (cells + 1) + j), b = a + 1, c = a + cells + 1, d = c + 1;
+      m.indices.insert(m.indices.end(), {a, b, d, a, d, c});  // wound so the front faces +y
+    }
+  return s;
+}
+
+// The process's peak resident memory since the last reset_peak_memory(), in MB (Linux; 0 elsewhere).
+double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0.0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    status.ignore(4096, '\n');
+  }
+  return 0.0;
+}
+
+void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+void header() {
+  std::printf("%-14s %7s %9s %9s %10s %9s %12s %8s %8s %8s %8s %8s\n", "scene", "threads", "triangles", "clusters",
+              "links", "leaves", "rays", "refine s", "vis s", "solve s", "total s", "peak MB");
+}
+
+// Solves with `threads` TBB threads (0: the default) and prints one row; returns the total seconds.
+double run(const char* name, const solver::InputGeometry& g, const scene::RadiositySettings& settings, int threads,
+           std::uint64_t seed = 1) {
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  reset_peak_memory();
   scene::Statistics stats;
-  solver::solve(g, settings, 1, stats, scene::silent_progress());
-  std::printf("%-12s %9.0f %9.0f %10.0f %9.0f %12.0f %8.2f %8.2f %8.2f %8.2f\n", name, stats.get("hr.input_triangles"),
-              stats.get("hr.clusters"), stats.get("hr.links"), stats.get("hr.leaves"), stats.get("hr.shadow_rays"),
-              stats.get("time.hr.refine"), stats.get("time.hr.visibility"), stats.get("time.hr.solve"),
-              stats.get("time.hr.total"));
+  solver::solve(g, settings, seed, stats, scene::silent_progress());
+  const int shown = threads > 0 ? threads : tbb::info::default_concurrency();
+  std::printf("%-14s %7d %9.0f %9.0f %10.0f %9.0f %12.0f %8.2f %8.2f %8.2f %8.2f %8.0f\n", name, shown,
+              stats.get("hr.input_triangles"), stats.get("hr.clusters"), stats.get("hr.links"), stats.get("hr.leaves"),
+              stats.get("hr.shadow_rays"), stats.get("time.hr.refine"), stats.get("time.hr.visibility"),
+              stats.get("time.hr.solve"), stats.get("time.hr.total"), peak_memory_mb());
   std::fflush(stdout);
+  return stats.get("time.hr.total");
+}
+
+solver::InputGeometry geometry_of(const scene::Scene& s) {
+  scene::Diagnostics diagnostics;
+  return solver::build_input_geometry(s, diagnostics);
+}
+
+std::optional<scene::Scene> parse(const std::string& file) {
+  lang::ParseOptions options;
+  options.include_dirs = {THRIFTY_SOURCE_DIR "/scenes"};
+  lang::ParseResult r = lang::parse_file(file, options);
+  if (!r.ok()) {
+    std::fprintf(stderr, "%s", r.diagnostics.format_all().c_str());
+    return std::nullopt;
+  }
+  return std::move(r.scene);
+}
+
+// One and then two threads on the same geometry, back to back, and their ratio; only `threads` if it is set (for
+// a profile of one thread count).
+void one_and_two(const char* name, const solver::InputGeometry& g, const scene::RadiositySettings& settings,
+                 std::uint64_t seed, int threads) {
+  if (threads > 0) {
+    run(name, g, settings, threads, seed);
+    return;
+  }
+  double one = run(name, g, settings, 1, seed), two = run(name, g, settings, 2, seed);
+  std::printf("%-14s speed-up 1 -> 2 threads: %.2fx\n", name, one / two);
+  std::fflush(stdout);
+}
+
+void threads_scaling(bool with_mesh, bool with_library, int threads) {
+  header();
+  scene::RadiositySettings settings;
+  settings.min_area = 0.01;
+  one_and_two("room-48", geometry_of(room(48)), settings, 1, threads);
+  if (with_library) {
+    std::optional<scene::Scene> lib = parse(THRIFTY_SOURCE_DIR "/scenes/library.scene");
+    if (lib) one_and_two("library.scene", geometry_of(*lib), lib->settings.radiosity, lib->settings.seed, threads);
+  }
+  if (with_mesh) one_and_two("mesh-1M", geometry_of(mesh_floor(708)), settings, 1, threads);
+}
+
+bool has(int argc, char** argv, const char* flag) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], flag) == 0) return true;
+  return false;
+}
+
+int threads_option(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--threads") == 0) return std::atoi(argv[i + 1]);
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  std::printf("threads: %d\n", tbb::info::default_concurrency());
-  std::printf("%-12s %9s %9s %10s %9s %12s %8s %8s %8s %8s\n", "scene", "triangles", "clusters", "links", "leaves",
-              "rays", "refine s", "vis s", "solve s", "total s");
+  const int threads = threads_option(argc, argv);
+  if (has(argc, argv, "--threads-scaling")) {
+    threads_scaling(has(argc, argv, "--mesh"), !has(argc, argv, "--skip-library"), threads);
+    return 0;
+  }
+  const bool quick = has(argc, argv, "--quick");
+  header();
   scene::RadiositySettings settings;
   settings.min_area = 0.01;
   for (int n : {4, 8, 16, 32, 64}) {
     if (quick && n > 16) break;
-    run(("room-" + std::to_string(n)).c_str(), room(n), settings);
+    run(("room-" + std::to_string(n)).c_str(), geometry_of(room(n)), settings, threads);
   }
   if (!quick) {
     scene::RadiositySettings hall = settings;
     hall.min_area = 0.05;
-    run("library", library(), hall);
+    run("library", geometry_of(library()), hall, threads);
   }
   return 0;
 }

@@ -1,0 +1,60 @@
+#pragma once
+/// Parallel building blocks whose results depend only on their input, never on the thread count or the
+/// scheduling (docs/architecture.md, determinism): prefix sums and order-keeping compaction over fixed-size
+/// chunks. Integer sums are exact in any order, and every element lands where the serial loop would put it.
+/// Internal to solver/.
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <tbb/parallel_for.h>
+
+namespace thrifty::solver {
+
+/// Elements per chunk: fixed, so that the chunks, and with them the work of each task, never depend on the
+/// thread count.
+inline constexpr std::size_t kOrderedChunk = 8192;
+
+/// offsets[i] = count(0) + ... + count(i - 1), size n + 1; count(i) is called once for each i, in parallel.
+template <class Count>
+std::vector<std::size_t> ordered_offsets(std::size_t n, Count count) {
+  std::vector<std::size_t> offsets(n + 1, 0);
+  const std::size_t chunks = (n + kOrderedChunk - 1) / kOrderedChunk;
+  std::vector<std::size_t> chunk_total(chunks + 1, 0);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    std::size_t sum = 0;
+    for (std::size_t i = c * kOrderedChunk, end = std::min(n, i + kOrderedChunk); i < end; ++i) {
+      offsets[i + 1] = count(i);
+      sum += offsets[i + 1];
+    }
+    chunk_total[c + 1] = sum;
+  });
+  for (std::size_t c = 0; c < chunks; ++c) chunk_total[c + 1] += chunk_total[c];
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    std::size_t sum = chunk_total[c];
+    for (std::size_t i = c * kOrderedChunk, end = std::min(n, i + kOrderedChunk); i < end; ++i) {
+      sum += offsets[i + 1];
+      offsets[i + 1] = sum;
+    }
+  });
+  return offsets;
+}
+
+/// The elements of `in` whose index passes keep(i), in their order: what a serial loop of push_back gives.
+template <class T, class Keep>
+std::vector<T> ordered_compact(const std::vector<T>& in, Keep keep) {
+  const std::size_t n = in.size();
+  std::vector<std::uint8_t> kept(n, 0);
+  std::vector<std::size_t> at = ordered_offsets(n, [&](std::size_t i) -> std::size_t {
+    kept[i] = keep(i) ? 1 : 0;
+    return kept[i];
+  });
+  std::vector<T> out(at[n]);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    if (kept[i]) out[at[i]] = in[i];
+  });
+  return out;
+}
+
+}  // namespace thrifty::solver
