@@ -8,9 +8,32 @@
 #include <cstdint>
 #include <vector>
 
+#include <memory>
+#include <utility>
+
 #include <tbb/parallel_for.h>
 
 namespace thrifty::solver {
+
+/// An allocator whose value-less construction leaves the memory as it is, for plain data (aggregates of numbers)
+/// only: a vector of it is sized without a serial pass of stores and page faults, and its pages are first touched
+/// by the parallel tasks that fill it. The fill must write every element before it is read.
+template <class T>
+struct FillLater : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = FillLater<U>;
+  };
+  FillLater() = default;
+  template <class U>
+  FillLater(const FillLater<U>&) noexcept {}
+  template <class U>
+  void construct(U*) noexcept {}
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
 
 /// Elements per chunk: fixed, so that the chunks, and with them the work of each task, never depend on the
 /// thread count.
@@ -42,17 +65,28 @@ std::vector<std::size_t> ordered_offsets(std::size_t n, Count count) {
 }
 
 /// The elements of `in` whose index passes keep(i), in their order: what a serial loop of push_back gives.
-template <class T, class Keep>
-std::vector<T> ordered_compact(const std::vector<T>& in, Keep keep) {
+template <class Vector, class Keep>
+Vector ordered_compact(const Vector& in, Keep keep) {
   const std::size_t n = in.size();
   std::vector<std::uint8_t> kept(n, 0);
   std::vector<std::size_t> at = ordered_offsets(n, [&](std::size_t i) -> std::size_t {
     kept[i] = keep(i) ? 1 : 0;
     return kept[i];
   });
-  std::vector<T> out(at[n]);
+  Vector out(at[n]);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     if (kept[i]) out[at[i]] = in[i];
+  });
+  return out;
+}
+
+/// The parts one after another, copied in parallel.
+template <class Vector>
+Vector ordered_concat(const std::vector<Vector>& parts) {
+  std::vector<std::size_t> at = ordered_offsets(parts.size(), [&](std::size_t p) { return parts[p].size(); });
+  Vector out(at.back());
+  tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t p) {
+    tbb::parallel_for(std::size_t(0), parts[p].size(), [&](std::size_t i) { out[at[p] + i] = parts[p][i]; });
   });
   return out;
 }

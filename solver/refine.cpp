@@ -128,7 +128,7 @@ Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   return std::max(power * (l.Fmax - l.Fmin), light) > state.threshold ? split : Action::need_visibility;
 }
 
-void trace_links(const SolverState& state, std::vector<WorkLink>& work, const std::vector<Action>& action,
+void trace_links(const SolverState& state, WorkLinks& work, const std::vector<Action>& action,
                  RefineCounters& counters) {
   scene::Stopwatch clock;
   std::vector<std::uint32_t> rays(work.size(), 0);
@@ -179,13 +179,13 @@ std::uint32_t child_pair_count(const SolverState& state, const WorkLink& w, Acti
 }
 
 // Builds the finer links of every split link, in link order, dropping those that cannot carry light.
-std::vector<WorkLink> split_links(const SolverState& state, const std::vector<WorkLink>& work,
+WorkLinks split_links(const SolverState& state, const WorkLinks& work,
                                   const std::vector<Action>& action) {
   const std::size_t n = work.size();
   const std::vector<std::size_t> offset = ordered_offsets(n, [&](std::size_t i) -> std::size_t {
     return action[i] >= Action::split_receiver ? child_pair_count(state, work[i], action[i]) : 0;
   });
-  std::vector<WorkLink> next(offset[n]);
+  WorkLinks next(offset[n]);
   std::vector<std::uint8_t> usable(offset[n], 0);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     if (action[i] < Action::split_receiver) return;
@@ -202,7 +202,7 @@ std::vector<WorkLink> split_links(const SolverState& state, const std::vector<Wo
 
 // The node each link's action splits, kNoNode where it splits none (a cluster, or a self-link, splits nothing
 // new: its children exist).
-std::vector<NodeId> split_targets(const std::vector<WorkLink>& work, const std::vector<Action>& action) {
+std::vector<NodeId> split_targets(const WorkLinks& work, const std::vector<Action>& action) {
   std::vector<NodeId> targets(work.size(), kNoNode);
   tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
     if (action[i] == Action::split_receiver) targets[i] = work[i].link.receiver;
@@ -211,19 +211,42 @@ std::vector<NodeId> split_targets(const std::vector<WorkLink>& work, const std::
   return targets;
 }
 
-// Appends the links that are not split to `kept`, in order, and counts the others.
-void keep_unsplit(const std::vector<WorkLink>& work, const std::vector<Action>& action, std::vector<WorkLink>& kept,
-                  RefineCounters& counters) {
-  std::vector<WorkLink> stay = ordered_compact(work, [&](std::size_t i) { return action[i] < Action::split_receiver; });
-  counters.splits += work.size() - stay.size();
-  kept.insert(kept.end(), stay.begin(), stay.end());
-}
+// The links a round keeps, pass after pass, as parts joined only when the whole list is needed: appending to one
+// vector copied every kept link again at each growth, serially.
+class KeptLinks {
+ public:
+  std::size_t size() const { return size_; }
+
+  // Appends the links of `work` that are not split, in order, and counts the others.
+  void keep_unsplit(const WorkLinks& work, const std::vector<Action>& action, RefineCounters& counters) {
+    parts_.push_back(ordered_compact(work, [&](std::size_t i) { return action[i] < Action::split_receiver; }));
+    counters.splits += work.size() - parts_.back().size();
+    size_ += parts_.back().size();
+  }
+
+  // Every kept link, in the order kept; the parts are emptied.
+  WorkLinks take() {
+    WorkLinks all = parts_.size() == 1 ? std::move(parts_.front()) : ordered_concat(parts_);
+    parts_.clear();
+    size_ = 0;
+    return all;
+  }
+
+  void put_back(WorkLinks links) {
+    size_ += links.size();
+    parts_.push_back(std::move(links));
+  }
+
+ private:
+  std::vector<WorkLinks> parts_;
+  std::size_t size_ = 0;
+};
 
 }  // namespace
 
-std::vector<WorkLink> initial_links(const SolverState& state) {
+WorkLinks initial_links(const SolverState& state) {
   const Solution& sol = state.solution;
-  std::vector<WorkLink> links;
+  WorkLinks links;
   if (sol.root == kNoNode) return links;
   if (state.settings.clustering) {
     WorkLink self;
@@ -251,7 +274,7 @@ std::vector<WorkLink> initial_links(const SolverState& state) {
 // their errors, which add up over the receiver (a floor piece half under a block, lit by a hundred wall pieces
 // each partly hidden), do not. Receivers whose links' errors sum past the threshold give their links to their
 // children. Returns those links, taken out of `kept` (which keeps its order), ready for split_links.
-std::vector<WorkLink> over_receivers(SolverState& state, std::vector<WorkLink>& kept, RefineCounters& counters) {
+WorkLinks over_receivers(SolverState& state, WorkLinks& kept, RefineCounters& counters) {
   std::vector<double> total(state.solution.nodes.size(), 0.0);
   std::vector<double> error(kept.size(), 0.0);
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
@@ -283,7 +306,7 @@ std::vector<WorkLink> over_receivers(SolverState& state, std::vector<WorkLink>& 
       remaining -= error[candidates[k].second];
     }
   }
-  std::vector<WorkLink> over = ordered_compact(kept, [&](std::size_t i) { return move[i] != 0; });
+  WorkLinks over = ordered_compact(kept, [&](std::size_t i) { return move[i] != 0; });
   kept = ordered_compact(kept, [&](std::size_t i) { return move[i] == 0; });
   // New children in link order (split_surfaces), so node ids never depend on scheduling.
   std::vector<NodeId> targets(over.size());
@@ -293,9 +316,10 @@ std::vector<WorkLink> over_receivers(SolverState& state, std::vector<WorkLink>& 
   return over;
 }
 
-void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounters& counters,
+void refine_round(SolverState& state, WorkLinks& links, RefineCounters& counters,
                   const scene::Progress& progress) {
-  std::vector<WorkLink> work = std::move(links), kept;
+  WorkLinks work = std::move(links);
+  KeptLinks kept;
   // The link budget: refinement can run away (docs/solver.md S6: the bookcase furnace with the near rule gated at
   // the threshold), so past this many links a round keeps what it has, like a cancelled one.
   const std::size_t budget = std::max<std::size_t>(kMinLinkBudget, kLinksPerTriangle * state.geometry.triangles.size());
@@ -319,14 +343,16 @@ void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounte
     });
     // New surface children are numbered in link order (split_surfaces), so node ids never depend on scheduling.
     split_surfaces(state, split_targets(work, action));
-    keep_unsplit(work, action, kept, counters);
+    kept.keep_unsplit(work, action, counters);
     work = split_links(state, work, action);
     if (work.empty() && !stop) {
-      std::vector<WorkLink> over = over_receivers(state, kept, counters);
+      WorkLinks all = kept.take();
+      WorkLinks over = over_receivers(state, all, counters);
+      kept.put_back(std::move(all));
       work = split_links(state, over, std::vector<Action>(over.size(), Action::split_receiver));
     }
   }
-  links = std::move(kept);
+  links = kept.take();
 }
 
 }  // namespace thrifty::solver

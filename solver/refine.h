@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lang/scene/progress.h"
+#include "solver/ordered.h"
 #include "solver/solver_state.h"
 
 namespace thrifty::solver {
@@ -16,6 +17,9 @@ struct WorkLink {
   bool has_visibility = false;  ///< V and partial are estimated
 };
 
+/// Links in the solver's hands: sized without a serial initialisation, then filled by parallel tasks.
+using WorkLinks = std::vector<WorkLink, FillLater<WorkLink>>;
+
 struct RefineCounters {
   std::uint64_t shadow_rays = 0;
   std::uint64_t splits = 0;          ///< links replaced by finer ones
@@ -25,11 +29,11 @@ struct RefineCounters {
 
 /// The links refinement starts from: one self-link of the root cluster (clustering on), or every pair of input
 /// triangles that can exchange light (clustering off; quadratic in the triangle count).
-std::vector<WorkLink> initial_links(const SolverState& state);
+WorkLinks initial_links(const SolverState& state);
 
 /// One refinement round with the current B: every link is tested by the oracle and split, recursively, until
 /// each remaining link passes it or can no longer be split. Every link left has its visibility estimated.
-void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounters& counters,
+void refine_round(SolverState& state, WorkLinks& links, RefineCounters& counters,
                   const scene::Progress& progress);
 
 }  // namespace thrifty::solver

@@ -23,7 +23,7 @@ double refinement_threshold(const InputGeometry& geometry, double error) {
 }
 
 // The blocker nearest the receiver, for every partially visible link that survived refinement (paper eq. 5).
-std::uint64_t find_blockers(const SolverState& state, std::vector<WorkLink>& links) {
+std::uint64_t find_blockers(const SolverState& state, WorkLinks& links) {
   std::vector<std::uint32_t> rays(links.size(), 0);
   tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {
     Link& l = links[i].link;
@@ -38,7 +38,7 @@ std::uint64_t find_blockers(const SolverState& state, std::vector<WorkLink>& lin
   return total;
 }
 
-void publish_links(Solution& sol, const std::vector<WorkLink>& links, std::vector<std::uint32_t> offsets) {
+void publish_links(Solution& sol, const WorkLinks& links, std::vector<std::uint32_t> offsets) {
   sol.links.resize(links.size());
   tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) { sol.links[i] = links[i].link; });
   sol.link_offsets = std::move(offsets);
@@ -77,7 +77,7 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
   }
   RefineCounters counters;
   double refine_seconds = 0.0, solve_seconds = 0.0;
-  std::vector<WorkLink> links = initial_links(state);
+  WorkLinks links = initial_links(state);
   std::vector<std::uint32_t> offsets;
   int rounds = 0;
   progress.begin("radiosity", static_cast<std::uint64_t>(std::max(settings.iterations, 0)));

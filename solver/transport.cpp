@@ -15,7 +15,7 @@ namespace thrifty::solver {
 namespace {
 
 // Paper 2 / docs/solver.md S3, gather: H_r = sum over links into r of F * V * B_s (front emission only).
-void gather(std::vector<Node>& nodes, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets) {
+void gather(std::vector<Node>& nodes, const WorkLinks& links, const std::vector<std::uint32_t>& offsets) {
   tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t r) {
     glm::vec3 H(0.0f);
     for (std::uint32_t k = offsets[r]; k < offsets[r + 1]; ++k) {
@@ -70,7 +70,7 @@ constexpr std::uint32_t kParallelMembers = 256;
 // own copy of the arrivals, and every sum is taken in the same order as on one thread.
 class ClusterPush {
  public:
-  ClusterPush(const SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
+  ClusterPush(const SolverState& state, const WorkLinks& links, const std::vector<std::uint32_t>& offsets,
               std::vector<glm::vec3>& received)
       : nodes_(state.solution.nodes), extra_(state.extra), links_(links), offsets_(offsets), received_(received) {}
 
@@ -157,7 +157,7 @@ class ClusterPush {
 
   const std::vector<Node>& nodes_;
   const std::vector<NodeExtra>& extra_;
-  const std::vector<WorkLink>& links_;
+  const WorkLinks& links_;
   const std::vector<std::uint32_t>& offsets_;
   std::vector<glm::vec3>& received_;
 };
@@ -235,7 +235,7 @@ class PushPull {
 };
 
 // One push-pull of the current H; returns the largest change of a leaf's Y(B) and the largest leaf Y(B).
-std::pair<float, float> push_pull(SolverState& state, const std::vector<WorkLink>& links,
+std::pair<float, float> push_pull(SolverState& state, const WorkLinks& links,
                                   const std::vector<std::uint32_t>& offsets, std::vector<glm::vec3>& received) {
   ClusterPush(state, links, offsets, received).run(state.solution.root);
   Settle settle = PushPull(state.solution.nodes, received).run(state.solution.root);
@@ -244,7 +244,7 @@ std::pair<float, float> push_pull(SolverState& state, const std::vector<WorkLink
 
 }  // namespace
 
-void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vector<std::uint32_t>& offsets) {
+void index_links(WorkLinks& links, std::size_t node_count, std::vector<std::uint32_t>& offsets) {
   // Sorted by (receiver, sender, position): a total order, so the parallel sort gives one answer whatever the
   // thread count. Links are unique per (receiver, sender), so the position never decides in practice, and the
   // order is the one std::sort gave before.
@@ -254,12 +254,12 @@ void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vect
     bool operator<(const Key& o) const { return pair != o.pair ? pair < o.pair : at < o.at; }
   };
   const std::size_t n = links.size();
-  std::vector<Key> keys(n);
+  std::vector<Key, FillLater<Key>> keys(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     keys[i] = {(std::uint64_t(links[i].link.receiver) << 32) | links[i].link.sender, static_cast<std::uint32_t>(i)};
   });
   tbb::parallel_sort(keys.begin(), keys.end());
-  std::vector<WorkLink> sorted(n);
+  WorkLinks sorted(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { sorted[i] = links[keys[i].at]; });
   links = std::move(sorted);
   // offsets[r] is the first link into a receiver >= r; each entry is written by exactly one i.
@@ -282,7 +282,7 @@ void reset_to_emission(SolverState& state) {
   }
 }
 
-int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
+int solve_links(SolverState& state, const WorkLinks& links, const std::vector<std::uint32_t>& offsets,
                 double tolerance, int max_sweeps, const scene::Progress& progress) {
   std::vector<Node>& nodes = state.solution.nodes;
   std::vector<glm::vec3> received;

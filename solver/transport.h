@@ -12,13 +12,13 @@ namespace thrifty::solver {
 
 /// Sorts the links by (receiver, sender) and sets offsets (size nodes + 1): node i's links are
 /// links[offsets[i], offsets[i + 1]).
-void index_links(std::vector<WorkLink>& links, std::size_t node_count, std::vector<std::uint32_t>& offsets);
+void index_links(WorkLinks& links, std::size_t node_count, std::vector<std::uint32_t>& offsets);
 
 /// Repeats gather and push-pull until the largest change of a leaf's Y(B) falls below `tolerance` times the
 /// largest leaf Y(B), or `max_sweeps` is reached. Updates Node::H (gathered at each node's level) and Node::B.
 /// A cluster's links reach each input triangle inside with that triangle's own cosine.
 /// Returns the number of sweeps.
-int solve_links(SolverState& state, const std::vector<WorkLink>& links, const std::vector<std::uint32_t>& offsets,
+int solve_links(SolverState& state, const WorkLinks& links, const std::vector<std::uint32_t>& offsets,
                 double tolerance, int max_sweeps, const scene::Progress& progress);
 
 /// Sets every leaf's B back to its Be and every parent's to the area-weighted mean, H to 0: the start of a cold

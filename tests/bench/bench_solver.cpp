@@ -3,7 +3,8 @@
 // `--threads-scaling` solves room-48, scenes/library.scene and (with `--mesh`) a floor of 10^6 triangles with 1
 // and then 2 TBB threads back to back, so the ratio of one run is measured on the same load.
 // Run: cmake --build build --target bench_solver && build/tests/bench/bench_solver [--quick] [--threads N]
-//      build/tests/bench/bench_solver --threads-scaling [--mesh] [--skip-library] [--threads N: only N]
+//      build/tests/bench/bench_solver --threads-scaling [--mesh] [--skip-library] [--threads N: only N] [--repeat K]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -174,29 +175,33 @@ std::optional<scene::Scene> parse(const std::string& file) {
   return std::move(r.scene);
 }
 
-// One and then two threads on the same geometry, back to back, and their ratio; only `threads` if it is set (for
-// a profile of one thread count).
+// One and then two threads on the same geometry, back to back, `repeats` times, and the ratio of the best times
+// (on a shared machine the best is the run least disturbed); only `threads` if it is set (for a profile).
 void one_and_two(const char* name, const solver::InputGeometry& g, const scene::RadiositySettings& settings,
-                 std::uint64_t seed, int threads) {
+                 std::uint64_t seed, int threads, int repeats) {
   if (threads > 0) {
     run(name, g, settings, threads, seed);
     return;
   }
-  double one = run(name, g, settings, 1, seed), two = run(name, g, settings, 2, seed);
-  std::printf("%-14s speed-up 1 -> 2 threads: %.2fx\n", name, one / two);
+  double one = 1e30, two = 1e30;
+  for (int k = 0; k < repeats; ++k) {
+    one = std::min(one, run(name, g, settings, 1, seed));
+    two = std::min(two, run(name, g, settings, 2, seed));
+  }
+  std::printf("%-14s speed-up 1 -> 2 threads (best of %d each): %.2fx\n", name, repeats, one / two);
   std::fflush(stdout);
 }
 
-void threads_scaling(bool with_mesh, bool with_library, int threads) {
+void threads_scaling(bool with_mesh, bool with_library, int threads, int repeats) {
   header();
   scene::RadiositySettings settings;
   settings.min_area = 0.01;
-  one_and_two("room-48", geometry_of(room(48)), settings, 1, threads);
+  one_and_two("room-48", geometry_of(room(48)), settings, 1, threads, repeats);
   if (with_library) {
     std::optional<scene::Scene> lib = parse(THRIFTY_SOURCE_DIR "/scenes/library.scene");
-    if (lib) one_and_two("library.scene", geometry_of(*lib), lib->settings.radiosity, lib->settings.seed, threads);
+    if (lib) one_and_two("library.scene", geometry_of(*lib), lib->settings.radiosity, lib->settings.seed, threads, repeats);
   }
-  if (with_mesh) one_and_two("mesh-1M", geometry_of(mesh_floor(708)), settings, 1, threads);
+  if (with_mesh) one_and_two("mesh-1M", geometry_of(mesh_floor(708)), settings, 1, threads, repeats);
 }
 
 bool has(int argc, char** argv, const char* flag) {
@@ -205,18 +210,19 @@ bool has(int argc, char** argv, const char* flag) {
   return false;
 }
 
-int threads_option(int argc, char** argv) {
+int int_option(int argc, char** argv, const char* flag, int fallback) {
   for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--threads") == 0) return std::atoi(argv[i + 1]);
-  return 0;
+    if (std::strcmp(argv[i], flag) == 0) return std::atoi(argv[i + 1]);
+  return fallback;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int threads = threads_option(argc, argv);
+  const int threads = int_option(argc, argv, "--threads", 0);
   if (has(argc, argv, "--threads-scaling")) {
-    threads_scaling(has(argc, argv, "--mesh"), !has(argc, argv, "--skip-library"), threads);
+    threads_scaling(has(argc, argv, "--mesh"), !has(argc, argv, "--skip-library"), threads,
+                    std::max(1, int_option(argc, argv, "--repeat", 1)));
     return 0;
   }
   const bool quick = has(argc, argv, "--quick");
