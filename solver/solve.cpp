@@ -1,3 +1,7 @@
+#include <fstream>
+#include <limits>
+#include <string>
+
 #include <tbb/parallel_for.h>
 
 #include "lang/scene/statistics.h"
@@ -45,6 +49,30 @@ void publish_links(Solution& sol, const WorkLinks& links, std::vector<std::uint3
   sol.link_offsets.resize(sol.nodes.size() + 1, sol.link_offsets.empty() ? 0u : sol.link_offsets.back());
 }
 
+// The process's peak resident memory so far in MB, from Linux's /proc/self/status (0 where it cannot be read). It
+// is the whole process's, the scene and anything held before the solve included.
+double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0.0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return 0.0;
+}
+
+// What a link and a node cost in memory: while solving (WorkLink; Node with its NodeExtra) and as published.
+void record_memory(scene::Statistics& stats) {
+  stats.set("hr.bytes_per_work_link", static_cast<double>(sizeof(WorkLink)));
+  stats.set("hr.bytes_per_link", static_cast<double>(sizeof(Link)));
+  stats.set("hr.bytes_per_node", static_cast<double>(sizeof(Node) + sizeof(NodeExtra)));
+  stats.set("hr.peak_memory_mb", peak_memory_mb());
+}
+
 void record(scene::Statistics& stats, const Solution& sol, std::size_t triangles, int rounds,
             const RefineCounters& counters) {
   std::size_t clusters = 0, leaves = 0;
@@ -60,6 +88,7 @@ void record(scene::Statistics& stats, const Solution& sol, std::size_t triangles
   stats.set("hr.leaf_mesh_triangles", static_cast<double>(sol.leaf_mesh.triangle_count()));
   stats.set("hr.iterations", rounds);
   if (counters.over_budget) stats.set("hr.warning.link_budget", static_cast<double>(sol.links.size()));
+  record_memory(stats);
 }
 
 }  // namespace
