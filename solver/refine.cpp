@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include "lang/scene/statistics.h"
 #include "solver/hierarchy.h"
@@ -242,6 +243,31 @@ class KeptLinks {
   std::size_t size_ = 0;
 };
 
+// The indices of `links` grouped by receiver, each group in link order.
+std::vector<std::uint32_t> receiver_groups(const WorkLinks& links) {
+  std::vector<std::uint64_t, FillLater<std::uint64_t>> keys(links.size());
+  tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {
+    keys[i] = (std::uint64_t(links[i].link.receiver) << 32) | i;
+  });
+  tbb::parallel_sort(keys.begin(), keys.end());  // unique keys: one order whatever the thread count
+  std::vector<std::uint32_t> order(links.size());
+  tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t k) { order[k] = static_cast<std::uint32_t>(keys[k]); });
+  return order;
+}
+
+// Where each receiver's group starts in `order`, and order.size() at the end.
+std::vector<std::size_t> group_starts(const WorkLinks& links, const std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  const std::vector<std::size_t> at = ordered_offsets(n, [&](std::size_t k) -> std::size_t {
+    return k == 0 || links[order[k]].link.receiver != links[order[k - 1]].link.receiver ? 1 : 0;
+  });
+  std::vector<std::size_t> starts(at[n] + 1, n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
+    if (at[k + 1] != at[k]) starts[at[k]] = k;
+  });
+  return starts;
+}
+
 }  // namespace
 
 WorkLinks initial_links(const SolverState& state) {
@@ -275,37 +301,36 @@ WorkLinks initial_links(const SolverState& state) {
 // each partly hidden), do not. Receivers whose links' errors sum past the threshold give their links to their
 // children. Returns those links, taken out of `kept` (which keeps its order), ready for split_links.
 WorkLinks over_receivers(SolverState& state, WorkLinks& kept, RefineCounters& counters) {
-  std::vector<double> total(state.solution.nodes.size(), 0.0);
   std::vector<double> error(kept.size(), 0.0);
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
     if (kept[i].link.receiver != kept[i].link.sender) error[i] = link_error(state, kept[i]);
   });
-  for (std::size_t i = 0; i < kept.size(); ++i) total[kept[i].link.receiver] += error[i];
   // Of an over receiver's links, those with the largest errors move to its children, until what stays sums to at
   // most kReceiverKeepShare of the threshold: moving every link multiplied the cheap ones fourfold too, level after
-  // level (the bookcase furnace ran into the link budget).
-  std::vector<std::pair<NodeId, std::size_t>> candidates;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const NodeId r = kept[i].link.receiver;
-    if (state.solution.nodes[r].kind == NodeKind::surface && total[r] > state.threshold &&
-        kept[i].link.receiver != kept[i].link.sender && splittable(state, r))
-      candidates.emplace_back(r, i);
-  }
-  std::sort(candidates.begin(), candidates.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    if (error[a.second] != error[b.second]) return error[a.second] > error[b.second];
-    return a.second < b.second;
-  });
+  // level (the bookcase furnace ran into the link budget). Each receiver is decided on its own, in parallel; its
+  // links' errors are summed in link order (receiver_groups), as a serial loop would.
   std::vector<std::uint8_t> move(kept.size(), 0);
-  for (std::size_t k = 0; k < candidates.size();) {
-    const NodeId r = candidates[k].first;
-    double remaining = total[r];
-    for (; k < candidates.size() && candidates[k].first == r; ++k) {
-      if (remaining <= kReceiverKeepShare * state.threshold) continue;
-      move[candidates[k].second] = 1;
-      remaining -= error[candidates[k].second];
+  const std::vector<std::uint32_t> order = receiver_groups(kept);
+  const std::vector<std::size_t> starts = group_starts(kept, order);
+  tbb::parallel_for(std::size_t(0), starts.size() - 1, [&](std::size_t g) {
+    const NodeId r = kept[order[starts[g]]].link.receiver;
+    double total = 0.0;
+    for (std::size_t k = starts[g]; k < starts[g + 1]; ++k) total += error[order[k]];
+    if (state.solution.nodes[r].kind != NodeKind::surface || !(total > state.threshold) || !splittable(state, r))
+      return;
+    std::vector<std::uint32_t> candidates;
+    for (std::size_t k = starts[g]; k < starts[g + 1]; ++k)
+      if (kept[order[k]].link.sender != r) candidates.push_back(order[k]);
+    std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return error[a] != error[b] ? error[a] > error[b] : a < b;
+    });
+    double remaining = total;
+    for (std::uint32_t i : candidates) {
+      if (remaining <= kReceiverKeepShare * state.threshold) break;
+      move[i] = 1;
+      remaining -= error[i];
     }
-  }
+  });
   WorkLinks over = ordered_compact(kept, [&](std::size_t i) { return move[i] != 0; });
   kept = ordered_compact(kept, [&](std::size_t i) { return move[i] == 0; });
   // New children in link order (split_surfaces), so node ids never depend on scheduling.
