@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_sort.h>
 
 #include "solver/ordered.h"
 
@@ -39,6 +41,9 @@ Node surface_root(const InputTriangle& t, std::uint32_t index, NodeId parent) {
   return node;
 }
 
+// Ranges of at least this many triangles sort and build their two halves as parallel tasks.
+constexpr std::size_t kParallelRange = 4096;
+
 class BvhBuilder {
  public:
   explicit BvhBuilder(SolverState& state) : state_(state), tris_(state.geometry.triangles) {}
@@ -68,13 +73,14 @@ class BvhBuilder {
       sol.triangle_root[0] = 1;
       finish_cluster(0);
     } else {
-      build_range(0, 0, n, kNoNode);
+      sol.nodes.resize(2 * n - 1);  // a binary tree over n triangles
+      build_range(0, 0, n, kNoNode, 1);
     }
     state_.extra.resize(sol.nodes.size());
-    for (NodeId id = 0; id < sol.nodes.size(); ++id) {
+    tbb::parallel_for(NodeId(0), static_cast<NodeId>(sol.nodes.size()), [&](NodeId id) {
       set_cone(id);
       set_emitters(id);
-    }
+    });
     state_.member_cdf.assign(n + 1, 0.0);
     for (std::size_t i = 0; i < n; ++i)
       state_.member_cdf[i + 1] = state_.member_cdf[i] + tris_[sol.cluster_members[i]].area;
@@ -90,7 +96,10 @@ class BvhBuilder {
   }
 
   // Median split along the longest axis of the centroid box; ties broken by index so the order is unique.
-  void build_range(NodeId id, std::size_t begin, std::size_t end, NodeId parent) {
+  // Node ids are those of a depth-first build that appends both children, then the left subtree, then the right:
+  // a range of m triangles has 2m - 1 nodes, so every subtree knows where its nodes go (`next`, the first id after
+  // the children of `id`) and large subtrees build as parallel tasks.
+  void build_range(NodeId id, std::size_t begin, std::size_t end, NodeId parent, NodeId next) {
     Solution& sol = state_.solution;
     if (end - begin == 1) {
       std::uint32_t t = sol.cluster_members[begin];
@@ -99,6 +108,26 @@ class BvhBuilder {
       return;
     }
     init_cluster(id, begin, end, parent);
+    const std::size_t mid = split_point(begin, end, parent == kNoNode);
+    const NodeId child = next;
+    sol.nodes[id].first_child = child;
+    sol.nodes[id].child_count = 2;
+    const NodeId left_next = child + 2, right_next = left_next + static_cast<NodeId>(2 * (mid - begin) - 2);
+    auto left = [&] { build_range(child, begin, mid, id, left_next); };
+    auto right = [&] { build_range(child + 1, mid, end, id, right_next); };
+    if (end - begin >= kParallelRange) {
+      tbb::parallel_invoke(left, right);
+    } else {
+      left();
+      right();
+    }
+    finish_cluster(id);
+  }
+
+  // Sorts the range along the longest axis of its centroid box and returns where it splits: at the median, or,
+  // at the root, between the lights and the rest.
+  std::size_t split_point(std::size_t begin, std::size_t end, bool root) {
+    Solution& sol = state_.solution;
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (std::size_t i = begin; i < end; ++i) {
       lo = glm::min(lo, centroids_[sol.cluster_members[i]]);
@@ -108,26 +137,22 @@ class BvhBuilder {
     int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
     auto first = sol.cluster_members.begin() + static_cast<std::ptrdiff_t>(begin);
     auto last = sol.cluster_members.begin() + static_cast<std::ptrdiff_t>(end);
-    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
+    auto before = [&](std::uint32_t a, std::uint32_t b) {
       float ca = centroids_[a][axis], cb = centroids_[b][axis];
       return ca < cb || (ca == cb && a < b);
-    });
+    };
+    // A total order: the parallel sort gives the serial one.
+    if (end - begin >= kParallelRange) tbb::parallel_sort(first, last, before);
+    else std::sort(first, last, before);
     std::size_t mid = begin + (end - begin) / 2;
     // The root's first split puts the lights apart from the rest: a cluster mixing both radiates a light's
     // one-sided, concentrated emission as its isotropic mean, which is far off for every receiver near it.
-    if (parent == kNoNode) {
+    if (root) {
       auto emits = [&](std::uint32_t t) { return tris_[t].Be.x > 0.0f || tris_[t].Be.y > 0.0f || tris_[t].Be.z > 0.0f; };
       auto split = std::stable_partition(first, last, emits);
       if (split != first && split != last) mid = static_cast<std::size_t>(split - sol.cluster_members.begin());
     }
-    NodeId child = static_cast<NodeId>(sol.nodes.size());
-    sol.nodes[id].first_child = child;
-    sol.nodes[id].child_count = 2;
-    sol.nodes.emplace_back();
-    sol.nodes.emplace_back();
-    build_range(child, begin, mid, id);
-    build_range(child + 1, mid, end, id);
-    finish_cluster(id);
+    return mid;
   }
 
   // Paper 2 / docs/solver.md S1: a cluster's area, mean emission and radiosity, largest reflectance, bounds.

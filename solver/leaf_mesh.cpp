@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 #include "solver/hierarchy.h"
 
@@ -46,30 +47,35 @@ PointSet leaf_corners(const SolverState& state) {
 
 // docs/solver.md S5 (1): a leaf whose edge carries a neighbour's vertex at a quarter point has a neighbour two
 // levels finer; split it until edge neighbours differ by at most one level.
+// The leaves are tested in parallel against this sweep's corners; split_surfaces numbers their children as the
+// serial loop over the nodes in id order did.
 void balance(SolverState& state) {
   for (bool changed = true; changed;) {
-    changed = false;
     PointSet corners = leaf_corners(state);
     const std::size_t count = state.solution.nodes.size();
-    for (NodeId id = 0; id < count; ++id) {
+    std::vector<NodeId> targets(count, kNoNode);
+    tbb::parallel_for(std::size_t(0), count, [&](std::size_t id) {
       const Node& n = state.solution.nodes[id];
-      if (n.kind != NodeKind::surface || !n.is_leaf()) continue;
+      if (n.kind != NodeKind::surface || !n.is_leaf()) return;
       std::uint32_t mesh = mesh_of(state, n);
       bool split = false;
       for (int e = 0; e < 3 && !split; ++e) {
         glm::vec3 a = n.corner[e], b = n.corner[(e + 1) % 3], m = 0.5f * (a + b);
         split = corners.count({mesh, 0.5f * (a + m)}) > 0 || corners.count({mesh, 0.5f * (m + b)}) > 0;
       }
-      if (!split) continue;
-      split_surface(state, id);
-      changed = true;
+      if (split) targets[id] = static_cast<NodeId>(id);
+    });
+    split_surfaces(state, targets);
+    changed = state.solution.nodes.size() > count;
+    tbb::parallel_for(std::size_t(0), count, [&](std::size_t id) {
+      if (targets[id] == kNoNode) return;
       const Node& parent = state.solution.nodes[id];
       for (std::uint32_t k = 0; k < 4; ++k) {
         Node& child = state.solution.nodes[parent.first_child + k];
         child.B = parent.B;  // a balancing split carries no new light: the leaf's radiosity is kept
         child.H = glm::vec3(0.0f);
       }
-    }
+    });
   }
 }
 

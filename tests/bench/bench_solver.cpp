@@ -9,9 +9,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
+
+#include <unistd.h>
 
 #include <glm/geometric.hpp>
 #include <tbb/global_control.h>
@@ -137,26 +141,64 @@ double peak_memory_mb() {
 
 void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
-void header() {
-  std::printf("%-14s %7s %9s %9s %10s %9s %12s %8s %8s %8s %8s %8s\n", "scene", "threads", "triangles", "clusters",
-              "links", "leaves", "rays", "refine s", "vis s", "solve s", "total s", "peak MB");
+// CPU seconds (user + system) of the main thread and of all other threads of the process so far (Linux).
+// On a shared machine these, not the wall clock, show how the work divides: with two threads, the main thread's
+// CPU time is the serial work plus its half of the parallel work, which is the wall time the solve would take on
+// two free cores (TBB's spinning while a thread waits for the other is counted, so it errs on the slow side).
+struct ThreadCpu {
+  double main = 0.0, others = 0.0;
+};
+
+ThreadCpu thread_cpu() {
+  ThreadCpu cpu;
+  const long tick = sysconf(_SC_CLK_TCK);
+  const std::string self = std::to_string(getpid());
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    std::istringstream fields(line.substr(line.rfind(')') + 2));  // after "pid (name) "
+    std::string field;
+    double utime = 0.0, stime = 0.0;
+    for (int k = 3; k <= 15 && fields >> field; ++k) {
+      if (k == 14) utime = std::stod(field);
+      if (k == 15) stime = std::stod(field);
+    }
+    const double seconds = (utime + stime) / static_cast<double>(tick);
+    (entry.path().filename() == self ? cpu.main : cpu.others) += seconds;
+  }
+  return cpu;
 }
 
-// Solves with `threads` TBB threads (0: the default) and prints one row; returns the total seconds.
-double run(const char* name, const solver::InputGeometry& g, const scene::RadiositySettings& settings, int threads,
+void header() {
+  std::printf("%-14s %7s %9s %9s %10s %9s %12s %8s %8s %8s %8s %8s %9s %9s\n", "scene", "threads", "triangles",
+              "clusters", "links", "leaves", "rays", "refine s", "vis s", "solve s", "total s", "peak MB", "main cpu",
+              "other cpu");
+}
+
+struct RunTimes {
+  double wall = 0.0;      ///< time.hr.total
+  double main_cpu = 0.0;  ///< CPU seconds of the main thread during the solve
+};
+
+// Solves with `threads` TBB threads (0: the default) and prints one row.
+RunTimes run(const char* name, const solver::InputGeometry& g, const scene::RadiositySettings& settings, int threads,
            std::uint64_t seed = 1) {
   std::optional<tbb::global_control> limit;
   if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   reset_peak_memory();
   scene::Statistics stats;
+  const ThreadCpu before = thread_cpu();
   solver::solve(g, settings, seed, stats, scene::silent_progress());
+  const ThreadCpu after = thread_cpu();
   const int shown = threads > 0 ? threads : tbb::info::default_concurrency();
-  std::printf("%-14s %7d %9.0f %9.0f %10.0f %9.0f %12.0f %8.2f %8.2f %8.2f %8.2f %8.0f\n", name, shown,
+  const RunTimes times{stats.get("time.hr.total"), after.main - before.main};
+  std::printf("%-14s %7d %9.0f %9.0f %10.0f %9.0f %12.0f %8.2f %8.2f %8.2f %8.2f %8.0f %9.2f %9.2f\n", name, shown,
               stats.get("hr.input_triangles"), stats.get("hr.clusters"), stats.get("hr.links"), stats.get("hr.leaves"),
               stats.get("hr.shadow_rays"), stats.get("time.hr.refine"), stats.get("time.hr.visibility"),
-              stats.get("time.hr.solve"), stats.get("time.hr.total"), peak_memory_mb());
+              stats.get("time.hr.solve"), times.wall, peak_memory_mb(), times.main_cpu, after.others - before.others);
   std::fflush(stdout);
-  return stats.get("time.hr.total");
+  return times;
 }
 
 solver::InputGeometry geometry_of(const scene::Scene& s) {
@@ -183,12 +225,14 @@ void one_and_two(const char* name, const solver::InputGeometry& g, const scene::
     run(name, g, settings, threads, seed);
     return;
   }
-  double one = 1e30, two = 1e30;
+  RunTimes one{1e30, 1e30}, two{1e30, 1e30};
   for (int k = 0; k < repeats; ++k) {
-    one = std::min(one, run(name, g, settings, 1, seed));
-    two = std::min(two, run(name, g, settings, 2, seed));
+    RunTimes a = run(name, g, settings, 1, seed), b = run(name, g, settings, 2, seed);
+    one = {std::min(one.wall, a.wall), std::min(one.main_cpu, a.main_cpu)};
+    two = {std::min(two.wall, b.wall), std::min(two.main_cpu, b.main_cpu)};
   }
-  std::printf("%-14s speed-up 1 -> 2 threads (best of %d each): %.2fx\n", name, repeats, one / two);
+  std::printf("%-14s speed-up 1 -> 2 threads (best of %d each): wall %.2fx; main thread's CPU %.2fx\n", name,
+              repeats, one.wall / two.wall, one.main_cpu / two.main_cpu);
   std::fflush(stdout);
 }
 

@@ -28,14 +28,24 @@ def samples(lines):
         yield stack
 
 
+TASK_FRAMES = ("tbb::detail::d1::start_for", "tbb::detail::d1::function_invoker", "tbb::detail::d1::start_reduce",
+               "quick_sort")
+
+
 def main():
     counts = collections.Counter()
     serial_top = collections.Counter()
     for stack in samples(sys.stdin):
-        parallel = any("tbb::detail::d1::start_for" in f or "tbb::detail::d1::function_invoker" in f
-                       or "tbb::detail::d1::start_reduce" in f or "quick_sort" in f for f in stack)
+        parallel = any(any(t in f for t in TASK_FRAMES) for f in stack)
         in_solve = any(f == "thrifty::solver::solve" for f in stack)
-        kind = "parallel" if parallel and in_solve else "serial" if in_solve else "other"
+        reaches_main = any(f == "main" for f in stack)
+        if in_solve:
+            kind = "parallel" if parallel else "serial"
+        elif reaches_main:
+            kind = "other"  # scene set-up, geometry, the benchmark itself
+        else:
+            # The unwinder gave up (deep recursion, code without unwind tables): a task frame still marks it.
+            kind = "cut parallel" if parallel else "cut"
         counts[kind] += 1
         if kind == "serial":
             # The innermost frame of the solver's own code names the serial step.
@@ -43,13 +53,18 @@ def main():
             serial_top[own] += 1
     total = sum(counts.values())
     solve = counts["parallel"] + counts["serial"]
-    print(f"samples {total}: in solve {solve}, parallel {counts['parallel']}, serial {counts['serial']}, "
-          f"other {counts['other']}")
+    print(f"samples {total}: in solve {solve} (parallel {counts['parallel']}, serial {counts['serial']}); stacks cut "
+          f"short {counts['cut parallel'] + counts['cut']} (of them in a task {counts['cut parallel']}); other "
+          f"{counts['other']}")
     if solve:
         s = counts["serial"] / solve
         print(f"serial share of the solve: {100 * s:.1f}%; Amdahl bound on 2 threads: {1 / (s + (1 - s) / 2):.2f}x")
+        cut = counts["cut"] + counts["cut parallel"]
+        s_all = (counts["serial"] + counts["cut"]) / (solve + cut)
+        print(f"counting every short stack outside a task as serial: {100 * s_all:.1f}%, bound "
+              f"{1 / (s_all + (1 - s_all) / 2):.2f}x")
     for name, n in serial_top.most_common(12):
-        print(f"  {100 * n / max(solve, 1):5.1f}%  {name}")
+        print(f"  {100 * n / max(solve, 1):5.1f}%  {name[:150]}")
 
 
 main()

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 #include <numeric>
 
 #include <tbb/global_control.h>
@@ -134,6 +135,48 @@ TEST(ParallelDeterminism, SplitSurfacesNumbersChildrenAsTheSerialLoop) {
     ASSERT_EQ(serial_sol.nodes[i].parent, parallel_sol.nodes[i].parent) << "node " << i;
     ASSERT_TRUE(same_bits(serial_sol.nodes[i].corner, parallel_sol.nodes[i].corner)) << "node " << i;
     ASSERT_EQ(serial.extra[i].level, parallel.extra[i].level) << "node " << i;
+  }
+}
+
+TEST(ParallelDeterminism, HierarchyOfManyTrianglesIsTheSameOnEveryThreadCount) {
+  // 12,000 triangles: the cluster tree's large ranges sort and build as parallel tasks.
+  scene::Scene s;
+  std::uint32_t grey = add_material(s, glm::vec3(0.5f)), lamp = add_material(s, glm::vec3(0.0f), glm::vec3(2.0f));
+  scene::Mesh& m = add_mesh(s, grey);
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 50; ++j)
+      add_box(m, glm::vec3(0.3f * i, 0.05f * ((i * 7 + j) % 5), 0.3f * j), glm::vec3(0.3f * i + 0.2f, 0.3f, 0.3f * j + 0.2f),
+              false);
+  add_quad(add_mesh(s, lamp), {5, 4, 5}, {1, 0, 0}, {0, 0, 1}, glm::vec3(0, -1, 0));
+  InputGeometry g = geometry_of(s);
+  ASSERT_GT(g.triangles.size(), 4 * 4096u);
+  scene::RadiositySettings settings;
+  auto build = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    tbb::task_arena arena(threads);
+    auto sol = std::make_unique<Solution>();
+    auto state = std::make_unique<SolverState>(SolverState{g, settings, 1, *sol, {}, {}, 0.0});
+    arena.execute([&] { build_hierarchy(*state); });
+    return std::make_pair(std::move(sol), std::move(state));
+  };
+  auto [one, one_state] = build(1);
+  for (int threads : {2, 3}) {
+    auto [other, other_state] = build(threads);
+    EXPECT_EQ(one->cluster_members, other->cluster_members);
+    EXPECT_EQ(one->triangle_root, other->triangle_root);
+    ASSERT_EQ(one->nodes.size(), other->nodes.size());
+    for (std::size_t i = 0; i < one->nodes.size(); ++i) {
+      ASSERT_EQ(one->nodes[i].first_child, other->nodes[i].first_child) << "node " << i;
+      ASSERT_EQ(one->nodes[i].parent, other->nodes[i].parent) << "node " << i;
+      ASSERT_TRUE(same_bits(one->nodes[i].centroid, other->nodes[i].centroid)) << "node " << i;
+      ASSERT_TRUE(same_bits(one_state->extra[i].cone_axis, other_state->extra[i].cone_axis)) << "node " << i;
+    }
+    EXPECT_EQ(one_state->member_cdf, other_state->member_cdf);
+  }
+  // Every node but the root has a parent that names it among its children.
+  for (NodeId i = 1; i < one->nodes.size(); ++i) {
+    const Node& p = one->nodes[one->nodes[i].parent];
+    EXPECT_TRUE(i >= p.first_child && i < p.first_child + p.child_count) << "node " << i;
   }
 }
 
