@@ -180,8 +180,7 @@ std::uint32_t child_pair_count(const SolverState& state, const WorkLink& w, Acti
 }
 
 // Builds the finer links of every split link, in link order, dropping those that cannot carry light.
-WorkLinks split_links(const SolverState& state, const WorkLinks& work,
-                                  const std::vector<Action>& action) {
+WorkLinks split_links(const SolverState& state, const WorkLinks& work, const std::vector<Action>& action) {
   const std::size_t n = work.size();
   const std::vector<std::size_t> offset = ordered_offsets(n, [&](std::size_t i) -> std::size_t {
     return action[i] >= Action::split_receiver ? child_pair_count(state, work[i], action[i]) : 0;
@@ -251,7 +250,8 @@ std::vector<std::uint32_t> receiver_groups(const WorkLinks& links) {
   });
   tbb::parallel_sort(keys.begin(), keys.end());  // unique keys: one order whatever the thread count
   std::vector<std::uint32_t> order(links.size());
-  tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t k) { order[k] = static_cast<std::uint32_t>(keys[k]); });
+  tbb::parallel_for(std::size_t(0), links.size(),
+                    [&](std::size_t k) { order[k] = static_cast<std::uint32_t>(keys[k]); });
   return order;
 }
 

@@ -190,7 +190,8 @@ class PushPull {
     Settle settle;
     if (node.member_count >= kParallelMembers) {
       std::vector<Settle> part(node.child_count);
-      tbb::parallel_for(std::uint32_t(0), node.child_count, [&](std::uint32_t i) { part[i] = child(node.first_child + i); });
+      tbb::parallel_for(std::uint32_t(0), node.child_count,
+                        [&](std::uint32_t i) { part[i] = child(node.first_child + i); });
       for (const Settle& p : part) settle.add(p);
     } else {
       for (std::uint32_t i = 0; i < node.child_count; ++i) settle.add(child(node.first_child + i));

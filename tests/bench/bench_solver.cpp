@@ -243,7 +243,8 @@ void threads_scaling(bool with_mesh, bool with_library, int threads, int repeats
   one_and_two("room-48", geometry_of(room(48)), settings, 1, threads, repeats);
   if (with_library) {
     std::optional<scene::Scene> lib = parse(THRIFTY_SOURCE_DIR "/scenes/library.scene");
-    if (lib) one_and_two("library.scene", geometry_of(*lib), lib->settings.radiosity, lib->settings.seed, threads, repeats);
+    if (lib)
+      one_and_two("library.scene", geometry_of(*lib), lib->settings.radiosity, lib->settings.seed, threads, repeats);
   }
   if (with_mesh) one_and_two("mesh-1M", geometry_of(mesh_floor(708)), settings, 1, threads, repeats);
 }

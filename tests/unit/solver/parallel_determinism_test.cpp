@@ -145,8 +145,8 @@ TEST(ParallelDeterminism, HierarchyOfManyTrianglesIsTheSameOnEveryThreadCount) {
   scene::Mesh& m = add_mesh(s, grey);
   for (int i = 0; i < 60; ++i)
     for (int j = 0; j < 50; ++j)
-      add_box(m, glm::vec3(0.3f * i, 0.05f * ((i * 7 + j) % 5), 0.3f * j), glm::vec3(0.3f * i + 0.2f, 0.3f, 0.3f * j + 0.2f),
-              false);
+      add_box(m, glm::vec3(0.3f * i, 0.05f * ((i * 7 + j) % 5), 0.3f * j),
+              glm::vec3(0.3f * i + 0.2f, 0.3f, 0.3f * j + 0.2f), false);
   add_quad(add_mesh(s, lamp), {5, 4, 5}, {1, 0, 0}, {0, 0, 1}, glm::vec3(0, -1, 0));
   InputGeometry g = geometry_of(s);
   ASSERT_GT(g.triangles.size(), 4 * 4096u);
