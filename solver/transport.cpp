@@ -75,7 +75,9 @@ class ClusterPush {
       : nodes_(state.solution.nodes), extra_(state.extra), links_(links), offsets_(offsets), received_(received) {}
 
   void run(NodeId root) {
-    received_.assign(nodes_.size(), glm::vec3(0.0f));
+    // Every input triangle is written below (each is a surface child of a visited cluster), so the vector is
+    // cleared only when it is new, not at every sweep.
+    if (received_.size() != nodes_.size()) received_.assign(nodes_.size(), glm::vec3(0.0f));
     std::vector<Arrival> pending;
     if (root != kNoNode && nodes_[root].kind == NodeKind::cluster) visit(root, glm::mat3(0.0f), pending, 0);
   }

@@ -3,7 +3,8 @@
 // `--threads-scaling` solves room-48, scenes/library.scene and (with `--mesh`) a floor of 10^6 triangles with 1
 // and then 2 TBB threads back to back, so the ratio of one run is measured on the same load.
 // Run: cmake --build build --target bench_solver && build/tests/bench/bench_solver [--quick] [--threads N]
-//      build/tests/bench/bench_solver --threads-scaling [--mesh] [--skip-library] [--threads N: only N] [--repeat K]
+//      build/tests/bench/bench_solver --threads-scaling [--mesh] [--skip-room] [--skip-library] [--repeat K]
+//                                      [--threads N: only N threads, once]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -236,11 +237,11 @@ void one_and_two(const char* name, const solver::InputGeometry& g, const scene::
   std::fflush(stdout);
 }
 
-void threads_scaling(bool with_mesh, bool with_library, int threads, int repeats) {
+void threads_scaling(bool with_room, bool with_mesh, bool with_library, int threads, int repeats) {
   header();
   scene::RadiositySettings settings;
   settings.min_area = 0.01;
-  one_and_two("room-48", geometry_of(room(48)), settings, 1, threads, repeats);
+  if (with_room) one_and_two("room-48", geometry_of(room(48)), settings, 1, threads, repeats);
   if (with_library) {
     std::optional<scene::Scene> lib = parse(THRIFTY_SOURCE_DIR "/scenes/library.scene");
     if (lib)
@@ -266,8 +267,8 @@ int int_option(int argc, char** argv, const char* flag, int fallback) {
 int main(int argc, char** argv) {
   const int threads = int_option(argc, argv, "--threads", 0);
   if (has(argc, argv, "--threads-scaling")) {
-    threads_scaling(has(argc, argv, "--mesh"), !has(argc, argv, "--skip-library"), threads,
-                    std::max(1, int_option(argc, argv, "--repeat", 1)));
+    threads_scaling(!has(argc, argv, "--skip-room"), has(argc, argv, "--mesh"), !has(argc, argv, "--skip-library"),
+                    threads, std::max(1, int_option(argc, argv, "--repeat", 1)));
     return 0;
   }
   const bool quick = has(argc, argv, "--quick");
