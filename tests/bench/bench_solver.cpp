@@ -3,8 +3,8 @@
 // `--threads-scaling` solves room-48, scenes/library.scene and (with `--mesh`) a floor of 10^6 triangles with 1
 // and then 2 TBB threads back to back, so the ratio of one run is measured on the same load.
 // Run: cmake --build build --target bench_solver && build/tests/bench/bench_solver [--quick] [--threads N]
-//      build/tests/bench/bench_solver --threads-scaling [--mesh] [--skip-room] [--skip-library] [--repeat K]
-//                                      [--threads N: only N threads, once]
+//      build/tests/bench/bench_solver --threads-scaling [--mesh [--mesh-cells C: 2 C^2 triangles, 708]]
+//                                      [--skip-room] [--skip-library] [--repeat K] [--threads N: only N, once]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -237,7 +237,7 @@ void one_and_two(const char* name, const solver::InputGeometry& g, const scene::
   std::fflush(stdout);
 }
 
-void threads_scaling(bool with_room, bool with_mesh, bool with_library, int threads, int repeats) {
+void threads_scaling(bool with_room, int mesh_cells, bool with_library, int threads, int repeats) {
   header();
   scene::RadiositySettings settings;
   settings.min_area = 0.01;
@@ -247,7 +247,10 @@ void threads_scaling(bool with_room, bool with_mesh, bool with_library, int thre
     if (lib)
       one_and_two("library.scene", geometry_of(*lib), lib->settings.radiosity, lib->settings.seed, threads, repeats);
   }
-  if (with_mesh) one_and_two("mesh-1M", geometry_of(mesh_floor(708)), settings, 1, threads, repeats);
+  if (mesh_cells > 0) {
+    const std::string name = "mesh-" + std::to_string(2 * mesh_cells * mesh_cells / 1000) + "k";
+    one_and_two(name.c_str(), geometry_of(mesh_floor(mesh_cells)), settings, 1, threads, repeats);
+  }
 }
 
 bool has(int argc, char** argv, const char* flag) {
@@ -267,7 +270,8 @@ int int_option(int argc, char** argv, const char* flag, int fallback) {
 int main(int argc, char** argv) {
   const int threads = int_option(argc, argv, "--threads", 0);
   if (has(argc, argv, "--threads-scaling")) {
-    threads_scaling(!has(argc, argv, "--skip-room"), has(argc, argv, "--mesh"), !has(argc, argv, "--skip-library"),
+    const int mesh_cells = has(argc, argv, "--mesh") ? int_option(argc, argv, "--mesh-cells", 708) : 0;
+    threads_scaling(!has(argc, argv, "--skip-room"), mesh_cells, !has(argc, argv, "--skip-library"),
                     threads, std::max(1, int_option(argc, argv, "--repeat", 1)));
     return 0;
   }
