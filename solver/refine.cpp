@@ -7,10 +7,12 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include "lang/scene/statistics.h"
 #include "solver/hierarchy.h"
 #include "solver/link_estimate.h"
+#include "solver/ordered.h"
 #include "solver/visibility.h"
 
 namespace thrifty::solver {
@@ -127,7 +129,7 @@ Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   return std::max(power * (l.Fmax - l.Fmin), light) > state.threshold ? split : Action::need_visibility;
 }
 
-void trace_links(const SolverState& state, std::vector<WorkLink>& work, const std::vector<Action>& action,
+void trace_links(const SolverState& state, WorkLinks& work, const std::vector<Action>& action,
                  RefineCounters& counters) {
   scene::Stopwatch clock;
   std::vector<std::uint32_t> rays(work.size(), 0);
@@ -178,13 +180,12 @@ std::uint32_t child_pair_count(const SolverState& state, const WorkLink& w, Acti
 }
 
 // Builds the finer links of every split link, in link order, dropping those that cannot carry light.
-std::vector<WorkLink> split_links(const SolverState& state, const std::vector<WorkLink>& work,
-                                  const std::vector<Action>& action) {
+WorkLinks split_links(const SolverState& state, const WorkLinks& work, const std::vector<Action>& action) {
   const std::size_t n = work.size();
-  std::vector<std::size_t> offset(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    offset[i + 1] = offset[i] + (action[i] >= Action::split_receiver ? child_pair_count(state, work[i], action[i]) : 0);
-  std::vector<WorkLink> next(offset[n]);
+  const std::vector<std::size_t> offset = ordered_offsets(n, [&](std::size_t i) -> std::size_t {
+    return action[i] >= Action::split_receiver ? child_pair_count(state, work[i], action[i]) : 0;
+  });
+  WorkLinks next(offset[n]);
   std::vector<std::uint8_t> usable(offset[n], 0);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     if (action[i] < Action::split_receiver) return;
@@ -196,18 +197,82 @@ std::vector<WorkLink> split_links(const SolverState& state, const std::vector<Wo
       usable[offset[i] + k] = ok ? 1 : 0;
     }
   });
-  std::size_t out = 0;
-  for (std::size_t k = 0; k < next.size(); ++k)
-    if (usable[k]) next[out++] = next[k];
-  next.resize(out);
-  return next;
+  return ordered_compact(next, [&](std::size_t k) { return usable[k] != 0; });
+}
+
+// The node each link's action splits, kNoNode where it splits none (a cluster, or a self-link, splits nothing
+// new: its children exist).
+std::vector<NodeId> split_targets(const WorkLinks& work, const std::vector<Action>& action) {
+  std::vector<NodeId> targets(work.size(), kNoNode);
+  tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
+    if (action[i] == Action::split_receiver) targets[i] = work[i].link.receiver;
+    if (action[i] == Action::split_sender) targets[i] = work[i].link.sender;
+  });
+  return targets;
+}
+
+// The links a round keeps, pass after pass, as parts joined only when the whole list is needed: appending to one
+// vector copied every kept link again at each growth, serially.
+class KeptLinks {
+ public:
+  std::size_t size() const { return size_; }
+
+  // Appends the links of `work` that are not split, in order, and counts the others.
+  void keep_unsplit(const WorkLinks& work, const std::vector<Action>& action, RefineCounters& counters) {
+    parts_.push_back(ordered_compact(work, [&](std::size_t i) { return action[i] < Action::split_receiver; }));
+    counters.splits += work.size() - parts_.back().size();
+    size_ += parts_.back().size();
+  }
+
+  // Every kept link, in the order kept; the parts are emptied.
+  WorkLinks take() {
+    WorkLinks all = parts_.size() == 1 ? std::move(parts_.front()) : ordered_concat(parts_);
+    parts_.clear();
+    size_ = 0;
+    return all;
+  }
+
+  void put_back(WorkLinks links) {
+    size_ += links.size();
+    parts_.push_back(std::move(links));
+  }
+
+ private:
+  std::vector<WorkLinks> parts_;
+  std::size_t size_ = 0;
+};
+
+// The indices of `links` grouped by receiver, each group in link order.
+std::vector<std::uint32_t> receiver_groups(const WorkLinks& links) {
+  std::vector<std::uint64_t, FillLater<std::uint64_t>> keys(links.size());
+  tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {
+    keys[i] = (std::uint64_t(links[i].link.receiver) << 32) | i;
+  });
+  tbb::parallel_sort(keys.begin(), keys.end());  // unique keys: one order whatever the thread count
+  std::vector<std::uint32_t> order(links.size());
+  tbb::parallel_for(std::size_t(0), links.size(),
+                    [&](std::size_t k) { order[k] = static_cast<std::uint32_t>(keys[k]); });
+  return order;
+}
+
+// Where each receiver's group starts in `order`, and order.size() at the end.
+std::vector<std::size_t> group_starts(const WorkLinks& links, const std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  const std::vector<std::size_t> at = ordered_offsets(n, [&](std::size_t k) -> std::size_t {
+    return k == 0 || links[order[k]].link.receiver != links[order[k - 1]].link.receiver ? 1 : 0;
+  });
+  std::vector<std::size_t> starts(at[n] + 1, n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
+    if (at[k + 1] != at[k]) starts[at[k]] = k;
+  });
+  return starts;
 }
 
 }  // namespace
 
-std::vector<WorkLink> initial_links(const SolverState& state) {
+WorkLinks initial_links(const SolverState& state) {
   const Solution& sol = state.solution;
-  std::vector<WorkLink> links;
+  WorkLinks links;
   if (sol.root == kNoNode) return links;
   if (state.settings.clustering) {
     WorkLink self;
@@ -235,50 +300,51 @@ std::vector<WorkLink> initial_links(const SolverState& state) {
 // their errors, which add up over the receiver (a floor piece half under a block, lit by a hundred wall pieces
 // each partly hidden), do not. Receivers whose links' errors sum past the threshold give their links to their
 // children. Returns those links, taken out of `kept` (which keeps its order), ready for split_links.
-std::vector<WorkLink> over_receivers(SolverState& state, std::vector<WorkLink>& kept, RefineCounters& counters) {
-  std::vector<double> total(state.solution.nodes.size(), 0.0);
+WorkLinks over_receivers(SolverState& state, WorkLinks& kept, RefineCounters& counters) {
   std::vector<double> error(kept.size(), 0.0);
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
     if (kept[i].link.receiver != kept[i].link.sender) error[i] = link_error(state, kept[i]);
   });
-  for (std::size_t i = 0; i < kept.size(); ++i) total[kept[i].link.receiver] += error[i];
   // Of an over receiver's links, those with the largest errors move to its children, until what stays sums to at
   // most kReceiverKeepShare of the threshold: moving every link multiplied the cheap ones fourfold too, level after
-  // level (the bookcase furnace ran into the link budget).
-  std::vector<std::pair<NodeId, std::size_t>> candidates;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const NodeId r = kept[i].link.receiver;
-    if (state.solution.nodes[r].kind == NodeKind::surface && total[r] > state.threshold &&
-        kept[i].link.receiver != kept[i].link.sender && splittable(state, r))
-      candidates.emplace_back(r, i);
-  }
-  std::sort(candidates.begin(), candidates.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    if (error[a.second] != error[b.second]) return error[a.second] > error[b.second];
-    return a.second < b.second;
-  });
+  // level (the bookcase furnace ran into the link budget). Each receiver is decided on its own, in parallel; its
+  // links' errors are summed in link order (receiver_groups), as a serial loop would.
   std::vector<std::uint8_t> move(kept.size(), 0);
-  for (std::size_t k = 0; k < candidates.size();) {
-    const NodeId r = candidates[k].first;
-    double remaining = total[r];
-    for (; k < candidates.size() && candidates[k].first == r; ++k) {
-      if (remaining <= kReceiverKeepShare * state.threshold) continue;
-      move[candidates[k].second] = 1;
-      remaining -= error[candidates[k].second];
+  const std::vector<std::uint32_t> order = receiver_groups(kept);
+  const std::vector<std::size_t> starts = group_starts(kept, order);
+  tbb::parallel_for(std::size_t(0), starts.size() - 1, [&](std::size_t g) {
+    const NodeId r = kept[order[starts[g]]].link.receiver;
+    double total = 0.0;
+    for (std::size_t k = starts[g]; k < starts[g + 1]; ++k) total += error[order[k]];
+    if (state.solution.nodes[r].kind != NodeKind::surface || !(total > state.threshold) || !splittable(state, r))
+      return;
+    std::vector<std::uint32_t> candidates;
+    for (std::size_t k = starts[g]; k < starts[g + 1]; ++k)
+      if (kept[order[k]].link.sender != r) candidates.push_back(order[k]);
+    std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return error[a] != error[b] ? error[a] > error[b] : a < b;
+    });
+    double remaining = total;
+    for (std::uint32_t i : candidates) {
+      if (remaining <= kReceiverKeepShare * state.threshold) break;
+      move[i] = 1;
+      remaining -= error[i];
     }
-  }
-  std::vector<WorkLink> over, stay;
-  for (std::size_t i = 0; i < kept.size(); ++i) (move[i] ? over : stay).push_back(kept[i]);
-  // New children serially, in link order, so node ids never depend on scheduling.
-  for (const WorkLink& w : over) split_surface(state, w.link.receiver);
+  });
+  WorkLinks over = ordered_compact(kept, [&](std::size_t i) { return move[i] != 0; });
+  kept = ordered_compact(kept, [&](std::size_t i) { return move[i] == 0; });
+  // New children in link order (split_surfaces), so node ids never depend on scheduling.
+  std::vector<NodeId> targets(over.size());
+  for (std::size_t i = 0; i < over.size(); ++i) targets[i] = over[i].link.receiver;
+  split_surfaces(state, targets);
   counters.splits += over.size();
-  kept = std::move(stay);
   return over;
 }
 
-void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounters& counters,
+void refine_round(SolverState& state, WorkLinks& links, RefineCounters& counters,
                   const scene::Progress& progress) {
-  std::vector<WorkLink> work = std::move(links), kept;
+  WorkLinks work = std::move(links);
+  KeptLinks kept;
   // The link budget: refinement can run away (docs/solver.md S6: the bookcase furnace with the near rule gated at
   // the threshold), so past this many links a round keeps what it has, like a cancelled one.
   const std::size_t budget = std::max<std::size_t>(kMinLinkBudget, kLinksPerTriangle * state.geometry.triangles.size());
@@ -300,20 +366,18 @@ void refine_round(SolverState& state, std::vector<WorkLink>& links, RefineCounte
           state.solution.nodes[work[i].link.receiver].kind == NodeKind::surface)
         action[i] = Action::keep;
     });
-    // New surface children are made here, serially and in link order, so node ids never depend on scheduling.
-    for (std::size_t i = 0; i < work.size(); ++i) {
-      if (action[i] == Action::split_receiver) split_surface(state, work[i].link.receiver);
-      if (action[i] == Action::split_sender) split_surface(state, work[i].link.sender);
-      if (action[i] >= Action::split_receiver) ++counters.splits;
-      else kept.push_back(work[i]);
-    }
+    // New surface children are numbered in link order (split_surfaces), so node ids never depend on scheduling.
+    split_surfaces(state, split_targets(work, action));
+    kept.keep_unsplit(work, action, counters);
     work = split_links(state, work, action);
     if (work.empty() && !stop) {
-      std::vector<WorkLink> over = over_receivers(state, kept, counters);
+      WorkLinks all = kept.take();
+      WorkLinks over = over_receivers(state, all, counters);
+      kept.put_back(std::move(all));
       work = split_links(state, over, std::vector<Action>(over.size(), Action::split_receiver));
     }
   }
-  links = std::move(kept);
+  links = kept.take();
 }
 
 }  // namespace thrifty::solver

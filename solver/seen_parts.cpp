@@ -77,7 +77,7 @@ std::vector<float> exposed_shares(const SolverState& state) {
   return share;
 }
 
-SeenParts find_seen_parts(const SolverState& state, const std::vector<WorkLink>& links) {
+SeenParts find_seen_parts(const SolverState& state, const WorkLinks& links) {
   std::vector<std::vector<SeenLeaf>> per_link(links.size());
   std::vector<std::uint32_t> rays(links.size(), 0);
   tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {

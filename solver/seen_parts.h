@@ -43,6 +43,6 @@ struct SeenParts {
 std::vector<float> exposed_shares(const SolverState& state);
 
 /// The seen leaves of every link with some visibility whose sender is not a leaf.
-SeenParts find_seen_parts(const SolverState& state, const std::vector<WorkLink>& links);
+SeenParts find_seen_parts(const SolverState& state, const WorkLinks& links);
 
 }  // namespace thrifty::solver

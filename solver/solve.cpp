@@ -1,3 +1,7 @@
+#include <fstream>
+#include <limits>
+#include <string>
+
 #include <tbb/parallel_for.h>
 
 #include "lang/scene/statistics.h"
@@ -24,7 +28,7 @@ double refinement_threshold(const InputGeometry& geometry, double error) {
 }
 
 // The blocker nearest the receiver, for every partially visible link that survived refinement (paper eq. 5).
-std::uint64_t find_blockers(const SolverState& state, std::vector<WorkLink>& links) {
+std::uint64_t find_blockers(const SolverState& state, WorkLinks& links) {
   std::vector<std::uint32_t> rays(links.size(), 0);
   tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {
     Link& l = links[i].link;
@@ -39,11 +43,35 @@ std::uint64_t find_blockers(const SolverState& state, std::vector<WorkLink>& lin
   return total;
 }
 
-void publish_links(Solution& sol, const std::vector<WorkLink>& links, std::vector<std::uint32_t> offsets) {
+void publish_links(Solution& sol, const WorkLinks& links, std::vector<std::uint32_t> offsets) {
   sol.links.resize(links.size());
-  for (std::size_t i = 0; i < links.size(); ++i) sol.links[i] = links[i].link;
+  tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) { sol.links[i] = links[i].link; });
   sol.link_offsets = std::move(offsets);
   sol.link_offsets.resize(sol.nodes.size() + 1, sol.link_offsets.empty() ? 0u : sol.link_offsets.back());
+}
+
+// The process's peak resident memory so far in MB, from Linux's /proc/self/status (0 where it cannot be read). It
+// is the whole process's, the scene and anything held before the solve included.
+double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0.0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return 0.0;
+}
+
+// What a link and a node cost in memory: while solving (WorkLink; Node with its NodeExtra) and as published.
+void record_memory(scene::Statistics& stats) {
+  stats.set("hr.bytes_per_work_link", static_cast<double>(sizeof(WorkLink)));
+  stats.set("hr.bytes_per_link", static_cast<double>(sizeof(Link)));
+  stats.set("hr.bytes_per_node", static_cast<double>(sizeof(Node) + sizeof(NodeExtra)));
+  stats.set("hr.peak_memory_mb", peak_memory_mb());
 }
 
 void record(scene::Statistics& stats, const Solution& sol, std::size_t triangles, int rounds,
@@ -61,6 +89,7 @@ void record(scene::Statistics& stats, const Solution& sol, std::size_t triangles
   stats.set("hr.leaf_mesh_triangles", static_cast<double>(sol.leaf_mesh.triangle_count()));
   stats.set("hr.iterations", rounds);
   if (counters.over_budget) stats.set("hr.warning.link_budget", static_cast<double>(sol.links.size()));
+  record_memory(stats);
 }
 
 }  // namespace
@@ -78,7 +107,7 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
   }
   RefineCounters counters;
   double refine_seconds = 0.0, solve_seconds = 0.0;
-  std::vector<WorkLink> links = initial_links(state);
+  WorkLinks links = initial_links(state);
   std::vector<std::uint32_t> offsets;
   int rounds = 0;
   progress.begin("radiosity", static_cast<std::uint64_t>(std::max(settings.iterations, 0)));
