@@ -12,18 +12,10 @@ namespace {
 
 // mpirun as CI runs it: as root (allowed through Open MPI's variables), two ranks on however many cores.
 Outcome mpirun(const test::TempDir& dir, int ranks, const std::string& args, const std::string& env = "") {
-  std::string command = "cd '" + dir.path().string() + "' && OMPI_ALLOW_RUN_AS_ROOT=1 "
-                        "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + env + " '" THRIFTY_MPIEXEC "' -n " +
-                        std::to_string(ranks) + " --oversubscribe '" + kThrifty + "' " + args +
-                        " > .stdout 2> .stderr";
-  int raw = std::system(command.c_str());
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_all(dir.file(".stdout"));
-  r.err = read_all(dir.file(".stderr"));
-  std::filesystem::remove(dir.file(".stdout"));
-  std::filesystem::remove(dir.file(".stderr"));
-  return r;
+  return run_launched(dir,
+                      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + env + " '" THRIFTY_MPIEXEC "' -n " +
+                          std::to_string(ranks) + " --oversubscribe",
+                      args);
 }
 
 std::string box_scene() {

@@ -26,9 +26,11 @@ struct Outcome {
   std::string out, err;
 };
 
-// Runs thrifty in `dir` with `args` (shell words), capturing stdout and stderr.
-inline Outcome run(const test::TempDir& dir, const std::string& args) {
-  std::string command = "cd '" + dir.path().string() + "' && '" + kThrifty + "' " + args + " > .stdout 2> .stderr";
+// Runs thrifty in `dir` with `args` (shell words) after `launcher` (shell words before the binary, such as an
+// mpirun command, or empty), capturing stdout and stderr.
+inline Outcome run_launched(const test::TempDir& dir, const std::string& launcher, const std::string& args) {
+  std::string command =
+      "cd '" + dir.path().string() + "' && " + launcher + " '" + kThrifty + "' " + args + " > .stdout 2> .stderr";
   int raw = std::system(command.c_str());
   Outcome r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -38,6 +40,9 @@ inline Outcome run(const test::TempDir& dir, const std::string& args) {
   std::filesystem::remove(dir.file(".stderr"));
   return r;
 }
+
+// Runs thrifty in `dir` with `args` (shell words), capturing stdout and stderr.
+inline Outcome run(const test::TempDir& dir, const std::string& args) { return run_launched(dir, "", args); }
 
 inline void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
