@@ -74,6 +74,33 @@ TEST(LeafMesh, FloorMeshIsConformingWithoutTVertices) {
   }
 }
 
+TEST(LeafMesh, LeafContainingFindsTheLeafThatHoldsAPoint) {
+  // solver::leaf_containing walks the midpoint splits by barycentric coordinates; the leaf it names must hold the
+  // point, for points all over every refined input triangle of a lit floor (several levels deep).
+  Lit lit = lit_floor();
+  const Solution& sol = lit.solution;
+  int checked = 0;
+  for (std::uint32_t t = 0; t < sol.triangle_root.size(); ++t) {
+    const Node& root = sol.nodes[sol.triangle_root[t]];
+    if (root.is_leaf()) continue;
+    for (int i = 1; i < 16; ++i)
+      for (int j = 1; i + j < 16; ++j) {
+        const float a = i / 16.0f + 0.01f, b = j / 16.0f + 0.003f;
+        const glm::vec3 p = root.corner[0] + a * (root.corner[1] - root.corner[0]) + b * (root.corner[2] - root.corner[0]);
+        const NodeId leaf = leaf_containing(sol, sol.triangle_root[t], p);
+        const Node& n = sol.nodes[leaf];
+        ASSERT_TRUE(n.is_leaf());
+        ASSERT_EQ(n.input_triangle, t);
+        const glm::vec3 normal = glm::cross(n.corner[1] - n.corner[0], n.corner[2] - n.corner[0]);
+        for (int k = 0; k < 3; ++k)
+          EXPECT_GE(glm::dot(glm::cross(n.corner[(k + 1) % 3] - n.corner[k], p - n.corner[k]), normal),
+                    -1e-4f * glm::dot(normal, normal)) << "point " << i << "," << j << " of triangle " << t;
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 100);
+}
+
 TEST(LeafMesh, VertexRadiosityIsTheAreaWeightedLeafMean) {
   // A vertex's B lies between the smallest and largest B of the leaves around it.
   Lit lit = lit_floor();
