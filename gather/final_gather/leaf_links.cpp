@@ -45,27 +45,43 @@ float visibility_factor(const solver::Link& link, const solver::Node& s, const L
   return P > r.longest_edge ? r.longest_edge / P : 1.0f;
 }
 
-// Whether the ball (c, rc) meets the convex hull of the balls (cA, rA) and (cB, rB). The hull is the union over
-// tau in [0, 1] of the balls centred at lerp(cA, cB, tau) with radius lerp(rA, rB, tau), so the ball meets it iff
-// min_tau |c - lerp(cA, cB, tau)| - lerp(rA, rB, tau) <= rc; the function is convex in tau, its minimum closed-form.
-bool ball_meets_hull(glm::vec3 cA, float rA, glm::vec3 cB, float rB, glm::vec3 c, float rc) {
-  const glm::vec3 D = cB - cA;
-  const float L = glm::length(D);
-  const glm::vec3 u = c - cA;
-  if (!(L > 1e-6f * (rA + rB))) return glm::length(u) <= std::max(rA, rB) + rc;
-  const float a = glm::dot(u, D) / L;
-  const float h = std::sqrt(std::max(0.0f, glm::dot(u, u) - a * a));
-  const float dr = rB - rA, k = dr / L;
-  auto f = [&](float tau) { return std::hypot(a - tau * L, h) - (rA + tau * dr); };
-  float best;
-  if (std::fabs(k) >= 1.0f) {
-    best = std::min(f(0.0f), f(1.0f));
-  } else {
-    float tau = (a + k * h / std::sqrt(1.0f - k * k)) / L;
-    best = f(std::clamp(tau, 0.0f, 1.0f));
+// The convex hull of the balls (cA, rA) and (cB, rB): the union over tau in [0, 1] of the balls centred at
+// lerp(cA, cB, tau) with radius lerp(rA, rB, tau). A ball (c, rc) meets it iff
+// min_tau |c - lerp(cA, cB, tau)| - lerp(rA, rB, tau) <= rc; the function is convex in tau, its minimum
+// closed-form. What depends only on the two end balls is computed once per shaft: a shaft walk asks it for every
+// node it visits (this test was a quarter of thrifty's time on the office).
+class BallHull {
+ public:
+  BallHull(glm::vec3 cA, float rA, glm::vec3 cB, float rB) : cA_(cA), rA_(rA), dr_(rB - rA) {
+    const glm::vec3 D = cB - cA;
+    L_ = glm::length(D);
+    degenerate_ = !(L_ > 1e-6f * (rA + rB));
+    reach_ = std::max(rA, rB);
+    if (degenerate_) return;
+    axis_ = D / L_;
+    k_ = dr_ / L_;
+    if (std::fabs(k_) < 1.0f) slope_ = k_ / std::sqrt(1.0f - k_ * k_);
   }
-  return best <= rc;
-}
+
+  bool meets(glm::vec3 c, float rc) const {
+    const glm::vec3 u = c - cA_;
+    if (degenerate_) return glm::length(u) <= reach_ + rc;
+    const float a = glm::dot(u, axis_);
+    const float h2 = std::max(0.0f, glm::dot(u, u) - a * a);
+    auto f = [&](float tau) {
+      const float along = a - tau * L_;
+      return std::sqrt(along * along + h2) - (rA_ + tau * dr_);
+    };
+    if (std::fabs(k_) >= 1.0f) return std::min(f(0.0f), f(1.0f)) <= rc;
+    const float tau = (a + slope_ * std::sqrt(h2)) / L_;
+    return f(std::clamp(tau, 0.0f, 1.0f)) <= rc;
+  }
+
+ private:
+  glm::vec3 cA_, axis_{0.0f};
+  float rA_, dr_, L_ = 0.0f, k_ = 0.0f, slope_ = 0.0f, reach_ = 0.0f;
+  bool degenerate_ = true;
+};
 
 // Largest signed distance of a box from the plane (n, through p0).
 float box_front(glm::vec3 lo, glm::vec3 hi, glm::vec3 n, glm::vec3 p0) {
@@ -138,6 +154,7 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
   const float cos_s = surface_sender ? std::fabs(glm::dot(s.normal, axis)) : 1.0f;
   const float cos_r = std::max(kMinCosR, std::fabs(glm::dot(r.normal, axis)));
   const float spread = sender_diameter(s) * cos_s / cos_r;
+  const BallHull hull(r.centroid, r_radius, s.centroid, s.radius);
   auto narrow_shadow = [&](const solver::Node& q) {
     const float edge = std::max({glm::length(q.corner[1] - q.corner[0]), glm::length(q.corner[2] - q.corner[1]),
                                  glm::length(q.corner[0] - q.corner[2])});
@@ -151,7 +168,7 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     if (surface_sender && q.input_triangle == s.input_triangle) return false;
     glm::vec3 lo = glm::min(q.corner[0], glm::min(q.corner[1], q.corner[2]));
     glm::vec3 hi = glm::max(q.corner[0], glm::max(q.corner[1], q.corner[2]));
-    if (!may_block(lo, hi) || !ball_meets_hull(r.centroid, r_radius, s.centroid, s.radius, q.centroid, q.radius))
+    if (!may_block(lo, hi) || !hull.meets(q.centroid, q.radius))
       return false;
     // A point receiver and a triangle sender: the exact test against the tetrahedron they span.
     if (!(r_radius > 0.0f) && surface_sender && !meets_point_shaft(r.centroid, s, q)) return false;
@@ -169,7 +186,7 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
       continue;
     }
     if (!may_block(n.box_lo, n.box_hi) ||
-        !ball_meets_hull(r.centroid, r_radius, s.centroid, s.radius, n.centroid, n.radius))
+        !hull.meets(n.centroid, n.radius))
       continue;
     if (n.child_count == 0) {
       for (std::uint32_t k = 0; k < n.member_count; ++k) {
