@@ -76,6 +76,7 @@ glm::vec3 SenderSampler::unoccluded_estimate(solver::NodeId s, const ReceiverPoi
 // sample was priced with (a surface sender, or a cluster's member triangle): the leaf may be brighter or darker
 // than that mean, and the open samples say which parts this point sees.
 float SenderSampler::seen_ratio(solver::NodeId surface, glm::vec3 y) const {
+  if (surface == solver::kNoNode) return 1.0f;  // a sample that landed nowhere (a cluster of black members)
   const solver::Node& node = solution_.nodes[surface];
   const float Y = numerics::luminance(node.B);
   if (node.is_leaf() || !(Y > 0.0f)) return 1.0f;
@@ -92,7 +93,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
     float G = solver::point_to_point_kernel(r.x, r.n, out.y, node.normal);
     out.contribution = node.B * (G * node.area);
     out.weight = G;
-    out.seen_Y = seen_ratio(s, out.y);
+    out.priced = s;
     return out;
   }
   // docs/gather.md G7: the first coordinate picks a member by power, its remainder places the point.
@@ -106,7 +107,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   float G = solver::point_to_point_kernel(r.x, r.n, out.y, m.normal);
   out.contribution = pdf > 0.0f ? m.B * (G / pdf) : glm::vec3(0.0f);
   out.weight = numerics::luminance(out.contribution);
-  out.seen_Y = seen_ratio(solution_.triangle_root[solution_.cluster_members[node.first_member + i]], out.y);
+  out.priced = solution_.triangle_root[solution_.cluster_members[node.first_member + i]];
   return out;
 }
 
@@ -122,7 +123,7 @@ void SenderSampler::add_shadow_rays(const SenderRequest& q, const ReceiverPoint&
   const ScrambledSobol sequence = sequence_of(q.sender);
   for (std::uint32_t k = 0, n = sample_count(q.N); k < n; ++k) {
     Sample smp = sample(q.sender, sequence, k, r);
-    add_shadow_ray(smp.y, sample_weight(k, q.N) * smp.weight, smp.seen_Y, r, scratch);
+    add_shadow_ray(smp.y, sample_weight(k, q.N) * smp.weight, seen_ratio(smp.priced, smp.y), r, scratch);
   }
 }
 
@@ -136,8 +137,11 @@ glm::vec3 SenderSampler::sampled_irradiance(const SenderRequest& q, const Receiv
     Sample smp = sample(q.sender, sequence, k, r);
     float w = sample_weight(k, q.N);
     sum += w * smp.contribution;
-    if (q.want_V) scratch.points.push_back(smp.y), scratch.point_weights.push_back(w * smp.weight);
-    if (q.want_V) scratch.point_seen.push_back(smp.seen_Y);
+    if (q.want_V) {  // kept for the shadow rays; only they need the seen ratio
+      scratch.points.push_back(smp.y);
+      scratch.point_weights.push_back(w * smp.weight);
+      scratch.point_seen.push_back(seen_ratio(smp.priced, smp.y));
+    }
   }
   return sum / q.N;
 }

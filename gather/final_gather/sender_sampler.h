@@ -39,9 +39,9 @@ struct SamplerScratch {
   std::vector<std::uint8_t> blocked;
   std::vector<std::uint32_t> first;
   std::vector<glm::vec3> points;         ///< sample points kept from the F estimate for the shadow rays
-  std::vector<float> seen_Y;             ///< per shadow ray: Sample::seen_Y of its point
+  std::vector<float> seen_Y;             ///< per shadow ray: seen_ratio() of its point
   std::vector<float> point_weights;      ///<   and their visibility weights
-  std::vector<float> point_seen;         ///<   and their Sample::seen_Y
+  std::vector<float> point_seen;         ///<   and their seen_ratio()
   std::vector<std::uint32_t> kept;       ///< request i's kept points are [kept[i], kept[i + 1])
 };
 
@@ -74,7 +74,7 @@ class SenderSampler {
     glm::vec3 y;
     glm::vec3 contribution;  ///< B(y) G(x, y) / pdf(y) (W/m^2 RGB per unit weight)
     float weight;            ///< its luminance share, the weight of the visibility ratio
-    float seen_Y = 1.0f;     ///< Y(B) of the leaf at y over Y(B) of the node it was priced with
+    solver::NodeId priced = solver::kNoNode;  ///< the surface node whose B priced it (for seen_ratio)
   };
   Sample sample(solver::NodeId s, const ScrambledSobol& sequence, std::uint32_t k, const ReceiverPoint& r) const;
   float seen_ratio(solver::NodeId surface, glm::vec3 y) const;

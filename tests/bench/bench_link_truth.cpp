@@ -65,17 +65,9 @@ struct Tally {
   double child_excess = 0; // as seen_excess, had each link priced its rays with the B of the sender's child hit
 };
 
-// The leaf of input triangle `triangle` that holds p: down its quadtree, into the child that holds p.
+// The leaf of input triangle `triangle` that holds p (the solver's own descent).
 NodeId leaf_at(const solver::Solution& sol, std::uint32_t triangle, glm::vec3 p) {
-  NodeId id = sol.triangle_root[triangle];
-  while (id != solver::kNoNode && !sol.nodes[id].is_leaf()) {
-    const Node& n = sol.nodes[id];
-    NodeId next = n.first_child;  // a point on an edge shared by two children: either will do
-    for (std::uint32_t c = 0; c < n.child_count; ++c)
-      if (inside(sol.nodes[n.first_child + c], p)) next = n.first_child + c;
-    id = next;
-  }
-  return id;
+  return solver::leaf_containing(sol, sol.triangle_root[triangle], p);
 }
 
 std::string kind_of(const solver::Solution& sol, const solver::Link& l, const Node& r) {
