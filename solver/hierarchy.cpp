@@ -77,6 +77,7 @@ class BvhBuilder {
       build_range(0, 0, n, kNoNode, 1);
     }
     state_.extra.resize(sol.nodes.size());
+    state_.facing.assign(sol.nodes.size(), {});
     tbb::parallel_for(NodeId(0), static_cast<NodeId>(sol.nodes.size()), [&](NodeId id) {
       set_cone(id);
       set_emitters(id);
@@ -194,9 +195,13 @@ class BvhBuilder {
       return;
     }
     glm::vec3 sum(0.0f);
+    std::array<glm::vec3, 6>& facing = state_.facing[id];
     for (std::uint32_t k = 0; k < node.member_count; ++k) {
       const InputTriangle& t = tris_[sol.cluster_members[node.first_member + k]];
       sum += t.area * t.normal;
+      const glm::vec3 a = glm::abs(t.normal);
+      const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+      facing[2 * axis + (t.normal[axis] < 0.0f ? 1 : 0)] += t.area * t.normal;
     }
     float len = glm::length(sum);
     if (!(len > 1e-6f * node.area)) {
@@ -205,7 +210,6 @@ class BvhBuilder {
       return;
     }
     e.cone_axis = sum / len;
-    e.area_vector = len;
     float min_cos = 1.0f;
     for (std::uint32_t k = 0; k < node.member_count; ++k)
       min_cos = std::min(min_cos, glm::dot(e.cone_axis, tris_[sol.cluster_members[node.first_member + k]].normal));

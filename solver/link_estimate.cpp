@@ -176,7 +176,8 @@ float cone_phi(const Node& node, const NodeExtra& extra) {
 }
 
 // Paper 2 / docs/solver.md S1: isotropic cluster approximation, with the sphere + cone bound for Fmin / Fmax.
-LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, const NodeExtra& es) {
+LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, const NodeExtra& es,
+                          const std::array<glm::vec3, 6>* s_facing) {
   LinkEstimate e;
   glm::vec3 d = s.centroid - r.centroid;
   float dist = glm::length(d);
@@ -185,12 +186,10 @@ LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, con
     return e;
   }
   glm::vec3 dir = d / dist;
-  // Sender: a surface shows A cos+; a cluster shows A / 4 on average, or, when its
-  // normal cone is narrower than a hemisphere (a flat light), its area vector's projection (exact when every
-  // member faces the receiver).
-  float sender = 0.25f * s.area;
-  if (s.kind == NodeKind::cluster && es.cone_angle < 0.5f * glm::pi<float>())
-    sender = es.area_vector * std::max(0.0f, -glm::dot(es.cone_axis, dir));
+  // Sender: a surface shows A cos+; a cluster the projected area of its members that face the receiver, from its
+  // six facing area vectors (facing_area). The isotropic A / 4 is that area's mean over directions for a closed
+  // convex object, but a flat box lamp seen from below shows twice it (docs/solver.md S6, "Clusters as senders").
+  float sender = s_facing != nullptr ? facing_area(*s_facing, -dir) : 0.25f * s.area;
   if (s.kind == NodeKind::surface) {
     float c = -glm::dot(s.normal, dir);
     sender = s.area * std::max(0.0f, c);
@@ -235,7 +234,8 @@ LinkEstimate estimate_link(const SolverState& state, NodeId r, NodeId s) {
   const Node& sn = nodes[s];
   if (hidden_behind(rn, sn) || hidden_behind(sn, rn)) return {};
   if (rn.kind == NodeKind::surface && sn.kind == NodeKind::surface) return surface_to_surface(rn, sn);
-  return with_cluster(rn, state.extra[r], sn, state.extra[s]);
+  const bool built = sn.kind == NodeKind::cluster && s < state.facing.size();
+  return with_cluster(rn, state.extra[r], sn, state.extra[s], built ? &state.facing[s] : nullptr);
 }
 
 }  // namespace thrifty::solver

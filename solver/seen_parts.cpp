@@ -36,20 +36,21 @@ std::uint32_t parts_of(const SolverState& state, const Link& l, std::vector<Seen
   return traced;
 }
 
-// Probes per leaf for its exposed share: a 4 x 4 stratified grid.
-constexpr int kExposedProbes = 16;
+}  // namespace
 
-// True if the point p on a surface with normal n lies pressed against another surface: a ray along n meets the
-// back of a surface first, so p is inside a closed object (the floor under a block: the ray passes the block's
-// bottom, level with the floor, and meets its top from inside). A face a small gap from another is not pressed
-// (the ray meets that face's front): it has links across the gap, and calling it pressed would multiply what
-// they bring (work-and-rest diverged with a distance rule).
+// A point is pressed if a ray along its normal meets the back of a surface first: it lies inside a closed object
+// (the floor under a block: the ray passes the block's bottom, level with the floor, and meets its top from
+// inside). A face a small gap from another is not pressed (the ray meets that face's front): it has links across
+// the gap, and calling it pressed would multiply what they bring (work-and-rest diverged with a distance rule).
 bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n) {
   const Hit hit = geometry.tracer.intersect(p + geometry.tracer.epsilon() * n, n);
   return hit.valid && glm::dot(geometry.triangles[hit.triangle].normal, n) > 0.0f;
 }
 
-}  // namespace
+glm::vec3 probe_point(const Node& leaf, int k) {
+  const glm::vec2 u((k % 4 + 0.5f) / 4.0f, (k / 4 + 0.5f) / 4.0f);
+  return numerics::point_on_triangle(u, leaf.corner[0], leaf.corner[1], leaf.corner[2]);
+}
 
 std::vector<float> exposed_shares(const SolverState& state) {
   const std::vector<Node>& nodes = state.solution.nodes;
@@ -58,12 +59,7 @@ std::vector<float> exposed_shares(const SolverState& state) {
     const Node& n = nodes[i];
     if (n.kind != NodeKind::surface || !n.is_leaf()) return;
     int open = 0;
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b) {
-        glm::vec2 u((a + 0.5f) / 4.0f, (b + 0.5f) / 4.0f);
-        glm::vec3 p = numerics::point_on_triangle(u, n.corner[0], n.corner[1], n.corner[2]);
-        open += pressed(state.geometry, p, n.normal) ? 0 : 1;
-      }
+    for (int k = 0; k < kExposedProbes; ++k) open += pressed(state.geometry, probe_point(n, k), n.normal) ? 0 : 1;
     share[i] = static_cast<float>(open) / kExposedProbes;
   });
   // Parents: the area-weighted share of their children (children follow their parent).

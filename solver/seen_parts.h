@@ -36,6 +36,17 @@ struct SeenParts {
   }
 };
 
+/// Probes per leaf for its exposed share: a 4 x 4 stratified grid over the triangle.
+inline constexpr int kExposedProbes = 16;
+
+/// Probe k in [0, kExposedProbes) of a surface leaf: the centre of cell (k mod 4, k / 4) of its unit square,
+/// Heitz-mapped onto the triangle.
+glm::vec3 probe_point(const Node& leaf, int k);
+
+/// True if point p of a surface with normal n lies pressed against another surface: the ray along n meets the
+/// back of a surface first (p is inside a closed object: the floor under a block).
+bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n);
+
 /// The share of each surface node's area that is not pressed against another surface (the floor under a block, a
 /// board under a book): what a leaf's links average over includes that hidden part, where no light arrives, so the
 /// light of the part that exists is the average over this share (docs/solver.md S6, "Leaves across a contact").

@@ -46,7 +46,7 @@ std::uint64_t radiosity_hash(const scene::RadiositySettings& s, std::uint64_t se
   Hasher h;
   h.add(s.error), h.add(s.min_area);
   h.add(static_cast<std::uint64_t>(s.shadow_rays)), h.add(static_cast<std::uint64_t>(s.iterations));
-  h.add(static_cast<std::uint64_t>(s.clustering)), h.add(seed);
+  h.add(static_cast<std::uint64_t>(s.clustering)), h.add(static_cast<std::uint64_t>(s.closure)), h.add(seed);
   return h.h;
 }
 

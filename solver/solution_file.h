@@ -17,7 +17,8 @@ namespace thrifty::solver {
 /// The layout written by encode_solution(). Bump it whenever the layout changes, and also whenever the solver
 /// computes a different Solution from the same input (cached files of the old solver would otherwise be reused).
 /// 2: the solver carries the B of the leaves a receiver sees and divides by the exposed share (docs/solver.md S6).
-inline constexpr std::uint32_t kSolutionFormatVersion = 2;
+/// 3: the closure rule and the clusters' facing areas (docs/solver.md S6).
+inline constexpr std::uint32_t kSolutionFormatVersion = 3;
 
 /// What a solution depends on, one hash per part, so a refusal can say which part differs. The camera, the image
 /// and the gather settings are not in it: one solution serves them all.

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include "lang/scene/statistics.h"
+#include "solver/closure.h"
 #include "solver/hierarchy.h"
 #include "solver/leaf_mesh.h"
 #include "solver/refine.h"
@@ -98,7 +99,7 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
                scene::Statistics& stats, scene::Progress& progress) {
   scene::Stopwatch total;
   Solution sol;
-  SolverState state{geometry, settings, seed, sol, {}, {}, 0.0};
+  SolverState state{geometry, settings, seed, sol, {}, {}, 0.0, {}};
   build_hierarchy(state);
   state.threshold = refinement_threshold(geometry, settings.error);
   if (!settings.clustering) {
@@ -119,7 +120,7 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
     index_links(links, sol.nodes.size(), offsets);
     refine_seconds += refine_clock.seconds();
     scene::Stopwatch solve_clock;
-    solve_links(state, links, offsets, SeenParts{}, kSweepTolerance, kMaxSweeps, progress);
+    solve_links(state, links, offsets, SeenParts{}, nullptr, kSweepTolerance, kMaxSweeps, progress);
     solve_seconds += solve_clock.seconds();
     ++rounds;
     progress.advance(1);
@@ -133,11 +134,16 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
     scene::Stopwatch seen_clock;
     SeenParts seen = find_seen_parts(state, links);
     seen.exposed = exposed_shares(state);
-    counters.shadow_rays += seen.rays;
+    Closure closure;
+    if (settings.closure) {
+      closure = trace_closure(state, seen.exposed);
+      set_deficits(closure, linked_shares(state, links, offsets, seen, closure.light));
+    }
+    counters.shadow_rays += seen.rays + closure.rays;
     counters.visibility_seconds += seen_clock.seconds();
     scene::Stopwatch solve_clock;
     reset_to_emission(state);
-    solve_links(state, links, offsets, seen, kSweepTolerance, kMaxSweeps, progress);
+    solve_links(state, links, offsets, seen, &closure, kSweepTolerance, kMaxSweeps, progress);
     solve_seconds += solve_clock.seconds();
   }
   progress.end();

@@ -1,6 +1,8 @@
 #pragma once
 /// What the solver's stages share while a solution is computed (internal to solver/; not read by the gather).
 /// Built and mutated from the calling thread; the parallel phases only read it.
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -20,13 +22,20 @@ using numerics::luminance;
 struct NodeExtra {
   glm::vec3 cone_axis{0.0f};  ///< mean front normal of the surfaces inside (unit, or zero if undefined)
   float cone_angle = 0.0f;    ///< half-angle of the normal cone about cone_axis, radians (pi: any direction)
-  float area_vector = 0.0f;   ///< cluster: |sum of A n| over its members, along cone_axis (0 if undefined)
   std::uint8_t level = 0;     ///< surface: depth below its input triangle (0 at the quadtree root)
   glm::vec3 emitted{0.0f};          ///< cluster: sum of A * Be over its emitting members (W per channel)
   float emitting_area = 0.0f;       ///< cluster: area of its emitting members
   glm::vec3 emitter_centre{0.0f};   ///< cluster: area-weighted centroid of its emitting members
   float emitter_radius = 0.0f;      ///< cluster: bounding sphere of its emitting members about emitter_centre
 };
+
+/// A cluster's front-facing projected area towards unit direction d (the members that face d), from its six
+/// facing area vectors (SolverState::facing).
+inline float facing_area(const std::array<glm::vec3, 6>& facing, glm::vec3 d) {
+  float area = 0.0f;
+  for (const glm::vec3& a : facing) area += std::max(0.0f, a.x * d.x + a.y * d.y + a.z * d.z);
+  return area;
+}
 
 struct SolverState {
   const InputGeometry& geometry;
@@ -36,6 +45,10 @@ struct SolverState {
   std::vector<NodeExtra> extra;    ///< per node
   std::vector<double> member_cdf;  ///< cumulative input-triangle area along cluster_members, size members + 1
   double threshold = 0.0;          ///< refinement threshold on the oracle's power estimate (docs/solver.md S3)
+  /// Per node of the built hierarchy (before any split; only clusters filled): the area vectors sum A n of the
+  /// members whose normal's largest component is +x, -x, +y, -y, +z, -z. A cluster's front-facing projected area
+  /// towards unit d is about sum over the six of max(0, a . d): exact for a box along the axes (facing_area()).
+  std::vector<std::array<glm::vec3, 6>> facing;
 };
 
 }  // namespace thrifty::solver

@@ -188,8 +188,13 @@ struct Settle {
 // backwards), so B is bit-identical to it.
 class PushPull {
  public:
-  PushPull(std::vector<Node>& nodes, const std::vector<glm::vec3>& received, const std::vector<float>& exposed)
-      : nodes_(nodes), received_(received), exposed_(exposed) {}
+  PushPull(std::vector<Node>& nodes, const std::vector<glm::vec3>& received, const std::vector<float>& exposed,
+           const std::vector<glm::vec3>& missing)
+      : nodes_(nodes), received_(received), exposed_(exposed), missing_(missing) {}
+
+  /// Instead of setting B, writes each leaf's pushed irradiance (green channel) to `linked`, which must have one
+  /// entry per node, and leaves every B as it is (linked_shares()).
+  void measure_into(std::vector<float>& linked) { linked_ = &linked; }
 
   Settle run(NodeId root) { return root == kNoNode ? Settle{} : cluster(root); }
 
@@ -205,7 +210,7 @@ class PushPull {
     } else {
       for (std::uint32_t i = 0; i < node.child_count; ++i) settle.add(child(node.first_child + i));
     }
-    pull(c);
+    if (linked_ == nullptr) pull(c);
     return settle;
   }
 
@@ -225,14 +230,20 @@ class PushPull {
     const glm::vec3 pushed = own + above;
     Settle settle;
     if (node.is_leaf()) {
-      glm::vec3 B = share > 0.0f ? node.Be + node.rho * pushed : node.Be;
+      if (linked_ != nullptr) {
+        (*linked_)[id] = share > 0.0f ? pushed.y : 0.0f;
+        return settle;
+      }
+      // The closure rule (S6): what the links miss, at the B of what the leaf's rays met; never below no light.
+      const glm::vec3 arrived = missing_.empty() ? pushed : glm::max(pushed + missing_[id], glm::vec3(0.0f));
+      glm::vec3 B = share > 0.0f ? node.Be + node.rho * arrived : node.Be;
       settle.change = std::fabs(luminance(B) - luminance(node.B));
       settle.largest = luminance(B);
       node.B = B;
       return settle;
     }
     for (std::uint32_t i = 0; i < node.child_count; ++i) settle.add(surface(node.first_child + i, pushed));
-    pull(id);
+    if (linked_ == nullptr) pull(id);
     return settle;
   }
 
@@ -249,14 +260,23 @@ class PushPull {
   std::vector<Node>& nodes_;
   const std::vector<glm::vec3>& received_;
   const std::vector<float>& exposed_;
+  const std::vector<glm::vec3>& missing_;
+  std::vector<float>* linked_ = nullptr;
 };
 
 // One push-pull of the current H; returns the largest change of a leaf's Y(B) and the largest leaf Y(B).
 std::pair<float, float> push_pull(SolverState& state, const WorkLinks& links,
                                   const std::vector<std::uint32_t>& offsets, const SeenParts& seen,
-                                  std::vector<glm::vec3>& received) {
+                                  const Closure* closure, std::vector<glm::vec3>& received,
+                                  std::vector<glm::vec3>& missing) {
   ClusterPush(state, links, offsets, seen, received).run(state.solution.root);
-  Settle settle = PushPull(state.solution.nodes, received, seen.exposed).run(state.solution.root);
+  std::vector<Node>& nodes = state.solution.nodes;
+  if (closure != nullptr && !closure->deficit.empty()) {
+    // Read from the B of the last sweep before any leaf changes: the order of the sweep does not matter.
+    missing.resize(nodes.size());
+    tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t i) { missing[i] = closure->missing_H(nodes, i); });
+  }
+  Settle settle = PushPull(nodes, received, seen.exposed, missing).run(state.solution.root);
   return {settle.change, settle.largest};
 }
 
@@ -300,14 +320,46 @@ void reset_to_emission(SolverState& state) {
   }
 }
 
-int solve_links(SolverState& state, const WorkLinks& links, const std::vector<std::uint32_t>& offsets,
-                const SeenParts& seen, double tolerance, int max_sweeps, const scene::Progress& progress) {
+std::vector<float> linked_shares(SolverState& state, const WorkLinks& links, const std::vector<std::uint32_t>& offsets,
+                                 const SeenParts& seen, const std::vector<std::uint8_t>& left_out) {
   std::vector<Node>& nodes = state.solution.nodes;
+  std::vector<glm::vec3> kept_B(nodes.size()), kept_H(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    kept_B[i] = nodes[i].B;
+    kept_H[i] = nodes[i].H;
+  }
+  // Leaves 1 or 0, parents the area mean (children follow their parent).
+  std::vector<float> area_B(nodes.size(), 0.0f);
+  for (std::size_t i = nodes.size(); i-- > 0;) {
+    Node& node = nodes[i];
+    const float b = node.is_leaf() ? (left_out[i] ? 0.0f : 1.0f) : area_B[i] / node.area;
+    node.B = glm::vec3(b);
+    if (node.parent != kNoNode) area_B[node.parent] += node.area * b;
+  }
+  gather(nodes, links, offsets, seen);
   std::vector<glm::vec3> received;
+  ClusterPush(state, links, offsets, seen, received).run(state.solution.root);
+  std::vector<float> linked(nodes.size(), 0.0f);
+  const std::vector<glm::vec3> none;
+  PushPull measure(nodes, received, seen.exposed, none);
+  measure.measure_into(linked);
+  measure.run(state.solution.root);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    nodes[i].B = kept_B[i];
+    nodes[i].H = kept_H[i];
+  }
+  return linked;
+}
+
+int solve_links(SolverState& state, const WorkLinks& links, const std::vector<std::uint32_t>& offsets,
+                const SeenParts& seen, const Closure* closure, double tolerance, int max_sweeps,
+                const scene::Progress& progress) {
+  std::vector<Node>& nodes = state.solution.nodes;
+  std::vector<glm::vec3> received, missing;
   int sweeps = 0;
   while (sweeps < max_sweeps && !progress.cancelled()) {
     gather(nodes, links, offsets, seen);
-    auto [change, largest] = push_pull(state, links, offsets, seen, received);
+    auto [change, largest] = push_pull(state, links, offsets, seen, closure, received, missing);
     ++sweeps;
     if (!(change > tolerance * largest)) break;
   }

@@ -118,6 +118,8 @@ const std::vector<Entry>& entries() {
               [](Settings& s) -> int& { return s.radiosity.iterations; }, 1, 1000),
       boolean("radiosity.clustering", "on", "cluster hierarchy over the input (off: link every input pair)",
               [](Settings& s) -> bool& { return s.radiosity.clustering; }),
+      boolean("radiosity.closure", "on", "each leaf takes the light its links miss, measured by rays (off: links only)",
+              [](Settings& s) -> bool& { return s.radiosity.closure; }),
       text("radiosity.cache", "\"\"", "folder of solution files found by their hash (empty: solve every run)",
            [](Settings& s) -> std::string& { return s.solution_cache; }),
       choice<GatherMethod>("gather.method", "thrifty | brute | radiosity | path", "thrifty",

@@ -29,6 +29,7 @@ struct RadiositySettings {
   int shadow_rays = 16;    ///< stratified visibility rays per link
   int iterations = 8;      ///< most refine / gather / push-pull rounds
   bool clustering = true;  ///< start from one self-link of the root cluster (off: link all input pairs)
+  bool closure = true;     ///< carry the light the links miss at each leaf (docs/solver.md S6, the closure rule)
 };
 
 struct GatherSettings {

@@ -118,8 +118,8 @@ TEST(ParallelDeterminism, SplitSurfacesNumbersChildrenAsTheSerialLoop) {
   InputGeometry g = geometry_of(grid_room());
   scene::RadiositySettings settings;
   Solution serial_sol, parallel_sol;
-  SolverState serial{g, settings, 1, serial_sol, {}, {}, 0.0};
-  SolverState parallel{g, settings, 1, parallel_sol, {}, {}, 0.0};
+  SolverState serial{g, settings, 1, serial_sol, {}, {}, 0.0, {}};
+  SolverState parallel{g, settings, 1, parallel_sol, {}, {}, 0.0, {}};
   build_hierarchy(serial);
   build_hierarchy(parallel);
   std::vector<NodeId> targets;
@@ -155,7 +155,7 @@ TEST(ParallelDeterminism, HierarchyOfManyTrianglesIsTheSameOnEveryThreadCount) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
     tbb::task_arena arena(threads);
     auto sol = std::make_unique<Solution>();
-    auto state = std::make_unique<SolverState>(SolverState{g, settings, 1, *sol, {}, {}, 0.0});
+    auto state = std::make_unique<SolverState>(SolverState{g, settings, 1, *sol, {}, {}, 0.0, {}});
     arena.execute([&] { build_hierarchy(*state); });
     return std::make_pair(std::move(sol), std::move(state));
   };

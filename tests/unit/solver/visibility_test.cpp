@@ -37,7 +37,7 @@ VisibilityEstimate floor_from_light(const scene::Scene& s, int rays) {
   scene::RadiositySettings settings;
   settings.shadow_rays = rays;
   Solution sol;
-  SolverState state{g, settings, 1, sol, {}, {}, 0.0};
+  SolverState state{g, settings, 1, sol, {}, {}, 0.0, {}};
   build_hierarchy(state);
   return estimate_visibility(state, sol.triangle_root[0], sol.triangle_root[1]);
 }

@@ -1,0 +1,100 @@
+#include "solver/closure.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+#include "lang/numerics/counter_stream.h"
+#include "lang/numerics/hash.h"
+#include "lang/numerics/square_maps.h"
+
+namespace thrifty::solver {
+namespace {
+
+// Columns of the rays' stratification grid (rows: kClosureRays / kColumns).
+constexpr int kColumns = 4;
+
+// Salt of the closure rays' streams, so that they share no draws with the links' shadow rays.
+constexpr std::uint64_t kClosureSalt = 0xc105e5a17ull;
+
+// The closure rays of one leaf: appends the leaves they meet that are not lights (merged, weights summing to 1)
+// and returns the share of rays that met one's front. Each ray starts at an unpressed probe drawn at random, in a
+// cosine-weighted direction stratified over a kColumns x (kClosureRays / kColumns) grid of the unit square.
+float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& light, NodeId id,
+                 std::vector<SeenLeaf>& met) {
+  const Node& leaf = state.solution.nodes[id];
+  const InputGeometry& geometry = state.geometry;
+  glm::vec3 origins[kExposedProbes];
+  int open = 0;
+  for (int k = 0; k < kExposedProbes; ++k) {
+    const glm::vec3 p = probe_point(leaf, k);
+    if (!pressed(geometry, p, leaf.normal)) origins[open++] = p + geometry.tracer.epsilon() * leaf.normal;
+  }
+  if (open == 0) return 0.0f;
+  numerics::CounterStream stream(numerics::hash_combine(state.seed ^ kClosureSalt, id), 1, 0);
+  std::vector<SeenLeaf> all;
+  int priced = 0;
+  for (int k = 0; k < kClosureRays; ++k) {
+    const glm::vec2 jitter = stream.uniform2();
+    const glm::vec2 u((k % kColumns + jitter.x) / kColumns, (k / kColumns + jitter.y) / (kClosureRays / kColumns));
+    const glm::vec3 o = origins[stream.below(static_cast<std::uint32_t>(open))];
+    const glm::vec3 d = numerics::cosine_direction(leaf.normal, u);
+    const Hit hit = geometry.tracer.intersect(o, d);
+    if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) >= 0.0f) continue;
+    const NodeId at = leaf_containing(state.solution, state.solution.triangle_root[hit.triangle], o + hit.t * d);
+    if (light[at]) continue;
+    ++priced;
+    auto it = std::find_if(all.begin(), all.end(), [&](const SeenLeaf& s) { return s.leaf == at; });
+    if (it == all.end()) all.push_back({at, 1.0f});
+    else it->weight += 1.0f;
+  }
+  for (SeenLeaf& s : all) s.weight /= static_cast<float>(priced);
+  met.insert(met.end(), all.begin(), all.end());
+  return static_cast<float>(priced) / kClosureRays;
+}
+
+}  // namespace
+
+Closure trace_closure(const SolverState& state, const std::vector<float>& exposed) {
+  const std::vector<Node>& nodes = state.solution.nodes;
+  std::vector<std::vector<SeenLeaf>> per_node(nodes.size());
+  Closure closure;
+  closure.light.assign(nodes.size(), 0);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Node& n = nodes[i];
+    const float Be = luminance(n.Be);
+    closure.light[i] = n.kind == NodeKind::surface && n.is_leaf() && Be > 0.0f && Be > kLightShare * luminance(n.B);
+  }
+  closure.filled.assign(nodes.size(), 0.0f);
+  std::vector<std::uint32_t> rays(nodes.size(), 0);
+  tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t i) {
+    const Node& n = nodes[i];
+    if (n.kind != NodeKind::surface || !n.is_leaf() || !(luminance(n.rho) > 0.0f)) return;
+    if (!exposed.empty() && !(exposed[i] > 0.0f)) return;
+    closure.filled[i] = trace_leaf(state, closure.light, static_cast<NodeId>(i), per_node[i]);
+    rays[i] = kExposedProbes + kClosureRays;
+  });
+  closure.offsets.assign(nodes.size() + 1, 0);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    closure.offsets[i + 1] = closure.offsets[i] + static_cast<std::uint32_t>(per_node[i].size());
+    closure.rays += rays[i];
+  }
+  closure.met.reserve(closure.offsets.back());
+  for (const auto& v : per_node) closure.met.insert(closure.met.end(), v.begin(), v.end());
+  return closure;
+}
+
+void set_deficits(Closure& closure, const std::vector<float>& linked) {
+  closure.deficit.assign(closure.filled.size(), 0.0f);
+  for (std::size_t i = 0; i < closure.filled.size(); ++i) {
+    if (closure.offsets[i] == closure.offsets[i + 1]) continue;  // no ray met a surface, or not a leaf
+    const float f = closure.filled[i];
+    const float d = f - linked[i];
+    const float noise = std::sqrt(f * (1.0f - f) / kClosureRays);
+    closure.deficit[i] = std::copysign(std::max(0.0f, std::fabs(d) - noise), d);
+  }
+}
+
+}  // namespace thrifty::solver

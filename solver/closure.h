@@ -1,0 +1,57 @@
+#pragma once
+/// The closure rule (docs/solver.md S6, "The closure rule"). What a leaf's links bring it, with every sender's B
+/// set to 1, is the share of its view that the links account for; cosine-weighted rays from the leaf's exposed
+/// part measure the share that surfaces fill. In a closed room both are 1. Where the links fall short (the gaps
+/// between books 2 mm apart, a board's strip between two books, the faces of a near cluster whose form factor
+/// the links under-state), the difference is light the solution lost; where they exceed it, light it invented.
+/// The cold solve carries that difference at the B of the leaves the rays met. Built once the links are final;
+/// deterministic (per leaf, no shared state).
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "solver/seen_parts.h"
+#include "solver/solver_state.h"
+
+namespace thrifty::solver {
+
+struct Closure {
+  std::vector<std::uint8_t> light;     ///< per node: 1 for a leaf that is a light (kLightShare), left out of the rule
+  std::vector<float> filled;           ///< per node: share of the leaf's cosine rays that met the front of a
+                                       ///< leaf that is not a light
+  std::vector<float> deficit;          ///< per node: filled share - linked share, shrunk by its noise; 0 if none
+  std::vector<std::uint32_t> offsets;  ///< per node, size nodes + 1: node i's met leaves are met[offsets[i], +1)
+  std::vector<SeenLeaf> met;           ///< the leaves that are not lights that the rays met
+  std::uint64_t rays = 0;              ///< rays traced
+
+  /// The irradiance the links miss at node `id`: its deficit times the weighted B of the leaves its rays met.
+  glm::vec3 missing_H(const std::vector<Node>& nodes, std::size_t id) const {
+    if (deficit.empty() || deficit[id] == 0.0f) return glm::vec3(0.0f);
+    glm::vec3 B(0.0f);
+    for (std::uint32_t k = offsets[id]; k < offsets[id + 1]; ++k) B += met[k].weight * nodes[met[k].leaf].B;
+    return deficit[id] * B;
+  }
+};
+
+/// Rays per leaf for its filled share.
+inline constexpr int kClosureRays = 32;
+
+/// A leaf whose emission is more than this share of its radiosity is a light. Its light reaches the others through
+/// the links, which resolve it (the refinement follows power); a few rays would only add noise to it: one that
+/// happens to meet a small bright lamp would carry the lamp's B. A furnace's surfaces (emission 1, reflectance
+/// rho >= 0.25) are not lights: there the rule covers everything.
+inline constexpr float kLightShare = 0.75f;
+
+/// Traces every reflecting leaf's closure rays from its exposed part (`exposed`, per node, as exposed_shares()),
+/// with the lights decided from the current B: fills `light`, `filled`, `offsets`, `met`, `rays`; `deficit` stays
+/// empty until set_deficits().
+Closure trace_closure(const SolverState& state, const std::vector<float>& exposed);
+
+/// Sets each leaf's deficit from its filled share and `linked` (per node, the share of its view the links account
+/// for with the lights left out: linked_shares() in transport.h with `closure.light`). The difference is shrunk towards 0 by one standard error of the filled share,
+/// sqrt(f (1 - f) / rays), so that in an open scene a ray that happens to meet a small object adds nothing; in a
+/// closed room f = 1 and the difference is kept whole.
+void set_deficits(Closure& closure, const std::vector<float>& linked);
+
+}  // namespace thrifty::solver
