@@ -130,14 +130,17 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
   // (a link later split) would only decay, never vanish. One cold solve on the final links removes it; in it, a
   // link carries the B of the sender's leaves that its receiver sees, not the sender's mean (S6).
   const double round_visibility_seconds = counters.visibility_seconds;
+  double closure_seconds = 0.0;
   if (rounds > 0 && !progress.cancelled()) {
     scene::Stopwatch seen_clock;
     SeenParts seen = find_seen_parts(state, links);
     seen.exposed = exposed_shares(state);
     Closure closure;
     if (settings.closure) {
+      scene::Stopwatch closure_clock;
       closure = trace_closure(state, seen.exposed);
       set_deficits(closure, linked_shares(state, links, offsets, seen, closure.light));
+      closure_seconds = closure_clock.seconds();
     }
     counters.shadow_rays += seen.rays + closure.rays;
     counters.visibility_seconds += seen_clock.seconds();
@@ -159,6 +162,7 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
   stats.set("time.hr.refine", refine_seconds - round_visibility_seconds);
   stats.set("time.hr.visibility", counters.visibility_seconds);
   stats.set("time.hr.solve", solve_seconds);
+  stats.set("time.hr.closure", closure_seconds);  // also inside time.hr.visibility
   stats.set("time.hr.mesh", mesh_seconds);
   stats.set("time.hr.total", total.seconds());
   return sol;
