@@ -47,19 +47,13 @@ const Solved& furnished() {
 
 TEST(LightIsRight, FurnishedFurnaceGathersShowTheExactRadianceEverywhere) {
   // Block on the floor, a box 5 mm beside it, a shelf board on the wall, books 2 mm apart: brute and thrifty at
-  // the default settings are within 1% of 2 at the mean, 99% of the pixels within 5% and none beyond 15%. (Before
-  // the fixes of docs/solver.md S6 the darkest pixel was 20% off. The target, every pixel within 5%, is not
-  // met: a few pixels look at leaves whose HR neighbours are up to 17% too bright, and show half of that.)
+  // the default settings are within 1% of 2 at the mean and every pixel within 5% (the target). Measured:
+  // brute 1.940 to 2.096, thrifty 1.915 to 2.028. Before the fixes of docs/solver.md S6 the darkest pixel was 20%
+  // off; before the closure rule a few pixels were still 15% off.
   for (scene::GatherMethod method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
     Image image = render_with(furnished(), method);
     EXPECT_NEAR(mean_luminance(image), 2.0, 0.02) << scene::to_string(method);
-    std::size_t off = 0;
-    for (const glm::vec3& p : image.pixels) {
-      const float L = numerics::luminance(p);
-      off += std::fabs(L - 2.0f) > 0.1f ? 1 : 0;
-      ASSERT_NEAR(L, 2.0f, 0.3f) << scene::to_string(method);
-    }
-    EXPECT_LE(off, image.pixels.size() / 100) << scene::to_string(method);
+    for (const glm::vec3& p : image.pixels) ASSERT_NEAR(numerics::luminance(p), 2.0f, 0.1f) << scene::to_string(method);
   }
 }
 
@@ -74,7 +68,8 @@ TEST(LightIsRight, BookcaseFurnaceIsExactAtTheMeanWithEveryMethod) {
   // Two bookcases, books 2 mm apart on their boards, backs 1 mm from the wall; one material, emission 1 and
   // reflectance 0.6, so 2.5 everywhere. Radiosity, brute and thrifty within 1% at the mean at 48 x 36. Measured
   // at 80 x 60: radiosity 0.999, brute 0.995, thrifty 0.995; without the closure rule (radiosity.closure off)
-  // radiosity 0.941 and brute 0.960, the near field between the books being what the links miss.
+  // radiosity 0.941 and brute 0.960, the near field between the books being what the links miss. Single pixels
+  // are not yet within 5% here (brute 1.97 to 2.83 at 48 x 36: the books' faces 2 mm apart).
   const Solved s = solve_file("furnace-bookcase.scene");
   scene::Scene small = s.scene;
   small.settings.image.width = 48;
