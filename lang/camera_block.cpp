@@ -1,4 +1,5 @@
 // camera ["name"] { location <v> look_at <v> [up <v>] [fov F | angle A] }
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -49,6 +50,7 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
     } else if (w == "fov" || w == "angle") {
       Item value = need_item(ev, c, "the field of view in degrees");
       double degrees = ev.number(value, "(degrees) after '" + std::string(w) + "'");
+      if (!b.camera_projection.empty() && b.camera_projection != "orthographic") degrees = std::min(degrees, 150.0);
       if (!(degrees > 0 && degrees < 180))
         ev.fail(value, std::string(w) + " must be between 0 and 180 degrees, found " + number_text(degrees));
       if (w == "fov") {

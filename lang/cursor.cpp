@@ -157,7 +157,9 @@ void Cursor::directive(const Node& n, const Context& context) {
 void Cursor::declare(const Node& n, const Context& context) {
   bool local = n.children[0]->is(NodeKind::hash_local);
   std::string name = n.children[1]->string();
-  const Node& value = *n.children[2];
+  const Node& value = *n.children.back();
+  std::vector<const Node*> indices;  // #declare A[i][j] = ...
+  for (std::size_t i = 2; i + 1 < n.children.size(); ++i) indices.push_back(n.children[i].get());
   if (value.is(NodeKind::declared_object)) {
     Item word{value.children[0].get(), context};
     Item block{value.children[1].get(), context};
@@ -184,13 +186,15 @@ void Cursor::declare(const Node& n, const Context& context) {
       named->name = name;
       v = FinishRef(named);
     }
+    if (!indices.empty()) return ev_.assign_element(name, indices, std::move(v), n, context);
     ev_.declare(name, std::move(v), local);
     return;
   }
   if (value.is(NodeKind::macro_call) && !ev_.macro(value.children.front()->string()) &&
-      !ev_.lookup(value.children.front()->string()))
+      !ev_.lookup(value.children.front()->string()) && !is_pov_builtin(value.children.front()->string()))
     ev_.fail(value, context, "unknown macro '" + value.children.front()->string() + "'" +
                                  ev_.suggestion(value.children.front()->string()));
+  if (!indices.empty()) return ev_.assign_element(name, indices, ev_.evaluate(value, context), n, context);
   ev_.declare(name, ev_.evaluate(value, context), local);
 }
 

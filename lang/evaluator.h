@@ -171,6 +171,8 @@ class Evaluator {
 
   // ---- Names
   const Value* lookup(const std::string& name) const;
+  /// The stored value of a name, to assign an array element in place; nullptr if undeclared.
+  Value* lookup_mutable(const std::string& name);
   const Macro* macro(const std::string& name) const;
   /// #declare (global unless the name is already local) and #local (innermost scope).
   void declare(const std::string& name, Value value, bool local);
@@ -202,6 +204,16 @@ class Evaluator {
   /// "; did you mean 'box'?" for the nearest known name, or "".
   std::string suggestion(std::string_view name) const;
 
+  // ---- POV-Ray functions and arrays (pov_functions.cpp)
+  /// Calls a declared function with numbers; errors at `call`.
+  Value call_function_value(const FunctionValue& f, const std::vector<Value>& args, const Node& call,
+                            const Context& context);
+  /// Inside a function call, x / y / z are its arguments (`function { x * x }`).
+  bool in_function() const { return function_depth_ > 0; }
+  /// `#declare A[i][j] = v`: assigns the element of the array called `name` at the index nodes.
+  void assign_element(const std::string& name, const std::vector<const Node*>& indices, Value value,
+                      const Node& at, const Context& context);
+
   // ---- Files
   /// Reads and parses a file found relative to `context`'s file, then the include folders. Errors at `at`.
   const SourceFile* load_include(const std::string& name, const Node& at, const Context& context);
@@ -222,6 +234,10 @@ class Evaluator {
   Value member(const Node& n, const Context& context);
   Value negate(const Node& n, const Context& context);
   Value variable(const Node& n, const Context& context);
+  Value function_literal(const Node& n, const Context& context);
+  Value array_literal(const Node& n, const Context& context);
+  Value index(const Value& array, const Node& index, const Context& context);
+  std::size_t index_of(const ArrayValue& array, const Node& index, const Context& context);
 
   std::map<std::string, Value> globals_;
   std::vector<std::map<std::string, Value>> locals_;
@@ -233,6 +249,7 @@ class Evaluator {
   std::uint64_t macro_calls_ = 0;
   std::uint64_t triangles_built_ = 0;
   std::size_t depth_ = 0;
+  std::size_t function_depth_ = 0;
   double version_ = 3.7;  ///< POV-Ray's `version`: the last #version, else 3.7
   const char* stack_base_ = nullptr;  ///< the frame the evaluator was made in; evaluation goes deeper
   std::size_t stack_budget_ = 0;      ///< bytes of stack evaluation may use below it (half the stack limit)
@@ -260,6 +277,12 @@ std::optional<std::string> read_source_text(const std::string& path, std::string
 /// Built-in functions (builtins.cpp): evaluates `name(args)`; errors at the call node.
 Value call_builtin(Evaluator& ev, std::string_view name, const std::vector<Value>& args, const Node& call,
                    const Context& context);
+
+/// POV-Ray's built-ins that are not grammar words (str, concat, rand, int, vrotate, ...; pov_builtins.cpp): true
+/// if `name` is one of them, and its value for `args`.
+bool is_pov_builtin(std::string_view name);
+Value call_pov_builtin(Evaluator& ev, std::string_view name, const std::vector<Value>& args, const Node& call,
+                       const Context& context);
 
 /// Carries out `#default { pigment {...} finish {...} texture {...} }` (pov_appearance.cpp).
 void read_default(Evaluator& ev, const Item& block);

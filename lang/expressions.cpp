@@ -95,6 +95,8 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
     if (n.string_view() == "clock_on") return options.clock.has_value();
     if (n.string_view() == "image_width") return double(scene.settings.image.width);
     if (n.string_view() == "image_height") return double(scene.settings.image.height);
+    if (in_function() && n.string().size() == 1)  // x, y, z: the arguments of the function being called
+      if (const Value* v = lookup(n.string())) return *v;
     return constant(n.string_view());
   }
   if (n.is(NodeKind::identifier)) return variable(n, context);
@@ -111,6 +113,8 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
     return v;
   }
   if (n.is(NodeKind::colour)) return colour_literal(n, context);
+  if (n.is(NodeKind::function_literal)) return function_literal(n, context);
+  if (n.is(NodeKind::array_literal)) return array_literal(n, context);
   if (n.is(NodeKind::colour_expression)) return colour_expression(n, context);
   if (n.is(NodeKind::function_call)) return call_function(n, context);
   if (n.is(NodeKind::macro_call)) return evaluate_macro(n, context);
@@ -151,6 +155,10 @@ Value Evaluator::variable(const Node& n, const Context& context) {
 Value Evaluator::member(const Node& n, const Context& context) {
   Value v = evaluate(*n.children[0], context);
   for (std::size_t i = 1; i < n.children.size(); ++i) {
+    if (n.children[i]->is(NodeKind::array_index)) {
+      v = index(v, *n.children[i], context);
+      continue;
+    }
     std::string_view part = n.children[i]->children.front()->string_view();
     Five f;
     if (std::holds_alternative<std::string>(v) || !as_five(v, f) || std::holds_alternative<double>(v) ||
@@ -256,7 +264,25 @@ Value Evaluator::call_function(const Node& n, const Context& context) {
 Value Evaluator::evaluate_macro(const Node& n, const Context& context) {
   std::string name = n.children.front()->string();
   if (!macro(name)) {
-    if (lookup(name)) fail(n, context, "'" + name + "' is not a macro");
+    if (name == "defined" && n.children.size() == 2 && n.children[1]->is(NodeKind::identifier))
+      return lookup(n.children[1]->string()) != nullptr;
+    const Value* declared = lookup(name);
+    if (declared && std::holds_alternative<FunctionRef>(*declared)) {
+      const FunctionRef f = std::get<FunctionRef>(*declared);
+      std::vector<Value> args;
+      for (std::size_t i = 1; i < n.children.size(); ++i) args.push_back(evaluate(*n.children[i], context));
+      return call_function_value(*f, args, n, context);
+    }
+    if (!declared && is_pov_builtin(name)) {
+      std::vector<Value> args;
+      for (std::size_t i = 1; i < n.children.size(); ++i) {
+        const Node& a = *n.children[i];  // trace's 4th argument may name a variable not declared yet
+        const bool out = name == "trace" && i == 4 && a.is(NodeKind::identifier) && !lookup(a.string());
+        args.push_back(out ? Value(0.0) : evaluate(a, context));
+      }
+      return call_pov_builtin(*this, name, args, n, context);
+    }
+    if (declared) fail(n, context, "'" + name + "' is not a macro");
     fail(n, context, "unknown macro '" + name + "'" + suggestion(name));
   }
   Cursor body(*this, location(n, context));

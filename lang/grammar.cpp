@@ -103,6 +103,17 @@ struct kw_sor : TAO_PEGTL_KEYWORD("sor") {};
 struct kw_prism : TAO_PEGTL_KEYWORD("prism") {};
 struct kw_mesh2 : TAO_PEGTL_KEYWORD("mesh2") {};
 struct kw_smooth_triangle : TAO_PEGTL_KEYWORD("smooth_triangle") {};
+// POV-Ray's shapes that thrifty does not tessellate yet: read as words so that they can be declared, and skipped
+// with one warning per kind (objects.cpp).
+struct kw_skipped_shape
+    : p::sor<TAO_PEGTL_KEYWORD("text"), TAO_PEGTL_KEYWORD("quartic"), TAO_PEGTL_KEYWORD("blob"),
+             TAO_PEGTL_KEYWORD("isosurface"), TAO_PEGTL_KEYWORD("height_field"),
+             TAO_PEGTL_KEYWORD("julia_fractal"), TAO_PEGTL_KEYWORD("bicubic_patch"), TAO_PEGTL_KEYWORD("poly"),
+             TAO_PEGTL_KEYWORD("cubic"), TAO_PEGTL_KEYWORD("parametric"), TAO_PEGTL_KEYWORD("sphere_sweep"),
+             TAO_PEGTL_KEYWORD("lemon"), TAO_PEGTL_KEYWORD("ovus"), TAO_PEGTL_KEYWORD("polynomial"),
+             TAO_PEGTL_KEYWORD("quadric")> {};
+struct kw_function : TAO_PEGTL_KEYWORD("function") {};
+struct kw_array : TAO_PEGTL_KEYWORD("array") {};
 
 /// A reserved statement word, kept as an item (its text says which).
 struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle, kw_material, kw_diffuse,
@@ -113,7 +124,7 @@ struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle
                      kw_texture, kw_normal, kw_interior, kw_ambient, kw_background, kw_fog, kw_media,
                      kw_photons, kw_light_source, kw_plane, kw_merge, kw_difference,
                      kw_intersection, kw_sky_sphere, kw_torus, kw_superellipsoid, kw_lathe, kw_sor, kw_prism,
-                     kw_mesh2, kw_smooth_triangle> {};
+                     kw_mesh2, kw_smooth_triangle, kw_skipped_shape> {};
 
 /// The colour words: `rgb v`, `rgbf v`, `rgbt v`, `rgbft v` (longest first), and `color` / `colour` with POV-Ray's
 /// `red R green G blue B filter F transmit T` items.
@@ -139,7 +150,7 @@ struct function_name
              TAO_PEGTL_KEYWORD("radians"), TAO_PEGTL_KEYWORD("degrees"), TAO_PEGTL_KEYWORD("vlength"),
              TAO_PEGTL_KEYWORD("vnormalize"), TAO_PEGTL_KEYWORD("vdot"), TAO_PEGTL_KEYWORD("vcross")> {};
 
-struct reserved : p::sor<word, kw_rgb, kw_color, colour_part, constant, function_name> {};
+struct reserved : p::sor<word, kw_rgb, kw_color, colour_part, constant, function_name, kw_function, kw_array> {};
 struct identifier : p::seq<p::not_at<reserved>, p::identifier> {};
 
 // ---- Expressions ---------------------------------------------------------------------------------------------
@@ -181,8 +192,25 @@ struct colour_item : p::seq<token<colour_part>, p::must<operand>> {};
 struct colour_value : p::seq<sum> {};
 struct colour_body : p::sor<p::seq<colour_value, p::star<colour_item>>, p::plus<colour_item>> {};
 struct colour_expression : p::seq<token<kw_color>, p::must<colour_body>> {};
+struct body;
+struct close_brace;
+/// POV-Ray's `function { ... }` and `function(a, b) { ... }`: the block is kept and evaluated when called.
+struct function_parameter_name
+    : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z"), identifier> {};
+struct function_parameter : token<function_parameter_name> {};
+struct function_parameters
+    : p::seq<open_paren, p::opt<function_parameter, p::star<separator, p::must<function_parameter>>>,
+             p::must<close_paren>> {};
+struct function_block : p::seq<token<p::one<'{'>>, body, p::must<close_brace>> {};
+struct function_literal : p::seq<token<kw_function>, p::opt<function_parameters>, p::must<function_block>> {};
+/// POV-Ray's `array[N]`, `array[N][M]`, with an optional `{ a, b, ... }` initialiser.
+struct close_index : token<p::one<']'>> {};
+struct array_dimension : p::seq<token<p::one<'['>>, p::must<inner_expression>, p::must<close_index>> {};
+struct array_block : p::seq<token<p::one<'{'>>, body, p::must<close_brace>> {};
+struct array_literal
+    : p::seq<token<kw_array>, p::must<array_dimension>, p::star<array_dimension>, p::opt<array_block>> {};
 struct primary : p::sor<token<number>, token<string_literal>, vector_literal, parenthesised, colour,
-                        colour_expression, function_call,
+                        colour_expression, function_call, function_literal, array_literal,
                         token<constant>, macro_call, variable> {};
 /// `.x .y .z`, and POV-Ray's colour components `.red .green .blue .filter .transmit`. A '.' before a digit starts a
 /// number (`low_error_factor .5` is two items), never a member.
@@ -190,7 +218,9 @@ struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), T
                                TAO_PEGTL_KEYWORD("red"), TAO_PEGTL_KEYWORD("green"), TAO_PEGTL_KEYWORD("blue"),
                                TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit")> {};
 struct member : p::seq<p::one<'.'>, p::not_at<p::digit>, skip, p::must<token<component_name>>> {};
-struct postfix : p::seq<primary, p::star<member>> {};
+/// `A[i]`: an element of an array.
+struct array_index : p::seq<token<p::one<'['>>, p::must<inner_expression>, p::must<close_index>> {};
+struct postfix : p::seq<primary, p::star<p::sor<member, array_index>>> {};
 struct unary_operator : p::one<'-', '+', '!'> {};
 struct negation : p::seq<token<unary_operator>, p::must<operand>> {};
 struct unary : p::sor<negation, postfix> {};
@@ -258,9 +288,13 @@ struct semicolon : token<p::one<';'>> {};
 struct declared_object : p::seq<token<word>, block, p::star<p::at<kw_texture>, token<word>, block>,
                                 p::opt<token<p::one<';'>>>> {};
 struct declared_string : p::seq<p::at<p::one<'"'>>, expression, p::opt<semicolon>> {};
-struct declared_value : p::sor<declared_object, declared_string, p::seq<expression, p::must<semicolon>>> {};
+/// An array with an initialiser, or a function, may end without ';' (as POV-Ray reads them).
+struct declared_array : p::seq<p::at<p::sor<kw_array, kw_function>>, expression, p::opt<semicolon>> {};
+struct declared_value
+    : p::sor<declared_object, declared_string, declared_array, p::seq<expression, p::must<semicolon>>> {};
 struct declare_kind : p::sor<hash_declare, hash_local> {};
-struct declare : p::seq<declare_kind, p::must<declared_name>, p::must<equals>, p::must<declared_value>> {};
+struct declare : p::seq<declare_kind, p::must<declared_name>, p::star<array_index>, p::must<equals>,
+                       p::must<declared_value>> {};
 struct include : p::seq<hash_include, p::must<expression>> {};
 struct condition : p::seq<open_paren, p::must<inner_expression>, p::must<close_paren>> {};
 struct end_directive : hash_end {};
@@ -311,7 +345,10 @@ struct directive : p::sor<declare, include, if_directive, while_directive, for_d
 /// A name right before '<' is an item of its own (`box { Corner <1, 1, 1> }`), as a vector before one is: an
 /// item is never the left side of a comparison (comparisons belong in parentheses, declarations and conditions).
 struct lone_name : p::seq<variable, p::at<p::one<'<'>>, p::not_at<p::string<'<', '='>>> {};
-struct item : p::sor<directive, block, bracket, token<word>, comma, lone_name, expression> {};
+/// A number or sum right before '<' likewise (`prism { 0, 1, 4 <0, 0> ... }` is a count, then a vector).
+struct lone_sum : p::seq<sum, p::at<p::one<'<'>>, p::not_at<p::string<'<', '='>>> {};
+/// POV-Ray's colour items may stand alone in a pigment (`pigment { red 0.5 green 0.2 }`, `White filter 0.5`).
+struct item : p::sor<directive, block, bracket, token<word>, comma, lone_name, lone_sum, colour_item, expression> {};
 struct end_of_file : p::eof {};
 /// A whole scene or include file.
 struct file : p::seq<skip, body, p::must<end_of_file>> {};
@@ -372,6 +409,10 @@ template <> inline constexpr Message error_message<name_condition> = "expected a
 template <> inline constexpr Message error_message<range_comma> = "missing ',' in #range (low, high)";
 template <> inline constexpr Message error_message<range_condition> = "expected (low, high) after #range";
 template <> inline constexpr Message error_message<default_block> = "expected '{' after #default";
+template <> inline constexpr Message error_message<function_parameter> = "expected a parameter name";
+template <> inline constexpr Message error_message<function_block> = "expected '{' after 'function'";
+template <> inline constexpr Message error_message<close_index> = "missing ']' after the array index";
+template <> inline constexpr Message error_message<array_dimension> = "expected '[size]' after 'array'";
 // clang-format on
 
 /// Where an opener (a '{', a directive with a body, a string or comment) began.
@@ -420,6 +461,8 @@ std::string nesting_message() {
 template <class Rule>
 inline constexpr std::string_view opener_text;
 template <> inline constexpr std::string_view opener_text<block> = "{";
+template <> inline constexpr std::string_view opener_text<function_block> = "{";
+template <> inline constexpr std::string_view opener_text<array_block> = "{";
 template <> inline constexpr std::string_view opener_text<if_directive> = "#if";
 template <> inline constexpr std::string_view opener_text<while_directive> = "#while";
 template <> inline constexpr std::string_view opener_text<for_directive> = "#for";
@@ -546,14 +589,16 @@ using selector = pt::selector<
                           g::unary_operator, g::product_operator, g::sum_operator, g::compare_operator,
                           g::and_operator, g::or_operator, g::component_name, g::comma, g::close_brace,
                           g::hash_declare, g::hash_local, g::hash_debug, g::hash_warning, g::hash_error,
-                          g::colour_word, g::colour_part>,
+                          g::colour_word, g::colour_part, g::function_parameter_name>,
     pt::remove_content::on<g::body, g::block, g::vector_literal, g::function_call, g::macro_call, g::colour,
                            g::member, g::negation, g::declare, g::declared_object, g::include, g::if_directive,
                            g::elseif_branch, g::else_branch, g::while_directive, g::for_directive,
                            g::macro_directive, g::message_directive, g::bracket, g::colour_expression,
                            g::colour_item, g::version_directive, g::ifdef_directive, g::ifndef_directive,
                            g::undef_directive, g::case_clause, g::range_clause, g::switch_directive,
-                           g::break_directive, g::default_directive, g::default_block>,
+                           g::break_directive, g::default_directive, g::default_block, g::function_literal,
+                           g::function_block, g::array_literal, g::array_block, g::array_index,
+                           g::array_dimension>,
     // The nesting rules must be selected for the control's start / success / failure to see them; each holds
     // one expression, so it folds away.
     pt::fold_one::on<g::expression, g::conditional, g::disjunction, g::conjunction, g::comparison, g::sum,
@@ -605,7 +650,12 @@ NodeKind kind_of(const pt::node& n) {
          kind_if<g::undef_directive>(n, K::undef_directive, k) || kind_if<g::case_clause>(n, K::case_clause, k) ||
          kind_if<g::range_clause>(n, K::range_clause, k) || kind_if<g::switch_directive>(n, K::switch_directive, k) ||
          kind_if<g::break_directive>(n, K::break_directive, k) ||
-         kind_if<g::default_directive>(n, K::default_directive, k));
+         kind_if<g::default_directive>(n, K::default_directive, k) ||
+         kind_if<g::function_literal>(n, K::function_literal, k) ||
+         kind_if<g::function_parameter_name>(n, K::function_parameter, k) ||
+         kind_if<g::function_block>(n, K::block, k) || kind_if<g::array_block>(n, K::block, k) ||
+         kind_if<g::array_literal>(n, K::array_literal, k) || kind_if<g::array_index>(n, K::array_index, k) ||
+         kind_if<g::array_dimension>(n, K::array_index, k));
   return k;
 }
 

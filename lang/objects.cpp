@@ -294,7 +294,10 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
 // Modifiers act in written order. `own`: the object's own material and name (else they fill in gaps only).
 void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
   using K = Modifier::Kind;
-  if (m.kind == K::clip) return clip_object(ev, m.at, object, *m.clipper);
+  if (m.kind == K::clip) {
+    if (m.clipper->meshes.empty()) return;  // clipped by a shape skipped as not built yet: left whole
+    return clip_object(ev, m.at, object, *m.clipper);
+  }
   for (PendingMesh& p : object.meshes) {
     switch (m.kind) {
       case K::translate: transform(p.triangles, translate_matrix(f(m.v))); break;
@@ -335,6 +338,19 @@ const char* kModifiers = "a modifier (material, translate, rotate, scale, double
 
 ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
   const std::string kind(word_of(word));
+  // A child without triangles (a shape skipped as not built yet): a union leaves it out, a difference from it or
+  // an intersection with it has no surface either.
+  std::size_t children = 0;
+  bool nothing = false;
+  auto add_child = [&](const ObjectValue& child, std::vector<std::size_t>& starts, ObjectValue& object) {
+    ++children;
+    if (child.meshes.empty()) {
+      nothing = nothing || kind == "intersection" || (kind == "difference" && children == 1);
+      return;
+    }
+    starts.push_back(object.meshes.size());
+    object.meshes.insert(object.meshes.end(), child.meshes.begin(), child.meshes.end());
+  };
   const bool is_union = kind == "union" || kind == "merge" || kind == "difference" || kind == "intersection";
   std::vector<std::size_t> starts;  // where each child's meshes start, for CSG
   auto object = std::make_shared<ObjectValue>();
@@ -358,8 +374,7 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
     if (is_union && is_object_word(w)) {
       ObjectRef child = read_object(ev, *item, expect_block(ev, c, *item));
       ev.spend_triangles(triangles_of(*child), *item);
-      starts.push_back(object->meshes.size());
-      object->meshes.insert(object->meshes.end(), child->meshes.begin(), child->meshes.end());
+      add_child(*child, starts, *object);
     } else if (read_modifier(ev, c, *item, modifiers, look)) {
       continue;
     } else if (is_union && kind_of(*item->node) == ItemKind::expression) {
@@ -367,17 +382,26 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
       const ObjectRef* o = std::get_if<ObjectRef>(&v);
       if (!o) ev.fail(*item, "expected an object " + where + ", found " + type_name(v));
       ev.spend_triangles(triangles_of(**o), *item);
-      starts.push_back(object->meshes.size());
-      object->meshes.insert(object->meshes.end(), (*o)->meshes.begin(), (*o)->meshes.end());
+      add_child(**o, starts, *object);
     } else {
       misplaced(ev, *item, where, is_union ? "an object or a modifier" : kModifiers);
     }
   }
+  if (nothing) object->meshes.clear();
   // Each child's surface keeps its own material; the group's look then fills in the children without one.
-  if (kind == "difference" || kind == "intersection" || kind == "merge") compute_group_csg(ev, word, *object, starts);
+  if (nothing) {
+  } else if (kind == "difference" || kind == "intersection" || kind == "merge") compute_group_csg(ev, word, *object, starts);
   add_look(ev, look, modifiers);
   for (const Modifier& m : modifiers) apply(ev, *object, m, false);
   return object;
+}
+
+bool is_skipped_shape(std::string_view w) {
+  for (std::string_view s : {"text", "quartic", "blob", "isosurface", "height_field", "julia_fractal",
+                             "bicubic_patch", "poly", "cubic", "parametric", "sphere_sweep", "lemon", "ovus",
+                             "polynomial", "quadric"})
+    if (w == s) return true;
+  return false;
 }
 
 }  // namespace
@@ -385,6 +409,12 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
 ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
   EvalLevel level(ev, word);
   std::string shape(word_of(word));
+  if (is_skipped_shape(shape)) {
+    // POV-Ray's shapes thrifty does not tessellate yet: the rest of the scene loads; CSG treats them as empty.
+    ev.warn_once("skipped " + shape, *word.node, word.context,
+                 "'" + shape + "' is not drawn: thrifty does not build this shape yet (reported once)");
+    return std::make_shared<ObjectValue>();
+  }
   Cursor c(ev, block);
   if (shape == "union" || shape == "object" || shape == "merge" || shape == "difference" || shape == "intersection")
     return read_group(ev, word, c);
@@ -426,6 +456,12 @@ Value read_declared_object(Evaluator& ev, const Item& word, const Item& block) {
   if (w == "finish") return read_finish_block(ev, word, block);
   if (w == "texture") return read_texture_block(ev, word, block);
   if (is_object_word(w)) return read_object(ev, word, block);
+  if (w == "interior" || w == "media" || w == "normal" || w == "photons" || w == "fog") {
+    ev.warn_once(std::string(w), *word.node, word.context,
+                 "'" + std::string(w) + "' is ignored: thrifty shows diffuse reflection and emission only "
+                 "(reported once)");
+    return IgnoredValue{std::string(w)};
+  }
   ev.fail(word, "'" + std::string(w) + "' cannot be declared (only values, materials, pigments, finishes, textures "
                 "and objects)");
 }

@@ -105,6 +105,27 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
         if (c.peek()) c.next();  // the pattern's own argument (a direction, a count, a block)
       continue;
     }
+    if (item->node->is(NodeKind::function_literal)) {  // a function pattern
+      pattern = "function";
+      continue;
+    }
+    if (item->node->is(NodeKind::colour_item)) {
+      // POV-Ray's bare colour items: `pigment { red 0.5 green 0.2 }` (from black), `White filter 0.5`.
+      if (leading) p->colour = ColourValue{};
+      const std::string_view part = item->node->children[0]->string_view();
+      Item value{item->node->children[1].get(), item->context};
+      const double d = ev.number(value, "after '" + std::string(part) + "'");
+      if (!pattern.empty()) continue;
+      if (part == "filter") p->colour.filter = d;
+      else if (part == "transmit") p->colour.transmit = d;
+      else p->colour.rgb[part == "red" ? 0 : part == "green" ? 1 : 2] = d;
+      continue;
+    }
+    if (name == "quick_color" || name == "quick_colour") {  // POV-Ray's preview colour: not needed
+      need_item(ev, c, "the quick colour");
+      while (c.peek() && c.peek()->node->is(NodeKind::colour_item)) c.next();
+      continue;
+    }
     if (name == "color_map" || name == "colour_map" || name == "pigment_map") {
       map_colours(ev, expect_block(ev, c, *item), listed);
       continue;

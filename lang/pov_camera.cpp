@@ -23,6 +23,30 @@ void move_camera(scene::Camera& camera, SceneBuilder& b, const glm::mat4& m) {
   if (b.camera_sky) b.camera_sky = glm::dvec3(m * glm::vec4(glm::vec3(*b.camera_sky), 0.0f));
 }
 
+// POV-Ray's orthographic camera shows a view |up| tall (or, with `angle`, as wide as a perspective camera of that
+// angle shows at the look_at distance). Approximated by a perspective camera kFar view heights behind, whose
+// vertical field of view shows that height at the look_at distance: parallel rays to within 1 / (2 kFar).
+void orthographic_as_perspective(scene::Camera& camera, SceneBuilder& b) {
+  constexpr double kFar = 100.0;
+  const glm::dvec3 location(camera.location), look_at(camera.look_at);
+  const double d = glm::length(look_at - location);
+  if (!(d > 0)) return;
+  const glm::dvec3 view = (look_at - location) / d;
+  const double up_length = glm::length(glm::dvec3(camera.up));
+  const double right_length = b.camera_right ? glm::length(*b.camera_right) : 4.0 / 3.0;
+  double height = up_length;
+  if (b.camera_angle) {
+    const double width = 2.0 * d * std::tan(*b.camera_angle * std::numbers::pi / 360.0);
+    height = right_length > 0 ? width * up_length / right_length : width;
+    b.camera_angle.reset();
+  }
+  if (!(height > 0)) return;
+  const double back = kFar * std::max(height, d);
+  camera.location = glm::vec3(location - view * back);
+  camera.fov = 2.0 * std::atan(0.5 * height / (back + d)) * 180.0 / std::numbers::pi;
+  b.camera_direction.reset();
+}
+
 }  // namespace
 
 bool read_pov_camera_item(Evaluator& ev, Cursor& c, const Item& item, scene::Camera& camera, SceneBuilder& b) {
@@ -30,12 +54,27 @@ bool read_pov_camera_item(Evaluator& ev, Cursor& c, const Item& item, scene::Cam
                         : item.node->is(NodeKind::identifier) ? item.node->string()
                                                               : std::string();
   if (w == "perspective") {
-  } else if (any_of(w, {"orthographic", "fisheye", "ultra_wide_angle", "omnimax", "panoramic", "spherical",
-                        "mesh_camera", "cylinder"})) {
-    ev.fail(item, "thrifty's camera is a perspective camera only; '" + w + "' is not supported");
+    b.camera_projection.clear();
+  } else if (w == "orthographic") {
+    // Approximated in finish_pov_camera: a perspective camera far behind, with the same view at look_at.
+    b.camera_projection = w;
+    ev.warn_once("orthographic", *item.node, item.context,
+                 "an orthographic camera is drawn as a narrow perspective camera far behind its location, showing "
+                 "the same width at the look_at distance (reported once)");
+  } else if (any_of(w, {"fisheye", "ultra_wide_angle", "omnimax", "panoramic", "spherical", "mesh_camera",
+                        "cylinder"})) {
+    b.camera_projection = w;
+    ev.warn_once("projection", *item.node, item.context,
+                 "thrifty's camera is a perspective camera: '" + w + "' is drawn as perspective, its angle at most "
+                 "150 degrees (reported once)");
+    if (w == "cylinder" || w == "mesh_camera") {  // the cylinder's type number; mesh_camera's block
+      if (const Item* next = c.peek(); next && kind_of(*next->node) == ItemKind::expression) c.next();
+      if (const Item* next = c.peek(); next && kind_of(*next->node) == ItemKind::block) c.next();
+    }
   } else if (w == "right") {
     Item value = need_item(ev, c, "the camera's right vector");
     const glm::dvec3 right = ev.vector(value, "after 'right'");
+    b.camera_right = right;
     if (right.x < 0)
       ev.warn_once("mirror", *item.node, item.context,
                    "a negative 'right' (a mirrored image) is not supported yet: the image is not mirrored");
@@ -59,6 +98,9 @@ bool read_pov_camera_item(Evaluator& ev, Cursor& c, const Item& item, scene::Cam
 }
 
 void finish_pov_camera(Evaluator& ev, const Item& word, scene::Camera& camera, SceneBuilder& b) {
+  if (b.camera_projection == "orthographic") orthographic_as_perspective(camera, b);
+  b.camera_projection.clear();
+  b.camera_right.reset();
   if (b.camera_sky) camera.up = glm::vec3(*b.camera_sky);
   // Paper-independent: POV-Ray's image plane is `direction` away and `up` tall, so without an angle the vertical
   // field of view is 2 atan(|up| / (2 |direction|)).

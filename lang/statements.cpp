@@ -12,7 +12,9 @@ namespace thrifty::lang {
 bool is_object_word(std::string_view w) {
   for (std::string_view o : {"triangle", "polygon", "box", "sphere", "cylinder", "cone", "disc", "mesh", "union",
                              "object", "plane", "merge", "difference", "intersection", "torus", "superellipsoid",
-                             "lathe", "sor", "prism", "mesh2", "smooth_triangle"})
+                             "lathe", "sor", "prism", "mesh2", "smooth_triangle", "text", "quartic", "blob",
+                             "isosurface", "height_field", "julia_fractal", "bicubic_patch", "poly", "cubic",
+                             "parametric", "sphere_sweep", "lemon", "ovus", "polynomial", "quadric"})
     if (w == o) return true;
   return false;
 }

@@ -36,6 +36,8 @@ struct SceneBuilder {
   scene::SourceLocation sky_where = {};
   std::optional<glm::dvec3> camera_sky = {};       ///< POV-Ray's sky, the up direction of the camera being read
   std::optional<glm::dvec3> camera_direction = {}; ///< POV-Ray's direction (its length with up's sets the fov)
+  std::optional<glm::dvec3> camera_right = {};     ///< POV-Ray's right (its length is an orthographic view's width)
+  std::string camera_projection = {};              ///< POV-Ray's camera type, "" for perspective
   std::vector<std::pair<std::size_t, double>> named_camera_angles = {};  ///< (index in named_cameras, `angle`)
 };
 

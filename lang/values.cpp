@@ -27,7 +27,11 @@ std::string type_name(const Value& v) {
     case 6: return "a colour";
     case 7: return "a pigment";
     case 8: return "a finish";
-    default: return "a texture";
+    case 9: return "a texture";
+    case 10: return "a function";
+    case 11: return "an array";
+    case 12: return "a random stream";
+    default: return "a declared " + std::get<IgnoredValue>(v).kind;
   }
 }
 

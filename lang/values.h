@@ -1,5 +1,6 @@
 #pragma once
 /// The values a scene-language expression or declaration can hold. Private to lang/.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <variant>
@@ -71,10 +72,47 @@ using PigmentRef = std::shared_ptr<const PigmentValue>;
 using FinishRef = std::shared_ptr<const FinishValue>;
 using TextureRef = std::shared_ptr<const TextureValue>;
 
+struct Node;
+struct SourceFile;
+
+/// POV-Ray's `function { ... }` / `function(a, b) { ... }`: its parameters (x, y, z when none are written) and its
+/// block, kept in the syntax tree of `file` (which lives for the whole parse). Evaluated when called.
+struct FunctionValue {
+  std::vector<std::string> parameters;
+  const Node* block = nullptr;
+  const SourceFile* file = nullptr;
+  std::shared_ptr<const std::vector<scene::SourceFrame>> chain;  ///< the include / macro frames it was read in
+  std::string internal;  ///< `function { internal("f_sphere") }`: the built-in it stands for, any arguments
+};
+
+/// POV-Ray's random stream from `seed(n)`: `rand(S)` advances it; copies of the value share the stream.
+struct SeedValue {
+  std::shared_ptr<std::uint64_t> state;
+  bool operator==(const SeedValue&) const = default;
+};
+
+/// A declared block thrifty reads but does not draw (interior, media, normal, density): a `normal { N }` or
+/// `interior { I }` naming it is ignored as the block itself is.
+struct IgnoredValue {
+  std::string kind;  ///< "interior", "media", ...
+  bool operator==(const IgnoredValue&) const = default;
+};
+
+struct ArrayValue;
+using FunctionRef = std::shared_ptr<const FunctionValue>;
+using ArrayRef = std::shared_ptr<ArrayValue>;
+
 /// A value: number, boolean, vector (an `rgb` colour is a vector), string, material, object, or one of POV-Ray's
-/// colour (with filter / transmit), pigment, finish and texture.
+/// colour (with filter / transmit), pigment, finish and texture, function, array, random stream and ignored block.
 using Value = std::variant<double, bool, glm::dvec3, std::string, MaterialRef, ObjectRef, ColourValue, PigmentRef,
-                           FinishRef, TextureRef>;
+                           FinishRef, TextureRef, FunctionRef, ArrayRef, SeedValue, IgnoredValue>;
+
+/// POV-Ray's array: its elements (each set or not yet); `array[3][4]` is an array of 3 arrays of 4. Shared by the
+/// values that copy it until one element is assigned (copy on write, Evaluator::assign_element).
+struct ArrayValue {
+  std::vector<Value> items;
+  std::vector<bool> set;
+};
 
 /// "a number", "a vector", ... for messages.
 std::string type_name(const Value& v);
