@@ -107,7 +107,10 @@ const std::vector<std::string_view>& reserved_words() {
       "ambient", "background", "fog", "media", "photons", "rgbf", "rgbt", "rgbft", "color", "colour", "red",
       "green", "blue", "filter", "transmit", "version", "clock", "clock_on", "image_width", "image_height", "light_source", "plane", "merge", "difference",
       "intersection", "sky_sphere", "torus", "superellipsoid", "lathe", "sor", "prism", "mesh2",
-      "smooth_triangle"};
+      "smooth_triangle", "text", "quartic", "blob", "isosurface", "height_field", "julia_fractal",
+      "bicubic_patch", "poly", "cubic", "parametric", "sphere_sweep", "lemon", "ovus", "polynomial", "quadric",
+      "function", "array", "right", "direction", "sky", "color_map", "colour_map", "pigment_map",
+      "interior_texture", "frame_number"};
   return words;
 }
 

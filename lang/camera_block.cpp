@@ -41,6 +41,7 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
   if (!camera.name.empty()) b.camera_angle.reset();
   while (std::optional<Item> item = c.next()) {
     std::string_view w = word_of(*item);
+    if (kind_of(*item->node) == ItemKind::comma) continue;  // POV-Ray allows `angle 360,`
     if (w == "location") {
       camera.location = glm::vec3(read_vector(ev, c, "the camera location"));
     } else if (w == "look_at") {
@@ -66,8 +67,15 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
   finish_pov_camera(ev, word, camera, b);
   glm::vec3 view = camera.look_at - camera.location;
   if (glm::length(view) == 0) ev.fail(word, "the camera looks at its own location");
-  if (glm::length(glm::cross(camera.up, view)) <= 1e-6f * glm::length(camera.up) * glm::length(view))
-    ev.fail(word, "the camera's up direction is parallel to its view direction");
+  if (glm::length(glm::cross(camera.up, view)) <= 1e-6f * glm::length(camera.up) * glm::length(view)) {
+    if (!ev.pov_file) ev.fail(word, "the camera's up direction is parallel to its view direction");
+    // POV-Ray keeps its `right` vector then: a camera looking straight down (or up) has x to its right.
+    camera.up = glm::length(glm::cross(glm::vec3(0, 0, 1), view)) > 0 ? glm::vec3(0, 0, view.y < 0 ? 1 : -1)
+                                                                      : glm::vec3(0, 1, 0);
+    ev.warn_once("camera up", *word.node, word.context,
+                 "the camera looks along its up direction; the image's up is taken as " +
+                     vector_text(glm::dvec3(camera.up)) + " (reported once)");
+  }
   if (camera.name.empty()) {
     b.scene.camera = camera;
     return;

@@ -139,11 +139,12 @@ std::string Evaluator::suggestion(std::string_view name) const {
       best = candidate;
     }
   };
-  for (std::string_view w : reserved_words()) consider(w);
+  // Declared names first: on a tie they win over the reserved words.
   for (const auto& scope : locals_)
     for (const auto& [n, v] : scope) consider(n);
   for (const auto& [n, v] : globals_) consider(n);
   for (const auto& [n, m] : macros_) consider(n);
+  for (std::string_view w : reserved_words()) consider(w);
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
 }
 

@@ -148,6 +148,7 @@ class Evaluator {
   scene::Scene& scene;
   scene::Diagnostics& diagnostics;
   PovState pov;
+  bool pov_file = false;  ///< the main file is a POV-Ray file (.pov, .inc): POV-Ray's defaults where they differ
 
   // ---- Locations and errors
   scene::SourceLocation location(const Node& n, const Context& context) const;

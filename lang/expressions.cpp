@@ -93,6 +93,7 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
     if (n.string_view() == "version") return version_;
     if (n.string_view() == "clock") return options.clock.value_or(0.0);
     if (n.string_view() == "clock_on") return options.clock.has_value();
+    if (n.string_view() == "frame_number") return 0.0;  // POV-Ray's frame of a still image
     if (n.string_view() == "image_width") return double(scene.settings.image.width);
     if (n.string_view() == "image_height") return double(scene.settings.image.height);
     if (in_function() && n.string().size() == 1)  // x, y, z: the arguments of the function being called
@@ -114,6 +115,8 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
   }
   if (n.is(NodeKind::colour)) return colour_literal(n, context);
   if (n.is(NodeKind::function_literal)) return function_literal(n, context);
+  if (n.is(NodeKind::object_argument))
+    return read_declared_object(*this, Item{n.children[0].get(), context}, Item{n.children[1].get(), context});
   if (n.is(NodeKind::array_literal)) return array_literal(n, context);
   if (n.is(NodeKind::colour_expression)) return colour_expression(n, context);
   if (n.is(NodeKind::function_call)) return call_function(n, context);
@@ -164,7 +167,11 @@ Value Evaluator::member(const Node& n, const Context& context) {
     if (std::holds_alternative<std::string>(v) || !as_five(v, f) || std::holds_alternative<double>(v) ||
         std::holds_alternative<bool>(v))
       fail(*n.children[i], context, "'." + std::string(part) + "' needs a vector or colour, found " + type_name(v));
-    const int k = part == "x" || part == "red" ? 0 : part == "y" || part == "green" ? 1
+    if (part == "gray" || part == "grey") {  // POV-Ray's grey of a colour: 0.297 R + 0.589 G + 0.114 B
+      v = 0.297 * f[0] + 0.589 * f[1] + 0.114 * f[2];
+      continue;
+    }
+    const int k = part == "x" || part == "u" || part == "red" ? 0 : part == "y" || part == "v" || part == "green" ? 1
                 : part == "z" || part == "blue" ? 2 : part == "filter" ? 3 : 4;
     v = f[k];
   }

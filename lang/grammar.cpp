@@ -113,6 +113,12 @@ struct kw_skipped_shape
              TAO_PEGTL_KEYWORD("lemon"), TAO_PEGTL_KEYWORD("ovus"), TAO_PEGTL_KEYWORD("polynomial"),
              TAO_PEGTL_KEYWORD("quadric")> {};
 struct kw_function : TAO_PEGTL_KEYWORD("function") {};
+// POV-Ray's camera vectors and colour maps, words so that `right -x` is a word and a vector, not a difference,
+// and so that a map can be declared.
+struct kw_pov_words
+    : p::sor<TAO_PEGTL_KEYWORD("right"), TAO_PEGTL_KEYWORD("direction"), TAO_PEGTL_KEYWORD("sky"),
+             TAO_PEGTL_KEYWORD("color_map"), TAO_PEGTL_KEYWORD("colour_map"), TAO_PEGTL_KEYWORD("pigment_map"),
+             TAO_PEGTL_KEYWORD("interior_texture")> {};
 struct kw_array : TAO_PEGTL_KEYWORD("array") {};
 
 /// A reserved statement word, kept as an item (its text says which).
@@ -124,7 +130,7 @@ struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle
                      kw_texture, kw_normal, kw_interior, kw_ambient, kw_background, kw_fog, kw_media,
                      kw_photons, kw_light_source, kw_plane, kw_merge, kw_difference,
                      kw_intersection, kw_sky_sphere, kw_torus, kw_superellipsoid, kw_lathe, kw_sor, kw_prism,
-                     kw_mesh2, kw_smooth_triangle, kw_skipped_shape> {};
+                     kw_mesh2, kw_smooth_triangle, kw_skipped_shape, kw_pov_words> {};
 
 /// The colour words: `rgb v`, `rgbf v`, `rgbt v`, `rgbft v` (longest first), and `color` / `colour` with POV-Ray's
 /// `red R green G blue B filter F transmit T` items.
@@ -138,7 +144,8 @@ struct constant : p::sor<TAO_PEGTL_KEYWORD("pi"), TAO_PEGTL_KEYWORD("x"), TAO_PE
                          TAO_PEGTL_KEYWORD("z"), TAO_PEGTL_KEYWORD("true"), TAO_PEGTL_KEYWORD("false"),
                          TAO_PEGTL_KEYWORD("on"), TAO_PEGTL_KEYWORD("off"), TAO_PEGTL_KEYWORD("yes"),
                          TAO_PEGTL_KEYWORD("no"), TAO_PEGTL_KEYWORD("version"), TAO_PEGTL_KEYWORD("clock_on"),
-                         TAO_PEGTL_KEYWORD("clock"), TAO_PEGTL_KEYWORD("image_width"),
+                         TAO_PEGTL_KEYWORD("clock"), TAO_PEGTL_KEYWORD("frame_number"),
+                         TAO_PEGTL_KEYWORD("image_width"),
                          TAO_PEGTL_KEYWORD("image_height")> {};
 /// A built-in function name (builtins.cpp gives each its meaning).
 struct function_name
@@ -176,9 +183,15 @@ struct vector_component : p::seq<sum> {};
 /// 4 and 5 after rgbf, rgbt and rgbft).
 struct vector_literal
     : p::seq<token<p::one<'<'>>, p::must<vector_component>,
-             p::star<p::sor<p::seq<vector_comma, p::must<vector_component>>, vector_component>>,
+             p::star<p::sor<p::seq<vector_comma, p::at<p::one<'>'>>>, p::seq<vector_comma, p::must<vector_component>>,
+                            vector_component>>,
              p::must<vector_close>> {};
-struct arguments : p::opt<inner_expression, p::star<separator, p::must<inner_expression>>> {};
+struct word;
+struct block;
+/// A macro's argument may be an object, pigment, texture, ... written out (`Frame(texture { T_Wood1 }, 2)`).
+struct object_argument : p::seq<token<word>, block> {};
+struct argument : p::sor<object_argument, inner_expression> {};
+struct arguments : p::opt<argument, p::star<separator, p::must<argument>>> {};
 struct function_call : p::seq<token<function_name>, p::must<open_paren>, arguments, p::must<close_paren>> {};
 struct macro_call : p::seq<token<identifier>, open_paren, arguments, p::must<close_paren>> {};
 struct variable : token<identifier> {};
@@ -202,7 +215,10 @@ struct function_parameters
     : p::seq<open_paren, p::opt<function_parameter, p::star<separator, p::must<function_parameter>>>,
              p::must<close_paren>> {};
 struct function_block : p::seq<token<p::one<'{'>>, body, p::must<close_brace>> {};
-struct function_literal : p::seq<token<kw_function>, p::opt<function_parameters>, p::must<function_block>> {};
+/// `function 300, 300 { ... }` in an image_map: the image's size.
+struct function_size : p::seq<sum, p::opt<separator>, sum> {};
+struct function_literal
+    : p::seq<token<kw_function>, p::opt<function_parameters>, p::opt<function_size>, p::must<function_block>> {};
 /// POV-Ray's `array[N]`, `array[N][M]`, with an optional `{ a, b, ... }` initialiser.
 struct close_index : token<p::one<']'>> {};
 struct array_dimension : p::seq<token<p::one<'['>>, p::must<inner_expression>, p::must<close_index>> {};
@@ -216,7 +232,9 @@ struct primary : p::sor<token<number>, token<string_literal>, vector_literal, pa
 /// number (`low_error_factor .5` is two items), never a member.
 struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z"),
                                TAO_PEGTL_KEYWORD("red"), TAO_PEGTL_KEYWORD("green"), TAO_PEGTL_KEYWORD("blue"),
-                               TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit")> {};
+                               TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit"),
+                               TAO_PEGTL_KEYWORD("gray"), TAO_PEGTL_KEYWORD("grey"), TAO_PEGTL_KEYWORD("u"),
+                               TAO_PEGTL_KEYWORD("v"), TAO_PEGTL_KEYWORD("t")> {};
 struct member : p::seq<p::one<'.'>, p::not_at<p::digit>, skip, p::must<token<component_name>>> {};
 /// `A[i]`: an element of an array.
 struct array_index : p::seq<token<p::one<'['>>, p::must<inner_expression>, p::must<close_index>> {};
@@ -290,8 +308,13 @@ struct declared_object : p::seq<token<word>, block, p::star<p::at<kw_texture>, t
 struct declared_string : p::seq<p::at<p::one<'"'>>, expression, p::opt<semicolon>> {};
 /// An array with an initialiser, or a function, may end without ';' (as POV-Ray reads them).
 struct declared_array : p::seq<p::at<p::sor<kw_array, kw_function>>, expression, p::opt<semicolon>> {};
+/// A macro call alone may end without ';' too (its body may end in an object or a function).
+struct declared_call : p::seq<macro_call, p::not_at<p::one<'+', '-', '*', '/', '.', '[', '<', '>', '=', '!', '&', '|',
+                                                          '?'>>,
+                              p::opt<semicolon>> {};
 struct declared_value
-    : p::sor<declared_object, declared_string, declared_array, p::seq<expression, p::must<semicolon>>> {};
+    : p::sor<declared_object, declared_string, declared_array, declared_call,
+             p::seq<expression, p::must<semicolon>>> {};
 struct declare_kind : p::sor<hash_declare, hash_local> {};
 struct declare : p::seq<declare_kind, p::must<declared_name>, p::star<array_index>, p::must<equals>,
                        p::must<declared_value>> {};
@@ -373,6 +396,7 @@ template <> inline constexpr Message error_message<escape_code> = "unknown escap
 template <> inline constexpr Message error_message<digits> = "expected digits after the exponent 'e'";
 template <> inline constexpr Message error_message<expression> = "expected an expression";
 template <> inline constexpr Message error_message<inner_expression> = "expected an expression";
+template <> inline constexpr Message error_message<argument> = "expected an expression";
 template <> inline constexpr Message error_message<operand> = "expected a value after the operator";
 template <> inline constexpr Message error_message<vector_component> = "expected a number for the vector component";
 template <> inline constexpr Message error_message<sum> = "expected a value after the operator";
@@ -385,7 +409,7 @@ template <> inline constexpr Message error_message<open_paren> = "expected '('";
 template <> inline constexpr Message error_message<close_paren> = "missing ')'";
 template <> inline constexpr Message error_message<conditional_colon> = "missing ':' in 'c ? a : b'";
 template <> inline constexpr Message error_message<token<component_name>> =
-    "expected x, y, z, red, green, blue, filter or transmit after '.'";
+    "expected x, y, z, u, v, t, red, green, blue, gray, filter or transmit after '.'";
 template <> inline constexpr Message error_message<close_brace> = kUnexpected;
 template <> inline constexpr Message error_message<end_directive> = kUnexpected;
 template <> inline constexpr Message error_message<end_of_file> = kUnexpected;
@@ -597,7 +621,7 @@ using selector = pt::selector<
                            g::colour_item, g::version_directive, g::ifdef_directive, g::ifndef_directive,
                            g::undef_directive, g::case_clause, g::range_clause, g::switch_directive,
                            g::break_directive, g::default_directive, g::default_block, g::function_literal,
-                           g::function_block, g::array_literal, g::array_block, g::array_index,
+                           g::function_block, g::array_literal, g::array_block, g::array_index, g::object_argument,
                            g::array_dimension>,
     // The nesting rules must be selected for the control's start / success / failure to see them; each holds
     // one expression, so it folds away.
@@ -655,7 +679,8 @@ NodeKind kind_of(const pt::node& n) {
          kind_if<g::function_parameter_name>(n, K::function_parameter, k) ||
          kind_if<g::function_block>(n, K::block, k) || kind_if<g::array_block>(n, K::block, k) ||
          kind_if<g::array_literal>(n, K::array_literal, k) || kind_if<g::array_index>(n, K::array_index, k) ||
-         kind_if<g::array_dimension>(n, K::array_index, k));
+         kind_if<g::array_dimension>(n, K::array_index, k) ||
+         kind_if<g::object_argument>(n, K::object_argument, k));
   return k;
 }
 

@@ -209,7 +209,7 @@ bool read_look(Evaluator& ev, Cursor& c, const Item& item, PovLook& look) {
     if (!look.texture) look.texture = ev.pov.default_texture;
     read_texture_item(ev, c, item, *look.texture);
     look.texture->name.clear();
-  } else if (w == "normal" || w == "interior" || w == "photons") {
+  } else if (w == "normal" || w == "interior" || w == "photons" || w == "interior_texture") {
     ignore_block(ev, c, item);
     return true;
   } else {
@@ -456,7 +456,8 @@ Value read_declared_object(Evaluator& ev, const Item& word, const Item& block) {
   if (w == "finish") return read_finish_block(ev, word, block);
   if (w == "texture") return read_texture_block(ev, word, block);
   if (is_object_word(w)) return read_object(ev, word, block);
-  if (w == "interior" || w == "media" || w == "normal" || w == "photons" || w == "fog") {
+  if (w == "color_map" || w == "colour_map" || w == "pigment_map") return read_map_block(ev, word, block);
+  if (w == "interior" || w == "media" || w == "normal" || w == "photons" || w == "fog" || w == "interior_texture") {
     ev.warn_once(std::string(w), *word.node, word.context,
                  "'" + std::string(w) + "' is ignored: thrifty shows diffuse reflection and emission only "
                  "(reported once)");

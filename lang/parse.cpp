@@ -34,7 +34,27 @@ void finish(SceneBuilder& b, scene::Diagnostics& diagnostics) {
                                                "will be black");
 }
 
+bool ends_with(const std::string& s, std::string_view end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+// A POV-Ray file without a camera gets POV-Ray's default one: at the origin, looking along +z, up y, the
+// vertical field of view of direction z and up y (2 atan(1/2), 53.13 degrees).
+void pov_default_camera(Evaluator& ev, SceneBuilder& b, const std::string& name) {
+  if (b.scene.camera || !b.scene.named_cameras.empty() || !ev.pov_file) return;
+  scene::Camera camera;
+  camera.location = glm::vec3(0.0f);
+  camera.look_at = glm::vec3(0.0f, 0.0f, 1.0f);
+  camera.fov = 2.0 * std::atan(0.5) * 180.0 / std::numbers::pi;
+  camera.where = file_location(name);
+  b.scene.camera = camera;
+  b.camera_angle.reset();
+  ev.warn_once("default camera", camera.where,
+               "the scene has no camera: POV-Ray's default camera is used (at the origin, looking along +z)");
+}
+
 void evaluate(Evaluator& ev, SceneBuilder& builder, std::string_view text, const std::string& name) {
+  ev.pov_file = ends_with(name, ".pov") || ends_with(name, ".inc");
   for (const auto& [key, value] : ev.options.defines) ev.declare(key, ev.evaluate_define(key, value), false);
   const SourceFile* file = ev.add_file(name, std::string(text), nullptr);
   std::uint32_t last = 1;
@@ -42,6 +62,7 @@ void evaluate(Evaluator& ev, SceneBuilder& builder, std::string_view text, const
   scene::SourceLocation end{{name, last, 1}, {}};
   Cursor cursor(ev, file->body(), Context{file, nullptr}, end);
   read_scene(ev, cursor, builder);
+  pov_default_camera(ev, builder, name);
   place_lights(ev, builder);
   size_planes(ev, builder);
   place_sky(ev, builder);

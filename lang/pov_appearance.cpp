@@ -83,7 +83,28 @@ void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out
   }
 }
 
+// Pattern modifiers: they change detail thrifty does not show, with or without a pattern in the same block.
+bool pattern_modifier(std::string_view w) {
+  for (std::string_view k : {"turbulence", "octaves", "omega", "lambda", "frequency", "phase", "ramp_wave",
+                             "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave",
+                             "noise_generator", "warp", "agate_turb", "brick_size", "mortar", "form", "metric",
+                             "offset", "solid", "orientation", "dist_exp", "major_radius", "exponent", "interpolate",
+                             "map_type", "once", "use_index", "use_color", "use_colour"})
+    if (w == k) return true;
+  return false;
+}
+
 }  // namespace
+
+PigmentRef read_map_block(Evaluator& ev, const Item& word, const Item& block) {
+  EvalLevel level(ev, word);
+  std::vector<ColourValue> listed;
+  map_colours(ev, block, listed);
+  auto p = std::make_shared<PigmentValue>();
+  p->colour = ColourValue{glm::dvec3(listed.empty() ? 0.5 : 0.0)};
+  for (const ColourValue& l : listed) p->colour.rgb += l.rgb / double(listed.size());
+  return p;
+}
 
 PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block) {
   EvalLevel level(ev, word);
@@ -152,7 +173,7 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
     }
     if (kind_of(*item->node) == ItemKind::block || kind_of(*item->node) == ItemKind::comma) continue;
     // Pattern modifiers (turbulence, octaves, lambda, warp { }, ...): they change detail thrifty does not show.
-    if (!pattern.empty() && item->node->is(NodeKind::identifier)) {
+    if ((!pattern.empty() || pattern_modifier(name)) && item->node->is(NodeKind::identifier)) {
       skip_values(ev, c);
       continue;
     }

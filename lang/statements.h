@@ -91,6 +91,8 @@ void read_comma(Cursor& c);
 
 /// POV-Ray's appearance (pov_appearance.cpp): pigment, finish and texture blocks start from the #default texture.
 PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block);
+/// A declared color_map / pigment_map: a pigment of the mean of its colours (as the pigments that use it show).
+PigmentRef read_map_block(Evaluator& ev, const Item& word, const Item& block);
 FinishRef read_finish_block(Evaluator& ev, const Item& word, const Item& block);
 TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block);
 /// Reads a pigment, finish, normal (ignored) or texture transform into `t`; false if the item is none of them.

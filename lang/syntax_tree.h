@@ -24,7 +24,7 @@ enum class NodeKind {
   while_directive, for_directive, macro_directive, message_directive, hash_debug, hash_warning, hash_error,
   bracket, colour_word, colour_part, colour_expression, colour_item, version_directive, ifdef_directive,
   ifndef_directive, undef_directive, case_clause, range_clause, switch_directive, break_directive, default_directive,
-  function_literal, function_parameter, array_literal, array_index,
+  function_literal, function_parameter, array_literal, array_index, object_argument,
 };
 
 /// One node: its kind, its text (for tokens; empty for structures), where it starts, its children.

@@ -37,7 +37,8 @@ TEST(Grammar, AcceptsItemsAndDirectives) {
 TEST(Grammar, ReportsSyntaxErrors) {
   EXPECT_EQ(syntax_error("#declare S = \"abc\n"), "1:14: unterminated string");
   EXPECT_EQ(syntax_error("box { 0, 1 }\n/* open"), "2:1: unterminated comment");
-  EXPECT_EQ(syntax_error("#declare V = <1, 2, >;"), "1:21: expected a number for the vector component");
+  EXPECT_EQ(syntax_error("#declare V = <1, 2, , 3>;"), "1:21: expected a number for the vector component");
+  EXPECT_EQ(syntax_error("#declare V = <1, 2, 3, >;"), "ok");  // a trailing comma, as POV-Ray allows
   EXPECT_EQ(syntax_error("#declare V = <1, 2, 3;"), "1:22: missing '>' to close the vector");
   EXPECT_EQ(syntax_error("sphere { 0, 1\n"), "1:8: missing '}' for this '{'");
   EXPECT_EQ(syntax_error("#declare A = 1\nbox"), "2:1: missing ';' after the declared value");
