@@ -295,7 +295,10 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
 void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
   using K = Modifier::Kind;
   if (m.kind == K::clip) {
-    if (m.clipper->meshes.empty()) return;  // clipped by a shape skipped as not built yet: left whole
+    if (m.clipper->meshes.empty()) {  // clipped by a shape skipped as not built yet: left whole
+      object.skipped.insert(object.skipped.end(), m.clipper->skipped.begin(), m.clipper->skipped.end());
+      return;
+    }
     return clip_object(ev, m.at, object, *m.clipper);
   }
   for (PendingMesh& p : object.meshes) {
@@ -344,6 +347,7 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
   bool nothing = false;
   auto add_child = [&](const ObjectValue& child, std::vector<std::size_t>& starts, ObjectValue& object) {
     ++children;
+    object.skipped.insert(object.skipped.end(), child.skipped.begin(), child.skipped.end());
     if (child.meshes.empty()) {
       nothing = nothing || kind == "intersection" || (kind == "difference" && children == 1);
       return;
@@ -411,9 +415,9 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
   std::string shape(word_of(word));
   if (is_skipped_shape(shape)) {
     // POV-Ray's shapes thrifty does not tessellate yet: the rest of the scene loads; CSG treats them as empty.
-    ev.warn_once("skipped " + shape, *word.node, word.context,
-                 "'" + shape + "' is not drawn: thrifty does not build this shape yet (reported once)");
-    return std::make_shared<ObjectValue>();
+    auto skipped = std::make_shared<ObjectValue>();
+    skipped->skipped.emplace_back(shape, ev.location(word));
+    return skipped;
   }
   Cursor c(ev, block);
   if (shape == "union" || shape == "object" || shape == "merge" || shape == "difference" || shape == "intersection")

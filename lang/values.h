@@ -31,6 +31,9 @@ struct PendingMesh {
 /// An object: one mesh, or a union's meshes.
 struct ObjectValue {
   std::vector<PendingMesh> meshes;
+  /// Shapes thrifty does not build yet, read past in this object: their kind and place, warned about once the
+  /// object is placed in the scene (so a declaration in an include file that is never used stays quiet).
+  std::vector<std::pair<std::string, scene::SourceLocation>> skipped = {};
 };
 
 using MaterialRef = std::shared_ptr<const MaterialValue>;

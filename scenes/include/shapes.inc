@@ -61,4 +61,26 @@
 #end
 #macro Round_Cylinder_Merge(A, B, R, E) Round_Cylinder_Union(A, B, R, E) #end
 #macro Round_Cylinder(A, B, R, E, UseMerge) Round_Cylinder_Union(A, B, R, E) #end
+// POV-Ray's quadric shapes. The infinite cylinders are long closed cylinders (2000 units), which serves where a
+// scene cuts them with other shapes; the unit sphere and the planes are exact. The cones, paraboloids and
+// hyperboloids are quadrics, which thrifty does not build yet: they load as shapes without triangles (one warning).
+#declare Sphere = sphere { <0, 0, 0>, 1 }
+#declare Cylinder_X = cylinder { <-1000, 0, 0>, <1000, 0, 0>, 1 }
+#declare Cylinder_Y = cylinder { <0, -1000, 0>, <0, 1000, 0>, 1 }
+#declare Cylinder_Z = cylinder { <0, 0, -1000>, <0, 0, 1000>, 1 }
+#declare Plane_X = plane { x, 0 }
+#declare Plane_Y = plane { y, 0 }
+#declare Plane_Z = plane { z, 0 }
+#declare QCone_X = quadric { <-1, 1, 1>, <0, 0, 0>, <0, 0, 0>, 0 }
+#declare QCone_Y = quadric { <1, -1, 1>, <0, 0, 0>, <0, 0, 0>, 0 }
+#declare QCone_Z = quadric { <1, 1, -1>, <0, 0, 0>, <0, 0, 0>, 0 }
+#declare Cone_X = quadric { <-1, 1, 1>, <0, 0, 0>, <0, 0, 0>, 0 }
+#declare Cone_Y = quadric { <1, -1, 1>, <0, 0, 0>, <0, 0, 0>, 0 }
+#declare Cone_Z = quadric { <1, 1, -1>, <0, 0, 0>, <0, 0, 0>, 0 }
+#declare HalfCone_Y = quadric { <1, -1, 1>, <0, 0, 0>, <0, 0, 0>, 0 }
+#declare Paraboloid_X = quadric { <0, 1, 1>, <0, 0, 0>, <-1, 0, 0>, 0 }
+#declare Paraboloid_Y = quadric { <1, 0, 1>, <0, 0, 0>, <0, -1, 0>, 0 }
+#declare Paraboloid_Z = quadric { <1, 1, 0>, <0, 0, 0>, <0, 0, -1>, 0 }
+#declare Hyperboloid = quadric { <1, 1, -1>, <0, 0, 0>, <0, 0, 0>, -1 }
+#declare Hyperboloid_Y = quadric { <1, -1, 1>, <0, 0, 0>, <0, 0, 0>, -1 }
 #end
