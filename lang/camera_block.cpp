@@ -35,6 +35,7 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
   scene::Camera camera;
   camera.name = camera_name(ev, outer, word, b);
   Cursor c(ev, expect_block(ev, outer, word));
+  c.expand_declared("camera");
   camera.where = ev.location(word);
   // A named camera's `angle` waits for the image size like the unnamed one's, in a list of its own.
   std::optional<double> unnamed_angle = b.camera_angle;

@@ -302,6 +302,17 @@ void Cursor::message(const Node& n, const Context& context) {
   ev_.report(kind.is(NodeKind::hash_debug) ? scene::Severity::note : scene::Severity::warning, n, context, text);
 }
 
+void Cursor::expand_declared(const std::string& kind) {
+  const Item* first = peek();
+  if (!first || !first->node->is(NodeKind::identifier)) return;
+  const Value* v = ev_.lookup(first->node->string());
+  const BlockValue* b = v ? std::get_if<BlockValue>(v) : nullptr;
+  if (!b || b->kind != kind) return;
+  const BlockValue block = *b;
+  next();
+  push_block(Item{block.block, Context{block.file, block.chain}});
+}
+
 void Cursor::push_macro(const Node& call, const Context& context) {
   std::string name = call.children.front()->string();
   const Macro* m = ev_.macro(name);

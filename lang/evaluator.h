@@ -103,6 +103,10 @@ class Cursor {
   const Item* peek();
   /// Where the list ends, for "missing ... before '}'" errors.
   const scene::SourceLocation& end() const { return end_; }
+  /// Reads the items of `block` next, then the rest (a declared camera, light or sky inside its own block).
+  void push_block(const Item& block) { push(*block.node->children.front(), block.context, false); }
+  /// Takes the first item if it names a declared block of `kind` and reads that block's items first.
+  void expand_declared(const std::string& kind);
   /// Expands the macro call `call` (a macro_call node) into this cursor.
   void push_macro(const Node& call, const Context& context);
 

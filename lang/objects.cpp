@@ -461,6 +461,8 @@ Value read_declared_object(Evaluator& ev, const Item& word, const Item& block) {
   if (w == "texture") return read_texture_block(ev, word, block);
   if (is_object_word(w)) return read_object(ev, word, block);
   if (w == "color_map" || w == "colour_map" || w == "pigment_map") return read_map_block(ev, word, block);
+  if (w == "camera" || w == "light_source" || w == "sky_sphere")
+    return BlockValue{std::string(w), block.node, block.context.file, block.context.chain};
   if (w == "interior" || w == "media" || w == "normal" || w == "photons" || w == "fog" || w == "interior_texture") {
     ev.warn_once(std::string(w), *word.node, word.context,
                  "'" + std::string(w) + "' is ignored: thrifty shows diffuse reflection and emission only "

@@ -48,6 +48,7 @@ bool ignored_light_word(std::string_view w) {
 
 void read_light(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b) {
   Cursor c(ev, expect_block(ev, outer, word));
+  c.expand_declared("light_source");
   PendingLight l;
   l.where = ev.location(word);
   l.position = read_vector(ev, c, "the light's location");
@@ -164,6 +165,7 @@ static void scene_bounds(const SceneBuilder& b, glm::dvec3& lo, glm::dvec3& hi) 
 
 void read_sky_sphere(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b) {
   Cursor c(ev, expect_block(ev, outer, word));
+  c.expand_declared("sky_sphere");
   TextureValue t;
   bool pigment = false;
   while (std::optional<Item> item = c.next()) {

@@ -31,7 +31,8 @@ std::string type_name(const Value& v) {
     case 10: return "a function";
     case 11: return "an array";
     case 12: return "a random stream";
-    default: return "a declared " + std::get<IgnoredValue>(v).kind;
+    case 13: return "a declared " + std::get<IgnoredValue>(v).kind;
+    default: return "a declared " + std::get<BlockValue>(v).kind;
   }
 }
 

@@ -101,6 +101,15 @@ struct IgnoredValue {
   bool operator==(const IgnoredValue&) const = default;
 };
 
+/// A declared camera, light_source or sky_sphere: its block, read again where `camera { Name ... }` uses it.
+struct BlockValue {
+  std::string kind;  ///< "camera", "light_source", "sky_sphere"
+  const Node* block = nullptr;
+  const SourceFile* file = nullptr;
+  std::shared_ptr<const std::vector<scene::SourceFrame>> chain;
+  bool operator==(const BlockValue&) const = default;
+};
+
 struct ArrayValue;
 using FunctionRef = std::shared_ptr<const FunctionValue>;
 using ArrayRef = std::shared_ptr<ArrayValue>;
@@ -108,7 +117,7 @@ using ArrayRef = std::shared_ptr<ArrayValue>;
 /// A value: number, boolean, vector (an `rgb` colour is a vector), string, material, object, or one of POV-Ray's
 /// colour (with filter / transmit), pigment, finish and texture, function, array, random stream and ignored block.
 using Value = std::variant<double, bool, glm::dvec3, std::string, MaterialRef, ObjectRef, ColourValue, PigmentRef,
-                           FinishRef, TextureRef, FunctionRef, ArrayRef, SeedValue, IgnoredValue>;
+                           FinishRef, TextureRef, FunctionRef, ArrayRef, SeedValue, IgnoredValue, BlockValue>;
 
 /// POV-Ray's array: its elements (each set or not yet); `array[3][4]` is an array of 3 arrays of 4. Shared by the
 /// values that copy it until one element is assigned (copy on write, Evaluator::assign_element).

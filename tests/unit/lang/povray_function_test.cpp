@@ -255,5 +255,68 @@ TEST(PovIgnored, DeclaredInterior) {
             "'interior' is ignored: thrifty shows diffuse reflection and emission only (reported once)\n");
 }
 
+// A declared camera, light_source or sky_sphere is read again where its block names it, with more items after.
+TEST(PovDeclaredBlocks, CameraLightSky) {
+  ParseResult r = parse_string("#declare Cam = camera { location <0, 1, -5> look_at 0 }\n"
+                               "#declare L = light_source { <0, 5, -5> color rgb 1 }\n"
+                               "#declare Sky = sky_sphere { pigment { rgb <0.2, 0.3, 0.8> } }\n"
+                               "camera { Cam translate <1, 0, 0> }\n"
+                               "light_source { L }\n"
+                               "sky_sphere { Sky }\n"
+                               "sphere { 0, 1 }\n",
+                               "t.pov");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.scene.camera->location, glm::vec3(1, 1, -5));
+  EXPECT_EQ(r.scene.emitters().size(), 2u);  // the light and the sky
+}
+
+// A POV-Ray file without a camera gets POV-Ray's default camera; a .scene file still needs one.
+TEST(PovDefaults, DefaultCamera) {
+  ParseResult r = parse_string("light_source { <0, 5, -5> color rgb 1 }\nsphere { z * 5, 1 }\n", "t.pov");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.scene.camera->location, glm::vec3(0.0f));
+  EXPECT_EQ(r.scene.camera->look_at, glm::vec3(0, 0, 1));
+  EXPECT_NEAR(r.scene.camera->fov, 53.130102, 1e-5);
+  EXPECT_EQ(warnings_of(r), "the scene has no camera: POV-Ray's default camera is used (at the origin, looking "
+                            "along +z)\n");
+}
+
+// A POV-Ray camera looking straight down keeps x to its right; in a .scene file it stays an error.
+TEST(PovDefaults, CameraLookingDown) {
+  ParseResult r = parse_string("camera { location <0, 18, 0> look_at 0 }\n"
+                               "light_source { <0, 5, -5> color rgb 1 }\n",
+                               "t.pov");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.scene.camera->up, glm::vec3(0, 0, 1));
+  EXPECT_EQ(errors_of("camera { location <0, 18, 0> look_at 0 }\n"),
+            R"txt(t.scene:1:1: error: the camera's up direction is parallel to its view direction
+  camera { location <0, 18, 0> look_at 0 }
+  ^
+)txt");
+}
+
+// The standard includes of this part load without -I: stdinc.inc, stdcam.inc, the colour maps, the quadrics
+// (which warn only once an object uses one).
+TEST(PovIncludes, StandardSetMapsQuadrics) {
+  ParseResult r = parse_string("#include \"stdinc.inc\"\n#include \"stdcam.inc\"\n#include \"ash.map\"\n"
+                               "object { Cylinder_Y scale 0.2 pigment { wood color_map { M_Ash } } }\n",
+                               "t.pov");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(warnings_of(r).find("quadric"), std::string::npos);
+  ParseResult q = parse_string("#include \"shapes.inc\"\nlight_source { <0, 5, -5> color rgb 1 }\n"
+                               "object { Paraboloid_Y }\n",
+                               "t.pov");
+  EXPECT_NE(warnings_of(q).find("'quadric' is not drawn"), std::string::npos) << warnings_of(q);
+}
+
+// A macro takes an object or texture written out as an argument, and a declared call needs no ';'.
+TEST(PovMacros, ObjectArgumentsAndOptionalSemicolon) {
+  ParseResult r = parse_snippet("#macro Place(O, T) object { O texture { T } translate y } #end\n"
+                                "#declare P = Place(sphere { 0, 1 }, texture { pigment { rgb 0.5 } })\n"
+                                "object { P }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.scene.meshes.size(), 2u);
+}
+
 }  // namespace
 }  // namespace thrifty::lang
