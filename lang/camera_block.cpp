@@ -55,6 +55,11 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
       if (!b.camera_projection.empty() && b.camera_projection != "orthographic") degrees = std::min(degrees, 150.0);
       if (!(degrees > 0 && degrees < 180))
         ev.fail(value, std::string(w) + " must be between 0 and 180 degrees, found " + number_text(degrees));
+      // A panoramic or spherical camera's vertical angle after a comma: drawn as perspective, it is not needed.
+      if (!b.camera_projection.empty() && c.peek() && kind_of(*c.peek()->node) == ItemKind::comma) {
+        c.next();
+        need_item(ev, c, "the camera's vertical angle");
+      }
       if (w == "fov") {
         camera.fov = degrees;
         b.camera_angle.reset();

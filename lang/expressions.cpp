@@ -102,6 +102,10 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
   }
   if (n.is(NodeKind::identifier)) return variable(n, context);
   if (n.is(NodeKind::vector_literal)) {
+    if (n.children.size() == 2 && pov_file) {  // POV-Ray promotes a 2D vector (uv, prism points) with z = 0
+      Item u{n.children[0].get(), context}, v{n.children[1].get(), context};
+      return glm::dvec3(number(u, "for a vector component"), number(v, "for a vector component"), 0.0);
+    }
     if (n.children.size() != 3)
       fail(n, context, "expected 3 components in the vector, found " + std::to_string(n.children.size()) +
                            (n.children.size() < 3 ? " (without a comma, '1 -2' subtracts: write <1, -2, 3>)"

@@ -118,7 +118,7 @@ struct kw_function : TAO_PEGTL_KEYWORD("function") {};
 struct kw_pov_words
     : p::sor<TAO_PEGTL_KEYWORD("right"), TAO_PEGTL_KEYWORD("direction"), TAO_PEGTL_KEYWORD("sky"),
              TAO_PEGTL_KEYWORD("color_map"), TAO_PEGTL_KEYWORD("colour_map"), TAO_PEGTL_KEYWORD("pigment_map"),
-             TAO_PEGTL_KEYWORD("interior_texture")> {};
+             TAO_PEGTL_KEYWORD("interior_texture"), TAO_PEGTL_KEYWORD("density")> {};
 struct kw_array : TAO_PEGTL_KEYWORD("array") {};
 
 /// A reserved statement word, kept as an item (its text says which).

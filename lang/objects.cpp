@@ -138,6 +138,13 @@ Maker read_disc(Evaluator& ev, Cursor& c) {
   glm::dvec3 normal = read_vector(ev, c, "the disc's normal");
   read_comma(c);
   double r = read_radius(ev, c, "the disc's radius");
+  if (const Item* next = c.peek(); next && kind_of(*next->node) == ItemKind::comma) {  // POV-Ray's hole radius
+    c.next();
+    Item hole = need_item(ev, c, "the disc's hole radius");
+    if (ev.number(hole, "for the disc's hole radius") > 0)
+      ev.warn_once("disc hole", *hole.node, hole.context,
+                   "a disc's hole is not cut yet: the disc is drawn whole (reported once)");
+  }
   return [=](const Options& o) { return make_disc(f(centre), f(normal), static_cast<float>(r), o.segments); };
 }
 
@@ -225,16 +232,19 @@ void add_look(Evaluator& ev, const PovLook& look, std::vector<Modifier>& out) {
   out.push_back({Modifier::Kind::material, {}, texture_material(ev, *look.texture, ev.location(*look.at))});
 }
 
-// clipped_by { object }: the object to clip by, or null for POV-Ray's `clipped_by { bounded_by }` (ignored).
-ObjectRef read_clipper(Evaluator& ev, Cursor& outer, const Item& word) {
+// clipped_by { objects }: the objects to clip by (POV-Ray clips by each), or none for POV-Ray's
+// `clipped_by { bounded_by }` (ignored).
+std::vector<ObjectRef> read_clipper(Evaluator& ev, Cursor& outer, const Item& word) {
   Cursor c(ev, expect_block(ev, outer, word));
+  std::vector<ObjectRef> clippers;
   ObjectRef clipper;
   while (std::optional<Item> item = c.next()) {
-    if (clipper) ev.fail(*item, "clipped_by takes one object here (put several in an intersection)");
+    if (clipper) clippers.push_back(clipper);
+    clipper = nullptr;
     if (word_of(*item) == "bounded_by") {
       ev.warn_once("clipped_by bounded_by", *item->node, item->context,
                    "clipped_by { bounded_by } is ignored: bounded_by is not read (reported once)");
-      return nullptr;
+      return {};
     }
     if (is_object_word(word_of(*item))) {
       clipper = read_object(ev, *item, expect_block(ev, c, *item));
@@ -246,8 +256,9 @@ ObjectRef read_clipper(Evaluator& ev, Cursor& outer, const Item& word) {
     if (!o) ev.fail(*item, "expected an object in clipped_by, found " + type_name(v));
     clipper = *o;
   }
-  if (!clipper) ev.fail(word, "clipped_by needs an object");
-  return clipper;
+  if (clipper) clippers.push_back(clipper);
+  if (clippers.empty()) ev.fail(word, "clipped_by needs an object");
+  return clippers;
 }
 
 // A modifier, or false if the item is none. Reads the modifier's value from the cursor.
@@ -260,7 +271,7 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
   } else if (flag == "inverse") {
     out.push_back({K::inverse});
   } else if (flag == "hollow" || flag == "no_shadow" || flag == "no_image" || flag == "no_reflection" ||
-             flag == "no_radiosity" || flag == "double_illuminate" || flag == "sturm") {
+             flag == "no_radiosity" || flag == "double_illuminate" || flag == "sturm" || flag == "uv_mapping") {
     // Flags of POV-Ray's ray tracer (media inside, shadow and visibility tricks): a diffuse solution has no use.
     if (const Item* next = c.peek(); next && next->node->is(NodeKind::constant)) c.next();
   } else if (flag == "inside_vector") {  // POV-Ray's inside test for meshes in CSG: the mesh's own closedness decides
@@ -268,7 +279,7 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
   } else if (flag == "bounded_by") {
     expect_block(ev, c, item);
   } else if (flag == "clipped_by") {
-    if (ObjectRef clipper = read_clipper(ev, c, item)) out.push_back({K::clip, {}, nullptr, {}, clipper, item});
+    for (const ObjectRef& clipper : read_clipper(ev, c, item)) out.push_back({K::clip, {}, nullptr, {}, clipper, item});
   } else if (w == "translate") {
     out.push_back({K::translate, read_vector(ev, c, "the translation")});
   } else if (w == "rotate") {
@@ -463,7 +474,8 @@ Value read_declared_object(Evaluator& ev, const Item& word, const Item& block) {
   if (w == "color_map" || w == "colour_map" || w == "pigment_map") return read_map_block(ev, word, block);
   if (w == "camera" || w == "light_source" || w == "sky_sphere")
     return BlockValue{std::string(w), block.node, block.context.file, block.context.chain};
-  if (w == "interior" || w == "media" || w == "normal" || w == "photons" || w == "fog" || w == "interior_texture") {
+  if (w == "interior" || w == "media" || w == "normal" || w == "photons" || w == "fog" || w == "interior_texture" ||
+      w == "density") {
     ev.warn_once(std::string(w), *word.node, word.context,
                  "'" + std::string(w) + "' is ignored: thrifty shows diffuse reflection and emission only "
                  "(reported once)");

@@ -71,11 +71,23 @@ void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out
     if (kind_of(*entry->node) != ItemKind::bracket) misplaced(ev, *entry, "in a map", "'[value colour]' entries");
     Cursor e(ev, *entry);
     while (std::optional<Item> item = e.next()) {
-      if (kind_of(*item->node) == ItemKind::comma) continue;
+      if (kind_of(*item->node) == ItemKind::comma || kind_of(*item->node) == ItemKind::block) continue;
       if (word_of(*item) == "pigment") {
         out.push_back(read_pigment_block(ev, *item, expect_block(ev, e, *item))->colour);
         continue;
       }
+      const std::string name = name_of(*item);
+      if (name == "color_map" || name == "colour_map" || name == "pigment_map") {  // a pattern's own map
+        map_colours(ev, expect_block(ev, e, *item), out);
+        continue;
+      }
+      if (kind_of(*item->node) == ItemKind::word) {  // a pattern's transform: scale, rotate, ...
+        if (e.peek() && kind_of(*e.peek()->node) != ItemKind::word) e.next();
+        continue;
+      }
+      // A pattern written in the entry (`[0.5 gradient z color_map { ... }]`) and its modifiers: not shown.
+      if (item->node->is(NodeKind::identifier) && !ev.lookup(item->node->string())) continue;
+      if (item->node->is(NodeKind::function_literal)) continue;
       Value v = ev.evaluate(*item);
       if (std::holds_alternative<double>(v) && !item->node->is(NodeKind::colour_expression)) continue;
       out.push_back(colour_of(ev, *item, v, "in a map entry"));

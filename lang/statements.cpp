@@ -171,6 +171,15 @@ void read_scene(Evaluator& ev, Cursor& c, SceneBuilder& b) {
       add_object(ev, b, *read_object(ev, *item, expect_block(ev, c, *item)));
     } else if (w == "material") {
       ev.fail(*item, "a material belongs inside an object, or in a #declare");
+    } else if (item->node->is(NodeKind::identifier) && item->node->string() == "default" && c.peek() &&
+               kind_of(*c.peek()->node) == ItemKind::block && !ev.lookup("default")) {
+      read_default(ev, *c.next());  // POV-Ray's old `default { ... }`, without '#'
+    } else if (item->node->is(NodeKind::identifier) &&
+               (item->node->string() == "rainbow" || item->node->string() == "light_group") && c.peek() &&
+               kind_of(*c.peek()->node) == ItemKind::block && !ev.lookup(item->node->string())) {
+      c.next();
+      ev.warn_once(item->node->string(), *item->node, item->context,
+                   "'" + item->node->string() + "' is ignored: thrifty does not read it yet (reported once)");
     } else if (kind_of(*item->node) == ItemKind::expression) {
       Value v = ev.evaluate(*item);
       if (const ObjectRef* o = std::get_if<ObjectRef>(&v)) {

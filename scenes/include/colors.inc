@@ -128,6 +128,7 @@
 #declare OldGold = rgb <0.81, 0.71, 0.23>;
 #declare Feldspar = rgb <0.82, 0.57, 0.46>;
 #declare Quartz = rgb <0.85, 0.85, 0.95>;
+#declare Mica = rgb <0.05, 0.05, 0.05>;
 #declare NeonPink = rgb <1, 0.43, 0.78>;
 #declare DarkPurple = rgb <0.53, 0.12, 0.47>;
 #declare NeonBlue = rgb <0.3, 0.3, 1>;

@@ -125,4 +125,8 @@
 #declare Lightning1 = texture { pigment { color rgb <0.25, 0.25, 0.45> } finish { diffuse 0.7 } }
 #declare Lightning2 = texture { pigment { color rgb <0.25, 0.25, 0.45> } finish { diffuse 0.7 } }
 #declare Starfield = texture { pigment { color rgb <0.02, 0.02, 0.02> } finish { diffuse 0.7 } }
+// The marble colour maps, for pigments of one's own (shown as their mean colour).
+#declare White_Marble_Map = color_map { [0.0 rgb <0.9, 0.9, 0.88>] [0.8 rgb <0.85, 0.85, 0.82>] [1.0 rgb <0.5, 0.5, 0.5>] }
+#declare Red_Marble_Map = color_map { [0.0 rgb <0.85, 0.5, 0.45>] [0.8 rgb <0.8, 0.45, 0.4>] [1.0 rgb <0.5, 0.15, 0.1>] }
+#declare Blood_Marble_Map = color_map { [0.0 rgb <0.6, 0.12, 0.12>] [0.8 rgb <0.5, 0.08, 0.08>] [1.0 rgb <0.2, 0.0, 0.0>] }
 #end

@@ -132,11 +132,17 @@ TEST(PovCsg, OpenChildIsAnError) {
   difference {
   ^
 )txt");
-  EXPECT_EQ(errors_of("box { 0, 1 clipped_by { box { 0, 1 } sphere { 0, 1 } } }\n"),
-            R"txt(t.scene:1:38: error: clipped_by takes one object here (put several in an intersection)
-  box { 0, 1 clipped_by { box { 0, 1 } sphere { 0, 1 } } }
-                                       ^
-)txt");
+}
+
+// Several objects in clipped_by clip by each, as POV-Ray does: what is left lies inside all of them.
+TEST(PovCsg, ClippedBySeveralObjects) {
+  ParseResult r = parse_snippet("box { 0, 1 clipped_by { plane { -x, -0.5 } plane { -y, -0.5 } } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  ASSERT_EQ(r.scene.meshes.size(), 2u);
+  for (const glm::vec3& p : r.scene.meshes[1].positions) {
+    EXPECT_GE(p.x, 0.5f - 1e-5f);
+    EXPECT_GE(p.y, 0.5f - 1e-5f);
+  }
 }
 
 }  // namespace
