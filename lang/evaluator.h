@@ -232,6 +232,7 @@ class Evaluator {
  private:
   Value evaluate_macro(const Node& n, const Context& context);
   Value colour_literal(const Node& n, const Context& context);
+  Value colour_literal_plain(const std::string& word, const Node& operand, const Context& context);
   Value colour_expression(const Node& n, const Context& context);
   Value call_function(const Node& n, const Context& context);
   Value binary(const Node& n, const Context& context);

@@ -340,9 +340,23 @@ std::string Evaluator::string(const Item& item, std::string_view what) {
 namespace thrifty::lang {
 
 // rgb v, rgbf v, rgbt v, rgbft v: a vector literal of 3, 4 or 5 components, or a value promoted to them.
+// POV-Ray's srgb, srgbf, srgbt, srgbft: the colour components in sRGB's encoding, decoded to linear light.
+static double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+
 Value Evaluator::colour_literal(const Node& n, const Context& context) {
-  const std::string& word = n.children[0]->string();
-  const Node& operand = *n.children[1];
+  if (n.children[0]->string().front() == 's') {
+    Value v = colour_literal_plain(n.children[0]->string().substr(1), *n.children[1], context);
+    if (glm::dvec3* w = std::get_if<glm::dvec3>(&v))
+      for (int i = 0; i < 3; ++i) (*w)[i] = srgb_to_linear((*w)[i]);
+    if (ColourValue* c = std::get_if<ColourValue>(&v))
+      for (int i = 0; i < 3; ++i) c->rgb[i] = srgb_to_linear(c->rgb[i]);
+    return v;
+  }
+  return colour_literal_plain(n.children[0]->string(), *n.children[1], context);
+}
+
+Value Evaluator::colour_literal_plain(const std::string& word, const Node& operand_node, const Context& context) {
+  const Node& operand = operand_node;
   Item item{&operand, context};
   if (word == "rgb") return vector(item, "after 'rgb'");
   const std::size_t want = word == "rgbft" ? 5 : 4;

@@ -135,7 +135,8 @@ struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle
 /// The colour words: `rgb v`, `rgbf v`, `rgbt v`, `rgbft v` (longest first), and `color` / `colour` with POV-Ray's
 /// `red R green G blue B filter F transmit T` items.
 struct kw_rgb : p::sor<TAO_PEGTL_KEYWORD("rgbft"), TAO_PEGTL_KEYWORD("rgbf"), TAO_PEGTL_KEYWORD("rgbt"),
-                       TAO_PEGTL_KEYWORD("rgb")> {};
+                       TAO_PEGTL_KEYWORD("rgb"), TAO_PEGTL_KEYWORD("srgbft"), TAO_PEGTL_KEYWORD("srgbf"),
+                       TAO_PEGTL_KEYWORD("srgbt"), TAO_PEGTL_KEYWORD("srgb")> {};
 struct kw_color : p::sor<TAO_PEGTL_KEYWORD("color"), TAO_PEGTL_KEYWORD("colour")> {};
 struct colour_part : p::sor<TAO_PEGTL_KEYWORD("red"), TAO_PEGTL_KEYWORD("green"), TAO_PEGTL_KEYWORD("blue"),
                             TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit")> {};
@@ -312,9 +313,10 @@ struct declared_array : p::seq<p::at<p::sor<kw_array, kw_function>>, expression,
 struct declared_call : p::seq<macro_call, p::not_at<p::one<'+', '-', '*', '/', '.', '[', '<', '>', '=', '!', '&', '|',
                                                           '?'>>,
                               p::opt<semicolon>> {};
+/// A declaration right before another directive needs no ';' (POV-Ray's files leave it out there).
 struct declared_value
     : p::sor<declared_object, declared_string, declared_array, declared_call,
-             p::seq<expression, p::must<semicolon>>> {};
+             p::seq<expression, p::sor<p::at<p::one<'#'>>, p::must<semicolon>>>> {};
 struct declare_kind : p::sor<hash_declare, hash_local> {};
 struct declare : p::seq<declare_kind, p::must<declared_name>, p::star<array_index>, p::must<equals>,
                        p::must<declared_value>> {};

@@ -318,5 +318,24 @@ TEST(PovMacros, ObjectArgumentsAndOptionalSemicolon) {
   EXPECT_EQ(r.scene.meshes.size(), 2u);
 }
 
+// srgb colours are decoded to linear light; a declaration before another directive needs no ';'.
+TEST(PovColours, SrgbAndSemicolonBeforeADirective) {
+  EXPECT_EQ(value_of("srgb <0.5, 1, 0>"), "<0.214041, 1, 0>");
+  EXPECT_EQ(notes_of("#declare A = array[2] { 1, 2 }\n#declare B = A\n#debug str(B[1], 0, 0)\n"), "2 ");
+}
+
+// POV-Ray's old `default { }` without '#'; a disc's hole radius is read (the disc drawn whole, one warning).
+TEST(PovOldForms, DefaultWithoutHashAndDiscHole) {
+  ParseResult r = parse_string("default { pigment { rgb <0.5, 0.25, 0> } }\n"
+                               "light_source { <0, 5, -5> color rgb 1 }\n"
+                               "disc { 0, y, 2, 1 }\n",
+                               "t.pov");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const scene::Mesh& disc = r.scene.meshes.back();
+  EXPECT_NEAR(r.scene.materials[disc.material].diffuse.x, 0.3, 1e-6);
+  EXPECT_NE(warnings_of(r).find("a disc's hole is not cut yet: the disc is drawn whole (reported once)"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace thrifty::lang
