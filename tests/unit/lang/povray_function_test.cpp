@@ -331,7 +331,7 @@ TEST(PovOldForms, DefaultWithoutHashAndDiscHole) {
                                "disc { 0, y, 2, 1 }\n",
                                "t.pov");
   ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
-  const scene::Mesh& disc = r.scene.meshes.back();
+  const scene::Mesh& disc = r.scene.meshes.front();  // the light is placed after the objects
   EXPECT_NEAR(r.scene.materials[disc.material].diffuse.x, 0.3, 1e-6);
   EXPECT_NE(warnings_of(r).find("a disc's hole is not cut yet: the disc is drawn whole (reported once)"),
             std::string::npos);
