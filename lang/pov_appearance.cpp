@@ -31,6 +31,13 @@ bool pattern_word(std::string_view w) {
   return false;
 }
 
+// The patterns followed by an argument of their own (a direction, a count, a block).
+bool pattern_takes_argument(std::string_view name) {
+  return name == "gradient" || name == "spiral1" || name == "spiral2" || name == "mandel" || name == "julia" ||
+         name == "tiling" || name == "image_map" || name == "image_pattern" || name == "function" ||
+         name == "pigment_pattern" || name == "object" || name == "density_file" || name == "slope";
+}
+
 std::string name_of(const Item& item) {
   if (kind_of(*item.node) == ItemKind::word) return std::string(word_of(item));
   if (item.node->is(NodeKind::identifier)) return item.node->string();
@@ -132,10 +139,7 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
     first = false;
     if (pattern_word(name)) {
       pattern = name;
-      if (name == "gradient" || name == "spiral1" || name == "spiral2" || name == "mandel" || name == "julia" ||
-          name == "tiling" || name == "image_map" || name == "image_pattern" || name == "function" ||
-          name == "pigment_pattern" || name == "object" || name == "density_file" || name == "slope")
-        if (c.peek()) c.next();  // the pattern's own argument (a direction, a count, a block)
+      if (pattern_takes_argument(name) && c.peek()) c.next();  // its direction, count or block
       continue;
     }
     if (item->node->is(NodeKind::function_literal)) {  // a function pattern
@@ -257,15 +261,58 @@ TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block
   Cursor c(ev, block);
   auto t = std::make_shared<TextureValue>(ev.pov.default_texture);
   t->name.clear();
-  if (const Item* first = c.peek(); first && kind_of(*first->node) == ItemKind::expression) {
+  if (const Item* first = c.peek(); first && kind_of(*first->node) == ItemKind::expression &&
+                                    !first->node->is(NodeKind::function_literal) &&
+                                    !(first->node->is(NodeKind::identifier) && !ev.lookup(first->node->string()))) {
     Item item = *c.next();
     Value v = ev.evaluate(item);
     const TextureRef* base = std::get_if<TextureRef>(&v);
     if (!base) ev.fail(item, "expected a declared texture, found " + type_name(v));
     *t = **base;
   }
-  while (std::optional<Item> item = c.next())
-    if (!read_texture_item(ev, c, *item, *t)) misplaced(ev, *item, "in a texture", "pigment, finish or normal");
+  // A patterned texture (`texture { checker texture { A } texture { B } }`, `gradient x texture_map { ... }`)
+  // shows its first texture: the pattern's detail is not shown yet.
+  std::string pattern;
+  bool taken = false;
+  while (std::optional<Item> item = c.next()) {
+    const std::string name = name_of(*item);
+    if (kind_of(*item->node) != ItemKind::word && pattern_word(name)) {
+      pattern = name;
+      if (pattern_takes_argument(name) && c.peek()) c.next();
+    } else if (item->node->is(NodeKind::function_literal)) {
+      pattern = "function";
+    } else if (name == "texture") {
+      TextureRef nested = read_texture_block(ev, *item, expect_block(ev, c, *item));
+      if (!taken) *t = *nested;
+      taken = true;
+    } else if (name == "texture_map" || name == "material_map") {
+      const Item block = expect_block(ev, c, *item);
+      if (pattern.empty()) pattern = name;
+      if (name == "material_map" || taken) continue;
+      Cursor map(ev, block);
+      std::optional<Item> entry = map.next();
+      if (!entry || kind_of(*entry->node) != ItemKind::bracket) continue;
+      Cursor e(ev, *entry);
+      while (std::optional<Item> part = e.next()) {
+        if (kind_of(*part->node) == ItemKind::comma) continue;
+        if (read_texture_item(ev, e, *part, *t)) continue;
+        if (kind_of(*part->node) != ItemKind::expression) misplaced(ev, *part, "in a texture_map entry", "a texture");
+        Value v = ev.evaluate(*part);
+        if (const TextureRef* base = std::get_if<TextureRef>(&v)) *t = **base;
+      }
+      taken = true;
+    } else if (!pattern.empty() && item->node->is(NodeKind::identifier) && !ev.lookup(name)) {
+      skip_values(ev, c);  // the pattern's modifiers
+    } else if (kind_of(*item->node) == ItemKind::expression && !pattern.empty() && !item->node->is(NodeKind::identifier)) {
+      continue;  // a pattern's number (checker's or brick's values)
+    } else if (!read_texture_item(ev, c, *item, *t)) {
+      misplaced(ev, *item, "in a texture", "pigment, finish or normal");
+    }
+  }
+  if (!pattern.empty())
+    ev.warn_once("texture pattern", *word.node, word.context,
+                 "patterned textures ('" + pattern + "' here) show their first texture: texture detail is not "
+                 "shown yet (reported once)");
   return t;
 }
 

@@ -337,5 +337,17 @@ TEST(PovOldForms, DefaultWithoutHashAndDiscHole) {
             std::string::npos);
 }
 
+// A patterned texture shows its first texture (one warning): checker with nested textures, and texture_map.
+TEST(PovTexturePatterns, FirstTextureShown) {
+  ParseResult r = parse_snippet(
+      "box { 0, 1 texture { checker texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb 1 } } } }\n"
+      "box { 2, 3 texture { gradient x texture_map { [0.2 pigment { rgb <0, 1, 0> }] [0.8 pigment { rgb 1 }] } } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_NEAR(r.scene.materials[r.scene.meshes[1].material].diffuse.x, 0.6, 1e-6);
+  EXPECT_NEAR(r.scene.materials[r.scene.meshes[2].material].diffuse.y, 0.6, 1e-6);
+  EXPECT_EQ(warnings_of(r), "patterned textures ('checker' here) show their first texture: texture detail is not "
+                            "shown yet (reported once)\n");
+}
+
 }  // namespace
 }  // namespace thrifty::lang
