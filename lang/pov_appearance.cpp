@@ -303,8 +303,10 @@ TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block
       taken = true;
     } else if (!pattern.empty() && item->node->is(NodeKind::identifier) && !ev.lookup(name)) {
       skip_values(ev, c);  // the pattern's modifiers
-    } else if (kind_of(*item->node) == ItemKind::expression && !pattern.empty() && !item->node->is(NodeKind::identifier)) {
-      continue;  // a pattern's number (checker's or brick's values)
+    } else if (!pattern.empty() && (kind_of(*item->node) == ItemKind::comma ||
+                                    (kind_of(*item->node) == ItemKind::expression &&
+                                     !item->node->is(NodeKind::identifier)))) {
+      continue;  // a pattern's commas and numbers (checker's or brick's values)
     } else if (!read_texture_item(ev, c, *item, *t)) {
       misplaced(ev, *item, "in a texture", "pigment, finish or normal");
     }
