@@ -12,6 +12,7 @@ bool is_directive(const Node& n) {
   return n.is(NodeKind::declare) || n.is(NodeKind::include) || n.is(NodeKind::if_directive) ||
          n.is(NodeKind::while_directive) || n.is(NodeKind::for_directive) || n.is(NodeKind::macro_directive) ||
          n.is(NodeKind::message_directive) || n.is(NodeKind::version_directive) ||
+         n.is(NodeKind::file_directive) || n.is(NodeKind::read_directive) ||
          n.is(NodeKind::ifdef_directive) || n.is(NodeKind::ifndef_directive) || n.is(NodeKind::undef_directive) ||
          n.is(NodeKind::switch_directive) || n.is(NodeKind::break_directive) || n.is(NodeKind::default_directive);
 }
@@ -122,6 +123,10 @@ void Cursor::directive(const Node& n, const Context& context) {
   if (n.is(NodeKind::if_directive)) return if_directive(n, context);
   if (n.is(NodeKind::for_directive)) return for_directive(n, context);
   if (n.is(NodeKind::message_directive)) return message(n, context);
+  if (n.is(NodeKind::file_directive))  // #fopen, #write, #fclose: POV-Ray scenes that write HTML or data
+    return ev_.warn_once("file output", n, context,
+                         "#fopen, #write and #fclose are ignored: thrifty writes no files from a scene (reported once)");
+  if (n.is(NodeKind::read_directive)) ev_.fail(n, context, "#read is not supported: thrifty reads no data files");
   if (n.is(NodeKind::ifdef_directive) || n.is(NodeKind::ifndef_directive)) return if_directive(n, context);
   if (n.is(NodeKind::switch_directive)) return switch_directive(n, context);
   if (n.is(NodeKind::break_directive)) return break_directive(n, context);
@@ -212,13 +217,28 @@ void Cursor::include(const Node& n, const Context& context) {
 
 // #if (c) body [#elseif (c) body]... [#else body] #end: children are condition, body, branches. #ifdef (Name)
 // and #ifndef (Name) have the name in place of the condition.
+// `#ifdef (A[I][J])`: the array element exists and is set.
+bool Cursor::element_defined(const Node& n, const Context& context) {
+  const Value* v = ev_.lookup(n.children[0]->string());
+  for (std::size_t i = 1; v && i < n.children.size(); ++i) {
+    const ArrayRef* a = std::get_if<ArrayRef>(v);
+    if (!a) return false;
+    Item index{n.children[i]->children.front().get(), context};
+    const double k = std::floor(ev_.number(index, "for the array index"));
+    if (!(k >= 0 && k < double((*a)->items.size())) || !(*a)->set[std::size_t(k)]) return false;
+    v = &(*a)->items[std::size_t(k)];
+  }
+  return v != nullptr;
+}
+
 void Cursor::if_directive(const Node& n, const Context& context) {
   const Node& condition = *n.children[0];
   bool taken;
   if (n.is(NodeKind::if_directive)) {
     taken = ev_.truth(ev_.evaluate(condition, context), condition, context);
   } else {
-    const bool defined = ev_.lookup(condition.string()) || ev_.macro(condition.string());
+    const bool defined = condition.is(NodeKind::postfix) ? element_defined(condition, context)
+                                                         : ev_.lookup(condition.string()) || ev_.macro(condition.string());
     taken = defined == n.is(NodeKind::ifdef_directive);
   }
   if (taken) return push(*n.children[1], context, false);

@@ -132,6 +132,7 @@ class Cursor {
   void declare(const Node& n, const Context& context);
   void include(const Node& n, const Context& context);
   void if_directive(const Node& n, const Context& context);
+  bool element_defined(const Node& n, const Context& context);
   void for_directive(const Node& n, const Context& context);
   void message(const Node& n, const Context& context);
   void switch_directive(const Node& n, const Context& context);

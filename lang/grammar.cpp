@@ -342,10 +342,26 @@ struct macro_directive : p::seq<hash_macro, p::must<macro_name>, p::must<open_pa
                                 p::must<close_paren>, body, p::must<end_directive>> {};
 struct message_kind : p::sor<hash_debug, hash_warning, hash_error> {};
 struct message_directive : p::seq<message_kind, p::must<expression>> {};
+// POV-Ray's file directives: #fopen Name "file" read|write|append, #fclose Name, #write (Name, values...),
+// #read (Name, variables...). thrifty writes no files from a scene (cursor.cpp).
+struct hash_fopen : directive_word<'f', 'o', 'p', 'e', 'n'> {};
+struct hash_fclose : directive_word<'f', 'c', 'l', 'o', 's', 'e'> {};
+struct hash_write : directive_word<'w', 'r', 'i', 't', 'e'> {};
+struct hash_read : directive_word<'r', 'e', 'a', 'd'> {};
+struct file_handle : token<identifier> {};
+struct file_mode : token<p::sor<TAO_PEGTL_KEYWORD("read"), TAO_PEGTL_KEYWORD("write"), TAO_PEGTL_KEYWORD("append")>> {};
+struct fopen_directive : p::seq<hash_fopen, p::must<file_handle>, p::must<expression>, p::must<file_mode>> {};
+struct fclose_directive : p::seq<hash_fclose, p::must<file_handle>> {};
+struct file_arguments : p::seq<open_paren, p::must<file_handle>, p::opt<separator>, p::opt<inner_expression>,
+                               p::star<separator, p::must<inner_expression>>, p::must<close_paren>> {};
+struct write_directive : p::seq<hash_write, p::must<file_arguments>> {};
+struct read_directive : p::seq<hash_read, p::must<file_arguments>> {};
 // POV-Ray's header directives: #version, #ifdef / #ifndef / #undef, #switch, #break, #default.
 struct version_directive : p::seq<hash_version, p::must<expression>, p::opt<token<p::one<';'>>>> {};
 struct defined_name : token<identifier> {};
-struct name_condition : p::seq<open_paren, p::must<defined_name>, p::must<close_paren>> {};
+/// `#ifdef (A[I])`: whether an array element is set.
+struct defined_element : p::seq<token<identifier>, p::plus<array_index>> {};
+struct name_condition : p::seq<open_paren, p::sor<defined_element, p::must<defined_name>>, p::must<close_paren>> {};
 template <class Hash>
 struct defined_test : p::seq<Hash, p::must<name_condition>, body, p::star<elseif_branch>, p::opt<else_branch>,
                              p::must<end_directive>> {};
@@ -364,7 +380,8 @@ struct break_directive : hash_break {};
 struct default_block : block {};
 struct default_directive : p::seq<hash_default, p::must<default_block>> {};
 struct directive : p::sor<declare, include, if_directive, while_directive, for_directive, macro_directive,
-                          message_directive, version_directive, ifdef_directive, ifndef_directive,
+                          message_directive, fopen_directive, fclose_directive, write_directive, read_directive,
+                          version_directive, ifdef_directive, ifndef_directive,
                           undef_directive, switch_directive, break_directive, default_directive> {};
 
 /// A name right before '<' is an item of its own (`box { Corner <1, 1, 1> }`), as a vector before one is: an
@@ -435,6 +452,9 @@ template <> inline constexpr Message error_message<name_condition> = "expected a
 template <> inline constexpr Message error_message<range_comma> = "missing ',' in #range (low, high)";
 template <> inline constexpr Message error_message<range_condition> = "expected (low, high) after #range";
 template <> inline constexpr Message error_message<default_block> = "expected '{' after #default";
+template <> inline constexpr Message error_message<file_handle> = "expected the file's name (an identifier)";
+template <> inline constexpr Message error_message<file_mode> = "expected read, write or append after the file name";
+template <> inline constexpr Message error_message<file_arguments> = "expected (File, ...) after the directive";
 template <> inline constexpr Message error_message<function_parameter> = "expected a parameter name";
 template <> inline constexpr Message error_message<function_block> = "expected '{' after 'function'";
 template <> inline constexpr Message error_message<close_index> = "missing ']' after the array index";
@@ -620,10 +640,11 @@ using selector = pt::selector<
                            g::member, g::negation, g::declare, g::declared_object, g::include, g::if_directive,
                            g::elseif_branch, g::else_branch, g::while_directive, g::for_directive,
                            g::macro_directive, g::message_directive, g::bracket, g::colour_expression,
+                           g::fopen_directive, g::fclose_directive, g::write_directive, g::read_directive,
                            g::colour_item, g::version_directive, g::ifdef_directive, g::ifndef_directive,
                            g::undef_directive, g::case_clause, g::range_clause, g::switch_directive,
                            g::break_directive, g::default_directive, g::default_block, g::function_literal,
-                           g::function_block, g::array_literal, g::array_block, g::array_index, g::object_argument,
+                           g::function_block, g::array_literal, g::array_block, g::array_index, g::object_argument, g::defined_element,
                            g::array_dimension>,
     // The nesting rules must be selected for the control's start / success / failure to see them; each holds
     // one expression, so it folds away.
@@ -666,6 +687,8 @@ NodeKind kind_of(const pt::node& n) {
          kind_if<g::for_directive>(n, K::for_directive, k) ||
          kind_if<g::macro_directive>(n, K::macro_directive, k) ||
          kind_if<g::message_directive>(n, K::message_directive, k) ||
+         kind_if<g::fopen_directive>(n, K::file_directive, k) || kind_if<g::fclose_directive>(n, K::file_directive, k) ||
+         kind_if<g::write_directive>(n, K::file_directive, k) || kind_if<g::read_directive>(n, K::read_directive, k) ||
          kind_if<g::hash_debug>(n, K::hash_debug, k) || kind_if<g::hash_warning>(n, K::hash_warning, k) ||
          kind_if<g::hash_error>(n, K::hash_error, k) || kind_if<g::bracket>(n, K::bracket, k) ||
          kind_if<g::colour_word>(n, K::colour_word, k) || kind_if<g::colour_part>(n, K::colour_part, k) ||
@@ -682,7 +705,8 @@ NodeKind kind_of(const pt::node& n) {
          kind_if<g::function_block>(n, K::block, k) || kind_if<g::array_block>(n, K::block, k) ||
          kind_if<g::array_literal>(n, K::array_literal, k) || kind_if<g::array_index>(n, K::array_index, k) ||
          kind_if<g::array_dimension>(n, K::array_index, k) ||
-         kind_if<g::object_argument>(n, K::object_argument, k));
+         kind_if<g::object_argument>(n, K::object_argument, k) ||
+         kind_if<g::defined_element>(n, K::postfix, k));
   return k;
 }
 

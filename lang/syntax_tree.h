@@ -25,6 +25,7 @@ enum class NodeKind {
   bracket, colour_word, colour_part, colour_expression, colour_item, version_directive, ifdef_directive,
   ifndef_directive, undef_directive, case_clause, range_clause, switch_directive, break_directive, default_directive,
   function_literal, function_parameter, array_literal, array_index, object_argument,
+  file_directive, read_directive,
 };
 
 /// One node: its kind, its text (for tokens; empty for structures), where it starts, its children.

@@ -349,5 +349,31 @@ TEST(PovTexturePatterns, FirstTextureShown) {
                             "shown yet (reported once)\n");
 }
 
+// #fopen / #write / #fclose are read and ignored with one warning; #read is refused.
+TEST(PovFiles, WriteIgnoredReadRefused) {
+  ParseResult r = parse_snippet("#fopen Out \"list.txt\" write\n#write (Out, \"a\", str(1, 0, 0), \"\\n\")\n"
+                                "#write (Out \"b\")\n#fclose Out\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(warnings_of(r), "#fopen, #write and #fclose are ignored: thrifty writes no files from a scene (reported "
+                            "once)\n");
+  EXPECT_EQ(errors_of("#fopen In \"data.txt\" read\n#read (In, A)\n"),
+            R"txt(t.scene:1:1: warning: #fopen, #write and #fclose are ignored: thrifty writes no files from a scene (reported once)
+  #fopen In "data.txt" read
+  ^
+t.scene:2:1: error: #read is not supported: thrifty reads no data files
+  #read (In, A)
+  ^
+)txt");
+}
+
+// #ifdef (A[I]) tests whether an array element is set; math.inc's macros work.
+TEST(PovIfdef, ArrayElementAndMathInclude) {
+  EXPECT_EQ(notes_of("#declare A = array[3];\n#declare A[1] = 5;\n"
+                     "#ifdef (A[1]) #debug \"one\" #end #ifdef (A[2]) #debug \"two\" #end\n"
+                     "#ifndef (A[7]) #debug \"none\" #end\n"
+                     "#include \"math.inc\"\n#debug str(VDist(<0, 3, 0>, <4, 0, 0>) + sgn(-2), 0, 0)\n"),
+            "one none 4 ");
+}
+
 }  // namespace
 }  // namespace thrifty::lang
