@@ -110,7 +110,8 @@ const std::vector<std::string_view>& reserved_words() {
       "smooth_triangle", "text", "quartic", "blob", "isosurface", "height_field", "julia_fractal",
       "bicubic_patch", "poly", "cubic", "parametric", "sphere_sweep", "lemon", "ovus", "polynomial", "quadric",
       "function", "array", "right", "direction", "sky", "color_map", "colour_map", "pigment_map",
-      "interior_texture", "frame_number", "density", "srgb", "srgbf", "srgbt", "srgbft"};
+      "interior_texture", "frame_number", "density", "srgb", "srgbf", "srgbt", "srgbft",
+      "fade_distance", "fade_power", "radius", "falloff", "tightness"};
   return words;
 }
 

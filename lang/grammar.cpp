@@ -118,7 +118,9 @@ struct kw_function : TAO_PEGTL_KEYWORD("function") {};
 struct kw_pov_words
     : p::sor<TAO_PEGTL_KEYWORD("right"), TAO_PEGTL_KEYWORD("direction"), TAO_PEGTL_KEYWORD("sky"),
              TAO_PEGTL_KEYWORD("color_map"), TAO_PEGTL_KEYWORD("colour_map"), TAO_PEGTL_KEYWORD("pigment_map"),
-             TAO_PEGTL_KEYWORD("interior_texture"), TAO_PEGTL_KEYWORD("density")> {};
+             TAO_PEGTL_KEYWORD("interior_texture"), TAO_PEGTL_KEYWORD("density"),
+             TAO_PEGTL_KEYWORD("fade_distance"), TAO_PEGTL_KEYWORD("fade_power"), TAO_PEGTL_KEYWORD("radius"),
+             TAO_PEGTL_KEYWORD("falloff"), TAO_PEGTL_KEYWORD("tightness")> {};
 struct kw_array : TAO_PEGTL_KEYWORD("array") {};
 
 /// A reserved statement word, kept as an item (its text says which).
@@ -239,7 +241,9 @@ struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), T
 struct member : p::seq<p::one<'.'>, p::not_at<p::digit>, skip, p::must<token<component_name>>> {};
 /// `A[i]`: an element of an array.
 struct array_index : p::seq<token<p::one<'['>>, p::must<inner_expression>, p::must<close_index>> {};
-struct postfix : p::seq<primary, p::star<p::sor<member, array_index>>> {};
+/// Only a name takes an index, so `blend_gamma 2.5 [0 Azure]` stays a number and a map entry.
+struct postfix : p::sor<p::seq<variable, p::plus<array_index>, p::star<p::sor<member, array_index>>>,
+                        p::seq<primary, p::star<member>>> {};
 struct unary_operator : p::one<'-', '+', '!'> {};
 struct negation : p::seq<token<unary_operator>, p::must<operand>> {};
 struct unary : p::sor<negation, postfix> {};

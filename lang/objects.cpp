@@ -1,4 +1,5 @@
 // Geometry statements -> lang/shapes.h tessellation -> object values, with modifiers applied in written order.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -90,9 +91,21 @@ Maker read_plane(Evaluator& ev, Cursor& c) {
 }
 
 Maker read_box(Evaluator& ev, Cursor& c) {
-  glm::dvec3 a = read_vector(ev, c, "the box's first corner");
+  Item first = need_item(ev, c, "the box's first corner");
+  glm::dvec3 a = ev.vector(first, "for the box's first corner");
   read_comma(c);
   glm::dvec3 b = read_vector(ev, c, "the box's second corner");
+  // POV-Ray draws a box flat in one axis as a rectangle; here a slab 1e-4 of its size thick, so that it stays a
+  // closed solid.
+  const glm::dvec3 size = glm::abs(b - a);
+  const int flat = (size.x == 0) + (size.y == 0) + (size.z == 0);
+  if (ev.pov_file && flat == 1) {
+    const double thickness = 1e-4 * std::max({size.x, size.y, size.z});
+    for (int k = 0; k < 3; ++k)
+      if (size[k] == 0) b[k] = a[k] + thickness;
+    ev.warn_once("flat box", *first.node, first.context,
+                 "a box flat in one axis is drawn as a slab 1e-4 of its size thick (reported once)");
+  }
   return [=](const Options&) { return make_box(f(a), f(b)); };
 }
 

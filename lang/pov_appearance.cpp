@@ -71,6 +71,10 @@ ColourValue colour_of(Evaluator& ev, const Item& item, const Value& v, std::stri
 void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out) {
   Cursor c(ev, block);
   while (std::optional<Item> entry = c.next()) {
+    if (entry->node->is(NodeKind::identifier) && !ev.lookup(entry->node->string())) {
+      skip_values(ev, c);  // a map's own settings (blend_mode 2 blend_gamma 2.5): not needed for its mean
+      continue;
+    }
     if (kind_of(*entry->node) == ItemKind::expression) {  // a declared map (woodmaps.inc declares them as pigments)
       out.push_back(colour_of(ev, *entry, ev.evaluate(*entry), "in a map"));
       continue;
@@ -108,7 +112,7 @@ bool pattern_modifier(std::string_view w) {
                              "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave",
                              "noise_generator", "warp", "agate_turb", "brick_size", "mortar", "form", "metric",
                              "offset", "solid", "orientation", "dist_exp", "major_radius", "exponent", "interpolate",
-                             "map_type", "once", "use_index", "use_color", "use_colour"})
+                             "map_type", "once", "use_index", "use_color", "use_colour", "uv_mapping"})
     if (w == k) return true;
   return false;
 }
@@ -328,6 +332,7 @@ bool read_texture_item(Evaluator& ev, Cursor& c, const Item& item, TextureValue&
     ignore_block(ev, c, item);
   } else if (w == "scale" || w == "rotate" || w == "translate") {
     need_item(ev, c, "the value after '" + std::string(w) + "'");  // moves texture detail, not shown yet
+  } else if (is_name(item, "uv_mapping")) {  // places texture detail, not shown yet
   } else {
     return false;
   }

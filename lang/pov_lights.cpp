@@ -23,7 +23,9 @@ namespace {
 /// A light's emitter radius (point light, spotlight disc) as a fraction of its distance d0.
 constexpr double kLightRadiusFraction = 0.01;
 
+// A light keyword: a name, or one of the words fade_distance, fade_power, radius, falloff, tightness.
 bool is_name(const Item& item, std::string_view w) {
+  if (kind_of(*item.node) == ItemKind::word) return word_of(item) == w;
   return kind_of(*item.node) == ItemKind::expression && item.node->is(NodeKind::identifier) && item.node->string() == w;
 }
 
@@ -87,7 +89,8 @@ void read_light(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b)
       expect_block(ev, c, *item);
       ev.warn_once("looks_like", *item->node, item->context,
                    "'" + item->node->string() + "' is ignored: the light is its emitter (reported once)");
-    } else if (item->node->is(NodeKind::identifier) && ignored_light_word(item->node->string())) {
+    } else if ((item->node->is(NodeKind::identifier) && ignored_light_word(item->node->string())) ||
+               w == "radius" || w == "falloff" || w == "tightness") {  // words, so that `radius -90` is two items
       if (const Item* next = c.peek(); next && kind_of(*next->node) == ItemKind::expression &&
                                        !(next->node->is(NodeKind::identifier) && !ev.lookup(next->node->string())))
         c.next();
