@@ -375,5 +375,12 @@ TEST(PovIfdef, ArrayElementAndMathInclude) {
             "one none 4 ");
 }
 
+// debug.inc prints its messages once Set_Debug(on) is called; stars.inc declares the star field textures.
+TEST(PovIncludes, DebugAndStars) {
+  EXPECT_EQ(notes_of("#include \"debug.inc\"\n#include \"stars.inc\"\nDebug_Message(\"quiet\")\n"
+                     "Set_Debug(on)\nDebug_Message(\"loud\")\nsphere { 0, 1 texture { Starfield3 } }\n"),
+            "loud ");
+}
+
 }  // namespace
 }  // namespace thrifty::lang
