@@ -1,4 +1,5 @@
 // camera ["name"] { location <v> look_at <v> [up <v>] [fov F | angle A] }
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -34,12 +35,14 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
   scene::Camera camera;
   camera.name = camera_name(ev, outer, word, b);
   Cursor c(ev, expect_block(ev, outer, word));
+  c.expand_declared("camera");
   camera.where = ev.location(word);
   // A named camera's `angle` waits for the image size like the unnamed one's, in a list of its own.
   std::optional<double> unnamed_angle = b.camera_angle;
   if (!camera.name.empty()) b.camera_angle.reset();
   while (std::optional<Item> item = c.next()) {
     std::string_view w = word_of(*item);
+    if (kind_of(*item->node) == ItemKind::comma) continue;  // POV-Ray allows `angle 360,`
     if (w == "location") {
       camera.location = glm::vec3(read_vector(ev, c, "the camera location"));
     } else if (w == "look_at") {
@@ -49,8 +52,14 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
     } else if (w == "fov" || w == "angle") {
       Item value = need_item(ev, c, "the field of view in degrees");
       double degrees = ev.number(value, "(degrees) after '" + std::string(w) + "'");
+      if (!b.camera_projection.empty() && b.camera_projection != "orthographic") degrees = std::min(degrees, 150.0);
       if (!(degrees > 0 && degrees < 180))
         ev.fail(value, std::string(w) + " must be between 0 and 180 degrees, found " + number_text(degrees));
+      // A panoramic or spherical camera's vertical angle after a comma: drawn as perspective, it is not needed.
+      if (!b.camera_projection.empty() && c.peek() && kind_of(*c.peek()->node) == ItemKind::comma) {
+        c.next();
+        need_item(ev, c, "the camera's vertical angle");
+      }
       if (w == "fov") {
         camera.fov = degrees;
         b.camera_angle.reset();
@@ -64,8 +73,15 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
   finish_pov_camera(ev, word, camera, b);
   glm::vec3 view = camera.look_at - camera.location;
   if (glm::length(view) == 0) ev.fail(word, "the camera looks at its own location");
-  if (glm::length(glm::cross(camera.up, view)) <= 1e-6f * glm::length(camera.up) * glm::length(view))
-    ev.fail(word, "the camera's up direction is parallel to its view direction");
+  if (glm::length(glm::cross(camera.up, view)) <= 1e-6f * glm::length(camera.up) * glm::length(view)) {
+    if (!ev.pov_file) ev.fail(word, "the camera's up direction is parallel to its view direction");
+    // POV-Ray keeps its `right` vector then: a camera looking straight down (or up) has x to its right.
+    camera.up = glm::length(glm::cross(glm::vec3(0, 0, 1), view)) > 0 ? glm::vec3(0, 0, view.y < 0 ? 1 : -1)
+                                                                      : glm::vec3(0, 1, 0);
+    ev.warn_once("camera up", *word.node, word.context,
+                 "the camera looks along its up direction; the image's up is taken as " +
+                     vector_text(glm::dvec3(camera.up)) + " (reported once)");
+  }
   if (camera.name.empty()) {
     b.scene.camera = camera;
     return;

@@ -12,6 +12,7 @@ bool is_directive(const Node& n) {
   return n.is(NodeKind::declare) || n.is(NodeKind::include) || n.is(NodeKind::if_directive) ||
          n.is(NodeKind::while_directive) || n.is(NodeKind::for_directive) || n.is(NodeKind::macro_directive) ||
          n.is(NodeKind::message_directive) || n.is(NodeKind::version_directive) ||
+         n.is(NodeKind::file_directive) || n.is(NodeKind::read_directive) ||
          n.is(NodeKind::ifdef_directive) || n.is(NodeKind::ifndef_directive) || n.is(NodeKind::undef_directive) ||
          n.is(NodeKind::switch_directive) || n.is(NodeKind::break_directive) || n.is(NodeKind::default_directive);
 }
@@ -122,6 +123,10 @@ void Cursor::directive(const Node& n, const Context& context) {
   if (n.is(NodeKind::if_directive)) return if_directive(n, context);
   if (n.is(NodeKind::for_directive)) return for_directive(n, context);
   if (n.is(NodeKind::message_directive)) return message(n, context);
+  if (n.is(NodeKind::file_directive))  // #fopen, #write, #fclose: POV-Ray scenes that write HTML or data
+    return ev_.warn_once("file output", n, context,
+                         "#fopen, #write and #fclose are ignored: thrifty writes no files from a scene (reported once)");
+  if (n.is(NodeKind::read_directive)) ev_.fail(n, context, "#read is not supported: thrifty reads no data files");
   if (n.is(NodeKind::ifdef_directive) || n.is(NodeKind::ifndef_directive)) return if_directive(n, context);
   if (n.is(NodeKind::switch_directive)) return switch_directive(n, context);
   if (n.is(NodeKind::break_directive)) return break_directive(n, context);
@@ -157,7 +162,9 @@ void Cursor::directive(const Node& n, const Context& context) {
 void Cursor::declare(const Node& n, const Context& context) {
   bool local = n.children[0]->is(NodeKind::hash_local);
   std::string name = n.children[1]->string();
-  const Node& value = *n.children[2];
+  const Node& value = *n.children.back();
+  std::vector<const Node*> indices;  // #declare A[i][j] = ...
+  for (std::size_t i = 2; i + 1 < n.children.size(); ++i) indices.push_back(n.children[i].get());
   if (value.is(NodeKind::declared_object)) {
     Item word{value.children[0].get(), context};
     Item block{value.children[1].get(), context};
@@ -184,13 +191,15 @@ void Cursor::declare(const Node& n, const Context& context) {
       named->name = name;
       v = FinishRef(named);
     }
+    if (!indices.empty()) return ev_.assign_element(name, indices, std::move(v), n, context);
     ev_.declare(name, std::move(v), local);
     return;
   }
   if (value.is(NodeKind::macro_call) && !ev_.macro(value.children.front()->string()) &&
-      !ev_.lookup(value.children.front()->string()))
+      !ev_.lookup(value.children.front()->string()) && !is_pov_builtin(value.children.front()->string()))
     ev_.fail(value, context, "unknown macro '" + value.children.front()->string() + "'" +
                                  ev_.suggestion(value.children.front()->string()));
+  if (!indices.empty()) return ev_.assign_element(name, indices, ev_.evaluate(value, context), n, context);
   ev_.declare(name, ev_.evaluate(value, context), local);
 }
 
@@ -208,13 +217,28 @@ void Cursor::include(const Node& n, const Context& context) {
 
 // #if (c) body [#elseif (c) body]... [#else body] #end: children are condition, body, branches. #ifdef (Name)
 // and #ifndef (Name) have the name in place of the condition.
+// `#ifdef (A[I][J])`: the array element exists and is set.
+bool Cursor::element_defined(const Node& n, const Context& context) {
+  const Value* v = ev_.lookup(n.children[0]->string());
+  for (std::size_t i = 1; v && i < n.children.size(); ++i) {
+    const ArrayRef* a = std::get_if<ArrayRef>(v);
+    if (!a) return false;
+    Item index{n.children[i]->children.front().get(), context};
+    const double k = std::floor(ev_.number(index, "for the array index"));
+    if (!(k >= 0 && k < double((*a)->items.size())) || !(*a)->set[std::size_t(k)]) return false;
+    v = &(*a)->items[std::size_t(k)];
+  }
+  return v != nullptr;
+}
+
 void Cursor::if_directive(const Node& n, const Context& context) {
   const Node& condition = *n.children[0];
   bool taken;
   if (n.is(NodeKind::if_directive)) {
     taken = ev_.truth(ev_.evaluate(condition, context), condition, context);
   } else {
-    const bool defined = ev_.lookup(condition.string()) || ev_.macro(condition.string());
+    const bool defined = condition.is(NodeKind::postfix) ? element_defined(condition, context)
+                                                         : ev_.lookup(condition.string()) || ev_.macro(condition.string());
     taken = defined == n.is(NodeKind::ifdef_directive);
   }
   if (taken) return push(*n.children[1], context, false);
@@ -296,6 +320,17 @@ void Cursor::message(const Node& n, const Context& context) {
   std::string text = value_text(ev_.evaluate(*n.children[1], context));
   if (kind.is(NodeKind::hash_error)) ev_.fail(n, context, text);
   ev_.report(kind.is(NodeKind::hash_debug) ? scene::Severity::note : scene::Severity::warning, n, context, text);
+}
+
+void Cursor::expand_declared(const std::string& kind) {
+  const Item* first = peek();
+  if (!first || !first->node->is(NodeKind::identifier)) return;
+  const Value* v = ev_.lookup(first->node->string());
+  const BlockValue* b = v ? std::get_if<BlockValue>(v) : nullptr;
+  if (!b || b->kind != kind) return;
+  const BlockValue block = *b;
+  next();
+  push_block(Item{block.block, Context{block.file, block.chain}});
 }
 
 void Cursor::push_macro(const Node& call, const Context& context) {

@@ -93,12 +93,19 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
     if (n.string_view() == "version") return version_;
     if (n.string_view() == "clock") return options.clock.value_or(0.0);
     if (n.string_view() == "clock_on") return options.clock.has_value();
+    if (n.string_view() == "frame_number") return 0.0;  // POV-Ray's frame of a still image
     if (n.string_view() == "image_width") return double(scene.settings.image.width);
     if (n.string_view() == "image_height") return double(scene.settings.image.height);
+    if (in_function() && n.string().size() == 1)  // x, y, z: the arguments of the function being called
+      if (const Value* v = lookup(n.string())) return *v;
     return constant(n.string_view());
   }
   if (n.is(NodeKind::identifier)) return variable(n, context);
   if (n.is(NodeKind::vector_literal)) {
+    if (n.children.size() == 2 && pov_file) {  // POV-Ray promotes a 2D vector (uv, prism points) with z = 0
+      Item u{n.children[0].get(), context}, v{n.children[1].get(), context};
+      return glm::dvec3(number(u, "for a vector component"), number(v, "for a vector component"), 0.0);
+    }
     if (n.children.size() != 3)
       fail(n, context, "expected 3 components in the vector, found " + std::to_string(n.children.size()) +
                            (n.children.size() < 3 ? " (without a comma, '1 -2' subtracts: write <1, -2, 3>)"
@@ -111,6 +118,10 @@ Value Evaluator::evaluate(const Node& n, const Context& context) {
     return v;
   }
   if (n.is(NodeKind::colour)) return colour_literal(n, context);
+  if (n.is(NodeKind::function_literal)) return function_literal(n, context);
+  if (n.is(NodeKind::object_argument))
+    return read_declared_object(*this, Item{n.children[0].get(), context}, Item{n.children[1].get(), context});
+  if (n.is(NodeKind::array_literal)) return array_literal(n, context);
   if (n.is(NodeKind::colour_expression)) return colour_expression(n, context);
   if (n.is(NodeKind::function_call)) return call_function(n, context);
   if (n.is(NodeKind::macro_call)) return evaluate_macro(n, context);
@@ -151,12 +162,20 @@ Value Evaluator::variable(const Node& n, const Context& context) {
 Value Evaluator::member(const Node& n, const Context& context) {
   Value v = evaluate(*n.children[0], context);
   for (std::size_t i = 1; i < n.children.size(); ++i) {
+    if (n.children[i]->is(NodeKind::array_index)) {
+      v = index(v, *n.children[i], context);
+      continue;
+    }
     std::string_view part = n.children[i]->children.front()->string_view();
     Five f;
     if (std::holds_alternative<std::string>(v) || !as_five(v, f) || std::holds_alternative<double>(v) ||
         std::holds_alternative<bool>(v))
       fail(*n.children[i], context, "'." + std::string(part) + "' needs a vector or colour, found " + type_name(v));
-    const int k = part == "x" || part == "red" ? 0 : part == "y" || part == "green" ? 1
+    if (part == "gray" || part == "grey") {  // POV-Ray's grey of a colour: 0.297 R + 0.589 G + 0.114 B
+      v = 0.297 * f[0] + 0.589 * f[1] + 0.114 * f[2];
+      continue;
+    }
+    const int k = part == "x" || part == "u" || part == "red" ? 0 : part == "y" || part == "v" || part == "green" ? 1
                 : part == "z" || part == "blue" ? 2 : part == "filter" ? 3 : 4;
     v = f[k];
   }
@@ -256,7 +275,25 @@ Value Evaluator::call_function(const Node& n, const Context& context) {
 Value Evaluator::evaluate_macro(const Node& n, const Context& context) {
   std::string name = n.children.front()->string();
   if (!macro(name)) {
-    if (lookup(name)) fail(n, context, "'" + name + "' is not a macro");
+    if (name == "defined" && n.children.size() == 2 && n.children[1]->is(NodeKind::identifier))
+      return lookup(n.children[1]->string()) != nullptr;
+    const Value* declared = lookup(name);
+    if (declared && std::holds_alternative<FunctionRef>(*declared)) {
+      const FunctionRef f = std::get<FunctionRef>(*declared);
+      std::vector<Value> args;
+      for (std::size_t i = 1; i < n.children.size(); ++i) args.push_back(evaluate(*n.children[i], context));
+      return call_function_value(*f, args, n, context);
+    }
+    if (!declared && is_pov_builtin(name)) {
+      std::vector<Value> args;
+      for (std::size_t i = 1; i < n.children.size(); ++i) {
+        const Node& a = *n.children[i];  // trace's 4th argument may name a variable not declared yet
+        const bool out = name == "trace" && i == 4 && a.is(NodeKind::identifier) && !lookup(a.string());
+        args.push_back(out ? Value(0.0) : evaluate(a, context));
+      }
+      return call_pov_builtin(*this, name, args, n, context);
+    }
+    if (declared) fail(n, context, "'" + name + "' is not a macro");
     fail(n, context, "unknown macro '" + name + "'" + suggestion(name));
   }
   Cursor body(*this, location(n, context));
@@ -303,9 +340,23 @@ std::string Evaluator::string(const Item& item, std::string_view what) {
 namespace thrifty::lang {
 
 // rgb v, rgbf v, rgbt v, rgbft v: a vector literal of 3, 4 or 5 components, or a value promoted to them.
+// POV-Ray's srgb, srgbf, srgbt, srgbft: the colour components in sRGB's encoding, decoded to linear light.
+static double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+
 Value Evaluator::colour_literal(const Node& n, const Context& context) {
-  const std::string& word = n.children[0]->string();
-  const Node& operand = *n.children[1];
+  if (n.children[0]->string().front() == 's') {
+    Value v = colour_literal_plain(n.children[0]->string().substr(1), *n.children[1], context);
+    if (glm::dvec3* w = std::get_if<glm::dvec3>(&v))
+      for (int i = 0; i < 3; ++i) (*w)[i] = srgb_to_linear((*w)[i]);
+    if (ColourValue* c = std::get_if<ColourValue>(&v))
+      for (int i = 0; i < 3; ++i) c->rgb[i] = srgb_to_linear(c->rgb[i]);
+    return v;
+  }
+  return colour_literal_plain(n.children[0]->string(), *n.children[1], context);
+}
+
+Value Evaluator::colour_literal_plain(const std::string& word, const Node& operand_node, const Context& context) {
+  const Node& operand = operand_node;
   Item item{&operand, context};
   if (word == "rgb") return vector(item, "after 'rgb'");
   const std::size_t want = word == "rgbft" ? 5 : 4;

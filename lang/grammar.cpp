@@ -103,6 +103,25 @@ struct kw_sor : TAO_PEGTL_KEYWORD("sor") {};
 struct kw_prism : TAO_PEGTL_KEYWORD("prism") {};
 struct kw_mesh2 : TAO_PEGTL_KEYWORD("mesh2") {};
 struct kw_smooth_triangle : TAO_PEGTL_KEYWORD("smooth_triangle") {};
+// POV-Ray's shapes that thrifty does not tessellate yet: read as words so that they can be declared, and skipped
+// with one warning per kind (objects.cpp).
+struct kw_skipped_shape
+    : p::sor<TAO_PEGTL_KEYWORD("text"), TAO_PEGTL_KEYWORD("quartic"), TAO_PEGTL_KEYWORD("blob"),
+             TAO_PEGTL_KEYWORD("isosurface"), TAO_PEGTL_KEYWORD("height_field"),
+             TAO_PEGTL_KEYWORD("julia_fractal"), TAO_PEGTL_KEYWORD("bicubic_patch"), TAO_PEGTL_KEYWORD("poly"),
+             TAO_PEGTL_KEYWORD("cubic"), TAO_PEGTL_KEYWORD("parametric"), TAO_PEGTL_KEYWORD("sphere_sweep"),
+             TAO_PEGTL_KEYWORD("lemon"), TAO_PEGTL_KEYWORD("ovus"), TAO_PEGTL_KEYWORD("polynomial"),
+             TAO_PEGTL_KEYWORD("quadric")> {};
+struct kw_function : TAO_PEGTL_KEYWORD("function") {};
+// POV-Ray's camera vectors and colour maps, words so that `right -x` is a word and a vector, not a difference,
+// and so that a map can be declared.
+struct kw_pov_words
+    : p::sor<TAO_PEGTL_KEYWORD("right"), TAO_PEGTL_KEYWORD("direction"), TAO_PEGTL_KEYWORD("sky"),
+             TAO_PEGTL_KEYWORD("color_map"), TAO_PEGTL_KEYWORD("colour_map"), TAO_PEGTL_KEYWORD("pigment_map"),
+             TAO_PEGTL_KEYWORD("interior_texture"), TAO_PEGTL_KEYWORD("density"),
+             TAO_PEGTL_KEYWORD("fade_distance"), TAO_PEGTL_KEYWORD("fade_power"), TAO_PEGTL_KEYWORD("radius"),
+             TAO_PEGTL_KEYWORD("falloff"), TAO_PEGTL_KEYWORD("tightness")> {};
+struct kw_array : TAO_PEGTL_KEYWORD("array") {};
 
 /// A reserved statement word, kept as an item (its text says which).
 struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle, kw_material, kw_diffuse,
@@ -113,12 +132,13 @@ struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle
                      kw_texture, kw_normal, kw_interior, kw_ambient, kw_background, kw_fog, kw_media,
                      kw_photons, kw_light_source, kw_plane, kw_merge, kw_difference,
                      kw_intersection, kw_sky_sphere, kw_torus, kw_superellipsoid, kw_lathe, kw_sor, kw_prism,
-                     kw_mesh2, kw_smooth_triangle> {};
+                     kw_mesh2, kw_smooth_triangle, kw_skipped_shape, kw_pov_words> {};
 
 /// The colour words: `rgb v`, `rgbf v`, `rgbt v`, `rgbft v` (longest first), and `color` / `colour` with POV-Ray's
 /// `red R green G blue B filter F transmit T` items.
 struct kw_rgb : p::sor<TAO_PEGTL_KEYWORD("rgbft"), TAO_PEGTL_KEYWORD("rgbf"), TAO_PEGTL_KEYWORD("rgbt"),
-                       TAO_PEGTL_KEYWORD("rgb")> {};
+                       TAO_PEGTL_KEYWORD("rgb"), TAO_PEGTL_KEYWORD("srgbft"), TAO_PEGTL_KEYWORD("srgbf"),
+                       TAO_PEGTL_KEYWORD("srgbt"), TAO_PEGTL_KEYWORD("srgb")> {};
 struct kw_color : p::sor<TAO_PEGTL_KEYWORD("color"), TAO_PEGTL_KEYWORD("colour")> {};
 struct colour_part : p::sor<TAO_PEGTL_KEYWORD("red"), TAO_PEGTL_KEYWORD("green"), TAO_PEGTL_KEYWORD("blue"),
                             TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit")> {};
@@ -127,7 +147,8 @@ struct constant : p::sor<TAO_PEGTL_KEYWORD("pi"), TAO_PEGTL_KEYWORD("x"), TAO_PE
                          TAO_PEGTL_KEYWORD("z"), TAO_PEGTL_KEYWORD("true"), TAO_PEGTL_KEYWORD("false"),
                          TAO_PEGTL_KEYWORD("on"), TAO_PEGTL_KEYWORD("off"), TAO_PEGTL_KEYWORD("yes"),
                          TAO_PEGTL_KEYWORD("no"), TAO_PEGTL_KEYWORD("version"), TAO_PEGTL_KEYWORD("clock_on"),
-                         TAO_PEGTL_KEYWORD("clock"), TAO_PEGTL_KEYWORD("image_width"),
+                         TAO_PEGTL_KEYWORD("clock"), TAO_PEGTL_KEYWORD("frame_number"),
+                         TAO_PEGTL_KEYWORD("image_width"),
                          TAO_PEGTL_KEYWORD("image_height")> {};
 /// A built-in function name (builtins.cpp gives each its meaning).
 struct function_name
@@ -139,7 +160,7 @@ struct function_name
              TAO_PEGTL_KEYWORD("radians"), TAO_PEGTL_KEYWORD("degrees"), TAO_PEGTL_KEYWORD("vlength"),
              TAO_PEGTL_KEYWORD("vnormalize"), TAO_PEGTL_KEYWORD("vdot"), TAO_PEGTL_KEYWORD("vcross")> {};
 
-struct reserved : p::sor<word, kw_rgb, kw_color, colour_part, constant, function_name> {};
+struct reserved : p::sor<word, kw_rgb, kw_color, colour_part, constant, function_name, kw_function, kw_array> {};
 struct identifier : p::seq<p::not_at<reserved>, p::identifier> {};
 
 // ---- Expressions ---------------------------------------------------------------------------------------------
@@ -165,9 +186,15 @@ struct vector_component : p::seq<sum> {};
 /// 4 and 5 after rgbf, rgbt and rgbft).
 struct vector_literal
     : p::seq<token<p::one<'<'>>, p::must<vector_component>,
-             p::star<p::sor<p::seq<vector_comma, p::must<vector_component>>, vector_component>>,
+             p::star<p::sor<p::seq<vector_comma, p::at<p::one<'>'>>>, p::seq<vector_comma, p::must<vector_component>>,
+                            vector_component>>,
              p::must<vector_close>> {};
-struct arguments : p::opt<inner_expression, p::star<separator, p::must<inner_expression>>> {};
+struct word;
+struct block;
+/// A macro's argument may be an object, pigment, texture, ... written out (`Frame(texture { T_Wood1 }, 2)`).
+struct object_argument : p::seq<token<word>, block> {};
+struct argument : p::sor<object_argument, inner_expression> {};
+struct arguments : p::opt<argument, p::star<separator, p::must<argument>>> {};
 struct function_call : p::seq<token<function_name>, p::must<open_paren>, arguments, p::must<close_paren>> {};
 struct macro_call : p::seq<token<identifier>, open_paren, arguments, p::must<close_paren>> {};
 struct variable : token<identifier> {};
@@ -181,16 +208,42 @@ struct colour_item : p::seq<token<colour_part>, p::must<operand>> {};
 struct colour_value : p::seq<sum> {};
 struct colour_body : p::sor<p::seq<colour_value, p::star<colour_item>>, p::plus<colour_item>> {};
 struct colour_expression : p::seq<token<kw_color>, p::must<colour_body>> {};
+struct body;
+struct close_brace;
+/// POV-Ray's `function { ... }` and `function(a, b) { ... }`: the block is kept and evaluated when called.
+struct function_parameter_name
+    : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z"), identifier> {};
+struct function_parameter : token<function_parameter_name> {};
+struct function_parameters
+    : p::seq<open_paren, p::opt<function_parameter, p::star<separator, p::must<function_parameter>>>,
+             p::must<close_paren>> {};
+struct function_block : p::seq<token<p::one<'{'>>, body, p::must<close_brace>> {};
+/// `function 300, 300 { ... }` in an image_map: the image's size.
+struct function_size : p::seq<sum, p::opt<separator>, sum> {};
+struct function_literal
+    : p::seq<token<kw_function>, p::opt<function_parameters>, p::opt<function_size>, p::must<function_block>> {};
+/// POV-Ray's `array[N]`, `array[N][M]`, with an optional `{ a, b, ... }` initialiser.
+struct close_index : token<p::one<']'>> {};
+struct array_dimension : p::seq<token<p::one<'['>>, p::must<inner_expression>, p::must<close_index>> {};
+struct array_block : p::seq<token<p::one<'{'>>, body, p::must<close_brace>> {};
+struct array_literal
+    : p::seq<token<kw_array>, p::must<array_dimension>, p::star<array_dimension>, p::opt<array_block>> {};
 struct primary : p::sor<token<number>, token<string_literal>, vector_literal, parenthesised, colour,
-                        colour_expression, function_call,
+                        colour_expression, function_call, function_literal, array_literal,
                         token<constant>, macro_call, variable> {};
 /// `.x .y .z`, and POV-Ray's colour components `.red .green .blue .filter .transmit`. A '.' before a digit starts a
 /// number (`low_error_factor .5` is two items), never a member.
 struct component_name : p::sor<TAO_PEGTL_KEYWORD("x"), TAO_PEGTL_KEYWORD("y"), TAO_PEGTL_KEYWORD("z"),
                                TAO_PEGTL_KEYWORD("red"), TAO_PEGTL_KEYWORD("green"), TAO_PEGTL_KEYWORD("blue"),
-                               TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit")> {};
+                               TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit"),
+                               TAO_PEGTL_KEYWORD("gray"), TAO_PEGTL_KEYWORD("grey"), TAO_PEGTL_KEYWORD("u"),
+                               TAO_PEGTL_KEYWORD("v"), TAO_PEGTL_KEYWORD("t")> {};
 struct member : p::seq<p::one<'.'>, p::not_at<p::digit>, skip, p::must<token<component_name>>> {};
-struct postfix : p::seq<primary, p::star<member>> {};
+/// `A[i]`: an element of an array.
+struct array_index : p::seq<token<p::one<'['>>, p::must<inner_expression>, p::must<close_index>> {};
+/// Only a name takes an index, so `blend_gamma 2.5 [0 Azure]` stays a number and a map entry.
+struct postfix : p::sor<p::seq<variable, p::plus<array_index>, p::star<p::sor<member, array_index>>>,
+                        p::seq<primary, p::star<member>>> {};
 struct unary_operator : p::one<'-', '+', '!'> {};
 struct negation : p::seq<token<unary_operator>, p::must<operand>> {};
 struct unary : p::sor<negation, postfix> {};
@@ -258,9 +311,19 @@ struct semicolon : token<p::one<';'>> {};
 struct declared_object : p::seq<token<word>, block, p::star<p::at<kw_texture>, token<word>, block>,
                                 p::opt<token<p::one<';'>>>> {};
 struct declared_string : p::seq<p::at<p::one<'"'>>, expression, p::opt<semicolon>> {};
-struct declared_value : p::sor<declared_object, declared_string, p::seq<expression, p::must<semicolon>>> {};
+/// An array with an initialiser, or a function, may end without ';' (as POV-Ray reads them).
+struct declared_array : p::seq<p::at<p::sor<kw_array, kw_function>>, expression, p::opt<semicolon>> {};
+/// A macro call alone may end without ';' too (its body may end in an object or a function).
+struct declared_call : p::seq<macro_call, p::not_at<p::one<'+', '-', '*', '/', '.', '[', '<', '>', '=', '!', '&', '|',
+                                                          '?'>>,
+                              p::opt<semicolon>> {};
+/// A declaration right before another directive needs no ';' (POV-Ray's files leave it out there).
+struct declared_value
+    : p::sor<declared_object, declared_string, declared_array, declared_call,
+             p::seq<expression, p::sor<p::at<p::one<'#'>>, p::must<semicolon>>>> {};
 struct declare_kind : p::sor<hash_declare, hash_local> {};
-struct declare : p::seq<declare_kind, p::must<declared_name>, p::must<equals>, p::must<declared_value>> {};
+struct declare : p::seq<declare_kind, p::must<declared_name>, p::star<array_index>, p::must<equals>,
+                       p::must<declared_value>> {};
 struct include : p::seq<hash_include, p::must<expression>> {};
 struct condition : p::seq<open_paren, p::must<inner_expression>, p::must<close_paren>> {};
 struct end_directive : hash_end {};
@@ -283,10 +346,26 @@ struct macro_directive : p::seq<hash_macro, p::must<macro_name>, p::must<open_pa
                                 p::must<close_paren>, body, p::must<end_directive>> {};
 struct message_kind : p::sor<hash_debug, hash_warning, hash_error> {};
 struct message_directive : p::seq<message_kind, p::must<expression>> {};
+// POV-Ray's file directives: #fopen Name "file" read|write|append, #fclose Name, #write (Name, values...),
+// #read (Name, variables...). thrifty writes no files from a scene (cursor.cpp).
+struct hash_fopen : directive_word<'f', 'o', 'p', 'e', 'n'> {};
+struct hash_fclose : directive_word<'f', 'c', 'l', 'o', 's', 'e'> {};
+struct hash_write : directive_word<'w', 'r', 'i', 't', 'e'> {};
+struct hash_read : directive_word<'r', 'e', 'a', 'd'> {};
+struct file_handle : token<identifier> {};
+struct file_mode : token<p::sor<TAO_PEGTL_KEYWORD("read"), TAO_PEGTL_KEYWORD("write"), TAO_PEGTL_KEYWORD("append")>> {};
+struct fopen_directive : p::seq<hash_fopen, p::must<file_handle>, p::must<expression>, p::must<file_mode>> {};
+struct fclose_directive : p::seq<hash_fclose, p::must<file_handle>> {};
+struct file_arguments : p::seq<open_paren, p::must<file_handle>, p::opt<separator>, p::opt<inner_expression>,
+                               p::star<separator, p::must<inner_expression>>, p::must<close_paren>> {};
+struct write_directive : p::seq<hash_write, p::must<file_arguments>> {};
+struct read_directive : p::seq<hash_read, p::must<file_arguments>> {};
 // POV-Ray's header directives: #version, #ifdef / #ifndef / #undef, #switch, #break, #default.
 struct version_directive : p::seq<hash_version, p::must<expression>, p::opt<token<p::one<';'>>>> {};
 struct defined_name : token<identifier> {};
-struct name_condition : p::seq<open_paren, p::must<defined_name>, p::must<close_paren>> {};
+/// `#ifdef (A[I])`: whether an array element is set.
+struct defined_element : p::seq<token<identifier>, p::plus<array_index>> {};
+struct name_condition : p::seq<open_paren, p::sor<defined_element, p::must<defined_name>>, p::must<close_paren>> {};
 template <class Hash>
 struct defined_test : p::seq<Hash, p::must<name_condition>, body, p::star<elseif_branch>, p::opt<else_branch>,
                              p::must<end_directive>> {};
@@ -305,13 +384,17 @@ struct break_directive : hash_break {};
 struct default_block : block {};
 struct default_directive : p::seq<hash_default, p::must<default_block>> {};
 struct directive : p::sor<declare, include, if_directive, while_directive, for_directive, macro_directive,
-                          message_directive, version_directive, ifdef_directive, ifndef_directive,
+                          message_directive, fopen_directive, fclose_directive, write_directive, read_directive,
+                          version_directive, ifdef_directive, ifndef_directive,
                           undef_directive, switch_directive, break_directive, default_directive> {};
 
 /// A name right before '<' is an item of its own (`box { Corner <1, 1, 1> }`), as a vector before one is: an
 /// item is never the left side of a comparison (comparisons belong in parentheses, declarations and conditions).
 struct lone_name : p::seq<variable, p::at<p::one<'<'>>, p::not_at<p::string<'<', '='>>> {};
-struct item : p::sor<directive, block, bracket, token<word>, comma, lone_name, expression> {};
+/// A number or sum right before '<' likewise (`prism { 0, 1, 4 <0, 0> ... }` is a count, then a vector).
+struct lone_sum : p::seq<sum, p::at<p::one<'<'>>, p::not_at<p::string<'<', '='>>> {};
+/// POV-Ray's colour items may stand alone in a pigment (`pigment { red 0.5 green 0.2 }`, `White filter 0.5`).
+struct item : p::sor<directive, block, bracket, token<word>, comma, lone_name, lone_sum, colour_item, expression> {};
 struct end_of_file : p::eof {};
 /// A whole scene or include file.
 struct file : p::seq<skip, body, p::must<end_of_file>> {};
@@ -336,6 +419,7 @@ template <> inline constexpr Message error_message<escape_code> = "unknown escap
 template <> inline constexpr Message error_message<digits> = "expected digits after the exponent 'e'";
 template <> inline constexpr Message error_message<expression> = "expected an expression";
 template <> inline constexpr Message error_message<inner_expression> = "expected an expression";
+template <> inline constexpr Message error_message<argument> = "expected an expression";
 template <> inline constexpr Message error_message<operand> = "expected a value after the operator";
 template <> inline constexpr Message error_message<vector_component> = "expected a number for the vector component";
 template <> inline constexpr Message error_message<sum> = "expected a value after the operator";
@@ -348,7 +432,7 @@ template <> inline constexpr Message error_message<open_paren> = "expected '('";
 template <> inline constexpr Message error_message<close_paren> = "missing ')'";
 template <> inline constexpr Message error_message<conditional_colon> = "missing ':' in 'c ? a : b'";
 template <> inline constexpr Message error_message<token<component_name>> =
-    "expected x, y, z, red, green, blue, filter or transmit after '.'";
+    "expected x, y, z, u, v, t, red, green, blue, gray, filter or transmit after '.'";
 template <> inline constexpr Message error_message<close_brace> = kUnexpected;
 template <> inline constexpr Message error_message<end_directive> = kUnexpected;
 template <> inline constexpr Message error_message<end_of_file> = kUnexpected;
@@ -372,6 +456,13 @@ template <> inline constexpr Message error_message<name_condition> = "expected a
 template <> inline constexpr Message error_message<range_comma> = "missing ',' in #range (low, high)";
 template <> inline constexpr Message error_message<range_condition> = "expected (low, high) after #range";
 template <> inline constexpr Message error_message<default_block> = "expected '{' after #default";
+template <> inline constexpr Message error_message<file_handle> = "expected the file's name (an identifier)";
+template <> inline constexpr Message error_message<file_mode> = "expected read, write or append after the file name";
+template <> inline constexpr Message error_message<file_arguments> = "expected (File, ...) after the directive";
+template <> inline constexpr Message error_message<function_parameter> = "expected a parameter name";
+template <> inline constexpr Message error_message<function_block> = "expected '{' after 'function'";
+template <> inline constexpr Message error_message<close_index> = "missing ']' after the array index";
+template <> inline constexpr Message error_message<array_dimension> = "expected '[size]' after 'array'";
 // clang-format on
 
 /// Where an opener (a '{', a directive with a body, a string or comment) began.
@@ -420,6 +511,8 @@ std::string nesting_message() {
 template <class Rule>
 inline constexpr std::string_view opener_text;
 template <> inline constexpr std::string_view opener_text<block> = "{";
+template <> inline constexpr std::string_view opener_text<function_block> = "{";
+template <> inline constexpr std::string_view opener_text<array_block> = "{";
 template <> inline constexpr std::string_view opener_text<if_directive> = "#if";
 template <> inline constexpr std::string_view opener_text<while_directive> = "#while";
 template <> inline constexpr std::string_view opener_text<for_directive> = "#for";
@@ -546,14 +639,17 @@ using selector = pt::selector<
                           g::unary_operator, g::product_operator, g::sum_operator, g::compare_operator,
                           g::and_operator, g::or_operator, g::component_name, g::comma, g::close_brace,
                           g::hash_declare, g::hash_local, g::hash_debug, g::hash_warning, g::hash_error,
-                          g::colour_word, g::colour_part>,
+                          g::colour_word, g::colour_part, g::function_parameter_name>,
     pt::remove_content::on<g::body, g::block, g::vector_literal, g::function_call, g::macro_call, g::colour,
                            g::member, g::negation, g::declare, g::declared_object, g::include, g::if_directive,
                            g::elseif_branch, g::else_branch, g::while_directive, g::for_directive,
                            g::macro_directive, g::message_directive, g::bracket, g::colour_expression,
+                           g::fopen_directive, g::fclose_directive, g::write_directive, g::read_directive,
                            g::colour_item, g::version_directive, g::ifdef_directive, g::ifndef_directive,
                            g::undef_directive, g::case_clause, g::range_clause, g::switch_directive,
-                           g::break_directive, g::default_directive, g::default_block>,
+                           g::break_directive, g::default_directive, g::default_block, g::function_literal,
+                           g::function_block, g::array_literal, g::array_block, g::array_index, g::object_argument, g::defined_element,
+                           g::array_dimension>,
     // The nesting rules must be selected for the control's start / success / failure to see them; each holds
     // one expression, so it folds away.
     pt::fold_one::on<g::expression, g::conditional, g::disjunction, g::conjunction, g::comparison, g::sum,
@@ -595,6 +691,8 @@ NodeKind kind_of(const pt::node& n) {
          kind_if<g::for_directive>(n, K::for_directive, k) ||
          kind_if<g::macro_directive>(n, K::macro_directive, k) ||
          kind_if<g::message_directive>(n, K::message_directive, k) ||
+         kind_if<g::fopen_directive>(n, K::file_directive, k) || kind_if<g::fclose_directive>(n, K::file_directive, k) ||
+         kind_if<g::write_directive>(n, K::file_directive, k) || kind_if<g::read_directive>(n, K::read_directive, k) ||
          kind_if<g::hash_debug>(n, K::hash_debug, k) || kind_if<g::hash_warning>(n, K::hash_warning, k) ||
          kind_if<g::hash_error>(n, K::hash_error, k) || kind_if<g::bracket>(n, K::bracket, k) ||
          kind_if<g::colour_word>(n, K::colour_word, k) || kind_if<g::colour_part>(n, K::colour_part, k) ||
@@ -605,7 +703,14 @@ NodeKind kind_of(const pt::node& n) {
          kind_if<g::undef_directive>(n, K::undef_directive, k) || kind_if<g::case_clause>(n, K::case_clause, k) ||
          kind_if<g::range_clause>(n, K::range_clause, k) || kind_if<g::switch_directive>(n, K::switch_directive, k) ||
          kind_if<g::break_directive>(n, K::break_directive, k) ||
-         kind_if<g::default_directive>(n, K::default_directive, k));
+         kind_if<g::default_directive>(n, K::default_directive, k) ||
+         kind_if<g::function_literal>(n, K::function_literal, k) ||
+         kind_if<g::function_parameter_name>(n, K::function_parameter, k) ||
+         kind_if<g::function_block>(n, K::block, k) || kind_if<g::array_block>(n, K::block, k) ||
+         kind_if<g::array_literal>(n, K::array_literal, k) || kind_if<g::array_index>(n, K::array_index, k) ||
+         kind_if<g::array_dimension>(n, K::array_index, k) ||
+         kind_if<g::object_argument>(n, K::object_argument, k) ||
+         kind_if<g::defined_element>(n, K::postfix, k));
   return k;
 }
 

@@ -1,4 +1,5 @@
 // Geometry statements -> lang/shapes.h tessellation -> object values, with modifiers applied in written order.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -90,9 +91,21 @@ Maker read_plane(Evaluator& ev, Cursor& c) {
 }
 
 Maker read_box(Evaluator& ev, Cursor& c) {
-  glm::dvec3 a = read_vector(ev, c, "the box's first corner");
+  Item first = need_item(ev, c, "the box's first corner");
+  glm::dvec3 a = ev.vector(first, "for the box's first corner");
   read_comma(c);
   glm::dvec3 b = read_vector(ev, c, "the box's second corner");
+  // POV-Ray draws a box flat in one axis as a rectangle; here a slab 1e-4 of its size thick, so that it stays a
+  // closed solid.
+  const glm::dvec3 size = glm::abs(b - a);
+  const int flat = (size.x == 0) + (size.y == 0) + (size.z == 0);
+  if (ev.pov_file && flat == 1) {
+    const double thickness = 1e-4 * std::max({size.x, size.y, size.z});
+    for (int k = 0; k < 3; ++k)
+      if (size[k] == 0) b[k] = a[k] + thickness;
+    ev.warn_once("flat box", *first.node, first.context,
+                 "a box flat in one axis is drawn as a slab 1e-4 of its size thick (reported once)");
+  }
   return [=](const Options&) { return make_box(f(a), f(b)); };
 }
 
@@ -138,6 +151,13 @@ Maker read_disc(Evaluator& ev, Cursor& c) {
   glm::dvec3 normal = read_vector(ev, c, "the disc's normal");
   read_comma(c);
   double r = read_radius(ev, c, "the disc's radius");
+  if (const Item* next = c.peek(); next && kind_of(*next->node) == ItemKind::comma) {  // POV-Ray's hole radius
+    c.next();
+    Item hole = need_item(ev, c, "the disc's hole radius");
+    if (ev.number(hole, "for the disc's hole radius") > 0)
+      ev.warn_once("disc hole", *hole.node, hole.context,
+                   "a disc's hole is not cut yet: the disc is drawn whole (reported once)");
+  }
   return [=](const Options& o) { return make_disc(f(centre), f(normal), static_cast<float>(r), o.segments); };
 }
 
@@ -209,7 +229,7 @@ bool read_look(Evaluator& ev, Cursor& c, const Item& item, PovLook& look) {
     if (!look.texture) look.texture = ev.pov.default_texture;
     read_texture_item(ev, c, item, *look.texture);
     look.texture->name.clear();
-  } else if (w == "normal" || w == "interior" || w == "photons") {
+  } else if (w == "normal" || w == "interior" || w == "photons" || w == "interior_texture") {
     ignore_block(ev, c, item);
     return true;
   } else {
@@ -225,16 +245,19 @@ void add_look(Evaluator& ev, const PovLook& look, std::vector<Modifier>& out) {
   out.push_back({Modifier::Kind::material, {}, texture_material(ev, *look.texture, ev.location(*look.at))});
 }
 
-// clipped_by { object }: the object to clip by, or null for POV-Ray's `clipped_by { bounded_by }` (ignored).
-ObjectRef read_clipper(Evaluator& ev, Cursor& outer, const Item& word) {
+// clipped_by { objects }: the objects to clip by (POV-Ray clips by each), or none for POV-Ray's
+// `clipped_by { bounded_by }` (ignored).
+std::vector<ObjectRef> read_clipper(Evaluator& ev, Cursor& outer, const Item& word) {
   Cursor c(ev, expect_block(ev, outer, word));
+  std::vector<ObjectRef> clippers;
   ObjectRef clipper;
   while (std::optional<Item> item = c.next()) {
-    if (clipper) ev.fail(*item, "clipped_by takes one object here (put several in an intersection)");
+    if (clipper) clippers.push_back(clipper);
+    clipper = nullptr;
     if (word_of(*item) == "bounded_by") {
       ev.warn_once("clipped_by bounded_by", *item->node, item->context,
                    "clipped_by { bounded_by } is ignored: bounded_by is not read (reported once)");
-      return nullptr;
+      return {};
     }
     if (is_object_word(word_of(*item))) {
       clipper = read_object(ev, *item, expect_block(ev, c, *item));
@@ -246,8 +269,9 @@ ObjectRef read_clipper(Evaluator& ev, Cursor& outer, const Item& word) {
     if (!o) ev.fail(*item, "expected an object in clipped_by, found " + type_name(v));
     clipper = *o;
   }
-  if (!clipper) ev.fail(word, "clipped_by needs an object");
-  return clipper;
+  if (clipper) clippers.push_back(clipper);
+  if (clippers.empty()) ev.fail(word, "clipped_by needs an object");
+  return clippers;
 }
 
 // A modifier, or false if the item is none. Reads the modifier's value from the cursor.
@@ -260,7 +284,7 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
   } else if (flag == "inverse") {
     out.push_back({K::inverse});
   } else if (flag == "hollow" || flag == "no_shadow" || flag == "no_image" || flag == "no_reflection" ||
-             flag == "no_radiosity" || flag == "double_illuminate" || flag == "sturm") {
+             flag == "no_radiosity" || flag == "double_illuminate" || flag == "sturm" || flag == "uv_mapping") {
     // Flags of POV-Ray's ray tracer (media inside, shadow and visibility tricks): a diffuse solution has no use.
     if (const Item* next = c.peek(); next && next->node->is(NodeKind::constant)) c.next();
   } else if (flag == "inside_vector") {  // POV-Ray's inside test for meshes in CSG: the mesh's own closedness decides
@@ -268,7 +292,7 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
   } else if (flag == "bounded_by") {
     expect_block(ev, c, item);
   } else if (flag == "clipped_by") {
-    if (ObjectRef clipper = read_clipper(ev, c, item)) out.push_back({K::clip, {}, nullptr, {}, clipper, item});
+    for (const ObjectRef& clipper : read_clipper(ev, c, item)) out.push_back({K::clip, {}, nullptr, {}, clipper, item});
   } else if (w == "translate") {
     out.push_back({K::translate, read_vector(ev, c, "the translation")});
   } else if (w == "rotate") {
@@ -294,7 +318,13 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
 // Modifiers act in written order. `own`: the object's own material and name (else they fill in gaps only).
 void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
   using K = Modifier::Kind;
-  if (m.kind == K::clip) return clip_object(ev, m.at, object, *m.clipper);
+  if (m.kind == K::clip) {
+    if (m.clipper->meshes.empty()) {  // clipped by a shape skipped as not built yet: left whole
+      object.skipped.insert(object.skipped.end(), m.clipper->skipped.begin(), m.clipper->skipped.end());
+      return;
+    }
+    return clip_object(ev, m.at, object, *m.clipper);
+  }
   for (PendingMesh& p : object.meshes) {
     switch (m.kind) {
       case K::translate: transform(p.triangles, translate_matrix(f(m.v))); break;
@@ -335,6 +365,20 @@ const char* kModifiers = "a modifier (material, translate, rotate, scale, double
 
 ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
   const std::string kind(word_of(word));
+  // A child without triangles (a shape skipped as not built yet): a union leaves it out, a difference from it or
+  // an intersection with it has no surface either.
+  std::size_t children = 0;
+  bool nothing = false;
+  auto add_child = [&](const ObjectValue& child, std::vector<std::size_t>& starts, ObjectValue& object) {
+    ++children;
+    object.skipped.insert(object.skipped.end(), child.skipped.begin(), child.skipped.end());
+    if (child.meshes.empty()) {
+      nothing = nothing || kind == "intersection" || (kind == "difference" && children == 1);
+      return;
+    }
+    starts.push_back(object.meshes.size());
+    object.meshes.insert(object.meshes.end(), child.meshes.begin(), child.meshes.end());
+  };
   const bool is_union = kind == "union" || kind == "merge" || kind == "difference" || kind == "intersection";
   std::vector<std::size_t> starts;  // where each child's meshes start, for CSG
   auto object = std::make_shared<ObjectValue>();
@@ -358,8 +402,7 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
     if (is_union && is_object_word(w)) {
       ObjectRef child = read_object(ev, *item, expect_block(ev, c, *item));
       ev.spend_triangles(triangles_of(*child), *item);
-      starts.push_back(object->meshes.size());
-      object->meshes.insert(object->meshes.end(), child->meshes.begin(), child->meshes.end());
+      add_child(*child, starts, *object);
     } else if (read_modifier(ev, c, *item, modifiers, look)) {
       continue;
     } else if (is_union && kind_of(*item->node) == ItemKind::expression) {
@@ -367,17 +410,26 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
       const ObjectRef* o = std::get_if<ObjectRef>(&v);
       if (!o) ev.fail(*item, "expected an object " + where + ", found " + type_name(v));
       ev.spend_triangles(triangles_of(**o), *item);
-      starts.push_back(object->meshes.size());
-      object->meshes.insert(object->meshes.end(), (*o)->meshes.begin(), (*o)->meshes.end());
+      add_child(**o, starts, *object);
     } else {
       misplaced(ev, *item, where, is_union ? "an object or a modifier" : kModifiers);
     }
   }
+  if (nothing) object->meshes.clear();
   // Each child's surface keeps its own material; the group's look then fills in the children without one.
-  if (kind == "difference" || kind == "intersection" || kind == "merge") compute_group_csg(ev, word, *object, starts);
+  if (nothing) {
+  } else if (kind == "difference" || kind == "intersection" || kind == "merge") compute_group_csg(ev, word, *object, starts);
   add_look(ev, look, modifiers);
   for (const Modifier& m : modifiers) apply(ev, *object, m, false);
   return object;
+}
+
+bool is_skipped_shape(std::string_view w) {
+  for (std::string_view s : {"text", "quartic", "blob", "isosurface", "height_field", "julia_fractal",
+                             "bicubic_patch", "poly", "cubic", "parametric", "sphere_sweep", "lemon", "ovus",
+                             "polynomial", "quadric"})
+    if (w == s) return true;
+  return false;
 }
 
 }  // namespace
@@ -385,6 +437,12 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
 ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
   EvalLevel level(ev, word);
   std::string shape(word_of(word));
+  if (is_skipped_shape(shape)) {
+    // POV-Ray's shapes thrifty does not tessellate yet: the rest of the scene loads; CSG treats them as empty.
+    auto skipped = std::make_shared<ObjectValue>();
+    skipped->skipped.emplace_back(shape, ev.location(word));
+    return skipped;
+  }
   Cursor c(ev, block);
   if (shape == "union" || shape == "object" || shape == "merge" || shape == "difference" || shape == "intersection")
     return read_group(ev, word, c);
@@ -426,6 +484,16 @@ Value read_declared_object(Evaluator& ev, const Item& word, const Item& block) {
   if (w == "finish") return read_finish_block(ev, word, block);
   if (w == "texture") return read_texture_block(ev, word, block);
   if (is_object_word(w)) return read_object(ev, word, block);
+  if (w == "color_map" || w == "colour_map" || w == "pigment_map") return read_map_block(ev, word, block);
+  if (w == "camera" || w == "light_source" || w == "sky_sphere")
+    return BlockValue{std::string(w), block.node, block.context.file, block.context.chain};
+  if (w == "interior" || w == "media" || w == "normal" || w == "photons" || w == "fog" || w == "interior_texture" ||
+      w == "density") {
+    ev.warn_once(std::string(w), *word.node, word.context,
+                 "'" + std::string(w) + "' is ignored: thrifty shows diffuse reflection and emission only "
+                 "(reported once)");
+    return IgnoredValue{std::string(w)};
+  }
   ev.fail(word, "'" + std::string(w) + "' cannot be declared (only values, materials, pigments, finishes, textures "
                 "and objects)");
 }

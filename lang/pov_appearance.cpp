@@ -31,6 +31,13 @@ bool pattern_word(std::string_view w) {
   return false;
 }
 
+// The patterns followed by an argument of their own (a direction, a count, a block).
+bool pattern_takes_argument(std::string_view name) {
+  return name == "gradient" || name == "spiral1" || name == "spiral2" || name == "mandel" || name == "julia" ||
+         name == "tiling" || name == "image_map" || name == "image_pattern" || name == "function" ||
+         name == "pigment_pattern" || name == "object" || name == "density_file" || name == "slope";
+}
+
 std::string name_of(const Item& item) {
   if (kind_of(*item.node) == ItemKind::word) return std::string(word_of(item));
   if (item.node->is(NodeKind::identifier)) return item.node->string();
@@ -64,6 +71,10 @@ ColourValue colour_of(Evaluator& ev, const Item& item, const Value& v, std::stri
 void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out) {
   Cursor c(ev, block);
   while (std::optional<Item> entry = c.next()) {
+    if (entry->node->is(NodeKind::identifier) && !ev.lookup(entry->node->string())) {
+      skip_values(ev, c);  // a map's own settings (blend_mode 2 blend_gamma 2.5): not needed for its mean
+      continue;
+    }
     if (kind_of(*entry->node) == ItemKind::expression) {  // a declared map (woodmaps.inc declares them as pigments)
       out.push_back(colour_of(ev, *entry, ev.evaluate(*entry), "in a map"));
       continue;
@@ -71,11 +82,23 @@ void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out
     if (kind_of(*entry->node) != ItemKind::bracket) misplaced(ev, *entry, "in a map", "'[value colour]' entries");
     Cursor e(ev, *entry);
     while (std::optional<Item> item = e.next()) {
-      if (kind_of(*item->node) == ItemKind::comma) continue;
+      if (kind_of(*item->node) == ItemKind::comma || kind_of(*item->node) == ItemKind::block) continue;
       if (word_of(*item) == "pigment") {
         out.push_back(read_pigment_block(ev, *item, expect_block(ev, e, *item))->colour);
         continue;
       }
+      const std::string name = name_of(*item);
+      if (name == "color_map" || name == "colour_map" || name == "pigment_map") {  // a pattern's own map
+        map_colours(ev, expect_block(ev, e, *item), out);
+        continue;
+      }
+      if (kind_of(*item->node) == ItemKind::word) {  // a pattern's transform: scale, rotate, ...
+        if (e.peek() && kind_of(*e.peek()->node) != ItemKind::word) e.next();
+        continue;
+      }
+      // A pattern written in the entry (`[0.5 gradient z color_map { ... }]`) and its modifiers: not shown.
+      if (item->node->is(NodeKind::identifier) && !ev.lookup(item->node->string())) continue;
+      if (item->node->is(NodeKind::function_literal)) continue;
       Value v = ev.evaluate(*item);
       if (std::holds_alternative<double>(v) && !item->node->is(NodeKind::colour_expression)) continue;
       out.push_back(colour_of(ev, *item, v, "in a map entry"));
@@ -83,7 +106,28 @@ void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out
   }
 }
 
+// Pattern modifiers: they change detail thrifty does not show, with or without a pattern in the same block.
+bool pattern_modifier(std::string_view w) {
+  for (std::string_view k : {"turbulence", "octaves", "omega", "lambda", "frequency", "phase", "ramp_wave",
+                             "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave",
+                             "noise_generator", "warp", "agate_turb", "brick_size", "mortar", "form", "metric",
+                             "offset", "solid", "orientation", "dist_exp", "major_radius", "exponent", "interpolate",
+                             "map_type", "once", "use_index", "use_color", "use_colour", "uv_mapping"})
+    if (w == k) return true;
+  return false;
+}
+
 }  // namespace
+
+PigmentRef read_map_block(Evaluator& ev, const Item& word, const Item& block) {
+  EvalLevel level(ev, word);
+  std::vector<ColourValue> listed;
+  map_colours(ev, block, listed);
+  auto p = std::make_shared<PigmentValue>();
+  p->colour = ColourValue{glm::dvec3(listed.empty() ? 0.5 : 0.0)};
+  for (const ColourValue& l : listed) p->colour.rgb += l.rgb / double(listed.size());
+  return p;
+}
 
 PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block) {
   EvalLevel level(ev, word);
@@ -99,10 +143,28 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
     first = false;
     if (pattern_word(name)) {
       pattern = name;
-      if (name == "gradient" || name == "spiral1" || name == "spiral2" || name == "mandel" || name == "julia" ||
-          name == "tiling" || name == "image_map" || name == "image_pattern" || name == "function" ||
-          name == "pigment_pattern" || name == "object" || name == "density_file" || name == "slope")
-        if (c.peek()) c.next();  // the pattern's own argument (a direction, a count, a block)
+      if (pattern_takes_argument(name) && c.peek()) c.next();  // its direction, count or block
+      continue;
+    }
+    if (item->node->is(NodeKind::function_literal)) {  // a function pattern
+      pattern = "function";
+      continue;
+    }
+    if (item->node->is(NodeKind::colour_item)) {
+      // POV-Ray's bare colour items: `pigment { red 0.5 green 0.2 }` (from black), `White filter 0.5`.
+      if (leading) p->colour = ColourValue{};
+      const std::string_view part = item->node->children[0]->string_view();
+      Item value{item->node->children[1].get(), item->context};
+      const double d = ev.number(value, "after '" + std::string(part) + "'");
+      if (!pattern.empty()) continue;
+      if (part == "filter") p->colour.filter = d;
+      else if (part == "transmit") p->colour.transmit = d;
+      else p->colour.rgb[part == "red" ? 0 : part == "green" ? 1 : 2] = d;
+      continue;
+    }
+    if (name == "quick_color" || name == "quick_colour") {  // POV-Ray's preview colour: not needed
+      need_item(ev, c, "the quick colour");
+      while (c.peek() && c.peek()->node->is(NodeKind::colour_item)) c.next();
       continue;
     }
     if (name == "color_map" || name == "colour_map" || name == "pigment_map") {
@@ -131,7 +193,7 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
     }
     if (kind_of(*item->node) == ItemKind::block || kind_of(*item->node) == ItemKind::comma) continue;
     // Pattern modifiers (turbulence, octaves, lambda, warp { }, ...): they change detail thrifty does not show.
-    if (!pattern.empty() && item->node->is(NodeKind::identifier)) {
+    if ((!pattern.empty() || pattern_modifier(name)) && item->node->is(NodeKind::identifier)) {
       skip_values(ev, c);
       continue;
     }
@@ -203,15 +265,60 @@ TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block
   Cursor c(ev, block);
   auto t = std::make_shared<TextureValue>(ev.pov.default_texture);
   t->name.clear();
-  if (const Item* first = c.peek(); first && kind_of(*first->node) == ItemKind::expression) {
+  if (const Item* first = c.peek(); first && kind_of(*first->node) == ItemKind::expression &&
+                                    !first->node->is(NodeKind::function_literal) &&
+                                    !(first->node->is(NodeKind::identifier) && !ev.lookup(first->node->string()))) {
     Item item = *c.next();
     Value v = ev.evaluate(item);
     const TextureRef* base = std::get_if<TextureRef>(&v);
     if (!base) ev.fail(item, "expected a declared texture, found " + type_name(v));
     *t = **base;
   }
-  while (std::optional<Item> item = c.next())
-    if (!read_texture_item(ev, c, *item, *t)) misplaced(ev, *item, "in a texture", "pigment, finish or normal");
+  // A patterned texture (`texture { checker texture { A } texture { B } }`, `gradient x texture_map { ... }`)
+  // shows its first texture: the pattern's detail is not shown yet.
+  std::string pattern;
+  bool taken = false;
+  while (std::optional<Item> item = c.next()) {
+    const std::string name = name_of(*item);
+    if (kind_of(*item->node) != ItemKind::word && pattern_word(name)) {
+      pattern = name;
+      if (pattern_takes_argument(name) && c.peek()) c.next();
+    } else if (item->node->is(NodeKind::function_literal)) {
+      pattern = "function";
+    } else if (name == "texture") {
+      TextureRef nested = read_texture_block(ev, *item, expect_block(ev, c, *item));
+      if (!taken) *t = *nested;
+      taken = true;
+    } else if (name == "texture_map" || name == "material_map") {
+      const Item block = expect_block(ev, c, *item);
+      if (pattern.empty()) pattern = name;
+      if (name == "material_map" || taken) continue;
+      Cursor map(ev, block);
+      std::optional<Item> entry = map.next();
+      if (!entry || kind_of(*entry->node) != ItemKind::bracket) continue;
+      Cursor e(ev, *entry);
+      while (std::optional<Item> part = e.next()) {
+        if (kind_of(*part->node) == ItemKind::comma) continue;
+        if (read_texture_item(ev, e, *part, *t)) continue;
+        if (kind_of(*part->node) != ItemKind::expression) misplaced(ev, *part, "in a texture_map entry", "a texture");
+        Value v = ev.evaluate(*part);
+        if (const TextureRef* base = std::get_if<TextureRef>(&v)) *t = **base;
+      }
+      taken = true;
+    } else if (!pattern.empty() && item->node->is(NodeKind::identifier) && !ev.lookup(name)) {
+      skip_values(ev, c);  // the pattern's modifiers
+    } else if (!pattern.empty() && (kind_of(*item->node) == ItemKind::comma ||
+                                    (kind_of(*item->node) == ItemKind::expression &&
+                                     !item->node->is(NodeKind::identifier)))) {
+      continue;  // a pattern's commas and numbers (checker's or brick's values)
+    } else if (!read_texture_item(ev, c, *item, *t)) {
+      misplaced(ev, *item, "in a texture", "pigment, finish or normal");
+    }
+  }
+  if (!pattern.empty())
+    ev.warn_once("texture pattern", *word.node, word.context,
+                 "patterned textures ('" + pattern + "' here) show their first texture: texture detail is not "
+                 "shown yet (reported once)");
   return t;
 }
 
@@ -225,6 +332,7 @@ bool read_texture_item(Evaluator& ev, Cursor& c, const Item& item, TextureValue&
     ignore_block(ev, c, item);
   } else if (w == "scale" || w == "rotate" || w == "translate") {
     need_item(ev, c, "the value after '" + std::string(w) + "'");  // moves texture detail, not shown yet
+  } else if (is_name(item, "uv_mapping")) {  // places texture detail, not shown yet
   } else {
     return false;
   }

@@ -12,7 +12,9 @@ namespace thrifty::lang {
 bool is_object_word(std::string_view w) {
   for (std::string_view o : {"triangle", "polygon", "box", "sphere", "cylinder", "cone", "disc", "mesh", "union",
                              "object", "plane", "merge", "difference", "intersection", "torus", "superellipsoid",
-                             "lathe", "sor", "prism", "mesh2", "smooth_triangle"})
+                             "lathe", "sor", "prism", "mesh2", "smooth_triangle", "text", "quartic", "blob",
+                             "isosurface", "height_field", "julia_fractal", "bicubic_patch", "poly", "cubic",
+                             "parametric", "sphere_sweep", "lemon", "ovus", "polynomial", "quadric"})
     if (w == o) return true;
   return false;
 }
@@ -99,6 +101,9 @@ void check_power(Evaluator& ev, SceneBuilder& b, const scene::Mesh& mesh, const 
 }
 
 void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
+  for (const auto& [kind, where] : object.skipped)
+    ev.warn_once("skipped " + kind, where,
+                 "'" + kind + "' is not drawn: thrifty does not build this shape yet (reported once)");
   for (const PendingMesh& p : object.meshes) {
     scene::Mesh mesh;
     mesh.name = p.name;
@@ -166,6 +171,15 @@ void read_scene(Evaluator& ev, Cursor& c, SceneBuilder& b) {
       add_object(ev, b, *read_object(ev, *item, expect_block(ev, c, *item)));
     } else if (w == "material") {
       ev.fail(*item, "a material belongs inside an object, or in a #declare");
+    } else if (item->node->is(NodeKind::identifier) && item->node->string() == "default" && c.peek() &&
+               kind_of(*c.peek()->node) == ItemKind::block && !ev.lookup("default")) {
+      read_default(ev, *c.next());  // POV-Ray's old `default { ... }`, without '#'
+    } else if (item->node->is(NodeKind::identifier) &&
+               (item->node->string() == "rainbow" || item->node->string() == "light_group") && c.peek() &&
+               kind_of(*c.peek()->node) == ItemKind::block && !ev.lookup(item->node->string())) {
+      c.next();
+      ev.warn_once(item->node->string(), *item->node, item->context,
+                   "'" + item->node->string() + "' is ignored: thrifty does not read it yet (reported once)");
     } else if (kind_of(*item->node) == ItemKind::expression) {
       Value v = ev.evaluate(*item);
       if (const ObjectRef* o = std::get_if<ObjectRef>(&v)) {

@@ -36,6 +36,8 @@ struct SceneBuilder {
   scene::SourceLocation sky_where = {};
   std::optional<glm::dvec3> camera_sky = {};       ///< POV-Ray's sky, the up direction of the camera being read
   std::optional<glm::dvec3> camera_direction = {}; ///< POV-Ray's direction (its length with up's sets the fov)
+  std::optional<glm::dvec3> camera_right = {};     ///< POV-Ray's right (its length is an orthographic view's width)
+  std::string camera_projection = {};              ///< POV-Ray's camera type, "" for perspective
   std::vector<std::pair<std::size_t, double>> named_camera_angles = {};  ///< (index in named_cameras, `angle`)
 };
 
@@ -89,6 +91,8 @@ void read_comma(Cursor& c);
 
 /// POV-Ray's appearance (pov_appearance.cpp): pigment, finish and texture blocks start from the #default texture.
 PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block);
+/// A declared color_map / pigment_map: a pigment of the mean of its colours (as the pigments that use it show).
+PigmentRef read_map_block(Evaluator& ev, const Item& word, const Item& block);
 FinishRef read_finish_block(Evaluator& ev, const Item& word, const Item& block);
 TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block);
 /// Reads a pigment, finish, normal (ignored) or texture transform into `t`; false if the item is none of them.
