@@ -24,6 +24,8 @@ find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)           # the command line (gather/cli/command_line.cpp), header-only
+find_package(nlohmann_json REQUIRED)    # the JSON files the command line writes, header-only
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 # The Debian OpenImageIO CMake package names a missing OpenCV include folder: use pkg-config instead.

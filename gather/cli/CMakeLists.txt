@@ -20,6 +20,8 @@ endif()
 add_library(thrifty_cli STATIC ${cli_sources})
 target_include_directories(thrifty_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(thrifty_cli PUBLIC thrifty_lang thrifty_gather thrifty_export TBB::tbb)
+# Header-only, seen by gather/cli/*.cpp alone (options, usage, the JSON files); no public header names them.
+target_link_libraries(thrifty_cli PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(THRIFTY_MPI AND MPI_CXX_FOUND)
   target_link_libraries(thrifty_cli PRIVATE MPI::MPI_CXX)
 endif()

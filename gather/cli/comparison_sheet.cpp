@@ -6,27 +6,26 @@
 #include <set>
 
 #include "gather/cli/atomic_file.h"
+#include "gather/cli/json_text.h"
 #include "gather/cli/output_names.h"
 #include "gather/cli/render_report.h"
 
 namespace thrifty::cli {
 namespace {
 
-std::string json_number(double v) { return std::isfinite(v) ? format("%.6g", v) : std::string("null"); }
-
-std::string json_optional_number(const std::optional<gather::ImageDifference>& d, double gather::ImageDifference::*m) {
-  return d ? json_number((*d).*m) : std::string("null");
-}
-
-std::string entry_json(const SheetEntry& e) {
+nlohmann::ordered_json entry_json(const SheetEntry& e) {
   using D = gather::ImageDifference;
-  return "{\"name\": " + json_quoted(e.name) + ", \"image\": " + json_quoted(e.image) +
-         ", \"seconds\": " + json_number(e.seconds) + ", \"avg_vis_samples\": " + json_number(e.visibility_per_point) +
-         ", \"avg_ff_samples\": " + json_number(e.form_factor_per_point) + ", \"method\": " + json_quoted(e.method) +
-         ", \"delta_e_mean\": " + json_optional_number(e.difference, &D::mean_delta_e) +
-         ", \"delta_e_p99\": " + json_optional_number(e.difference, &D::p99_delta_e) +
-         ", \"rmse\": " + json_optional_number(e.difference, &D::rmse) +
-         ", \"diff_image\": " + (e.diff_image.empty() ? std::string("null") : json_quoted(e.diff_image)) + "}";
+  auto difference = [&e](double D::*member) { return e.difference ? json_figure((*e.difference).*member, 6) : nullptr; };
+  return {{"name", e.name},
+          {"image", e.image},
+          {"seconds", json_figure(e.seconds, 6)},
+          {"avg_vis_samples", json_figure(e.visibility_per_point, 6)},
+          {"avg_ff_samples", json_figure(e.form_factor_per_point, 6)},
+          {"method", e.method},
+          {"delta_e_mean", difference(&D::mean_delta_e)},
+          {"delta_e_p99", difference(&D::p99_delta_e)},
+          {"rmse", difference(&D::rmse)},
+          {"diff_image", e.diff_image.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(e.diff_image)}};
 }
 
 std::string render_names(const std::vector<RenderJob>& jobs) {
@@ -121,36 +120,17 @@ std::optional<int> reference_index(const std::vector<RenderJob>& jobs, const std
   return std::nullopt;
 }
 
-std::string json_quoted(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    unsigned char u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (u < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", u);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string json_quoted(std::string_view text) { return json_string(text); }
 
 std::string sheet_json(const std::string& scene_file, const std::string& reference,
                        const std::vector<SheetEntry>& entries) {
-  std::string out = "{\n  \"scene\": " + json_quoted(scene_file) +
-                    ",\n  \"reference\": " + (reference.empty() ? std::string("null") : json_quoted(reference)) +
-                    ",\n  \"variants\": [\n";
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    out += "    " + entry_json(entries[i]) + (i + 1 < entries.size() ? ",\n" : "\n");
-  return out + "  ]\n}\n";
+  nlohmann::ordered_json variants = nlohmann::ordered_json::array();
+  for (const SheetEntry& e : entries) variants.push_back(entry_json(e));
+  nlohmann::ordered_json sheet = {{"scene", scene_file},
+                                  {"reference", reference.empty() ? nlohmann::ordered_json(nullptr)
+                                                                  : nlohmann::ordered_json(reference)},
+                                  {"variants", variants}};
+  return json_text(sheet, 2);  // one line per variant
 }
 
 std::vector<std::string> picture_caption(const SheetEntry& e, bool is_reference, bool has_reference) {

@@ -6,6 +6,7 @@
 
 #include "gather/cli/atomic_file.h"
 #include "gather/cli/commands.h"
+#include "gather/cli/json_text.h"
 #include "gather/cli/output_names.h"
 #include "gather/cli/render_report.h"
 #include "gather/cli/scene_setup.h"
@@ -136,7 +137,7 @@ int run_merge(const MergeOptions& options) {
   OutputPaths paths = output_paths_for(options.output);
   StagedFiles files;
   if (auto e = files.add_image(paths.image, whole.image, id.exposure)) return print_error(*e), kExitInternal;
-  if (auto e = files.add_text(paths.stats, merge_figures(parts, whole).to_json())) return print_error(*e), kExitInternal;
+  if (auto e = files.add_text(paths.stats, statistics_json(merge_figures(parts, whole)))) return print_error(*e), kExitInternal;
   if (auto e = files.commit()) return print_error(*e), kExitInternal;
   std::fprintf(stderr, "thrifty: merged %d tiles into %s (%d x %d, %s); figures in %s\n", id.count,
                paths.image.c_str(), id.width, id.height, id.method.c_str(), paths.stats.c_str());

@@ -7,6 +7,7 @@
 #include "gather/cli/atomic_file.h"
 #include "gather/cli/cluster.h"
 #include "gather/cli/commands.h"
+#include "gather/cli/json_text.h"
 #include "gather/cli/farm.h"
 #include "gather/cli/mpi_render.h"
 #include "gather/cli/render_report.h"
@@ -90,7 +91,7 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
   stats.set("time.write", write_clock.seconds());
   stats.set("time.job", clock.seconds());
   stats.set("time.total", run_clock.seconds());
-  if (auto e = files.add_text(job.paths.stats, stats.to_json())) {
+  if (auto e = files.add_text(job.paths.stats, statistics_json(stats))) {
     print_error(*e);
     return {kExitInternal};
   }

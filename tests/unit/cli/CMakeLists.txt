@@ -1,5 +1,8 @@
 thrifty_unit_test(cli_test SOURCES options_test.cpp output_names_test.cpp atomic_file_test.cpp
-                  progress_test.cpp scene_setup_test.cpp comparison_sheet_test.cpp LIBS thrifty_cli)
+                  progress_test.cpp scene_setup_test.cpp comparison_sheet_test.cpp command_line_test.cpp
+                  LIBS thrifty_cli)
+# command_line_test includes the private json_text.h
+target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 
 # Runs the built binary, starting thrifty once or a few times per case (each start loads OpenImageIO's ~260 shared
 # libraries, about 0.3 s of CPU): labelled end_to_end rather than unit.
