@@ -28,7 +28,9 @@ set(include_violations
     "final_gather_includes_screen|gather/final_gather/bad.cpp: #include <gather/screen/leaf_mesh_view.h>"
     "openimageio_outside_image|gather/screen/bad.cpp: #include <OpenImageIO/imageio.h>"
     "cgal_outside_csg|lang/bad.cpp: #include <CGAL/...> outside lang/csg.cpp"
-    "mpi_outside_transport|gather/cli/bad.cpp: #include <mpi.h> outside gather/cli/mpi_transport.cpp")
+    "mpi_outside_transport|gather/cli/bad.cpp: #include <mpi.h> outside gather/cli/mpi_transport.cpp"
+    "cli11_outside_command_line|gather/cli/bad.cpp: #include <CLI/...> outside gather/cli/command_line.h"
+    "json_outside_cli|gather/bad.cpp: #include <nlohmann/...> outside gather/cli/json_text.h")
 foreach(v ${include_violations})
   string(REPLACE "|" ";" v "${v}")
   list(GET v 0 case)

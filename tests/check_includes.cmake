@@ -12,7 +12,8 @@
 #     gather/screen/       of gather only screen/, image/ and final_gather/costs.h
 #     gather/ (top)        render.h and the path tracer: any room but cli/
 #     gather/cli/          of gather only render.h, tiled_render.h and image/; lang and solver through their public
-#                          headers only; MPI (<mpi.h>) only in gather/cli/mpi_transport.cpp
+#                          headers only; MPI (<mpi.h>) only in gather/cli/mpi_transport.cpp; CLI11 only in
+#                          gather/cli/command_line.h, nlohmann-json only in gather/cli/json_text.h
 #   export        : the lit leaf mesh as a file (assimp private, its header never names it); of lang only lang/scene/
 #                   and lang/numerics/, of solver its public headers, of gather only gather/image/; used by the CLI
 # Usage: cmake -DROOT=<source dir> -P check_includes.cmake
@@ -117,6 +118,27 @@ foreach(f ${all_sources})
   file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]mpi")
   if(lines AND NOT rel STREQUAL "gather/cli/mpi_transport.cpp")
     message(SEND_ERROR "${rel}: #include <mpi.h> outside gather/cli/mpi_transport.cpp")
+    set(bad 1)
+  endif()
+endforeach()
+
+# CLI11 and nlohmann-json are the command line's: each is included by one private header of gather/cli, which
+# only gather/cli/*.cpp include.
+foreach(f ${all_sources})
+  file(RELATIVE_PATH rel ${ROOT} ${f})
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*<CLI/")
+  if(lines AND NOT rel STREQUAL "gather/cli/command_line.h")
+    message(SEND_ERROR "${rel}: #include <CLI/...> outside gather/cli/command_line.h")
+    set(bad 1)
+  endif()
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*<nlohmann/")
+  if(lines AND NOT rel STREQUAL "gather/cli/json_text.h")
+    message(SEND_ERROR "${rel}: #include <nlohmann/...> outside gather/cli/json_text.h")
+    set(bad 1)
+  endif()
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"gather/cli/(command_line|json_text)\\.h\"")
+  if(lines AND NOT rel MATCHES "^gather/cli/[a-z_]+\\.cpp$")
+    message(SEND_ERROR "${rel}: includes a private header of gather/cli (CLI11, nlohmann-json)")
     set(bad 1)
   endif()
 endforeach()
