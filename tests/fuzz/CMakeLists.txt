@@ -26,9 +26,14 @@ if(THRIFTY_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "THRIFTY_FUZZ needs clang: configure with CC=clang CXX=clang++ (see tests/fuzz/run.sh)")
   endif()
-  if(NOT THRIFTY_SANITIZE OR NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
+  # The libraries under test must carry coverage and sanitizer checks: ASan and UBSan (THRIFTY_SANITIZE), or, for
+  # the long runs, LSan and UBSan in trap mode alone in the flags (run.sh --fast; much faster: under ASan assimp's
+  # OBJ and PLY readers map 32 MB afresh for every file).
+  if(NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link" OR
+     NOT (THRIFTY_SANITIZE OR CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,-]*leak"))
     message(FATAL_ERROR "THRIFTY_FUZZ needs -DTHRIFTY_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link, "
-                        "so the libraries under test carry coverage and sanitizer checks (see tests/fuzz/run.sh)")
+                        "or -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,leak,undefined -fsanitize-trap=undefined, so the libraries under "
+                        "test carry coverage and sanitizer checks (see tests/fuzz/run.sh)")
   endif()
   foreach(target fuzz_scene_parser fuzz_mesh_file fuzz_solution_file)
     add_executable(${target} ${target}.cpp)
@@ -36,6 +41,18 @@ if(THRIFTY_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,-]*leak")
+    # The parser and mesh targets on glibc's allocator (no LSan, which needs nothing at compile time): assimp's
+    # OBJ and PLY readers allocate and clear two 16 MB buffers per file, which a sanitizer's allocator maps afresh
+    # every time (page faults were 80% of the profile: 15 inputs a second) and glibc reuses (1500 a second).
+    # Leaks are left to the LSan and ASan runs.
+    foreach(target fuzz_scene_parser fuzz_mesh_file)
+      add_executable(${target}_glibc ${target}.cpp)
+      target_link_libraries(${target}_glibc PRIVATE thrifty_lang thrifty_solver)
+      target_compile_options(${target}_glibc PRIVATE -fsanitize=fuzzer)
+      target_link_options(${target}_glibc PRIVATE -fsanitize=fuzzer -fno-sanitize=leak)
+    endforeach()
+  endif()
 endif()
 
 # Saved inputs that once ran without end (timeouts) must stop at a parse-wide budget with a clear error.

@@ -4,28 +4,44 @@
 # tests/fuzz/regressions/ (named TARGET-KIND-HASH), where fuzz_regression_test replays it in the normal build.
 #
 # Usage: tests/fuzz/run.sh [seconds per target, default 60]
-# Environment: THRIFTY_FUZZ_BUILD (build folder, default build-fuzz next to the sources),
-#              THRIFTY_FUZZ_TARGETS (default "fuzz_scene_parser fuzz_mesh_file fuzz_solution_file").
+# Environment: THRIFTY_FUZZ_BUILD (build folder, default build-fuzz next to the sources, build-fuzz-fast with
+#              THRIFTY_FUZZ_FAST=1),
+#              THRIFTY_FUZZ_TARGETS (default "fuzz_scene_parser fuzz_mesh_file fuzz_solution_file"),
+#              THRIFTY_FUZZ_FAST=1: LSan and UBSan (trap mode) instead of ASan and UBSan, and the targets
+#              fuzz_scene_parser_glibc and fuzz_mesh_file_glibc (UBSan alone, glibc's allocator) for the long runs:
+#              7 and 100 times the executions a second of the ASan build (docs/robustness.md, "Fuzzing").
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 seconds=${1:-60}
-build=${THRIFTY_FUZZ_BUILD:-"$root/build-fuzz"}
+fast=${THRIFTY_FUZZ_FAST:-0}
+if [ "$fast" = 1 ]; then
+  build=${THRIFTY_FUZZ_BUILD:-"$root/build-fuzz-fast"}
+  sanitizers=(-DTHRIFTY_SANITIZE=OFF
+              "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,leak,undefined -fsanitize-trap=undefined -fno-omit-frame-pointer")
+else
+  build=${THRIFTY_FUZZ_BUILD:-"$root/build-fuzz"}
+  sanitizers=(-DTHRIFTY_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link)
+fi
 targets=${THRIFTY_FUZZ_TARGETS:-"fuzz_scene_parser fuzz_mesh_file fuzz_solution_file"}
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DTHRIFTY_SANITIZE=ON -DTHRIFTY_FUZZ=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link >/dev/null
+    -DTHRIFTY_FUZZ=ON "${sanitizers[@]}" >/dev/null
 fi
 # shellcheck disable=SC2086
 cmake --build "$build" --target $targets
 
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+# No allocation stacks, no fill of new blocks, a small quarantine: three times the parser's executions a second
+# (ASan's stack depot and the fill's page faults were half the profile); a saved input replays with full reports.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:malloc_context_size=0:max_malloc_fill_size=0:quarantine_size_mb=16}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-"suppressions=$root/tests/lsan.supp:print_suppressions=0"}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 found=0
 for target in $targets; do
-  case $target in
+  # TARGET_glibc (THRIFTY_FUZZ_FAST=1): the same target on glibc's allocator; its findings are saved as TARGET's.
+  name=${target%_glibc}
+  case $name in
     fuzz_scene_parser) seeds="$here/corpus/scene"; extra=(-dict="$here/scene.dict"); suffix=.scene ;;
     fuzz_mesh_file)    seeds="$here/corpus/mesh"; extra=(); suffix=.mesh ;;
     fuzz_solution_file) seeds="$here/corpus/solution"; extra=(); suffix=.sol ;;
@@ -37,7 +53,7 @@ for target in $targets; do
   # dropped from there after it is saved, so the next start gets past it, and one saved before is not copied.
   for seed in "$seeds"/*; do
     hash=$(sha1sum "$seed" | cut -c1-12)
-    compgen -G "$here/regressions/$target-*-$hash$suffix" >/dev/null || cp -n "$seed" "$work/corpus/"
+    compgen -G "$here/regressions/$name-*-$hash$suffix" >/dev/null || cp -n "$seed" "$work/corpus/"
   done
   log="$work/log.txt"
   : >"$log"
@@ -64,9 +80,9 @@ for target in $targets; do
         [ "$(sha1sum "$seed" | cut -c1-12)" = "$hash" ] && rm -f "$seed"
       done
       if [ "$kind" != slow ]; then
-        cp "$artifact" "$here/regressions/$target-$kind-$hash$suffix"
+        cp "$artifact" "$here/regressions/$name-$kind-$hash$suffix"
         found=$((found + 1))
-        echo "run.sh: $target: $kind input saved as tests/fuzz/regressions/$target-$kind-$hash$suffix"
+        echo "run.sh: $target: $kind input saved as tests/fuzz/regressions/$name-$kind-$hash$suffix"
       fi
       rm -f "$artifact"
     done
