@@ -1,6 +1,7 @@
 #pragma once
 /// The command line as data: a pure function from argv to Options, with the exact error and help texts, so
-/// tests can check every case without running a command.
+/// tests can check every case without running a command. CLI11 reads the words against the option table of
+/// gather/cli/command_line.cpp; the help is printed from the same table (docs/cli.md, "Libraries").
 #include <cstdint>
 #include <optional>
 #include <string>
