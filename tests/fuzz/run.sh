@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan, coverage on the libraries under test) and runs each for a
-# bounded time, one after the other. Every crash, hang (> 2 s), leak or out-of-memory input is copied into
+# bounded time, one after the other. Every crash, hang (> 2 s, THRIFTY_FUZZ_TIMEOUT), leak or out-of-memory input is copied into
 # tests/fuzz/regressions/ (named TARGET-KIND-HASH), where fuzz_regression_test replays it in the normal build.
 #
 # Usage: tests/fuzz/run.sh [seconds per target, default 60]
 # Environment: THRIFTY_FUZZ_BUILD (build folder, default build-fuzz next to the sources, build-fuzz-fast with
 #              THRIFTY_FUZZ_FAST=1),
 #              THRIFTY_FUZZ_TARGETS (default "fuzz_scene_parser fuzz_mesh_file fuzz_solution_file"),
+#              THRIFTY_FUZZ_TIMEOUT (seconds of wall time an input may take, default 2; raise it on a loaded
+#              machine, where a starved process passes 2 s on inputs that take 0.1 s of CPU),
 #              THRIFTY_FUZZ_FAST=1: LSan and UBSan (trap mode) instead of ASan and UBSan, and the targets
 #              fuzz_scene_parser_glibc and fuzz_mesh_file_glibc (UBSan alone, glibc's allocator) for the long runs:
 #              7 and 100 times the executions a second of the ASan build (docs/robustness.md, "Fuzzing").
@@ -14,6 +16,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 seconds=${1:-60}
+timeout=${THRIFTY_FUZZ_TIMEOUT:-2}
 fast=${THRIFTY_FUZZ_FAST:-0}
 if [ "$fast" = 1 ]; then
   build=${THRIFTY_FUZZ_BUILD:-"$root/build-fuzz-fast"}
@@ -68,7 +71,7 @@ for target in $targets; do
     runs=$((runs + 1))
     set +e
     # -entropic=0: the entropic schedule's feature bookkeeping cost five times the parse itself here.
-    "$build/tests/fuzz/$target" -max_total_time="$left" -timeout=2 -rss_limit_mb=2048 -entropic=0 \
+    "$build/tests/fuzz/$target" -max_total_time="$left" -timeout="$timeout" -rss_limit_mb=2048 -entropic=0 \
       -print_final_stats=1 -artifact_prefix="$work/artifacts/" "${extra[@]}" "$work/corpus" >>"$log" 2>&1
     set -e
     for artifact in "$work"/artifacts/*; do
