@@ -83,6 +83,14 @@ void Evaluator::spend_triangles(std::size_t triangles, const Item& at) {
 }
 
 void Evaluator::report(scene::Severity severity, const Node& n, const Context& context, std::string message) {
+  if (messages_ > kMaxMessages) return;
+  message_bytes_ += message.size();
+  if (++messages_ > kMaxMessages || message_bytes_ > kMaxMessageBytes) {
+    messages_ = kMaxMessages + 1;
+    message = "more than " + std::to_string(kMaxMessages) + " messages or " + std::to_string(kMaxMessageBytes) +
+              " bytes of them (#debug, #warning, warnings); the rest are not shown";
+    severity = scene::Severity::note;
+  }
   diagnostics.items.push_back({severity, location(n, context), std::move(message), context.file->line(line_of(n))});
 }
 

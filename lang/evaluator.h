@@ -30,6 +30,11 @@ constexpr std::size_t kMaxTriangles = std::size_t(1) << 24;
 constexpr std::uint64_t kMaxStringBytes = std::uint64_t(1) << 31;
 constexpr std::uint64_t kMaxMacroCalls = 1'000'000;
 constexpr std::uint64_t kMaxBuiltTriangles = std::uint64_t(1) << 26;
+/// Messages kept from #debug, #warning and the evaluator's warnings, and their bytes: a loop around #debug kept
+/// one note a round, 10^7 within the loop budget (a fuzzer input: 96 s, gigabytes). Later ones are dropped, with
+/// one note saying so.
+constexpr std::size_t kMaxMessages = 1000;
+constexpr std::size_t kMaxMessageBytes = std::size_t(1) << 20;
 /// Largest scene or include file read, in bytes (a bigger mesh belongs in a `mesh { file ... }`).
 constexpr std::size_t kMaxSourceBytes = std::size_t(1) << 24;
 /// Deepest nesting of values and objects being evaluated, all files and macro calls together (one file's text
@@ -232,6 +237,7 @@ class Evaluator {
   std::uint64_t string_bytes_ = 0;
   std::uint64_t macro_calls_ = 0;
   std::uint64_t triangles_built_ = 0;
+  std::size_t messages_ = 0, message_bytes_ = 0;
   std::size_t depth_ = 0;
   double version_ = 3.7;  ///< POV-Ray's `version`: the last #version, else 3.7
   const char* stack_base_ = nullptr;  ///< the frame the evaluator was made in; evaluation goes deeper

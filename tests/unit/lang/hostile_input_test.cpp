@@ -150,6 +150,26 @@ TEST(Hostile, GrowingAStringInALoopStopsAtTheByteBudget) {
   EXPECT_LT(seconds, 120.0);  // a hang guard, not a timing (AddressSanitizer builds are several times slower)
 }
 
+TEST(Hostile, ALoopAroundDebugKeepsAThousandMessages) {
+  // Expect a #debug in a loop to keep 1000 notes and one saying the rest are dropped (a fuzzer input kept one a
+  // round of an endless loop, 10^7 within the loop budget: 96 s and gigabytes; now 3 s).
+  ParseResult r = parse_string(kCameraAndLight + "#for (I, 1, 5000) #debug \"round\" #end\n", "t.scene");
+  std::size_t notes = 0;
+  std::string last_note, error;
+  for (const auto& d : r.diagnostics.items) {
+    if (d.severity == scene::Severity::note) ++notes, last_note = d.message;
+    if (d.severity == scene::Severity::error && error.empty()) error = d.message;
+  }
+  EXPECT_EQ(notes, 1001u);
+  EXPECT_EQ(last_note, "more than 1000 messages or 1048576 bytes of them (#debug, #warning, warnings); the rest are not shown");
+  EXPECT_EQ(error, "");
+  // A long message spends the byte budget: two messages of 512 KiB fit, the third is replaced by the note.
+  ParseResult big = parse_string(kCameraAndLight + "#declare S = \"x\"; #for (K, 1, 19) #declare S = S + S; #end\n"
+                                 "#debug S #debug S #debug S\n", "t.scene");
+  ASSERT_EQ(big.diagnostics.items.size(), 3u) << big.diagnostics.format_all().substr(0, 300);
+  EXPECT_EQ(big.diagnostics.items[2].message.rfind("more than 1000 messages", 0), 0u);
+}
+
 TEST(Hostile, ADoublyRecursiveMacroStopsAtTheCallBudget) {
   // Expect Fib(40) (3e8 calls below the nesting limit, 14 minutes) to stop after 10^6 calls.
   double seconds = 0;
