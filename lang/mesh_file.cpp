@@ -341,7 +341,16 @@ std::optional<std::string> check_ply_sizes(const std::string& bytes, const PlyHe
   const std::uint64_t available = bytes.size() - header.body;
   // One byte of slack: the last ASCII row needs no line end.
   std::uint64_t left = available + 1;
-  for (const PlyElement& element : header.elements) {
+  for (std::size_t i = 0; i < header.elements.size(); ++i) {
+    const PlyElement& element = header.elements[i];
+    // assimp 5.2 sizes its arrays by the first element of a name and fills them from every one: a second
+    // `element vertex` or `element face` wrote past them (found by fuzz_mesh_file under valgrind).
+    for (std::size_t j = 0; j < i; ++j)
+      if (header.elements[j].name == element.name) return "PLY element '" + element.name + "' is declared twice";
+    for (std::size_t p = 0; p < element.properties.size(); ++p)
+      for (std::size_t q = 0; q < p; ++q)
+        if (element.properties[q].name == element.properties[p].name)
+          return "PLY element '" + element.name + "' has the property '" + element.properties[p].name + "' twice";
     if (element.rows == 0) continue;
     if (element.properties.empty())
       return "PLY element '" + element.name + "' has " + std::to_string(element.rows) + " rows but no properties";

@@ -254,6 +254,21 @@ TEST_F(MeshFile, MalformedFilesAreRefusedWithTheirCause) {
   EXPECT_EQ(load_mesh_file("x.stl").error, "cannot read mesh file 'x.stl': only .obj and .ply files are read");
 }
 
+TEST_F(MeshFile, PlyElementsAndPropertiesDeclaredTwiceAreRefused) {
+  // Expect a second element or property of one name to be refused before assimp reads the file (its PLY reader
+  // sizes its arrays by the first `element vertex` and fills them from both: heap corruption, found by fuzzing).
+  const std::string vertices = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string rows = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string twice = write("twice.ply", "ply\nformat ascii 1.0\n" + vertices + faces + vertices + faces +
+                                                   "end_header\n" + rows + rows);
+  EXPECT_EQ(load_mesh_file(twice).error, "cannot read mesh file '" + twice + "': PLY element 'vertex' is declared twice");
+  const std::string property = write("property.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                                     "property float x\nproperty float z\n" + faces + "end_header\n" + rows);
+  EXPECT_EQ(load_mesh_file(property).error,
+            "cannot read mesh file '" + property + "': PLY element 'vertex' has the property 'x' twice");
+}
+
 TEST_F(MeshFile, PlyRowsThatCannotFitAreRefusedAtOnce) {
   // Expect an element without properties, and rows that cannot fit in the bytes after the header, to be refused
   // before any row is read (a 260-byte PLY with 999999999999999999 empty rows looped once per row).
