@@ -197,6 +197,10 @@ std::optional<std::string> read_ply_header(const std::string& bytes, PlyHeader& 
     if (number == 1 && line != "ply") return "the file does not start with 'ply'";
     if (number == 1) continue;
     if (line == "end_header") break;
+    // assimp 5.2 splits header words at spaces and tabs only: "float\r y" read as another type shifted every row,
+    // and its triangulation then aborted the process (ai_assert, found by fuzz_mesh_file).
+    if (std::any_of(line.begin(), line.end(), [](unsigned char c) { return c < 0x20 && c != '\t'; }))
+      return "PLY header line " + std::to_string(number) + " holds a control character";
     if (!read_header_line(split_words(line), header)) {
       return "PLY header line " + std::to_string(number) + " is not understood: '" + line + "'";
     }

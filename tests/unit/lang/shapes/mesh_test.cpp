@@ -267,6 +267,11 @@ TEST_F(MeshFile, PlyElementsAndPropertiesDeclaredTwiceAreRefused) {
                                                      "property float x\nproperty float z\n" + faces + "end_header\n" + rows);
   EXPECT_EQ(load_mesh_file(property).error,
             "cannot read mesh file '" + property + "': PLY element 'vertex' has the property 'x' twice");
+  // A carriage return inside a header line: assimp took "float\r" for another type and aborted the process.
+  const std::string control = write("control.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                                   "property float\r y\nproperty float z\n" + faces + "end_header\n" + rows);
+  EXPECT_EQ(load_mesh_file(control).error,
+            "cannot read mesh file '" + control + "': PLY header line 5 holds a control character");
 }
 
 TEST_F(MeshFile, PlyRowsThatCannotFitAreRefusedAtOnce) {
