@@ -40,13 +40,23 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
   // A named camera's `angle` waits for the image size like the unnamed one's, in a list of its own.
   std::optional<double> unnamed_angle = b.camera_angle;
   if (!camera.name.empty()) b.camera_angle.reset();
+  // POV-Ray's camera without look_at looks along its `direction` (default <0, 0, 1>): aimed again whenever the
+  // location or the direction is read, so that a later transform moves the aim with the camera.
+  bool looked = false;
+  auto aim = [&] {
+    if (looked || !(ev.pov_file || b.camera_direction)) return;
+    camera.look_at = camera.location + glm::vec3(b.camera_direction.value_or(glm::dvec3(0.0, 0.0, 1.0)));
+  };
+  aim();
   while (std::optional<Item> item = c.next()) {
     std::string_view w = word_of(*item);
     if (kind_of(*item->node) == ItemKind::comma) continue;  // POV-Ray allows `angle 360,`
     if (w == "location") {
       camera.location = glm::vec3(read_vector(ev, c, "the camera location"));
+      aim();
     } else if (w == "look_at") {
       camera.look_at = glm::vec3(read_vector(ev, c, "the point the camera looks at"));
+      looked = true;
     } else if (w == "up") {
       camera.up = glm::vec3(read_vector(ev, c, "the camera's up direction"));
     } else if (w == "fov" || w == "angle") {
@@ -68,6 +78,8 @@ void read_camera(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b
       }
     } else if (!read_pov_camera_item(ev, c, *item, camera, b)) {
       misplaced(ev, *item, "in a camera", "location, look_at, up, fov or angle");
+    } else if (w == "direction") {
+      aim();
     }
   }
   finish_pov_camera(ev, word, camera, b);

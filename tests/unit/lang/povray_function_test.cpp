@@ -236,6 +236,25 @@ TEST(PovCameras, OrthographicAsFarPerspective) {
                             "location, showing the same width at the look_at distance (reported once)\n");
 }
 
+// Without look_at a camera looks along its direction, as in POV-Ray's radiosity demo cornell.pov (which looked at
+// the origin, from outside the box, and rendered black before).
+TEST(PovCameras, WithoutLookAtLooksAlongDirection) {
+  ParseResult r = parse_string("camera { location <27.8, 27.3, -80> direction <0, 0, 1> up <0, 1, 0> angle 39.5 }\n"
+                               "triangle { <0, 9, 0>, <1, 9, 0>, <0, 9, 1> material { diffuse 0.5 emission 1 } }\n",
+                               "t.scene");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const glm::vec3 view = r.scene.camera->look_at - r.scene.camera->location;
+  EXPECT_NEAR(view.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(view.y, 0.0f, 1e-6f);
+  EXPECT_GT(view.z, 0.0f);
+  // A look_at, wherever it stands, wins over the direction.
+  ParseResult aimed = parse_string("camera { look_at <0, 0, 0> location <0, 0, -5> direction <1, 0, 0> }\n"
+                                   "triangle { <0, 9, 0>, <1, 9, 0>, <0, 9, 1> material { emission 1 } }\n",
+                                   "t.scene");
+  ASSERT_TRUE(aimed.ok()) << aimed.diagnostics.format_all();
+  EXPECT_EQ(aimed.scene.camera->look_at, glm::vec3(0.0f));
+}
+
 // Other projections are drawn as perspective, their angle at most 150 degrees.
 TEST(PovCameras, FisheyeAsPerspective) {
   ParseResult r = parse_string("camera { fisheye location <0, 0, -10> look_at <0, 0, 0> angle 180 }\n"
