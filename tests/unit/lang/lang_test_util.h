@@ -29,4 +29,15 @@ inline std::string value_of(const std::string& expression) {
   return r.diagnostics.format_all();
 }
 
+/// The messages of r's diagnostics of one severity, in order, each followed by `separator`.
+inline std::string messages_of(const ParseResult& r, scene::Severity severity, const std::string& separator) {
+  std::string out;
+  for (const auto& d : r.diagnostics.items)
+    if (d.severity == severity) out += d.message + separator;
+  return out;
+}
+
+/// The warnings of r, one a line.
+inline std::string warnings_of(const ParseResult& r) { return messages_of(r, scene::Severity::warning, "\n"); }
+
 }  // namespace thrifty::lang::testing

@@ -10,21 +10,10 @@ namespace {
 using testing::errors_of;
 using testing::kCameraAndLight;
 using testing::parse_snippet;
+using testing::warnings_of;
 
 // The messages of the notes (#debug) in order.
-std::string notes_of(const ParseResult& r) {
-  std::string out;
-  for (const auto& d : r.diagnostics.items)
-    if (d.severity == scene::Severity::note) out += d.message + " ";
-  return out;
-}
-
-std::string warnings_of(const ParseResult& r) {
-  std::string out;
-  for (const auto& d : r.diagnostics.items)
-    if (d.severity == scene::Severity::warning) out += d.message + "\n";
-  return out;
-}
+std::string notes_of(const ParseResult& r) { return testing::messages_of(r, scene::Severity::note, " "); }
 
 // #version sets what `version` gives (3.7 before any #version); its ';' is optional as in old files.
 TEST(PovDirectives, VersionIsRecorded) {

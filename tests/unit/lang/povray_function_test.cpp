@@ -14,23 +14,14 @@ namespace {
 using testing::errors_of;
 using testing::kCameraAndLight;
 using testing::parse_snippet;
+using testing::warnings_of;
 using testing::value_of;
 
 // The text of the notes (#debug) of a snippet, separated by spaces; the diagnostics if it fails.
 std::string notes_of(const std::string& text) {
   ParseResult r = parse_snippet(text);
   if (!r.ok()) return r.diagnostics.format_all();
-  std::string out;
-  for (const auto& d : r.diagnostics.items)
-    if (d.severity == scene::Severity::note) out += d.message + " ";
-  return out;
-}
-
-std::string warnings_of(const ParseResult& r) {
-  std::string out;
-  for (const auto& d : r.diagnostics.items)
-    if (d.severity == scene::Severity::warning) out += d.message + "\n";
-  return out;
+  return testing::messages_of(r, scene::Severity::note, " ");
 }
 
 // An array holds what its initialiser lists; an element can be assigned; a copy keeps its own elements.
