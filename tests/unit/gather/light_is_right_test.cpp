@@ -49,7 +49,7 @@ TEST(LightIsRight, FurnishedFurnaceGathersShowTheExactRadianceEverywhere) {
   // Block on the floor, a box 5 mm beside it, a shelf board on the wall, books 2 mm apart: brute and thrifty at
   // the default settings are within 1% of 2 at the mean and every pixel within 5% (the target). Measured:
   // brute 1.940 to 2.096, thrifty 1.915 to 2.028. Before the fixes of docs/solver.md S6 the darkest pixel was 20%
-  // off; before the closure rule a few pixels were still 15% off.
+  // off; before the closure rule this test allowed 1% of the pixels beyond 5% and held none beyond 15%.
   for (scene::GatherMethod method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
     Image image = render_with(furnished(), method);
     EXPECT_NEAR(mean_luminance(image), 2.0, 0.02) << scene::to_string(method);
