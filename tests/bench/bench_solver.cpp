@@ -125,21 +125,7 @@ scene::Scene mesh_floor(int cells) {
   return s;
 }
 
-// The process's peak resident memory since the last reset_peak_memory(), in MB (Linux; 0 elsewhere).
-double peak_memory_mb() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0.0;
-      status >> kb;
-      return kb / 1024.0;
-    }
-    status.ignore(4096, '\n');
-  }
-  return 0.0;
-}
-
+// Resets the peak resident memory that the solver reports as hr.peak_memory_mb (Linux VmHWM).
 void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 // CPU seconds (user + system) of the main thread and of all other threads of the process so far (Linux).
@@ -197,7 +183,7 @@ RunTimes run(const char* name, const solver::InputGeometry& g, const scene::Radi
   std::printf("%-14s %7d %9.0f %9.0f %10.0f %9.0f %12.0f %8.2f %8.2f %8.2f %8.2f %8.0f %9.2f %9.2f\n", name, shown,
               stats.get("hr.input_triangles"), stats.get("hr.clusters"), stats.get("hr.links"), stats.get("hr.leaves"),
               stats.get("hr.shadow_rays"), stats.get("time.hr.refine"), stats.get("time.hr.visibility"),
-              stats.get("time.hr.solve"), times.wall, peak_memory_mb(), times.main_cpu, after.others - before.others);
+              stats.get("time.hr.solve"), times.wall, stats.get("hr.peak_memory_mb"), times.main_cpu, after.others - before.others);
   std::fflush(stdout);
   return times;
 }
