@@ -19,6 +19,9 @@ constexpr int kColumns = 4;
 // Salt of the closure rays' streams, so that they share no draws with the links' shadow rays.
 constexpr std::uint64_t kClosureSalt = 0xc105e5a17ull;
 
+// Columns of the finer grid of probes tried when every one of the kExposedProbes is pressed.
+constexpr int kFineColumns = 8;
+
 // The closure rays of one leaf: appends the leaves they meet that are not lights (merged, weights summing to 1)
 // and returns the share of rays that met one's front. Each ray starts at an unpressed probe drawn at random, in a
 // cosine-weighted direction stratified over a kColumns x (kClosureRays / kColumns) grid of the unit square.
@@ -26,20 +29,29 @@ float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& ligh
                  std::vector<SeenLeaf>& met) {
   const Node& leaf = state.solution.nodes[id];
   const InputGeometry& geometry = state.geometry;
-  glm::vec3 origins[kExposedProbes];
-  int open = 0;
+  std::vector<glm::vec3> origins;
   for (int k = 0; k < kExposedProbes; ++k) {
     const glm::vec3 p = probe_point(leaf, k);
-    if (!pressed(geometry, p, leaf.normal)) origins[open++] = p + geometry.tracer.epsilon() * leaf.normal;
+    if (!pressed(geometry, p, leaf.normal)) origins.push_back(p + geometry.tracer.epsilon() * leaf.normal);
   }
-  if (open == 0) return 0.0f;
+  // A leaf that the probes find wholly pressed may still show a strip (a shelf board under a row of books, the
+  // strip in front of them): the final gather shades that strip, and its closure needs the strip's view. The
+  // solve itself leaves such a leaf unlit (its exposed share is 0) whatever the rays find.
+  const int fine = origins.empty() ? kFineColumns * kFineColumns : 0;
+  for (int k = 0; k < fine; ++k) {
+    const glm::vec2 u((k % kFineColumns + 0.5f) / kFineColumns, (k / kFineColumns + 0.5f) / kFineColumns);
+    const glm::vec3 p = numerics::point_on_triangle(u, leaf.corner[0], leaf.corner[1], leaf.corner[2]);
+    if (!pressed(geometry, p, leaf.normal)) origins.push_back(p + geometry.tracer.epsilon() * leaf.normal);
+  }
+  if (origins.empty()) return 0.0f;
+  const auto open = static_cast<std::uint32_t>(origins.size());
   numerics::CounterStream stream(numerics::hash_combine(state.seed ^ kClosureSalt, id), 1, 0);
   std::vector<SeenLeaf> all;
   int priced = 0;
   for (int k = 0; k < kClosureRays; ++k) {
     const glm::vec2 jitter = stream.uniform2();
     const glm::vec2 u((k % kColumns + jitter.x) / kColumns, (k / kColumns + jitter.y) / (kClosureRays / kColumns));
-    const glm::vec3 o = origins[stream.below(static_cast<std::uint32_t>(open))];
+    const glm::vec3 o = origins[stream.below(open)];
     const glm::vec3 d = numerics::cosine_direction(leaf.normal, u);
     const Hit hit = geometry.tracer.intersect(o, d);
     if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) >= 0.0f) continue;
@@ -57,22 +69,26 @@ float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& ligh
 
 }  // namespace
 
-Closure trace_closure(const SolverState& state, const std::vector<float>& exposed) {
+Closure trace_closure(const SolverState& state) {
   const std::vector<Node>& nodes = state.solution.nodes;
   std::vector<std::vector<SeenLeaf>> per_node(nodes.size());
   Closure closure;
   closure.light.assign(nodes.size(), 0);
+  double area = 0.0, area_B = 0.0;
+  for (const Node& n : nodes)
+    if (n.kind == NodeKind::surface && n.is_leaf()) area += n.area, area_B += n.area * luminance(n.B);
+  const float bright = area > 0.0 ? static_cast<float>(kLightBrightness * area_B / area) : 0.0f;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const Node& n = nodes[i];
-    const float Be = luminance(n.Be);
-    closure.light[i] = n.kind == NodeKind::surface && n.is_leaf() && Be > 0.0f && Be > kLightShare * luminance(n.B);
+    const float Be = luminance(n.Be), B = luminance(n.B);
+    closure.light[i] =
+        n.kind == NodeKind::surface && n.is_leaf() && Be > 0.0f && Be > kLightShare * B && B > bright;
   }
   closure.filled.assign(nodes.size(), 0.0f);
   std::vector<std::uint32_t> rays(nodes.size(), 0);
   tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t i) {
     const Node& n = nodes[i];
     if (n.kind != NodeKind::surface || !n.is_leaf() || !(luminance(n.rho) > 0.0f)) return;
-    if (!exposed.empty() && !(exposed[i] > 0.0f)) return;
     closure.filled[i] = trace_leaf(state, closure.light, static_cast<NodeId>(i), per_node[i]);
     rays[i] = kExposedProbes + kClosureRays;
   });
@@ -95,6 +111,38 @@ void set_deficits(Closure& closure, const std::vector<float>& linked) {
     const float noise = std::sqrt(f * (1.0f - f) / kClosureRays);
     closure.deficit[i] = std::copysign(std::max(0.0f, std::fabs(d) - noise), d);
   }
+}
+
+std::vector<float> reflecting_shares(const std::vector<Node>& nodes, const std::vector<std::uint8_t>& light) {
+  std::vector<float> area_share(nodes.size(), 0.0f), share(nodes.size(), 0.0f);
+  for (std::size_t i = nodes.size(); i-- > 0;) {
+    const Node& node = nodes[i];
+    share[i] = node.is_leaf() ? (light[i] ? 0.0f : 1.0f) : area_share[i] / node.area;
+    if (node.parent != kNoNode) area_share[node.parent] += node.area * share[i];
+  }
+  return share;
+}
+
+ClosureShares publish_closure(const Closure& closure, const std::vector<Node>& nodes) {
+  ClosureShares out;
+  if (closure.offsets.empty()) return out;
+  const std::size_t traced = closure.filled.size();
+  std::vector<std::uint8_t> light = closure.light;
+  light.resize(nodes.size());
+  out.filled = closure.filled;
+  out.filled.resize(nodes.size());
+  out.met_B.assign(nodes.size(), glm::vec3(0.0f));
+  for (std::size_t i = 0; i < traced; ++i)
+    for (std::uint32_t k = closure.offsets[i]; k < closure.offsets[i + 1]; ++k)
+      out.met_B[i] += closure.met[k].weight * nodes[closure.met[k].leaf].B;
+  // The leaf mesh's balancing splits (S5) add children after the rays were traced: each takes its parent's
+  // figures, as it takes its B.
+  for (std::size_t i = traced; i < nodes.size(); ++i) {
+    const NodeId p = nodes[i].parent;
+    light[i] = light[p], out.filled[i] = out.filled[p], out.met_B[i] = out.met_B[p];
+  }
+  out.reflecting = reflecting_shares(nodes, light);
+  return out;
 }
 
 }  // namespace thrifty::solver

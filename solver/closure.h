@@ -34,24 +34,33 @@ struct Closure {
   }
 };
 
-/// Rays per leaf for its filled share.
-inline constexpr int kClosureRays = 32;
-
-/// A leaf whose emission is more than this share of its radiosity is a light. Its light reaches the others through
-/// the links, which resolve it (the refinement follows power); a few rays would only add noise to it: one that
+/// A leaf whose emission is more than this share of its radiosity, and whose radiosity is more than
+/// kLightBrightness times the area mean over the leaves, is a light. Its light reaches the others through the
+/// links, which resolve it (the refinement follows power); a few rays would only add noise to it: one that
 /// happens to meet a small bright lamp would carry the lamp's B. A furnace's surfaces (emission 1, reflectance
-/// rho >= 0.25) are not lights: there the rule covers everything.
+/// rho >= 0.25) are not lights: there the rule covers everything. The brightness test keeps out an emitting leaf
+/// that is dark because the links before the rule lost its light (a book's end 5 mm from a side panel, which
+/// emission alone would have called a light, so that the panel's rays found its view a third empty).
 inline constexpr float kLightShare = 0.75f;
+inline constexpr float kLightBrightness = 2.0f;
 
-/// Traces every reflecting leaf's closure rays from its exposed part (`exposed`, per node, as exposed_shares()),
-/// with the lights decided from the current B: fills `light`, `filled`, `offsets`, `met`, `rays`; `deficit` stays
-/// empty until set_deficits().
-Closure trace_closure(const SolverState& state, const std::vector<float>& exposed);
+/// Traces every reflecting leaf's closure rays from its unpressed probes (pressed() in seen_parts.h; a finer grid of
+/// them for a leaf whose exposed share is 0), with the lights decided from the current B: fills `light`, `filled`,
+/// `offsets`, `met`, `rays`; `deficit` stays empty until set_deficits().
+Closure trace_closure(const SolverState& state);
 
 /// Sets each leaf's deficit from its filled share and `linked` (per node, the share of its view the links account
 /// for with the lights left out: linked_shares() in transport.h with `closure.light`). The difference is shrunk towards 0 by one standard error of the filled share,
 /// sqrt(f (1 - f) / rays), so that in an open scene a ray that happens to meet a small object adds nothing; in a
 /// closed room f = 1 and the difference is kept whole.
 void set_deficits(Closure& closure, const std::vector<float>& linked);
+
+/// Per node: 0 for a leaf that `light` flags, 1 for any other leaf, the area mean of the leaves below for a node
+/// above them (children come after their parent in `nodes`).
+std::vector<float> reflecting_shares(const std::vector<Node>& nodes, const std::vector<std::uint8_t>& light);
+
+/// What the final gather takes of the closure (Solution::closure), with the B of the finished solve, for every
+/// node of `nodes`: nodes added after the rays (the leaf mesh's splits) take their parent's figures.
+ClosureShares publish_closure(const Closure& closure, const std::vector<Node>& nodes);
 
 }  // namespace thrifty::solver

@@ -1,6 +1,7 @@
 #include "solver/seen_parts.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
@@ -38,13 +39,24 @@ std::uint32_t parts_of(const SolverState& state, const Link& l, std::vector<Seen
 
 }  // namespace
 
-// A point is pressed if a ray along its normal meets the back of a surface first: it lies inside a closed object
-// (the floor under a block: the ray passes the block's bottom, level with the floor, and meets its top from
-// inside). A face a small gap from another is not pressed (the ray meets that face's front): it has links across
-// the gap, and calling it pressed would multiply what they bring (work-and-rest diverged with a distance rule).
+// A point is pressed if rays from it meet the back of a surface first: it lies inside a closed object (the floor
+// under a block: a ray passes the block's bottom, level with the floor, and meets its top or a side from inside).
+// A face a small gap from another is not pressed (the rays meet that face's front): it has links across the gap,
+// and calling it pressed would multiply what they bring (work-and-rest diverged with a distance rule).
+// Three rays, along n and tilted 45 degrees either way about it, and two of them must agree: one ray along n
+// alone was fooled where it ends on two coincident faces, as at a shelf board flush between two side panels: the
+// ray along the panel's normal runs the board's length inside it and meets, at the far panel, the board's end
+// (a back) and that panel's inner face (a front) at the same distance, and Embree may report either.
 bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n) {
-  const Hit hit = geometry.tracer.intersect(p + geometry.tracer.epsilon() * n, n);
-  return hit.valid && glm::dot(geometry.triangles[hit.triangle].normal, n) > 0.0f;
+  const glm::vec3 other = std::fabs(n.x) < 0.9f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+  const glm::vec3 t = glm::normalize(glm::cross(n, other));
+  const glm::vec3 o = p + geometry.tracer.epsilon() * n;
+  int backs = 0;
+  for (const glm::vec3 d : {n, glm::normalize(n + t), glm::normalize(n - t)}) {
+    const Hit hit = geometry.tracer.intersect(o, d);
+    backs += hit.valid && glm::dot(geometry.triangles[hit.triangle].normal, d) > 0.0f ? 1 : 0;
+  }
+  return backs >= 2;
 }
 
 glm::vec3 probe_point(const Node& leaf, int k) {

@@ -43,8 +43,8 @@ inline constexpr int kExposedProbes = 16;
 /// Heitz-mapped onto the triangle.
 glm::vec3 probe_point(const Node& leaf, int k);
 
-/// True if point p of a surface with normal n lies pressed against another surface: the ray along n meets the
-/// back of a surface first (p is inside a closed object: the floor under a block).
+/// True if point p of a surface with normal n lies pressed against another surface: two of three rays about n
+/// meet the back of a surface first (p is inside a closed object: the floor under a block).
 bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n);
 
 /// The share of each surface node's area that is not pressed against another surface (the floor under a block, a

@@ -70,6 +70,21 @@ struct LeafMesh {
   std::size_t triangle_count() const { return element.size(); }
 };
 
+/// The closure rule's figures, for the final gather (docs/solver.md S6, "The closure rule"; docs/gather.md, "The
+/// closure at a point"): at a point, the share of its view that its senders carry falls short of (or exceeds)
+/// the share its leaf's rays found filled; the difference is lit at the B of what those rays met. Per node, or
+/// all empty when radiosity.closure is off.
+/// Rays per leaf behind ClosureShares::filled: its standard error is sqrt(f (1 - f) / kClosureRays).
+inline constexpr int kClosureRays = 32;
+
+struct ClosureShares {
+  std::vector<float> reflecting;  ///< 1 for a leaf that is not a light, 0 for a light, the area mean above a leaf
+  std::vector<float> filled;      ///< a leaf's share of cosine rays that met the front of a reflecting leaf
+  std::vector<glm::vec3> met_B;   ///< the mean B of the reflecting leaves those rays met (0: none met)
+
+  bool empty() const { return filled.empty(); }
+};
+
 struct Solution {
   std::vector<Node> nodes;
   NodeId root = kNoNode;                    ///< the root cluster
@@ -78,6 +93,7 @@ struct Solution {
   std::vector<std::uint32_t> cluster_members;
   std::vector<NodeId> triangle_root;        ///< per input triangle: its quadtree root node
   LeafMesh leaf_mesh;
+  ClosureShares closure;
 
   std::span<const Link> links_into(NodeId receiver) const {
     return {links.data() + link_offsets[receiver], links.data() + link_offsets[receiver + 1]};

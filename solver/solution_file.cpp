@@ -70,6 +70,7 @@ class Writer {
 // Bytes per record in the file; the reader checks a count against them before allocating.
 constexpr std::size_t kNodeBytes = 1 + 6 * 4 + 3 * 12 + 12 + 4 + 12 + 4 + 24 + 4 * 12;
 constexpr std::size_t kLinkBytes = 2 * 4 + 4 * 4 + 1 + 12;
+constexpr std::size_t kClosureBytes = 4 + 4 + 12;  // per node: reflecting, filled, met_B
 
 void write_node(Writer& w, const Node& n) {
   w.u8(static_cast<std::uint8_t>(n.kind));
@@ -89,13 +90,14 @@ void write_link(Writer& w, const Link& l) {
 
 // The array lengths, in file order.
 struct Counts {
-  std::uint64_t nodes, links, link_offsets, cluster_members, triangle_root, positions, indices, elements;
+  std::uint64_t nodes, links, link_offsets, cluster_members, triangle_root, positions, indices, elements, closure;
 };
 
 Counts counts_of(const Solution& s) {
   const LeafMesh& m = s.leaf_mesh;
   return {s.nodes.size(),         s.links.size(),     s.link_offsets.size(), s.cluster_members.size(),
-          s.triangle_root.size(), m.positions.size(), m.indices.size(),      m.element.size()};
+          s.triangle_root.size(), m.positions.size(), m.indices.size(),      m.element.size(),
+          s.closure.filled.size()};
 }
 
 // --- Reading ----------------------------------------------------------------------------------------------------
@@ -197,7 +199,16 @@ std::string read_arrays(Reader& r, const Counts& c, Solution& s) {
     rd.note_enum(flag, 1);
     return flag;
   };
-  return read_array(r, c.elements, 1, "front-only flags", m.front_only, u8);
+  if (!(e = read_array(r, c.elements, 1, "front-only flags", m.front_only, u8)).empty()) return e;
+  // The closure's three arrays, node by node (kClosureBytes each).
+  if (!(e = count_error(c.closure, kClosureBytes, r, "closure records")).empty()) return e;
+  ClosureShares& z = s.closure;
+  z.reflecting.resize(static_cast<std::size_t>(c.closure));
+  z.filled.resize(z.reflecting.size());
+  z.met_B.resize(z.reflecting.size());
+  for (std::size_t i = 0; i < z.reflecting.size(); ++i)
+    z.reflecting[i] = r.f32(), z.filled[i] = r.f32(), z.met_B[i] = r.vec3();
+  return "";
 }
 
 // --- Validation: every index the gather follows lands inside its array -------------------------------------------
@@ -251,6 +262,8 @@ std::string check_mesh(const Solution& s, std::uint32_t triangles) {
   for (NodeId r : s.triangle_root)
     if (r >= s.nodes.size()) return "is corrupt: a quadtree root is outside the hierarchy";
   if (m.indices.size() != 3 * m.element.size()) return "is corrupt: its leaf mesh has a partial triangle";
+  if (!s.closure.empty() && s.closure.filled.size() != s.nodes.size())
+    return "is corrupt: its closure records do not match its nodes";
   for (std::uint32_t v : m.indices)
     if (v >= m.positions.size()) return "is corrupt: a leaf triangle names a vertex it does not have";
   for (NodeId e : m.element)
@@ -267,7 +280,7 @@ std::string validate(const Solution& s, std::uint32_t triangles) {
 }
 
 std::string read_header(Reader& r, SolutionKey& key, NodeId& root, Counts& c) {
-  constexpr std::size_t kHeaderBytes = 8 + 4 + 3 * 8 + 4 + 4 + 8 * 8;
+  constexpr std::size_t kHeaderBytes = 8 + 4 + 3 * 8 + 4 + 4 + 9 * 8;
   if (!r.has(8)) return "is not a thrifty solution file (too short)";
   char magic[8];
   for (char& ch : magic) ch = static_cast<char>(r.u8());
@@ -281,7 +294,7 @@ std::string read_header(Reader& r, SolutionKey& key, NodeId& root, Counts& c) {
   key.geometry = r.u64(), key.materials = r.u64(), key.radiosity = r.u64();
   key.triangles = r.u32();
   root = r.u32();
-  c = {r.u64(), r.u64(), r.u64(), r.u64(), r.u64(), r.u64(), r.u64(), r.u64()};
+  c = {r.u64(), r.u64(), r.u64(), r.u64(), r.u64(), r.u64(), r.u64(), r.u64(), r.u64()};
   return "";
 }
 
@@ -329,13 +342,14 @@ std::vector<std::uint8_t> encode_solution(const Solution& s, const SolutionKey& 
   Writer w;
   const Counts c = counts_of(s);
   w.bytes.reserve(128 + c.nodes * kNodeBytes + c.links * kLinkBytes + 4 * (c.link_offsets + c.cluster_members) +
-                  24 * c.positions + 4 * c.indices + 5 * c.elements);
+                  24 * c.positions + 4 * c.indices + 5 * c.elements + kClosureBytes * c.closure);
   for (char ch : kMagic) w.u8(static_cast<std::uint8_t>(ch));
   w.u32(kSolutionFormatVersion);
   w.u64(key.geometry), w.u64(key.materials), w.u64(key.radiosity);
   w.u32(key.triangles), w.u32(s.root);
   for (std::uint64_t n :
-       {c.nodes, c.links, c.link_offsets, c.cluster_members, c.triangle_root, c.positions, c.indices, c.elements})
+       {c.nodes, c.links, c.link_offsets, c.cluster_members, c.triangle_root, c.positions, c.indices, c.elements,
+        c.closure})
     w.u64(n);
   for (const Node& n : s.nodes) write_node(w, n);
   for (const Link& l : s.links) write_link(w, l);
@@ -346,6 +360,8 @@ std::vector<std::uint8_t> encode_solution(const Solution& s, const SolutionKey& 
   for (std::uint32_t v : s.leaf_mesh.indices) w.u32(v);
   for (NodeId e : s.leaf_mesh.element) w.u32(e);
   for (std::uint8_t f : s.leaf_mesh.front_only) w.u8(f);
+  for (std::size_t i = 0; i < s.closure.filled.size(); ++i)
+    w.f32(s.closure.reflecting[i]), w.f32(s.closure.filled[i]), w.vec3(s.closure.met_B[i]);
   w.u64(solution_checksum(w.bytes));
   return std::move(w.bytes);
 }

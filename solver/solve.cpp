@@ -131,14 +131,14 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
   // link carries the B of the sender's leaves that its receiver sees, not the sender's mean (S6).
   const double round_visibility_seconds = counters.visibility_seconds;
   double closure_seconds = 0.0;
+  Closure closure;
   if (rounds > 0 && !progress.cancelled()) {
     scene::Stopwatch seen_clock;
     SeenParts seen = find_seen_parts(state, links);
     seen.exposed = exposed_shares(state);
-    Closure closure;
     if (settings.closure) {
       scene::Stopwatch closure_clock;
-      closure = trace_closure(state, seen.exposed);
+      closure = trace_closure(state);
       set_deficits(closure, linked_shares(state, links, offsets, seen, closure.light));
       closure_seconds = closure_clock.seconds();
     }
@@ -156,6 +156,7 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
   scene::Stopwatch mesh_clock;
   sol.leaf_mesh = build_leaf_mesh(state);
   double mesh_seconds = mesh_clock.seconds();
+  sol.closure = publish_closure(closure, sol.nodes);
   if (offsets.empty()) index_links(links, sol.nodes.size(), offsets);
   publish_links(sol, links, std::move(offsets));
   record(stats, sol, geometry.triangles.size(), rounds, counters);

@@ -328,14 +328,9 @@ std::vector<float> linked_shares(SolverState& state, const WorkLinks& links, con
     kept_B[i] = nodes[i].B;
     kept_H[i] = nodes[i].H;
   }
-  // Leaves 1 or 0, parents the area mean (children follow their parent).
-  std::vector<float> area_B(nodes.size(), 0.0f);
-  for (std::size_t i = nodes.size(); i-- > 0;) {
-    Node& node = nodes[i];
-    const float b = node.is_leaf() ? (left_out[i] ? 0.0f : 1.0f) : area_B[i] / node.area;
-    node.B = glm::vec3(b);
-    if (node.parent != kNoNode) area_B[node.parent] += node.area * b;
-  }
+  // Leaves 1 or 0, parents the area mean.
+  const std::vector<float> share = reflecting_shares(nodes, left_out);
+  for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i].B = glm::vec3(share[i]);
   gather(nodes, links, offsets, seen);
   std::vector<glm::vec3> received;
   ClusterPush(state, links, offsets, seen, received).run(state.solution.root);

@@ -1,11 +1,26 @@
 #include "gather/final_gather/point_shader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
+#include <glm/common.hpp>
+
 #include "gather/final_gather/leaf_links.h"
+#include "lang/numerics/luminance.h"
 
 namespace thrifty::gather {
+
+std::vector<float> closure_share_weights(const solver::Solution& solution) {
+  const solver::ClosureShares& closure = solution.closure;
+  if (closure.empty()) return {};
+  std::vector<float> weight(solution.nodes.size(), 0.0f);
+  for (std::size_t i = 0; i < weight.size(); ++i) {
+    const float Y = numerics::luminance(solution.nodes[i].B);
+    if (Y > 0.0f) weight[i] = closure.reflecting[i] / Y;
+  }
+  return weight;
+}
 
 PointShader::PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler,
                          bool brute, const solver::Solution* solution)
@@ -34,23 +49,30 @@ void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) c
   }
 }
 
+// `share` gains the term's share of view, Y(Eu V / seen) (closure_share_weights applies the sender's weight).
 glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result,
-                               bool skip_V) const {
+                               bool skip_V, float& share) const {
   float V_interp = 0.0f, present = 0.0f;
   for (int i = 0; i < 3; ++i)
     if (at[i]) V_interp += l[i] * at[i]->V, present += l[i];
   V_interp = present > 0.0f ? V_interp / present : 0.0f;
   float V_sampled = result && result->V_valid ? result->V : V_interp;
-  if (brute_) return present * result->Eu * V_sampled;
+  if (brute_) {
+    const glm::vec3 E = present * result->Eu * V_sampled;
+    share += numerics::luminance(E) / result->seen;
+    return E;
+  }
   // docs/gather.md G6, mixed classes: each vertex's class picks the sampled or its own interpolated term; a
   // vertex's wholly interpolated terms are in its `interpolated` sum.
   glm::vec3 E(0.0f);
   for (int i = 0; i < 3; ++i) {
     const VertexSender* s = at[i];
     if (!s || s->classes == 0) continue;
-    glm::vec3 Eu = (s->classes & kSampleF) ? result->Eu : s->Eu;
-    float V = (s->classes & kSampleV) && !skip_V ? V_sampled : s->V;
+    const bool sampled_F = (s->classes & kSampleF) != 0;
+    const glm::vec3 Eu = sampled_F ? result->Eu : s->Eu;
+    const float V = (s->classes & kSampleV) && !skip_V ? V_sampled : s->V;
     E += l[i] * Eu * V;
+    share += l[i] * numerics::luminance(Eu * V) / (sampled_F ? result->seen : s->seen);
   }
   return E;
 }
@@ -93,15 +115,39 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
   }
   scratch.results.resize(scratch.requests.size());
   sampler_.estimate(scratch.requests, r, scratch.results, scratch.sampler, counts, timers);
+  const bool closing = solution_ != nullptr && !data_.share_weight.empty();
   glm::vec3 E(0.0f);
+  float share = 0.0f;
   if (!brute_)
-    for (int i = 0; i < 3; ++i)
-      if (l[i] > 0.0f) E += l[i] * data_.interpolated[mesh_.indices[3 * triangle + i]];
+    for (int i = 0; i < 3; ++i) {
+      if (!(l[i] > 0.0f)) continue;
+      const std::uint32_t v = mesh_.indices[3 * triangle + i];
+      E += l[i] * data_.interpolated[v];
+      if (closing) share += l[i] * data_.interpolated_share[v];
+    }
   for (const PointScratch::Entry& e : scratch.entries) {
     const VertexSender* at[3];
-    if (taking_part(e, at) && e.request >= 0) E += combine(at, l, &scratch.results[e.request], e.skip_V);
+    if (!taking_part(e, at) || e.request < 0) continue;
+    float term_share = 0.0f;
+    E += combine(at, l, &scratch.results[e.request], e.skip_V, term_share);
+    if (closing) share += term_share * data_.share_weight[e.sender];
   }
-  return E;
+  return closing ? close(triangle, E, share) : E;
+}
+
+// docs/gather.md, "The closure at a point": the share of view the point's senders carry against the share its
+// leaf's rays found filled, the difference shrunk by the filled share's standard error (as the solver does for
+// the leaf) and lit at the B of what the rays met. Never below no light.
+glm::vec3 PointShader::close(std::uint32_t triangle, glm::vec3 E, float share) const {
+  const solver::ClosureShares& closure = solution_->closure;
+  const solver::NodeId leaf = mesh_.element[triangle];
+  const glm::vec3 met = closure.met_B[leaf];
+  if (met == glm::vec3(0.0f)) return E;
+  const float f = closure.filled[leaf];
+  const float d = f - share;
+  const float noise = std::sqrt(f * (1.0f - f) / solver::kClosureRays);
+  const float deficit = std::copysign(std::max(0.0f, std::fabs(d) - noise), d);
+  return glm::max(E + deficit * met, glm::vec3(0.0f));
 }
 
 }  // namespace thrifty::gather

@@ -21,11 +21,19 @@ struct VertexData {
   std::vector<std::uint32_t> offsets{0};
   std::vector<VertexSender> senders;
   std::vector<glm::vec3> interpolated;  ///< per vertex, sum of Eu V over its senders with no class bit (thrifty)
+  /// The closure at a point (docs/gather.md, "The closure at a point"), empty without the solution's closure:
+  std::vector<float> share_weight;        ///< per node, the share of view one unit of Y(Eu V / seen) stands for
+  std::vector<float> interpolated_share;  ///< per vertex, the share of view that `interpolated` stands for
 
   std::span<const VertexSender> at(std::uint32_t v) const {
     return {senders.data() + offsets[v], senders.data() + offsets[v + 1]};
   }
 };
+
+/// Per node: reflecting / Y(B), so that a sender's term Eu V at a point, priced with the sender's B (Eu / seen,
+/// SenderResult::seen), stands for Y(Eu V / seen) times it of the point's view: the form factor times the visible
+/// fraction, a light's share 0 (solver::ClosureShares). Empty if the solution has no closure.
+std::vector<float> closure_share_weights(const solver::Solution& solution);
 
 /// Per-thread buffers of the point shader.
 struct PointScratch {
@@ -57,7 +65,9 @@ class PointShader {
 
  private:
   void merge_senders(std::uint32_t triangle, PointScratch& scratch) const;
-  glm::vec3 combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result, bool skip_V) const;
+  glm::vec3 combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result, bool skip_V,
+                    float& share) const;
+  glm::vec3 close(std::uint32_t triangle, glm::vec3 E, float share) const;
 
   const solver::LeafMesh& mesh_;
   const VertexData& data_;

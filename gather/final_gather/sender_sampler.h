@@ -30,6 +30,7 @@ struct SenderResult {
   glm::vec3 Eu{0.0f};    ///< unoccluded irradiance B_s F^S (W/m^2 RGB), if asked for
   float V = 0.0f;        ///< form-factor-weighted visible fraction, if asked for and V_valid
   bool V_valid = false;  ///< false if no sample had any weight (then the caller interpolates V)
+  float seen = 1.0f;     ///< the factor in Eu for the brightness of the leaves its open samples reach (seen_ratio)
 };
 
 /// Reusable buffers of one thread.

@@ -38,7 +38,7 @@ inline constexpr std::uint8_t kSampleV = 2;
 /// measured variation); a point whose own shaft to the sender is empty keeps the corners' V (docs/gather.md).
 inline constexpr std::uint8_t kShaftOnly = 4;
 
-/// One sender of a vertex (28 bytes). Before the vertex pass, V holds the links' FF-weighted V over P(v).
+/// One sender of a vertex (32 bytes). Before the vertex pass, V holds the links' FF-weighted V over P(v).
 struct VertexSender {
   solver::NodeId sender = solver::kNoNode;
   float N = 0.0f;              ///< N_vs: real-valued sample count (paper 2.4)
@@ -46,6 +46,7 @@ struct VertexSender {
   float V = 0.0f;              ///< visibility at the vertex, V_vs
   std::uint8_t classes = 0;    ///< kSampleF | kSampleV
   std::uint8_t shaft = 0;      ///< 1 if the shaft from some triangle of P(v) to the sender is occupied (leaf links)
+  float seen = 1.0f;           ///< the vertex pass's SenderResult::seen: Eu / seen is priced with the sender's B
 };
 
 /// What the links say about a (vertex, sender) pair, for the link oracle (eq. 3, 4), RGB exitance / rho.

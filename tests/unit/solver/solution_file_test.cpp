@@ -58,7 +58,7 @@ void put_u32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t v) 
 std::uint64_t lcg_step(std::uint64_t s) { return s * 6364136223846793005ull + 1442695040888963407ull; }
 
 constexpr std::size_t kCountsAt = 8 + 4 + 24 + 8;  // magic, version, three hashes, triangles and root
-constexpr std::size_t kNodesAt = kCountsAt + 64;
+constexpr std::size_t kNodesAt = kCountsAt + 72;  // nine counts
 
 TEST(SolutionFile, RoundTripKeepsEverythingBitForBit) {
   // Decoding and encoding again gives the same bytes: every field the file holds came back unchanged.
@@ -133,7 +133,7 @@ TEST(SolutionFile, ForeignAndOtherVersionFilesAreNamedAsSuch) {
   std::vector<std::uint8_t> old = solved().bytes;
   put_u32(old, 8, 0);
   EXPECT_EQ(decode_solution(old).error,
-            "has solution format version 0; this thrifty reads version 3 only: solve the scene again");
+            "has solution format version 0; this thrifty reads version 4 only: solve the scene again");
 }
 
 TEST(SolutionFile, CraftedCountsAllocateNothing) {
