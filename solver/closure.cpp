@@ -19,31 +19,20 @@ constexpr int kColumns = 4;
 // Salt of the closure rays' streams, so that they share no draws with the links' shadow rays.
 constexpr std::uint64_t kClosureSalt = 0xc105e5a17ull;
 
-// Columns of the finer grid of probes tried when every one of the kExposedProbes is pressed.
-constexpr int kFineColumns = 8;
-
 // The closure rays of one leaf: appends the leaves they meet that are not lights (merged, weights summing to 1)
 // and returns the share of rays that met one's front. Each ray starts at an unpressed probe drawn at random, in a
 // cosine-weighted direction stratified over a kColumns x (kClosureRays / kColumns) grid of the unit square.
+// `rays` gains the rays traced, the pressed() tests' three per probe included.
 float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& light, NodeId id,
-                 std::vector<SeenLeaf>& met) {
+                 std::vector<SeenLeaf>& met, std::uint32_t& rays) {
   const Node& leaf = state.solution.nodes[id];
   const InputGeometry& geometry = state.geometry;
-  std::vector<glm::vec3> origins;
-  for (int k = 0; k < kExposedProbes; ++k) {
-    const glm::vec3 p = probe_point(leaf, k);
-    if (!pressed(geometry, p, leaf.normal)) origins.push_back(p + geometry.tracer.epsilon() * leaf.normal);
-  }
-  // A leaf that the probes find wholly pressed may still show a strip (a shelf board under a row of books, the
-  // strip in front of them): the final gather shades that strip, and its closure needs the strip's view. The
-  // solve itself leaves such a leaf unlit (its exposed share is 0) whatever the rays find.
-  const int fine = origins.empty() ? kFineColumns * kFineColumns : 0;
-  for (int k = 0; k < fine; ++k) {
-    const glm::vec2 u((k % kFineColumns + 0.5f) / kFineColumns, (k / kFineColumns + 0.5f) / kFineColumns);
-    const glm::vec3 p = numerics::point_on_triangle(u, leaf.corner[0], leaf.corner[1], leaf.corner[2]);
-    if (!pressed(geometry, p, leaf.normal)) origins.push_back(p + geometry.tracer.epsilon() * leaf.normal);
-  }
+  int tested = 0;
+  std::vector<glm::vec3> origins = open_probes(geometry, leaf, tested);
+  rays += 3 * static_cast<std::uint32_t>(tested);
   if (origins.empty()) return 0.0f;
+  for (glm::vec3& o : origins) o += geometry.tracer.epsilon() * leaf.normal;
+  rays += kClosureRays;
   const auto open = static_cast<std::uint32_t>(origins.size());
   numerics::CounterStream stream(numerics::hash_combine(state.seed ^ kClosureSalt, id), 1, 0);
   std::vector<SeenLeaf> all;
@@ -89,8 +78,7 @@ Closure trace_closure(const SolverState& state) {
   tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t i) {
     const Node& n = nodes[i];
     if (n.kind != NodeKind::surface || !n.is_leaf() || !(luminance(n.rho) > 0.0f)) return;
-    closure.filled[i] = trace_leaf(state, closure.light, static_cast<NodeId>(i), per_node[i]);
-    rays[i] = kExposedProbes + kClosureRays;
+    closure.filled[i] = trace_leaf(state, closure.light, static_cast<NodeId>(i), per_node[i], rays[i]);
   });
   closure.offsets.assign(nodes.size() + 1, 0);
   for (std::size_t i = 0; i < nodes.size(); ++i) {

@@ -64,15 +64,31 @@ glm::vec3 probe_point(const Node& leaf, int k) {
   return numerics::point_on_triangle(u, leaf.corner[0], leaf.corner[1], leaf.corner[2]);
 }
 
+std::vector<glm::vec3> open_probes(const InputGeometry& geometry, const Node& leaf, int& tested) {
+  std::vector<glm::vec3> open;
+  for (int k = 0; k < kExposedProbes; ++k)
+    if (const glm::vec3 p = probe_point(leaf, k); !pressed(geometry, p, leaf.normal)) open.push_back(p);
+  tested = kExposedProbes;
+  if (!open.empty()) return open;
+  for (int k = 0; k < kFineProbeColumns * kFineProbeColumns; ++k) {
+    const glm::vec2 u((k % kFineProbeColumns + 0.5f) / kFineProbeColumns,
+                      (k / kFineProbeColumns + 0.5f) / kFineProbeColumns);
+    const glm::vec3 p = numerics::point_on_triangle(u, leaf.corner[0], leaf.corner[1], leaf.corner[2]);
+    if (!pressed(geometry, p, leaf.normal)) open.push_back(p);
+  }
+  tested = kFineProbeColumns * kFineProbeColumns;
+  return open;
+}
+
 std::vector<float> exposed_shares(const SolverState& state) {
   const std::vector<Node>& nodes = state.solution.nodes;
   std::vector<float> share(nodes.size(), 1.0f);
   tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t i) {
     const Node& n = nodes[i];
     if (n.kind != NodeKind::surface || !n.is_leaf()) return;
-    int open = 0;
-    for (int k = 0; k < kExposedProbes; ++k) open += pressed(state.geometry, probe_point(n, k), n.normal) ? 0 : 1;
-    share[i] = static_cast<float>(open) / kExposedProbes;
+    int tested = 0;
+    const std::size_t open = open_probes(state.geometry, n, tested).size();
+    share[i] = static_cast<float>(open) / static_cast<float>(tested);
   });
   // Parents: the area-weighted share of their children (children follow their parent).
   std::vector<double> exposed_area(nodes.size(), 0.0);

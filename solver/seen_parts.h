@@ -47,6 +47,14 @@ glm::vec3 probe_point(const Node& leaf, int k);
 /// meet the back of a surface first (p is inside a closed object: the floor under a block).
 bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n);
 
+/// Columns of the finer grid of probes a leaf tries when every one of its kExposedProbes is pressed.
+inline constexpr int kFineProbeColumns = 8;
+
+/// The probes of a leaf that are not pressed: of the kExposedProbes grid, or, if every one of those is pressed,
+/// of the finer kFineProbeColumns^2 grid (the strip of a shelf board left open in front of a row of books).
+/// `tested` is set to the number of probes tested: the leaf's exposed share is the open ones over it.
+std::vector<glm::vec3> open_probes(const InputGeometry& geometry, const Node& leaf, int& tested);
+
 /// The share of each surface node's area that is not pressed against another surface (the floor under a block, a
 /// board under a book): what a leaf's links average over includes that hidden part, where no light arrives, so the
 /// light of the part that exists is the average over this share (docs/solver.md S6, "Leaves across a contact").

@@ -88,7 +88,6 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
   }
   figures.classify_seconds = classify_clock.seconds();
 
-  data.share_weight = closure_share_weights(solution);
   const std::size_t total = flatten_lists(lists, thrifty, data);
   figures.senders_per_vertex = roles.listed.empty() ? 0.0 : static_cast<double>(total) / roles.listed.size();
 }

@@ -11,16 +11,6 @@
 
 namespace thrifty::gather {
 
-std::vector<float> closure_share_weights(const solver::Solution& solution) {
-  const solver::ClosureShares& closure = solution.closure;
-  if (closure.empty()) return {};
-  std::vector<float> weight(solution.nodes.size(), 0.0f);
-  for (std::size_t i = 0; i < weight.size(); ++i) {
-    const float Y = numerics::luminance(solution.nodes[i].B);
-    if (Y > 0.0f) weight[i] = closure.reflecting[i] / Y;
-  }
-  return weight;
-}
 
 PointShader::PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler,
                          bool brute, const solver::Solution* solution)
@@ -49,7 +39,7 @@ void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) c
   }
 }
 
-// `share` gains the term's share of view, Y(Eu V / seen) (closure_share_weights applies the sender's weight).
+// `share` gains the term's share of the point's view, view V (SenderResult::view).
 glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result,
                                bool skip_V, float& share) const {
   float V_interp = 0.0f, present = 0.0f;
@@ -58,9 +48,8 @@ glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, con
   V_interp = present > 0.0f ? V_interp / present : 0.0f;
   float V_sampled = result && result->V_valid ? result->V : V_interp;
   if (brute_) {
-    const glm::vec3 E = present * result->Eu * V_sampled;
-    share += numerics::luminance(E) / result->seen;
-    return E;
+    share += present * result->view * V_sampled;
+    return present * result->Eu * V_sampled;
   }
   // docs/gather.md G6, mixed classes: each vertex's class picks the sampled or its own interpolated term; a
   // vertex's wholly interpolated terms are in its `interpolated` sum.
@@ -72,7 +61,7 @@ glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, con
     const glm::vec3 Eu = sampled_F ? result->Eu : s->Eu;
     const float V = (s->classes & kSampleV) && !skip_V ? V_sampled : s->V;
     E += l[i] * Eu * V;
-    share += l[i] * numerics::luminance(Eu * V) / (sampled_F ? result->seen : s->seen);
+    share += l[i] * (sampled_F ? result->view : s->view) * V;
   }
   return E;
 }
@@ -115,7 +104,7 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
   }
   scratch.results.resize(scratch.requests.size());
   sampler_.estimate(scratch.requests, r, scratch.results, scratch.sampler, counts, timers);
-  const bool closing = solution_ != nullptr && !data_.share_weight.empty();
+  const bool closing = solution_ != nullptr && !solution_->closure.empty();
   glm::vec3 E(0.0f);
   float share = 0.0f;
   if (!brute_)
@@ -123,14 +112,12 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
       if (!(l[i] > 0.0f)) continue;
       const std::uint32_t v = mesh_.indices[3 * triangle + i];
       E += l[i] * data_.interpolated[v];
-      if (closing) share += l[i] * data_.interpolated_share[v];
+      share += l[i] * data_.interpolated_share[v];
     }
   for (const PointScratch::Entry& e : scratch.entries) {
     const VertexSender* at[3];
     if (!taking_part(e, at) || e.request < 0) continue;
-    float term_share = 0.0f;
-    E += combine(at, l, &scratch.results[e.request], e.skip_V, term_share);
-    if (closing) share += term_share * data_.share_weight[e.sender];
+    E += combine(at, l, &scratch.results[e.request], e.skip_V, share);
   }
   return closing ? close(triangle, E, share) : E;
 }

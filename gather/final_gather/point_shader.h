@@ -21,19 +21,13 @@ struct VertexData {
   std::vector<std::uint32_t> offsets{0};
   std::vector<VertexSender> senders;
   std::vector<glm::vec3> interpolated;  ///< per vertex, sum of Eu V over its senders with no class bit (thrifty)
-  /// The closure at a point (docs/gather.md, "The closure at a point"), empty without the solution's closure:
-  std::vector<float> share_weight;        ///< per node, the share of view one unit of Y(Eu V / seen) stands for
-  std::vector<float> interpolated_share;  ///< per vertex, the share of view that `interpolated` stands for
+  std::vector<float> interpolated_share;  ///< per vertex, sum of view V over the same senders (docs/gather.md,
+                                          ///< "The closure at a point")
 
   std::span<const VertexSender> at(std::uint32_t v) const {
     return {senders.data() + offsets[v], senders.data() + offsets[v + 1]};
   }
 };
-
-/// Per node: reflecting / Y(B), so that a sender's term Eu V at a point, priced with the sender's B (Eu / seen,
-/// SenderResult::seen), stands for Y(Eu V / seen) times it of the point's view: the form factor times the visible
-/// fraction, a light's share 0 (solver::ClosureShares). Empty if the solution has no closure.
-std::vector<float> closure_share_weights(const solver::Solution& solution);
 
 /// Per-thread buffers of the point shader.
 struct PointScratch {

@@ -149,7 +149,7 @@ VertexPassCosts vertex_irradiance(const solver::Solution& solution, const Vertex
                      counts[slot], ts.timers);
     for (std::size_t i = 0; i < list.senders.size(); ++i) {
       list.senders[i].Eu = ts.point.results[i].Eu;
-      list.senders[i].seen = ts.point.results[i].seen;
+      list.senders[i].view = ts.point.results[i].view;
       if (ts.point.results[i].V_valid) {
         list.senders[i].V = ts.point.results[i].V;
         list.invisible[i] = list.senders[i].V > 0.0f ? 0 : 1;
@@ -247,14 +247,13 @@ std::size_t flatten_lists(std::vector<VertexSenderList>& lists, bool thrifty, Ve
   data.offsets.assign(nv + 1, 0);
   data.senders.reserve(total);
   data.interpolated.assign(nv, glm::vec3(0.0f));
-  const bool closing = !data.share_weight.empty();
-  data.interpolated_share.assign(closing ? nv : 0, 0.0f);
+  data.interpolated_share.assign(nv, 0.0f);
   for (std::size_t v = 0; v < nv; ++v) {
     if (thrifty)
       for (const VertexSender& s : lists[v].senders) {
         if (s.classes != 0) continue;
         data.interpolated[v] += s.Eu * s.V;
-        if (closing) data.interpolated_share[v] += numerics::luminance(s.Eu * s.V) / s.seen * data.share_weight[s.sender];
+        data.interpolated_share[v] += s.view * s.V;
       }
     data.senders.insert(data.senders.end(), lists[v].senders.begin(), lists[v].senders.end());
     data.offsets[v + 1] = static_cast<std::uint32_t>(data.senders.size());

@@ -91,8 +91,8 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
                               std::vector<VertexSenderList>& lists, const ClassifyParameters& parameters);
 
 /// Step 5: the lists as one CSR array for the point shader, each list freed once copied so the two never
-/// coexist whole; with `thrifty`, also the per-vertex sum of the interpolated pairs, and their share of view if
-/// `data.share_weight` is set (closure_share_weights). Returns the senders copied.
+/// coexist whole; with `thrifty`, also the per-vertex sums of the interpolated pairs' irradiance and share of
+/// view. Returns the senders copied.
 std::size_t flatten_lists(std::vector<VertexSenderList>& lists, bool thrifty, VertexData& data);
 
 /// The receiving point of vertex v: nudged a little into its fan, with the normal of a triangle around it.

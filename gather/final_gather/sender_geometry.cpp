@@ -35,17 +35,18 @@ namespace {
 constexpr int kOpenBudget = 512;  // nodes one evaluation may open; beyond it, the isotropic formula stands
 
 
-// Sum of B F over node id at x, opening clusters that x is close to (paper 2.2: F recomputed at the receiver;
-// the isotropic formula from the centroid gave 0 at a sphere's flank whose light sat in a cluster centred
-// behind it).
-glm::vec3 opened(const solver::Solution& sol, solver::NodeId id, glm::vec3 x, glm::vec3 n, int& budget) {
+// Sum of price(node) F over node id at x, opening clusters that x is close to (paper 2.2: F recomputed at the
+// receiver; the isotropic formula from the centroid gave 0 at a sphere's flank whose light sat in a cluster
+// centred behind it). The price is B for the irradiance, the reflecting share for the view.
+template <class Price>
+auto opened(const solver::Solution& sol, solver::NodeId id, glm::vec3 x, glm::vec3 n, int& budget, Price price) {
   const solver::Node& s = sol.nodes[id];
-  if (s.kind == solver::NodeKind::surface) return s.B * triangle_form_factor(s, x, n);
+  if (s.kind == solver::NodeKind::surface) return price(id) * triangle_form_factor(s, x, n);
   if (!cluster_opens_at(s, x, n) || s.child_count == 0 || budget < static_cast<int>(s.child_count))
-    return s.B * cluster_form_factor(s, x, n);
+    return price(id) * cluster_form_factor(s, x, n);
   budget -= static_cast<int>(s.child_count);
-  glm::vec3 sum(0.0f);
-  for (std::uint32_t k = 0; k < s.child_count; ++k) sum += opened(sol, s.first_child + k, x, n, budget);
+  decltype(price(id)) sum{0.0f};
+  for (std::uint32_t k = 0; k < s.child_count; ++k) sum += opened(sol, s.first_child + k, x, n, budget, price);
   return sum;
 }
 
@@ -58,7 +59,13 @@ bool cluster_opens_at(const solver::Node& c, glm::vec3 x, glm::vec3 n) {
 
 glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n) {
   int budget = kOpenBudget;
-  return opened(solution, id, x, n, budget);
+  return opened(solution, id, x, n, budget, [&](solver::NodeId k) { return solution.nodes[k].B; });
+}
+
+float opened_view(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n) {
+  int budget = kOpenBudget;
+  const std::vector<float>& reflecting = solution.closure.reflecting;
+  return opened(solution, id, x, n, budget, [&](solver::NodeId k) { return reflecting[k]; });
 }
 
 float sender_form_factor(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n) {

@@ -32,7 +32,8 @@ float sample_weight(std::uint32_t k, float N) {
 std::uint32_t sample_count(float N) { return std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::ceil(N))); }
 
 SenderSampler::SenderSampler(const solver::Solution& solution, const solver::RayTracer& tracer, std::uint64_t seed)
-    : solution_(solution), tracer_(tracer), seed_(seed), cdf_offset_(solution.nodes.size(), 0) {
+    : solution_(solution), tracer_(tracer), seed_(seed), viewing_(!solution.closure.empty()),
+      cdf_offset_(solution.nodes.size(), 0) {
   // docs/gather.md G7: a fixed power CDF per cluster, pdf = A_i Y(B_i) / sum_j A_j Y(B_j) over its members. Nested
   // clusters share ranges of cluster_members, so each keeps its own prefix (one shared array let every sub-cluster
   // overwrite its parents' entries, and a cluster's samples could all land on black members).
@@ -92,6 +93,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
     out.y = numerics::point_on_triangle(u, node.corner[0], node.corner[1], node.corner[2]);
     float G = solver::point_to_point_kernel(r.x, r.n, out.y, node.normal);
     out.contribution = node.B * (G * node.area);
+    out.view = viewing_ ? solution_.closure.reflecting[s] * G * node.area : 0.0f;
     out.weight = G;
     out.priced = s;
     return out;
@@ -108,6 +110,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   out.contribution = pdf > 0.0f ? m.B * (G / pdf) : glm::vec3(0.0f);
   out.weight = numerics::luminance(out.contribution);
   out.priced = solution_.triangle_root[solution_.cluster_members[node.first_member + i]];
+  out.view = viewing_ && pdf > 0.0f ? solution_.closure.reflecting[out.priced] * G / pdf : 0.0f;
   return out;
 }
 
@@ -129,20 +132,23 @@ void SenderSampler::add_shadow_rays(const SenderRequest& q, const ReceiverPoint&
 
 // The power-sampled unoccluded irradiance of a cluster; with want_V the points are kept for the shadow rays, so a
 // request that resamples both terms draws its samples once.
-glm::vec3 SenderSampler::sampled_irradiance(const SenderRequest& q, const ReceiverPoint& r,
-                                            SamplerScratch& scratch) const {
+glm::vec3 SenderSampler::sampled_irradiance(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch,
+                                            float* view) const {
   glm::vec3 sum(0.0f);
+  float view_sum = 0.0f;
   const ScrambledSobol sequence = sequence_of(q.sender);
   for (std::uint32_t k = 0, n = sample_count(q.N); k < n; ++k) {
     Sample smp = sample(q.sender, sequence, k, r);
     float w = sample_weight(k, q.N);
     sum += w * smp.contribution;
+    view_sum += w * smp.view;
     if (q.want_V) {  // kept for the shadow rays; only they need the seen ratio
       scratch.points.push_back(smp.y);
       scratch.point_weights.push_back(w * smp.weight);
       scratch.point_seen.push_back(seen_ratio(smp.priced, smp.y));
     }
   }
+  if (view) *view = view_sum / q.N;
   return sum / q.N;
 }
 
@@ -161,11 +167,19 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
     scratch.kept[i] = static_cast<std::uint32_t>(scratch.points.size());
     if (!q.want_F) continue;
     if (analytic(q.sender, r)) {
-      out[i].Eu = analytic_irradiance(q.sender, r);
+      const solver::Node& s = solution_.nodes[q.sender];
+      if (s.kind == solver::NodeKind::surface) {  // one form factor for both terms
+        const float F = triangle_form_factor(s, r.x, r.n);
+        out[i].Eu = s.B * F;
+        if (viewing_) out[i].view = solution_.closure.reflecting[q.sender] * F;
+      } else {
+        out[i].Eu = opened_irradiance(solution_, q.sender, r.x, r.n);
+        if (viewing_) out[i].view = opened_view(solution_, q.sender, r.x, r.n);
+      }
       counts.form_factor += q.N;
       continue;
     }
-    out[i].Eu = sampled_irradiance(q, r, scratch);
+    out[i].Eu = sampled_irradiance(q, r, scratch, &out[i].view);
     counts.form_factor += sample_count(q.N);
   }
   scratch.kept[requests.size()] = static_cast<std::uint32_t>(scratch.points.size());
@@ -200,10 +214,7 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
     out[i].V = out[i].V_valid ? static_cast<float>(seen / all) : 0.0f;
     // docs/gather.md, "The part of a sender a point sees": the unoccluded term, priced with the means of the
     // sender (or of a cluster's members), scaled by the brightness of the leaves its open samples reach over them.
-    if (requests[i].want_F && seen > 0.0) {
-      out[i].seen = static_cast<float>(seen_Y / seen);
-      out[i].Eu *= out[i].seen;
-    }
+    if (requests[i].want_F && seen > 0.0) out[i].Eu *= static_cast<float>(seen_Y / seen);
   }
   timers.visibility += seconds_since(t0);
 }

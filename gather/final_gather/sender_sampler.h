@@ -30,7 +30,8 @@ struct SenderResult {
   glm::vec3 Eu{0.0f};    ///< unoccluded irradiance B_s F^S (W/m^2 RGB), if asked for
   float V = 0.0f;        ///< form-factor-weighted visible fraction, if asked for and V_valid
   bool V_valid = false;  ///< false if no sample had any weight (then the caller interpolates V)
-  float seen = 1.0f;     ///< the factor in Eu for the brightness of the leaves its open samples reach (seen_ratio)
+  float view = 0.0f;     ///< with the solution's closure and Eu asked for: the share of the point's view the sender
+                         ///< fills, unoccluded (F times its reflecting share; docs/gather.md, "The closure at a point")
 };
 
 /// Reusable buffers of one thread.
@@ -74,6 +75,7 @@ class SenderSampler {
   struct Sample {
     glm::vec3 y;
     glm::vec3 contribution;  ///< B(y) G(x, y) / pdf(y) (W/m^2 RGB per unit weight)
+    float view;              ///< reflecting(y) G(x, y) / pdf(y): the same for the share of view (closure)
     float weight;            ///< its luminance share, the weight of the visibility ratio
     solver::NodeId priced = solver::kNoNode;  ///< the surface node whose B priced it (for seen_ratio)
   };
@@ -83,11 +85,13 @@ class SenderSampler {
   void add_shadow_rays(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const;
   void add_shadow_ray(glm::vec3 y, float weight, float seen_Y, const ReceiverPoint& r,
                       SamplerScratch& scratch) const;
-  glm::vec3 sampled_irradiance(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch) const;
+  glm::vec3 sampled_irradiance(const SenderRequest& q, const ReceiverPoint& r, SamplerScratch& scratch,
+                               float* view = nullptr) const;
 
   const solver::Solution& solution_;
   const solver::RayTracer& tracer_;
   std::uint64_t seed_;
+  bool viewing_;                          ///< the solution has a closure: results carry their view
   std::vector<float> member_cdf_;         ///< per cluster, the inclusive power prefix over its members
   std::vector<std::size_t> cdf_offset_;   ///< per node: where its cluster's prefix starts in member_cdf_
 };

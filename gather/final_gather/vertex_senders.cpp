@@ -15,6 +15,7 @@ namespace {
 struct PatchSums {
   glm::vec3 Eu{0.0f}, dF{0.0f}, dV{0.0f};
   double share = 0.0, weight = 0.0, seen = 0.0;
+  float view = 0.0f;  // the links' unoccluded share of view, F times the sender's reflecting share (closure)
   bool touched = false, shaft = false;
 };
 
@@ -73,6 +74,8 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
 
   std::vector<double> N_sum(ids.size(), 0.0), V_weight(ids.size(), 0.0), V_seen(ids.size(), 0.0);
   std::vector<glm::vec3> Eu_sum(ids.size(), glm::vec3(0.0f));
+  std::vector<float> view_sum(ids.size(), 0.0f);
+  const std::vector<float>& reflecting = solution.closure.reflecting;
   std::vector<LinkVariation> var(ids.size());
   std::vector<PatchSums> patch(ids.size());
   std::vector<std::uint8_t> shaft(ids.size(), 0);
@@ -97,6 +100,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
       }
       double e = numerics::luminance(B) * l.F;
       p.Eu += B * l.F;
+      if (!reflecting.empty()) p.view += reflecting[l.sender] * l.F;
       p.share += e / total;
       p.weight += e;
       p.seen += e * l.V;
@@ -110,6 +114,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
       PatchSums& p = patch[i];
       N_sum[i] += N * p.share;
       Eu_sum[i] += p.Eu;
+      view_sum[i] += p.view;
       V_weight[i] += p.weight;
       V_seen[i] += p.seen;
       var[i].dF = glm::max(var[i].dF, p.dF);
@@ -127,6 +132,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
     s.sender = ids[i];
     s.N = static_cast<float>(N_sum[i] / count);
     s.Eu = Eu_sum[i] / count;
+    s.view = view_sum[i] / count;
     s.V = static_cast<float>(V_seen[i] / V_weight[i]);
     s.shaft = shaft[i];
     out.senders.push_back(s);

@@ -46,7 +46,7 @@ struct VertexSender {
   float V = 0.0f;              ///< visibility at the vertex, V_vs
   std::uint8_t classes = 0;    ///< kSampleF | kSampleV
   std::uint8_t shaft = 0;      ///< 1 if the shaft from some triangle of P(v) to the sender is occupied (leaf links)
-  float seen = 1.0f;           ///< the vertex pass's SenderResult::seen: Eu / seen is priced with the sender's B
+  float view = 0.0f;           ///< share of the vertex's view the sender fills, unoccluded (SenderResult::view)
 };
 
 /// What the links say about a (vertex, sender) pair, for the link oracle (eq. 3, 4), RGB exitance / rho.
