@@ -68,15 +68,28 @@ TEST(LightIsRight, BookcaseFurnaceIsExactAtTheMeanWithEveryMethod) {
   // Two bookcases, books 2 mm apart on their boards, backs 1 mm from the wall; one material, emission 1 and
   // reflectance 0.6, so 2.5 everywhere. Radiosity, brute and thrifty within 1% at the mean at 48 x 36. Measured
   // at 80 x 60: radiosity 0.999, brute 0.995, thrifty 0.995; without the closure rule (radiosity.closure off)
-  // radiosity 0.941 and brute 0.960, the near field between the books being what the links miss. Single pixels
-  // are not yet within 5% here (brute 1.97 to 2.83 at 48 x 36: the books' faces 2 mm apart).
+  // radiosity 0.941 and brute 0.960, the near field between the books being what the links miss.
+  // Pixels: with the closure at every shading point (docs/gather.md), brute and thrifty have 1 pixel of the 1728
+  // more than 5% off (8.1%, the plinth's face, whose floor strip is priced dark: docs/solver.md S6 says why); the
+  // issue's "no pixel beyond 5%" is not met here. Before it: brute 1.97 to 2.83, 205 of 6912 pixels beyond 5% at
+  // 96 x 72.
   const Solved s = solve_file("furnace-bookcase.scene");
   scene::Scene small = s.scene;
   small.settings.image.width = 48;
   small.settings.image.height = 36;
   for (scene::GatherMethod method :
-       {scene::GatherMethod::radiosity, scene::GatherMethod::brute, scene::GatherMethod::thrifty})
-    EXPECT_NEAR(mean_luminance(render_with(s, method, &small)), 2.5, 0.025) << scene::to_string(method);
+       {scene::GatherMethod::radiosity, scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
+    const Image image = render_with(s, method, &small);
+    EXPECT_NEAR(mean_luminance(image), 2.5, 0.025) << scene::to_string(method);
+    if (method == scene::GatherMethod::radiosity) continue;
+    int beyond = 0;
+    for (const glm::vec3& p : image.pixels) {
+      const float off = std::fabs(numerics::luminance(p) - 2.5f);
+      EXPECT_LT(off, 0.25f) << scene::to_string(method);  // none beyond 10%
+      beyond += off > 0.125f ? 1 : 0;
+    }
+    EXPECT_LE(beyond, 2) << scene::to_string(method);  // at most 2 of 1728 beyond 5%
+  }
 }
 
 TEST(LightIsRight, FurnishedFurnaceSolutionBalancesItsEnergy) {
