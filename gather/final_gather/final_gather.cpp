@@ -88,7 +88,7 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
   }
   figures.classify_seconds = classify_clock.seconds();
 
-  const std::size_t total = flatten_lists(lists, thrifty, data);
+  const std::size_t total = flatten_lists(lists, thrifty, data, solution.closure.reflecting);
   figures.senders_per_vertex = roles.listed.empty() ? 0.0 : static_cast<double>(total) / roles.listed.size();
 }
 

@@ -106,26 +106,32 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
   sampler_.estimate(scratch.requests, r, scratch.results, scratch.sampler, counts, timers);
   const bool closing = solution_ != nullptr && !solution_->closure.empty();
   glm::vec3 E(0.0f);
-  float share = 0.0f;
+  float share = 0.0f, reflected = 0.0f;
   if (!brute_)
     for (int i = 0; i < 3; ++i) {
       if (!(l[i] > 0.0f)) continue;
       const std::uint32_t v = mesh_.indices[3 * triangle + i];
       E += l[i] * data_.interpolated[v];
       share += l[i] * data_.interpolated_share[v];
+      reflected += l[i] * data_.interpolated_reflected[v];
     }
   for (const PointScratch::Entry& e : scratch.entries) {
     const VertexSender* at[3];
     if (!taking_part(e, at) || e.request < 0) continue;
-    E += combine(at, l, &scratch.results[e.request], e.skip_V, share);
+    const glm::vec3 term = combine(at, l, &scratch.results[e.request], e.skip_V, share);
+    E += term;
+    if (closing) reflected += numerics::luminance(term) * solution_->closure.reflecting[e.sender];
   }
-  return closing ? close(triangle, E, share) : E;
+  return closing ? close(triangle, E, share, reflected) : E;
 }
 
 // docs/gather.md, "The closure at a point": the share of view the point's senders carry against the share its
-// leaf's rays found filled, the difference shrunk by the filled share's standard error (as the solver does for
-// the leaf) and lit at the B of what the rays met. Never below no light.
-glm::vec3 PointShader::close(std::uint32_t triangle, glm::vec3 E, float share) const {
+// leaf's rays found filled, the difference less the filled share's standard error (as the solver does for the
+// leaf), at the B of what the rays met. A shortfall is added whole. An excess is taken away only as far as the
+// irradiance from reflecting senders (`reflected`, luminance) exceeds the filled share at that B: a share
+// estimate that counts overlapping senders twice (the office's ceilings: 1.2 against 1, with no light to match)
+// must not darken the point.
+glm::vec3 PointShader::close(std::uint32_t triangle, glm::vec3 E, float share, float reflected) const {
   const solver::ClosureShares& closure = solution_->closure;
   const solver::NodeId leaf = mesh_.element[triangle];
   const glm::vec3 met = closure.met_B[leaf];
@@ -133,8 +139,12 @@ glm::vec3 PointShader::close(std::uint32_t triangle, glm::vec3 E, float share) c
   const float f = closure.filled[leaf];
   const float d = f - share;
   const float noise = std::sqrt(f * (1.0f - f) / solver::kClosureRays);
-  const float deficit = std::copysign(std::max(0.0f, std::fabs(d) - noise), d);
-  return glm::max(E + deficit * met, glm::vec3(0.0f));
+  const float shrunk = std::max(0.0f, std::fabs(d) - noise);
+  if (d >= 0.0f) return E + shrunk * met;
+  const float Y_met = numerics::luminance(met);
+  const float excess = reflected - f * Y_met;
+  if (!(excess > 0.0f) || !(Y_met > 0.0f)) return E;
+  return glm::max(E - (std::min(shrunk * Y_met, excess) / Y_met) * met, glm::vec3(0.0f));
 }
 
 }  // namespace thrifty::gather

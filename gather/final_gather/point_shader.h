@@ -23,6 +23,7 @@ struct VertexData {
   std::vector<glm::vec3> interpolated;  ///< per vertex, sum of Eu V over its senders with no class bit (thrifty)
   std::vector<float> interpolated_share;  ///< per vertex, sum of view V over the same senders (docs/gather.md,
                                           ///< "The closure at a point")
+  std::vector<float> interpolated_reflected;  ///< per vertex, sum of Y(Eu V) times the sender's reflecting share
 
   std::span<const VertexSender> at(std::uint32_t v) const {
     return {senders.data() + offsets[v], senders.data() + offsets[v + 1]};
@@ -61,7 +62,7 @@ class PointShader {
   void merge_senders(std::uint32_t triangle, PointScratch& scratch) const;
   glm::vec3 combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result, bool skip_V,
                     float& share) const;
-  glm::vec3 close(std::uint32_t triangle, glm::vec3 E, float share) const;
+  glm::vec3 close(std::uint32_t triangle, glm::vec3 E, float share, float reflected) const;
 
   const solver::LeafMesh& mesh_;
   const VertexData& data_;

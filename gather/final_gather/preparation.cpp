@@ -240,7 +240,8 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
   return shares;
 }
 
-std::size_t flatten_lists(std::vector<VertexSenderList>& lists, bool thrifty, VertexData& data) {
+std::size_t flatten_lists(std::vector<VertexSenderList>& lists, bool thrifty, VertexData& data,
+                          std::span<const float> reflecting) {
   const std::size_t nv = lists.size();
   std::size_t total = 0;
   for (const VertexSenderList& l : lists) total += l.senders.size();
@@ -248,12 +249,15 @@ std::size_t flatten_lists(std::vector<VertexSenderList>& lists, bool thrifty, Ve
   data.senders.reserve(total);
   data.interpolated.assign(nv, glm::vec3(0.0f));
   data.interpolated_share.assign(nv, 0.0f);
+  data.interpolated_reflected.assign(nv, 0.0f);
   for (std::size_t v = 0; v < nv; ++v) {
     if (thrifty)
       for (const VertexSender& s : lists[v].senders) {
         if (s.classes != 0) continue;
         data.interpolated[v] += s.Eu * s.V;
         data.interpolated_share[v] += s.view * s.V;
+        if (!reflecting.empty())
+          data.interpolated_reflected[v] += numerics::luminance(s.Eu * s.V) * reflecting[s.sender];
       }
     data.senders.insert(data.senders.end(), lists[v].senders.begin(), lists[v].senders.end());
     data.offsets[v + 1] = static_cast<std::uint32_t>(data.senders.size());

@@ -92,8 +92,10 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
 
 /// Step 5: the lists as one CSR array for the point shader, each list freed once copied so the two never
 /// coexist whole; with `thrifty`, also the per-vertex sums of the interpolated pairs' irradiance and share of
-/// view. Returns the senders copied.
-std::size_t flatten_lists(std::vector<VertexSenderList>& lists, bool thrifty, VertexData& data);
+/// view, and with `reflecting` (per node, solver::ClosureShares) the luminance of their irradiance from
+/// reflecting senders. Returns the senders copied.
+std::size_t flatten_lists(std::vector<VertexSenderList>& lists, bool thrifty, VertexData& data,
+                          std::span<const float> reflecting = {});
 
 /// The receiving point of vertex v: nudged a little into its fan, with the normal of a triangle around it.
 ReceiverPoint vertex_point(const solver::Solution& solution, const VertexAdjacency& adjacency, std::uint32_t v);

@@ -70,9 +70,9 @@ TEST(LightIsRight, BookcaseFurnaceIsExactAtTheMeanWithEveryMethod) {
   // at 80 x 60: radiosity 0.999, brute 0.995, thrifty 0.995; without the closure rule (radiosity.closure off)
   // radiosity 0.941 and brute 0.960, the near field between the books being what the links miss.
   // Pixels: with the closure at every shading point (docs/gather.md), brute and thrifty have 1 pixel of the 1728
-  // more than 5% off (8.1%, the plinth's face, whose floor strip is priced dark: docs/solver.md S6 says why); the
-  // issue's "no pixel beyond 5%" is not met here. Before it: brute 1.97 to 2.83, 205 of 6912 pixels beyond 5% at
-  // 96 x 72.
+  // more than 5% off (8.1% dark, the plinth's face, whose floor strip is priced dark: docs/solver.md S6); the
+  // issue's "no pixel beyond 5%" is not met here. Before it: brute 1.97 to 2.83, 205 of 6912 pixels beyond 5%
+  // at 96 x 72.
   const Solved s = solve_file("furnace-bookcase.scene");
   scene::Scene small = s.scene;
   small.settings.image.width = 48;
