@@ -5,8 +5,12 @@
 #include "lang/csg.h"
 
 #include <array>
+#include <cmath>
 #include <exception>
 #include <map>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -85,17 +89,19 @@ Mesh to_mesh(const CsgPiece* pieces, std::size_t count) {
 
 Mesh to_mesh(const CsgPiece& piece) { return to_mesh(&piece, 1); }
 
-/// Checks that the piece bounds a solid, as corefinement requires.
-void check_solid(const Mesh& mesh, std::uint32_t tag) {
+/// Checks that the piece bounds a solid, as corefinement requires. A piece that faces inwards all over (POV-Ray's
+/// inverse) stands for the space outside it: it is turned to face out and reported as inverted.
+bool check_solid(Mesh& mesh, std::uint32_t tag) {
   std::size_t borders = 0;
   for (auto h : mesh.halfedges())
     if (mesh.is_border(h)) ++borders;
   if (borders > 0)
     throw Failure{"is not closed (" + std::to_string(borders) + " of its edges border a hole)", tag};
   if (PMP::does_self_intersect(mesh)) throw Failure{"intersects itself", tag};
-  if (!PMP::does_bound_a_volume(mesh) || !PMP::is_outward_oriented(mesh))
-    throw Failure{"does not bound a volume (it faces inwards, as after inverse, or its parts are nested wrongly)",
-                  tag};
+  if (PMP::does_bound_a_volume(mesh) && PMP::is_outward_oriented(mesh)) return false;
+  PMP::reverse_face_orientations(mesh);
+  if (PMP::does_bound_a_volume(mesh) && PMP::is_outward_oriented(mesh)) return true;
+  throw Failure{"does not bound a volume (its parts are nested wrongly or face different ways)", tag};
 }
 
 /// One boolean step into `a`, in place; `b` is corefined too.
@@ -110,31 +116,64 @@ void combine(CsgOperation op, Mesh& a, Mesh& b, std::uint32_t tag) {
                   "at a point only)", tag};
 }
 
+/// The solid of an operand, facing out; `inverted`: the operand stands for the space outside it (POV-Ray's inverse).
+struct Solid {
+  Mesh mesh;
+  bool inverted = false;
+};
+
 /// The solid of an operand: its pieces as one closed surface if they make one (the parts of a CSG result), else
-/// each piece checked and the pieces united (a union's overlapping children).
-Mesh solid_of(const CsgOperand& operand) {
+/// each piece checked and the pieces united (a union's overlapping children, none of them inverted).
+Solid solid_of(const CsgOperand& operand) {
   if (operand.size() > 1) {
     try {
-      Mesh whole = to_mesh(operand.data(), operand.size());
-      check_solid(whole, operand.front().tag);
+      Solid whole{to_mesh(operand.data(), operand.size())};
+      whole.inverted = check_solid(whole.mesh, operand.front().tag);
       return whole;
     } catch (const Failure&) {
       // not one closed surface: unite the pieces one by one below, each of which must be closed
     }
   }
-  Mesh result;
+  Solid result;
   bool first = true;
   for (const CsgPiece& piece : operand) {
     Mesh mesh = to_mesh(piece);
-    check_solid(mesh, piece.tag);
+    const bool inverted = check_solid(mesh, piece.tag);
+    if (inverted && operand.size() > 1)
+      throw Failure{"faces inwards (inverse) beside other objects of one child: their union would be unbounded",
+                    piece.tag};
     if (first) {
-      result = std::move(mesh);
+      result = {std::move(mesh), inverted};
       first = false;
     } else {
-      combine(CsgOperation::merge, result, mesh, piece.tag);
+      combine(CsgOperation::merge, result.mesh, mesh, piece.tag);
     }
   }
   return result;
+}
+
+/// Why an inverted operand cannot be the one a result starts from (or be merged): the result would be unbounded.
+std::string unbounded(CsgOperation op) {
+  if (op == CsgOperation::merge) return "faces inwards (inverse): a merge with the space outside it would be unbounded";
+  return op == CsgOperation::intersection
+             ? "faces inwards (inverse), as every child does: their intersection would be unbounded"
+             : "faces inwards (inverse): the space outside it, less the others, would be unbounded";
+}
+
+/// The step that applies an operand after the first: an inverted operand (the space outside its solid) turns an
+/// intersection with it into a difference, and a difference by it into an intersection.
+CsgOperation step_for(CsgOperation op, const Solid& operand, std::uint32_t tag) {
+  if (!operand.inverted) return op;
+  if (op == CsgOperation::merge) throw Failure{unbounded(op), tag};
+  return op == CsgOperation::intersection ? CsgOperation::difference : CsgOperation::intersection;
+}
+
+/// The operand the result starts from: the first, or for an intersection the first that is not inverted. If that
+/// one is inverted too, the result would be unbounded.
+std::size_t first_operand(CsgOperation op, const std::vector<Solid>& solids) {
+  std::size_t first = 0;
+  while (op == CsgOperation::intersection && first + 1 < solids.size() && solids[first].inverted) ++first;
+  return first;
 }
 
 // Points in single precision, welded where they round to the same float, so that a triangle collapsing to an edge
@@ -177,21 +216,49 @@ CsgResult failed(const Failure& failure, std::size_t operand) {
   return result;
 }
 
+/// The solid that clips `surface`: the clipper's, or for an inverted clipper (the space outside it) a box round
+/// both with the clipper's solid taken out, so that what lies outside the clipper is inside the box's remainder.
+Mesh clipping_solid(const CsgOperand& surface, Solid clipper) {
+  if (!clipper.inverted) return std::move(clipper.mesh);
+  glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  for (const CsgPiece& piece : surface)
+    for (const glm::vec3& p : piece.triangles.positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+  for (Vertex v : clipper.mesh.vertices()) {
+    const Kernel::Point_3& p = clipper.mesh.point(v);
+    const glm::dvec3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    lo = glm::min(lo, q), hi = glm::max(hi, q);
+  }
+  if (lo.x > hi.x) return std::move(clipper.mesh);  // nothing to clip
+  const glm::dvec3 margin(0.5 * glm::length(hi - lo) + 1.0);
+  const CsgPiece around{make_box(glm::vec3(lo - margin), glm::vec3(hi + margin)).triangles, 0};
+  Mesh box = to_mesh(around);
+  combine(CsgOperation::difference, box, clipper.mesh, 0);
+  return box;
+}
+
 }  // namespace
 
 CsgResult compute_csg(CsgOperation op, const std::vector<CsgOperand>& operands) {
   std::size_t at = 0;
   try {
-    Mesh result = solid_of(operands.at(0));
-    for (at = 1; at < operands.size(); ++at) {
+    std::vector<Solid> solids;
+    for (at = 0; at < operands.size(); ++at) solids.push_back(solid_of(operands[at]));
+    at = first_operand(op, solids);
+    if (solids[at].inverted) throw Failure{unbounded(op), operands[at].front().tag};
+    Mesh result = std::move(solids[at].mesh);
+    const std::size_t first = at;
+    for (at = 0; at < operands.size(); ++at) {
+      if (at == first) continue;
       if (op != CsgOperation::merge && result.number_of_faces() == 0) break;  // nothing is left to cut
-      Mesh next = solid_of(operands[at]);
+      const std::uint32_t tag = operands[at].front().tag;
+      const CsgOperation step = step_for(op, solids[at], tag);
+      Mesh& next = solids[at].mesh;
       if (next.number_of_faces() == 0) continue;
       if (result.number_of_faces() == 0) {
         result = std::move(next);
         continue;
       }
-      combine(op, result, next, operands[at].front().tag);
+      combine(step, result, next, tag);
     }
     return to_result(result);
   } catch (const Failure& failure) {
@@ -204,7 +271,7 @@ CsgResult compute_csg(CsgOperation op, const std::vector<CsgOperand>& operands) 
 CsgResult clip_surface(const CsgOperand& surface, const CsgOperand& clipper) {
   std::size_t at = 1;
   try {
-    const Mesh solid = solid_of(clipper);
+    const Mesh solid = clipping_solid(surface, solid_of(clipper));
     at = 0;
     CsgResult all;
     for (const CsgPiece& piece : surface) {

@@ -134,6 +134,30 @@ TEST(PovCsg, OpenChildIsAnError) {
 )txt");
 }
 
+// An inverse child of an intersection is the space outside it, as in POV-Ray: a box with a box-shaped hole holds
+// 8 - 1 and its cavity's walls face into the hole; clipped_by an inverse keeps the surface outside the clipper.
+TEST(PovCsg, InverseChildIsTheSpaceOutsideIt) {
+  ParseResult r = parse_snippet("intersection { box { -1, 1 } box { -0.5, 0.5 inverse } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  double volume = 0.0;
+  for (std::size_t i = 1; i < r.scene.meshes.size(); ++i) volume += volume_of(r.scene.meshes[i]);
+  EXPECT_NEAR(volume, 7.0, 1e-5);
+  ParseResult clipped = parse_snippet("box { 0, 1 clipped_by { box { <0.5, -1, -1>, 2 inverse } } }\n");
+  ASSERT_TRUE(clipped.ok()) << clipped.diagnostics.format_all();
+  ASSERT_EQ(clipped.scene.meshes.size(), 2u);
+  EXPECT_NEAR(area_of(clipped.scene.meshes[1]), 3.0, 1e-5);
+  for (const glm::vec3& p : clipped.scene.meshes[1].positions) EXPECT_LE(p.x, 0.5f + 1e-5f);
+}
+
+// A merge with an inverse child would fill all space outside it: refused at the merge, naming the child.
+TEST(PovCsg, MergeWithAnInverseChildIsAnError) {
+  EXPECT_EQ(errors_of("merge {\n  box { 0, 1 }\n  box { 0.5, 2 inverse }\n}\n"),
+            R"txt(t.scene:1:1: error: merge: the object at t.scene:3:3 faces inwards (inverse): a merge with the space outside it would be unbounded
+  merge {
+  ^
+)txt");
+}
+
 // Several objects in clipped_by clip by each, as POV-Ray does: what is left lies inside all of them.
 TEST(PovCsg, ClippedBySeveralObjects) {
   ParseResult r = parse_snippet("box { 0, 1 clipped_by { plane { -x, -0.5 } plane { -y, -0.5 } } }\n");

@@ -86,7 +86,7 @@ TEST(Csg, DisjointDifferenceAndEmptyIntersection) {
 }
 
 TEST(Csg, OperandsThatBoundNoSolidAreRefusedByName) {
-  // An open disc, a self-intersecting soup and an inside-out box each name the piece at fault.
+  // An open disc and a self-intersecting soup each name the piece at fault.
   CsgResult open = compute_csg(CsgOperation::difference,
                                {{box({0, 0, 0}, {1, 1, 1}, 0)}, {{make_disc({0, 0, 0}, {0, 1, 0}, 1, 16).triangles, 5}}});
   ASSERT_TRUE(open.error);
@@ -100,12 +100,63 @@ TEST(Csg, OperandsThatBoundNoSolidAreRefusedByName) {
   CsgResult crossing = compute_csg(CsgOperation::merge, {{{soup, 3}}});
   ASSERT_TRUE(crossing.error);
   EXPECT_EQ(*crossing.error, "intersects itself");
-  TriangleSet inside_out = make_box({0, 0, 0}, {1, 1, 1}).triangles;
-  for (std::size_t t = 0; t < inside_out.indices.size(); t += 3) std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
-  CsgResult inverted = compute_csg(CsgOperation::intersection, {{{inside_out, 4}}});
-  ASSERT_TRUE(inverted.error);
-  EXPECT_EQ(*inverted.error, "does not bound a volume (it faces inwards, as after inverse, or its parts are nested "
-                             "wrongly)");
+  TriangleSet nested = make_box({0, 0, 0}, {3, 3, 3}).triangles;  // a box inside another, both facing out
+  const TriangleSet core = make_box({1, 1, 1}, {2, 2, 2}).triangles;
+  for (std::uint32_t i : core.indices) nested.indices.push_back(i + 8);
+  nested.positions.insert(nested.positions.end(), core.positions.begin(), core.positions.end());
+  CsgResult wrong = compute_csg(CsgOperation::intersection, {{{nested, 4}}});
+  ASSERT_TRUE(wrong.error);
+  EXPECT_EQ(*wrong.error, "does not bound a volume (its parts are nested wrongly or face different ways)");
+}
+
+/// The unit cube's surface turned inside out (POV-Ray's inverse).
+TriangleSet inside_out_box(glm::vec3 lo, glm::vec3 hi) {
+  TriangleSet t = make_box(lo, hi).triangles;
+  for (std::size_t i = 0; i < t.indices.size(); i += 3) std::swap(t.indices[i + 1], t.indices[i + 2]);
+  return t;
+}
+
+TEST(Csg, InverseOperandIsTheSpaceOutsideIt) {
+  // POV-Ray's hollow box: a 2-unit cube intersected with an inverted 1-unit cube inside it holds 8 - 1, and its
+  // inner walls (area 6) keep the inverted child's tag; a difference by an inverted box is the intersection, 1.
+  const CsgOperand outer{box({-1, -1, -1}, {1, 1, 1}, 0)};
+  const CsgOperand inner{{inside_out_box({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}), 1}};
+  CsgResult hollow = compute_csg(CsgOperation::intersection, {inner, outer});
+  ASSERT_FALSE(hollow.error) << *hollow.error;
+  EXPECT_TRUE(test::closed_and_consistent(hollow.triangles));
+  EXPECT_NEAR(enclosed_volume(hollow.triangles), 7.0, 1e-5);
+  EXPECT_NEAR(area(with_tag(hollow, 1)), 6.0, 1e-5);
+  CsgResult inside = compute_csg(CsgOperation::difference, {outer, inner});
+  ASSERT_FALSE(inside.error) << *inside.error;
+  EXPECT_NEAR(enclosed_volume(inside.triangles), 1.0, 1e-5);
+}
+
+TEST(Csg, UnboundedResultsOfInverseAreRefused) {
+  // A merge with the space outside a box, an intersection of inverted boxes only and a difference from an
+  // inverted box would all fill space without end.
+  const CsgOperand plain{box({0, 0, 0}, {1, 1, 1}, 0)};
+  const CsgOperand inverted{{inside_out_box({0.5f, 0, 0}, {2, 1, 1}), 4}};
+  CsgResult merged = compute_csg(CsgOperation::merge, {plain, inverted});
+  ASSERT_TRUE(merged.error);
+  EXPECT_EQ(*merged.error, "faces inwards (inverse): a merge with the space outside it would be unbounded");
+  EXPECT_EQ(merged.error_operand, 1u);
+  EXPECT_EQ(merged.error_tag, 4u);
+  CsgResult alone = compute_csg(CsgOperation::intersection, {inverted});
+  ASSERT_TRUE(alone.error);
+  EXPECT_EQ(*alone.error, "faces inwards (inverse), as every child does: their intersection would be unbounded");
+  CsgResult from = compute_csg(CsgOperation::difference, {inverted, plain});
+  ASSERT_TRUE(from.error);
+  EXPECT_EQ(*from.error, "faces inwards (inverse): the space outside it, less the others, would be unbounded");
+  EXPECT_EQ(from.error_operand, 0u);
+}
+
+TEST(Csg, ClipByAnInverseKeepsTheSurfaceOutside) {
+  // The unit cube's surface clipped by an inverted box holding x > 0.5: the face x = 0 and half of four sides.
+  CsgResult r = clip_surface({box({0, 0, 0}, {1, 1, 1}, 2)}, {{inside_out_box({0.5f, -1, -1}, {2, 2, 2}), 3}});
+  ASSERT_FALSE(r.error) << *r.error;
+  EXPECT_NEAR(area(r.triangles), 3.0, 1e-5);
+  for (std::uint32_t i : r.triangles.indices) EXPECT_LE(r.triangles.positions[i].x, 0.5f + 1e-6f);
+  for (std::uint32_t tag : r.tags) EXPECT_EQ(tag, 2u);
 }
 
 TEST(Csg, ClipKeepsTheSurfaceInsideTheClipperOpen) {
