@@ -58,10 +58,16 @@ void balance(SolverState& state) {
       const Node& n = state.solution.nodes[id];
       if (n.kind != NodeKind::surface || !n.is_leaf()) return;
       std::uint32_t mesh = mesh_of(state, n);
+      // A quarter point that rounds onto its half-edge's own ends (an edge too short for single precision, as in
+      // a CSG sliver) marks no finer neighbour; counting it would split the leaf, and its children, without end.
+      auto hanging = [&](glm::vec3 a, glm::vec3 b) {
+        const glm::vec3 q = 0.5f * (a + b);
+        return q != a && q != b && corners.count({mesh, q}) > 0;
+      };
       bool split = false;
       for (int e = 0; e < 3 && !split; ++e) {
         glm::vec3 a = n.corner[e], b = n.corner[(e + 1) % 3], m = 0.5f * (a + b);
-        split = corners.count({mesh, 0.5f * (a + m)}) > 0 || corners.count({mesh, 0.5f * (m + b)}) > 0;
+        split = hanging(a, m) || hanging(m, b);
       }
       if (split) targets[id] = static_cast<NodeId>(id);
     });

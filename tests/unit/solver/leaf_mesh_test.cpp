@@ -1,6 +1,7 @@
 // The leaf mesh is conforming: no T-vertices, every inner edge shared by exactly two triangles, same winding.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -72,6 +73,27 @@ TEST(LeafMesh, FloorMeshIsConformingWithoutTVertices) {
       ASSERT_FALSE(inside) << "T-vertex " << v << " on edge " << e.first << "-" << e.second;
     }
   }
+}
+
+TEST(LeafMesh, SliverWithCornersOneUlpApartIsNotBalancedWithoutEnd) {
+  // A CSG sliver: two corners one float step apart. The quarter points of its short edge round onto the edge's
+  // own ends, which must not count as a finer neighbour's vertices, or balancing splits it to the deepest level.
+  scene::Scene s;
+  std::uint32_t white = add_material(s, glm::vec3(0.6f));
+  std::uint32_t lamp = add_material(s, glm::vec3(0.0f), glm::vec3(10.0f));
+  scene::Mesh& floor = add_mesh(s, white);
+  add_quad(floor, {0, 0, 0}, {4, 0, 0}, {0, 0, 4}, glm::vec3(0, 1, 0));
+  const auto base = static_cast<std::uint32_t>(floor.positions.size());
+  floor.positions.insert(floor.positions.end(),
+                         {glm::vec3(5, 0, 1), glm::vec3(6, 0, 3), glm::vec3(std::nextafter(5.0f, 6.0f), 0, 1)});
+  floor.indices.insert(floor.indices.end(), {base, base + 1, base + 2});
+  add_quad(add_mesh(s, lamp), {0.8f, 0.25f, 0.8f}, {0.3f, 0, 0}, {0, 0, 0.3f}, glm::vec3(0, -1, 0));
+  const InputGeometry geometry = geometry_of(s);
+  ASSERT_EQ(geometry.triangles.size(), 5u) << "the sliver must reach the solver";
+  scene::RadiositySettings settings;
+  settings.min_area = 0.001;
+  const Solution solution = solve_quietly(geometry, settings);
+  EXPECT_LT(solution.leaf_mesh.triangle_count(), 5000u);
 }
 
 TEST(LeafMesh, LeafContainingFindsTheLeafThatHoldsAPoint) {
