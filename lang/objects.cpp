@@ -325,6 +325,11 @@ void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
     }
     return clip_object(ev, m.at, object, *m.clipper);
   }
+  for (PendingLight& l : object.lights) {
+    if (m.kind == K::translate) transform_light(l, translate_matrix(f(m.v)));
+    if (m.kind == K::rotate) transform_light(l, rotate_matrix(f(m.v)));
+    if (m.kind == K::scale) transform_light(l, scale_matrix(f(m.v)));
+  }
   for (PendingMesh& p : object.meshes) {
     switch (m.kind) {
       case K::translate: transform(p.triangles, translate_matrix(f(m.v))); break;
@@ -372,6 +377,7 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
   auto add_child = [&](const ObjectValue& child, std::vector<std::size_t>& starts, ObjectValue& object) {
     ++children;
     object.skipped.insert(object.skipped.end(), child.skipped.begin(), child.skipped.end());
+    object.lights.insert(object.lights.end(), child.lights.begin(), child.lights.end());
     if (child.meshes.empty()) {
       nothing = nothing || kind == "intersection" || (kind == "difference" && children == 1);
       return;
@@ -392,14 +398,22 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
     } else {
       Value v = ev.evaluate(first);
       const ObjectRef* o = std::get_if<ObjectRef>(&v);
-      if (!o) ev.fail(first, "expected a declared object in 'object { ... }', found " + type_name(v));
-      ev.spend_triangles(triangles_of(**o), first);
-      *object = **o;
+      const BlockValue* light = std::get_if<BlockValue>(&v);
+      if (light && light->kind == "light_source") {  // POV-Ray places a declared light with object { L ... }
+        object->lights.push_back(read_declared_light(ev, *light, first));
+      } else if (!o) {
+        ev.fail(first, "expected a declared object in 'object { ... }', found " + type_name(v));
+      } else {
+        ev.spend_triangles(triangles_of(**o), first);
+        *object = **o;
+      }
     }
   }
   while (std::optional<Item> item = c.next()) {
     std::string_view w = word_of(*item);
-    if (is_union && is_object_word(w)) {
+    if (is_union && w == "light_source") {  // moves with the union's transforms, as in POV-Ray
+      object->lights.push_back(read_light_block(ev, c, *item));
+    } else if (is_union && is_object_word(w)) {
       ObjectRef child = read_object(ev, *item, expect_block(ev, c, *item));
       ev.spend_triangles(triangles_of(*child), *item);
       add_child(*child, starts, *object);

@@ -31,12 +31,16 @@ bool is_name(const Item& item, std::string_view w) {
 
 glm::dvec3 apply(const glm::mat4& m, glm::dvec3 p, float w) { return glm::dvec3(m * glm::vec4(glm::vec3(p), w)); }
 
+}  // namespace
+
 void transform_light(PendingLight& l, const glm::mat4& m) {
   l.position = apply(m, l.position, 1);
   l.point_at = apply(m, l.point_at, 1);
   l.axis1 = apply(m, l.axis1, 0);
   l.axis2 = apply(m, l.axis2, 0);
 }
+
+namespace {
 
 // Light keywords thrifty reads past: flags and one-value settings of the shadow and media computation.
 bool ignored_light_word(std::string_view w) {
@@ -48,9 +52,9 @@ bool ignored_light_word(std::string_view w) {
 
 }  // namespace
 
-void read_light(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b) {
-  Cursor c(ev, expect_block(ev, outer, word));
-  c.expand_declared("light_source");
+namespace {
+
+PendingLight read_light_body(Evaluator& ev, Cursor& c, const Item& word) {
   PendingLight l;
   l.where = ev.location(word);
   l.position = read_vector(ev, c, "the light's location");
@@ -100,7 +104,24 @@ void read_light(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b)
       misplaced(ev, *item, "in a light_source", "a light_source keyword");
     }
   }
-  b.lights.push_back(l);
+  return l;
+}
+
+}  // namespace
+
+PendingLight read_light_block(Evaluator& ev, Cursor& outer, const Item& word) {
+  Cursor c(ev, expect_block(ev, outer, word));
+  c.expand_declared("light_source");
+  return read_light_body(ev, c, word);
+}
+
+PendingLight read_declared_light(Evaluator& ev, const BlockValue& light, const Item& at) {
+  Cursor c(ev, Item{light.block, Context{light.file, light.chain}});
+  return read_light_body(ev, c, at);
+}
+
+void read_light(Evaluator& ev, Cursor& outer, const Item& word, SceneBuilder& b) {
+  b.lights.push_back(read_light_block(ev, outer, word));
 }
 
 void place_lights(Evaluator& ev, SceneBuilder& b) {

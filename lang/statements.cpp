@@ -101,6 +101,7 @@ void check_power(Evaluator& ev, SceneBuilder& b, const scene::Mesh& mesh, const 
 }
 
 void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
+  b.lights.insert(b.lights.end(), object.lights.begin(), object.lights.end());
   for (const auto& [kind, where] : object.skipped)
     ev.warn_once("skipped " + kind, where,
                  "'" + kind + "' is not drawn: thrifty does not build this shape yet (reported once)");

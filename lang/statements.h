@@ -13,14 +13,6 @@
 
 namespace thrifty::lang {
 
-/// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).
-struct PendingLight {
-  enum class Kind { point, area, spot } kind = Kind::point;
-  glm::dvec3 position{0.0}, colour{1.0}, point_at{0.0}, axis1{0.0}, axis2{0.0};
-  double fade_distance = 0.0, fade_power = 0.0;
-  scene::SourceLocation where;
-};
-
 /// What the top-level statements build up: the scene plus what is resolved only at the end.
 struct SceneBuilder {
   scene::Scene& scene;
@@ -105,6 +97,12 @@ MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::
 /// Reads `light_source { ... }` after the word; place_lights() turns the lights into emitters once the camera is
 /// known, size_planes() makes the planes squares well beyond the scene (pov_lights.cpp).
 void read_light(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
+/// A light_source block read where it stands (in a union, the union's transforms apply to it afterwards).
+PendingLight read_light_block(Evaluator& ev, Cursor& c, const Item& word);
+/// A declared light_source used as an object (`object { L rotate ... }`); `at` names the use.
+PendingLight read_declared_light(Evaluator& ev, const BlockValue& light, const Item& at);
+/// Transforms a light's position, aim and area axes by `m` (object space to the space `m` maps to).
+void transform_light(PendingLight& l, const glm::mat4& m);
 void place_lights(Evaluator& ev, SceneBuilder& builder);
 void size_planes(Evaluator& ev, SceneBuilder& builder);
 /// Reads `sky_sphere { pigment { ... } }` after the word; place_sky() makes it a dome beyond the scene.

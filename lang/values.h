@@ -28,12 +28,22 @@ struct PendingMesh {
   bool plane = false;  ///< a POV-Ray plane: resized to the scene's bounds at the end
 };
 
+/// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).
+struct PendingLight {
+  enum class Kind { point, area, spot } kind = Kind::point;
+  glm::dvec3 position{0.0}, colour{1.0}, point_at{0.0}, axis1{0.0}, axis2{0.0};
+  double fade_distance = 0.0, fade_power = 0.0;
+  scene::SourceLocation where;
+};
+
 /// An object: one mesh, or a union's meshes.
 struct ObjectValue {
   std::vector<PendingMesh> meshes;
   /// Shapes thrifty does not build yet, read past in this object: their kind and place, warned about once the
   /// object is placed in the scene (so a declaration in an include file that is never used stays quiet).
   std::vector<std::pair<std::string, scene::SourceLocation>> skipped = {};
+  /// POV-Ray light_sources inside the object (a union of lights and shapes): they move with its transforms.
+  std::vector<PendingLight> lights = {};
 };
 
 using MaterialRef = std::shared_ptr<const MaterialValue>;

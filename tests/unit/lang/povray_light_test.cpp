@@ -85,6 +85,31 @@ TEST(PovLights, PhotonsBlockIsIgnored) {
             "'photons' is ignored: thrifty shows diffuse reflection and emission only (reported once)");
 }
 
+// A light inside a union moves with the union's transforms, and a declared light placed with object { L ... }
+// with the object's, as in POV-Ray: the emitters sit where the transformed light positions are.
+TEST(PovLights, LightsInUnionsAndObjectsMoveWithThem) {
+  ParseResult r = parse(
+      "union { light_source { <1, 0, 0> rgb 1 } sphere { 0, 1 } translate <0, 5, 0> }\n"
+      "#declare L = light_source { <0, 0, 1> rgb 1 }\n"
+      "object { L rotate <0, 90, 0> translate <0, 3, 0> }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  std::vector<glm::vec3> lights;
+  for (const scene::Mesh& m : r.scene.meshes)
+    if (r.scene.materials[m.material].emission.x > 0.0f) lights.push_back(centre_of(m));
+  ASSERT_EQ(lights.size(), 2u);
+  EXPECT_NEAR(glm::length(lights[0] - glm::vec3(1, 5, 0)), 0.0f, 1e-4f);
+  EXPECT_NEAR(glm::length(lights[1] - glm::vec3(1, 3, 0)), 0.0f, 1e-4f);  // POV-Ray's rotate: +z to +x about y
+}
+
+// object { } of a declared camera is still refused, with the kind it found.
+TEST(PovLights, ObjectOfADeclaredCameraIsAnError) {
+  EXPECT_EQ(errors_of(kCamera + "#declare C = camera { location 0 }\nobject { C }\n"),
+            R"txt(t.scene:3:10: error: expected a declared object in 'object { ... }', found a declared camera
+  object { C }
+           ^
+)txt");
+}
+
 // A light keyword thrifty does not know: one exact diagnostic.
 TEST(PovLights, UnknownKeyword) {
   EXPECT_EQ(errors_of(kCamera + "light_source { <0, 10, 0> rgb 1 glow 2 }\n"),
