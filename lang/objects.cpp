@@ -356,6 +356,7 @@ bool read_option(Evaluator& ev, Cursor& c, std::string_view shape, std::string_v
                shape == "superellipsoid" || shape == "lathe" || shape == "sor" || shape == "prism";
   if (w == "subdivisions" && shape == "sphere") {
     o.subdivisions = read_integer(ev, c, "subdivisions", 0, 7);
+    o.subdivisions_given = true;
   } else if (w == "segments" && round) {
     o.segments = read_integer(ev, c, "segments", 3, 4096);
   } else if (w == "open" && round && (shape == "cylinder" || shape == "cone" || shape == "sor" || shape == "prism")) {
@@ -486,7 +487,8 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
     ev.report(scene::Severity::warning, *word.node, word.context, std::move(warning));
   ev.spend_triangles(result.triangles.indices.size() / 3, word);
   auto object = std::make_shared<ObjectValue>();
-  object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word), shape == "plane"});
+  object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word), shape == "plane",
+                            shape == "sphere" && ev.pov_file && !options.subdivisions_given});
   for (const Modifier& m : modifiers) apply(ev, *object, m, true);
   return object;
 }

@@ -92,6 +92,7 @@ std::vector<PendingMesh> meshes_of(const CsgResult& result, const std::vector<Pe
       out = inputs[tag];
       out.triangles = {};
       out.plane = false;
+      out.pov_sphere = false;
     }
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t old = result.triangles.indices[3 * t + k];

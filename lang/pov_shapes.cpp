@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "lang/statements.h"
 
 namespace thrifty::lang {
@@ -272,6 +274,40 @@ std::optional<ShapeMaker> read_pov_shape(Evaluator& ev, Cursor& c, const Item& w
     };
   }
   return std::nullopt;
+}
+
+// POV-Ray's spheres are exact, so how finely to draw one is thrifty's choice: a level-3 geodesic sphere (1280
+// triangles) for every small sphere made scenes of a thousand beads (sombrero.pov, the teapots) millions of
+// triangles. A sphere without `subdivisions` keeps as many levels as its edges need to stay within kMaxEdgeAngle
+// seen from the camera: a level's vertices are the first ones of the next level's (subdivide() appends the
+// midpoints), so the coarser sphere is the finer one's first vertices with the coarser faces, whatever affine
+// transforms moved it.
+void coarsen_spheres(SceneBuilder& b) {
+  constexpr double kMaxEdgeAngle = 0.02;  // radians: about 1 pixel in 50 across a 53-degree view
+  constexpr double kEdgeOfUnitLevel0 = 1.0515;  // the icosahedron's edge on the unit sphere
+  if (b.spheres.empty() || !b.scene.camera) return;
+  const glm::dvec3 eye(b.scene.camera->location);
+  const TriangleSet fine = make_sphere(glm::vec3(0.0f), 1.0f, 3).triangles;
+  for (std::uint32_t index : b.spheres) {
+    scene::Mesh& m = b.scene.meshes[index];
+    if (m.positions.size() != fine.positions.size() || m.indices.size() != fine.indices.size()) continue;
+    const bool flipped = m.indices[1] == fine.indices[2];  // inverse swapped each triangle's last two corners
+    glm::dvec3 centre(0.0);
+    for (const glm::vec3& p : m.positions) centre += glm::dvec3(p);
+    centre /= double(m.positions.size());
+    double radius = 0.0;
+    for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(glm::dvec3(p) - centre));
+    const double distance = glm::length(centre - eye) - radius;
+    int level = 3;
+    while (level > 0 && kEdgeOfUnitLevel0 * radius / double(1 << (level - 1)) <= kMaxEdgeAngle * distance) --level;
+    if (level == 3) continue;
+    const TriangleSet coarse = make_sphere(glm::vec3(0.0f), 1.0f, level).triangles;
+    m.positions.resize(coarse.positions.size());
+    m.indices = coarse.indices;
+    if (flipped)
+      for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) std::swap(m.indices[t + 1], m.indices[t + 2]);
+    b.triangles -= (fine.indices.size() - coarse.indices.size()) / 3;
+  }
 }
 
 }  // namespace thrifty::lang

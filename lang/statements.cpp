@@ -145,6 +145,7 @@ void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
                            " triangles, the most thrifty reads; lower subdivisions, segments or loop counts");
     check_power(ev, b, mesh, p.where);
     if (p.plane) b.planes.push_back(static_cast<std::uint32_t>(b.scene.meshes.size()));
+    if (p.pov_sphere) b.spheres.push_back(static_cast<std::uint32_t>(b.scene.meshes.size()));
     b.scene.meshes.push_back(std::move(mesh));
   }
 }

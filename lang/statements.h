@@ -24,6 +24,7 @@ struct SceneBuilder {
   double emitted_power = 0.0;          ///< pi * L_e * A summed over the emitters so far, against kMaxEmittedPower
   std::vector<PendingLight> lights = {};       ///< POV-Ray light_sources, placed at the end
   std::vector<std::uint32_t> planes = {};      ///< meshes of POV-Ray planes, sized to the scene at the end
+  std::vector<std::uint32_t> spheres = {};     ///< meshes of POV-Ray spheres, tessellated by their size in view at the end
   std::optional<glm::dvec3> sky_colour = {};       ///< POV-Ray's sky_sphere: an emitting dome at the end
   scene::SourceLocation sky_where = {};
   std::optional<glm::dvec3> camera_sky = {};       ///< POV-Ray's sky, the up direction of the camera being read
@@ -40,6 +41,7 @@ constexpr double kMaxEmittedPower = 1e34;
 /// How finely a shape is tessellated, and whether it is open (cylinder, cone, sor, prism without their caps).
 struct ShapeOptions {
   int subdivisions = 3;  ///< sphere
+  bool subdivisions_given = false;  ///< sphere: `subdivisions` written (else a POV-Ray sphere follows its size in view)
   int segments = 32;     ///< round shapes: steps round the axis
   bool open = false;
 };
@@ -96,6 +98,8 @@ void ignore_block(Evaluator& ev, Cursor& c, const Item& word);
 MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::SourceLocation& where);
 /// Reads `light_source { ... }` after the word; place_lights() turns the lights into emitters once the camera is
 /// known, size_planes() makes the planes squares well beyond the scene (pov_lights.cpp).
+/// POV-Ray spheres without `subdivisions`, made as many times coarser as their size in view allows (pov_shapes.cpp).
+void coarsen_spheres(SceneBuilder& builder);
 void read_light(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
 /// A light_source block read where it stands (in a union, the union's transforms apply to it afterwards).
 PendingLight read_light_block(Evaluator& ev, Cursor& c, const Item& word);

@@ -26,6 +26,7 @@ struct PendingMesh {
   std::string name;
   scene::SourceLocation where;
   bool plane = false;  ///< a POV-Ray plane: resized to the scene's bounds at the end
+  bool pov_sphere = false;  ///< a POV-Ray sphere without `subdivisions`, not cut by CSG: coarsened at the end
 };
 
 /// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).

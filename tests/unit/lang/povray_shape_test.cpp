@@ -52,6 +52,34 @@ TEST(PovShapes, SuperellipsoidLatheSorPrism) {
   EXPECT_NEAR(highest(prism).y, 2.0f, 1e-6f);
 }
 
+// POV-Ray spheres without subdivisions are drawn as finely as their size in view needs: a far bead is the
+// 20-triangle icosahedron, a near ball keeps 1280 triangles, `subdivisions` is kept, an inverse bead still faces
+// in, and in a native .scene file every sphere keeps the default.
+TEST(PovShapes, SpheresFollowTheirSizeInView) {
+  const std::string text =
+      "camera { location <0, 0, -10> look_at <0, 0, 0> }\n"
+      "sphere { <0, 0, 100>, 0.1 }\n"
+      "sphere { <0, 0, 0>, 3 }\n"
+      "sphere { <0, 0, 100>, 0.1 subdivisions 2 }\n"
+      "sphere { <5, 0, 100>, 0.1 inverse }\n";
+  ParseResult pov = parse_string(text, "t.pov");
+  ASSERT_TRUE(pov.ok()) << pov.diagnostics.format_all();
+  ASSERT_EQ(pov.scene.meshes.size(), 4u);
+  EXPECT_EQ(pov.scene.meshes[0].triangle_count(), 20u);
+  EXPECT_EQ(pov.scene.meshes[1].triangle_count(), 1280u);
+  EXPECT_EQ(pov.scene.meshes[2].triangle_count(), 320u);
+  const scene::Mesh& inward = pov.scene.meshes[3];
+  ASSERT_EQ(inward.triangle_count(), 20u);
+  for (std::size_t t = 0; t < inward.triangle_count(); ++t) {
+    const glm::vec3 a = inward.positions[inward.indices[3 * t]], b = inward.positions[inward.indices[3 * t + 1]],
+                    c = inward.positions[inward.indices[3 * t + 2]];
+    EXPECT_LT(glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f - glm::vec3(5, 0, 100)), 0.0f);
+  }
+  ParseResult native = parse_string(text, "t.scene");
+  ASSERT_TRUE(native.ok()) << native.diagnostics.format_all();
+  EXPECT_EQ(native.scene.meshes[0].triangle_count(), 1280u);
+}
+
 TEST(PovShapes, MeshOfTrianglesAndMesh2) {
   const scene::Mesh tris = object_of(
       "mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> }\n"
