@@ -331,10 +331,16 @@ void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
     if (m.kind == K::scale) transform_light(l, scale_matrix(f(m.v)));
   }
   for (PendingMesh& p : object.meshes) {
+    const glm::mat4 moved = m.kind == K::translate ? translate_matrix(f(m.v))
+                            : m.kind == K::rotate  ? rotate_matrix(f(m.v))
+                            : m.kind == K::scale   ? scale_matrix(f(m.v))
+                                                   : glm::mat4(1.0f);
+    p.world_from_shape = moved * p.world_from_shape;
+    if (m.kind == K::inverse) p.inverted = !p.inverted;
     switch (m.kind) {
-      case K::translate: transform(p.triangles, translate_matrix(f(m.v))); break;
-      case K::rotate: transform(p.triangles, rotate_matrix(f(m.v))); break;
-      case K::scale: transform(p.triangles, scale_matrix(f(m.v))); break;
+      case K::translate: transform(p.triangles, moved); break;
+      case K::rotate: transform(p.triangles, moved); break;
+      case K::scale: transform(p.triangles, moved); break;
       case K::material:
         if (own || !p.material) p.material = m.material;
         break;
@@ -359,6 +365,7 @@ bool read_option(Evaluator& ev, Cursor& c, std::string_view shape, std::string_v
     o.subdivisions_given = true;
   } else if (w == "segments" && round) {
     o.segments = read_integer(ev, c, "segments", 3, 4096);
+    o.segments_given = true;
   } else if (w == "open" && round && (shape == "cylinder" || shape == "cone" || shape == "sor" || shape == "prism")) {
     o.open = true;
   } else {
@@ -489,6 +496,12 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
   auto object = std::make_shared<ObjectValue>();
   object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word), shape == "plane",
                             shape == "sphere" && ev.pov_file && !options.subdivisions_given});
+  if ((shape == "cylinder" || shape == "cone") && ev.pov_file && !options.segments_given)
+    object->meshes.back().remake = std::make_shared<const std::function<ShapeResult(int)>>([make, options](int n) {
+      Options o = options;
+      o.segments = n;
+      return make(o);
+    });
   for (const Modifier& m : modifiers) apply(ev, *object, m, true);
   return object;
 }

@@ -64,6 +64,7 @@ void evaluate(Evaluator& ev, SceneBuilder& builder, std::string_view text, const
   read_scene(ev, cursor, builder);
   pov_default_camera(ev, builder, name);
   coarsen_spheres(builder);
+  coarsen_round_shapes(builder);
   place_lights(ev, builder);
   size_planes(ev, builder);
   place_sky(ev, builder);

@@ -93,6 +93,7 @@ std::vector<PendingMesh> meshes_of(const CsgResult& result, const std::vector<Pe
       out.triangles = {};
       out.plane = false;
       out.pov_sphere = false;
+      out.remake = nullptr;
     }
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t old = result.triangles.indices[3 * t + k];

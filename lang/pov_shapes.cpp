@@ -2,7 +2,9 @@
 // mesh { triangle { } smooth_triangle { } } and smooth_triangle. Tessellation is in lang/swept_shapes.cpp.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "lang/statements.h"
@@ -307,6 +309,39 @@ void coarsen_spheres(SceneBuilder& b) {
     if (flipped)
       for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) std::swap(m.indices[t + 1], m.indices[t + 2]);
     b.triangles -= (fine.indices.size() - coarse.indices.size()) / 3;
+  }
+}
+
+// The same for POV-Ray's cylinders and cones: made again with the fewest segments (at least 8, at most the
+// default 32) whose steps round the axis subtend at most kMaxEdgeAngle from the camera, taking the shape's
+// bounding radius for its radius (so a long thin cylinder keeps more than it needs, never fewer).
+void coarsen_round_shapes(SceneBuilder& b) {
+  constexpr double kMaxEdgeAngle = 0.02;
+  constexpr int kFewest = 8, kDefault = 32;
+  if (!b.scene.camera) return;
+  const glm::dvec3 eye(b.scene.camera->location);
+  for (std::size_t k = 0; k < b.round_shapes.size(); ++k) {
+    const PendingMesh& shape = b.round_shapes[k];
+    scene::Mesh& m = b.scene.meshes[b.round_shape_meshes[k]];
+    glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (const glm::vec3& p : m.positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+    const glm::dvec3 centre = (lo + hi) / 2.0;
+    const double radius = glm::length(hi - lo) / 2.0;
+    const double distance = glm::length(centre - eye) - radius;
+    if (!(distance > 0.0)) continue;
+    const double wanted = std::ceil(2.0 * std::numbers::pi * radius / (kMaxEdgeAngle * distance));
+    const int segments = int(std::clamp(wanted, double(kFewest), double(kDefault)));
+    if (segments >= kDefault) continue;
+    ShapeResult coarse = (*shape.remake)(segments);
+    if (coarse.error || coarse.triangles.indices.empty()) continue;
+    transform(coarse.triangles, shape.world_from_shape);
+    if (shape.inverted)
+      for (std::size_t t = 0; t + 2 < coarse.triangles.indices.size(); t += 3)
+        std::swap(coarse.triangles.indices[t + 1], coarse.triangles.indices[t + 2]);
+    b.triangles -= m.triangle_count();
+    m.positions = std::move(coarse.triangles.positions);
+    m.indices = std::move(coarse.triangles.indices);
+    b.triangles += m.triangle_count();
   }
 }
 

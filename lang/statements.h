@@ -25,6 +25,9 @@ struct SceneBuilder {
   std::vector<PendingLight> lights = {};       ///< POV-Ray light_sources, placed at the end
   std::vector<std::uint32_t> planes = {};      ///< meshes of POV-Ray planes, sized to the scene at the end
   std::vector<std::uint32_t> spheres = {};     ///< meshes of POV-Ray spheres, tessellated by their size in view at the end
+  /// POV-Ray cylinders and cones as made (mesh index, remake, transform, inverted), tessellated again at the end.
+  std::vector<PendingMesh> round_shapes = {};
+  std::vector<std::uint32_t> round_shape_meshes = {};
   std::optional<glm::dvec3> sky_colour = {};       ///< POV-Ray's sky_sphere: an emitting dome at the end
   scene::SourceLocation sky_where = {};
   std::optional<glm::dvec3> camera_sky = {};       ///< POV-Ray's sky, the up direction of the camera being read
@@ -43,6 +46,7 @@ struct ShapeOptions {
   int subdivisions = 3;  ///< sphere
   bool subdivisions_given = false;  ///< sphere: `subdivisions` written (else a POV-Ray sphere follows its size in view)
   int segments = 32;     ///< round shapes: steps round the axis
+  bool segments_given = false;  ///< `segments` written (else a POV-Ray cylinder or cone follows its size in view)
   bool open = false;
 };
 /// A shape as read, tessellated once its options are known.
@@ -100,6 +104,8 @@ MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::
 /// known, size_planes() makes the planes squares well beyond the scene (pov_lights.cpp).
 /// POV-Ray spheres without `subdivisions`, made as many times coarser as their size in view allows (pov_shapes.cpp).
 void coarsen_spheres(SceneBuilder& builder);
+/// POV-Ray cylinders and cones without `segments`, made again with as few segments as their size in view allows.
+void coarsen_round_shapes(SceneBuilder& builder);
 void read_light(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
 /// A light_source block read where it stands (in a union, the union's transforms apply to it afterwards).
 PendingLight read_light_block(Evaluator& ev, Cursor& c, const Item& word);

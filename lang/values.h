@@ -1,11 +1,13 @@
 #pragma once
 /// The values a scene-language expression or declaration can hold. Private to lang/.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "lang/scene/scene.h"
@@ -27,6 +29,11 @@ struct PendingMesh {
   scene::SourceLocation where;
   bool plane = false;  ///< a POV-Ray plane: resized to the scene's bounds at the end
   bool pov_sphere = false;  ///< a POV-Ray sphere without `subdivisions`, not cut by CSG: coarsened at the end
+  /// A POV-Ray cylinder or cone without `segments`, not cut by CSG: the shape made again with that many segments
+  /// round its axis (in its own space), so the end can draw it as finely as its size in view needs.
+  std::shared_ptr<const std::function<ShapeResult(int)>> remake = nullptr;
+  glm::mat4 world_from_shape{1.0f};  ///< with `remake`: the transforms applied since it was made
+  bool inverted = false;             ///< with `remake`: turned inside out by inverse
 };
 
 /// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).

@@ -80,6 +80,34 @@ TEST(PovShapes, SpheresFollowTheirSizeInView) {
   EXPECT_EQ(native.scene.meshes[0].triangle_count(), 1280u);
 }
 
+// POV-Ray cylinders and cones without segments are made again with as few steps round their axis as their size
+// in view needs (at least 8), after their transforms: a far rod has as many triangles as one written with
+// `segments 8` and lies where it did; a near one and one with `segments` keep theirs; an inverse one faces in.
+TEST(PovShapes, CylindersFollowTheirSizeInView) {
+  const std::string camera = "camera { location <0, 0, -10> look_at <0, 0, 0> }\n";
+  const std::string rod = "cylinder { <0, 0, 0>, <1, 0, 0>, 0.05 rotate <0, 0, 90> translate <3, 0, 100> }\n";
+  ParseResult far = parse_string(camera + rod + "cone { <0, 0, 0>, 0.1, <0, 1, 0>, 0 translate <0, 0, 100> inverse }\n",
+                                 "t.pov");
+  ParseResult written = parse_string(camera + "cylinder { <0, 0, 0>, <1, 0, 0>, 0.05 segments 8 }\n"
+                                              "cylinder { <0, 0, 0>, <1, 0, 0>, 0.05 }\n", "t.pov");
+  ParseResult near = parse_string(camera + "cylinder { <0, -2, 0>, <0, 2, 0>, 2 }\n", "t.pov");
+  ASSERT_TRUE(far.ok() && written.ok() && near.ok()) << far.diagnostics.format_all();
+  ASSERT_EQ(far.scene.meshes.size(), 2u);
+  const scene::Mesh& coarse = far.scene.meshes[0];
+  EXPECT_EQ(coarse.triangle_count(), written.scene.meshes[0].triangle_count());
+  EXPECT_LT(coarse.triangle_count(), written.scene.meshes[1].triangle_count());  // the nearer rod keeps more
+  EXPECT_NEAR(highest(coarse).y, 1.0f, 1e-5f);
+  EXPECT_NEAR(highest(coarse).x, 3.05f, 1e-5f);
+  EXPECT_NEAR(highest(coarse).z, 100.05f, 1e-5f);
+  EXPECT_EQ(near.scene.meshes[0].triangle_count(), 128u);  // the default 32 segments: sides and two caps
+  const scene::Mesh& cone = far.scene.meshes[1];
+  for (std::size_t t = 0; t < cone.triangle_count(); ++t) {
+    const glm::vec3 a = cone.positions[cone.indices[3 * t]], b = cone.positions[cone.indices[3 * t + 1]],
+                    c = cone.positions[cone.indices[3 * t + 2]];
+    EXPECT_LT(glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f - glm::vec3(0, 0.3f, 100)), 0.0f);
+  }
+}
+
 TEST(PovShapes, MeshOfTrianglesAndMesh2) {
   const scene::Mesh tris = object_of(
       "mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> }\n"
