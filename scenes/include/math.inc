@@ -21,6 +21,8 @@
 #macro VDist(A, B) vlength((A) - (B)) #end
 #macro VAngle(A, B) acos(min(1, vdot(vnormalize(A), vnormalize(B)))) #end
 #macro VAngleD(A, B) degrees(acos(min(1, vdot(vnormalize(A), vnormalize(B))))) #end
+#macro VZero(V) (vlength(V) = 0) #end
+#macro VZeroTol(V, Tol) (vlength(V) < (Tol)) #end
 #macro VMin(V) min(V.x, V.y, V.z) #end
 #macro VMax(V) max(V.x, V.y, V.z) #end
 #macro VWith_Len(V, Len) (vnormalize(V) * (Len)) #end

@@ -41,6 +41,12 @@
   #end
   plane { y, 1 } plane { -y, 1 }
 }
+// A rhomboid: the slab |y| <= 1, |z| <= 1 between two parallel planes 1 from the origin whose normals lean 30
+// degrees from x about z.
+#declare Rhomboid = intersection {
+  plane { x, 1 rotate <0, 0, -30> } plane { -x, 1 rotate <0, 0, -30> }
+  plane { y, 1 } plane { -y, 1 } plane { z, 1 } plane { -z, 1 }
+}
 // A square pyramid: base 2 x 2 at y = -1, apex at y = 1.
 #declare Pyramid = intersection {
   plane { <2, 1, 0>, 1 / sqrt(5) } plane { <-2, 1, 0>, 1 / sqrt(5) }

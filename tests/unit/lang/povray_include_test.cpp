@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -97,6 +98,25 @@ TEST(PovIncludes, SkiesAndRegularSolids) {
   }
   EXPECT_EQ(sky, 1u);
   EXPECT_NEAR(volume, 4.0 / 3.0, 1e-4);
+}
+
+TEST(PovIncludes, RhomboidAndVZero) {
+  // shapes2.inc's Rhomboid: |y| <= 1, |z| <= 1 between planes 2 apart leaning 30 degrees, 8 / cos 30 in volume;
+  // math.inc's VZero is true of the zero vector only (the sphere is placed only if both tests hold).
+  ParseResult r = parse_snippet("#include \"shapes2.inc\"\n#include \"math.inc\"\nobject { Rhomboid }\n"
+                                "#if (VZero(<0, 0, 0>) & !VZero(<0, 1e-3, 0>)) sphere { 5 * x, 1 } #end\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  ASSERT_EQ(r.scene.meshes.size(), 8u);  // the light, the rhomboid's six faces (one per plane), the sphere
+  EXPECT_GT(r.scene.meshes[7].positions[0].x, 3.0f);
+  double volume = 0.0;
+  for (std::size_t i = 1; i < 7; ++i) {
+    const scene::Mesh& m = r.scene.meshes[i];
+    for (std::size_t t = 0; t < m.triangle_count(); ++t)
+      volume += glm::dot(glm::dvec3(m.positions[m.indices[3 * t]]),
+                         glm::cross(glm::dvec3(m.positions[m.indices[3 * t + 1]]),
+                                    glm::dvec3(m.positions[m.indices[3 * t + 2]]))) / 6.0;
+  }
+  EXPECT_NEAR(volume, 8.0 / std::cos(std::numbers::pi / 6.0), 1e-4);
 }
 
 }  // namespace
