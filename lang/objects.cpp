@@ -325,11 +325,22 @@ void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
     }
     return clip_object(ev, m.at, object, *m.clipper);
   }
+  for (PendingLight& l : object.lights) {
+    if (m.kind == K::translate) transform_light(l, translate_matrix(f(m.v)));
+    if (m.kind == K::rotate) transform_light(l, rotate_matrix(f(m.v)));
+    if (m.kind == K::scale) transform_light(l, scale_matrix(f(m.v)));
+  }
   for (PendingMesh& p : object.meshes) {
+    const glm::mat4 moved = m.kind == K::translate ? translate_matrix(f(m.v))
+                            : m.kind == K::rotate  ? rotate_matrix(f(m.v))
+                            : m.kind == K::scale   ? scale_matrix(f(m.v))
+                                                   : glm::mat4(1.0f);
+    p.world_from_shape = moved * p.world_from_shape;
+    if (m.kind == K::inverse) p.inverted = !p.inverted;
     switch (m.kind) {
-      case K::translate: transform(p.triangles, translate_matrix(f(m.v))); break;
-      case K::rotate: transform(p.triangles, rotate_matrix(f(m.v))); break;
-      case K::scale: transform(p.triangles, scale_matrix(f(m.v))); break;
+      case K::translate: transform(p.triangles, moved); break;
+      case K::rotate: transform(p.triangles, moved); break;
+      case K::scale: transform(p.triangles, moved); break;
       case K::material:
         if (own || !p.material) p.material = m.material;
         break;
@@ -351,8 +362,10 @@ bool read_option(Evaluator& ev, Cursor& c, std::string_view shape, std::string_v
                shape == "superellipsoid" || shape == "lathe" || shape == "sor" || shape == "prism";
   if (w == "subdivisions" && shape == "sphere") {
     o.subdivisions = read_integer(ev, c, "subdivisions", 0, 7);
+    o.subdivisions_given = true;
   } else if (w == "segments" && round) {
     o.segments = read_integer(ev, c, "segments", 3, 4096);
+    o.segments_given = true;
   } else if (w == "open" && round && (shape == "cylinder" || shape == "cone" || shape == "sor" || shape == "prism")) {
     o.open = true;
   } else {
@@ -372,6 +385,7 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
   auto add_child = [&](const ObjectValue& child, std::vector<std::size_t>& starts, ObjectValue& object) {
     ++children;
     object.skipped.insert(object.skipped.end(), child.skipped.begin(), child.skipped.end());
+    object.lights.insert(object.lights.end(), child.lights.begin(), child.lights.end());
     if (child.meshes.empty()) {
       nothing = nothing || kind == "intersection" || (kind == "difference" && children == 1);
       return;
@@ -392,14 +406,22 @@ ObjectRef read_group(Evaluator& ev, const Item& word, Cursor& c) {
     } else {
       Value v = ev.evaluate(first);
       const ObjectRef* o = std::get_if<ObjectRef>(&v);
-      if (!o) ev.fail(first, "expected a declared object in 'object { ... }', found " + type_name(v));
-      ev.spend_triangles(triangles_of(**o), first);
-      *object = **o;
+      const BlockValue* light = std::get_if<BlockValue>(&v);
+      if (light && light->kind == "light_source") {  // POV-Ray places a declared light with object { L ... }
+        object->lights.push_back(read_declared_light(ev, *light, first));
+      } else if (!o) {
+        ev.fail(first, "expected a declared object in 'object { ... }', found " + type_name(v));
+      } else {
+        ev.spend_triangles(triangles_of(**o), first);
+        *object = **o;
+      }
     }
   }
   while (std::optional<Item> item = c.next()) {
     std::string_view w = word_of(*item);
-    if (is_union && is_object_word(w)) {
+    if (is_union && w == "light_source") {  // moves with the union's transforms, as in POV-Ray
+      object->lights.push_back(read_light_block(ev, c, *item));
+    } else if (is_union && is_object_word(w)) {
       ObjectRef child = read_object(ev, *item, expect_block(ev, c, *item));
       ev.spend_triangles(triangles_of(*child), *item);
       add_child(*child, starts, *object);
@@ -472,7 +494,14 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
     ev.report(scene::Severity::warning, *word.node, word.context, std::move(warning));
   ev.spend_triangles(result.triangles.indices.size() / 3, word);
   auto object = std::make_shared<ObjectValue>();
-  object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word), shape == "plane"});
+  object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word), shape == "plane",
+                            shape == "sphere" && ev.pov_file && !options.subdivisions_given});
+  if ((shape == "cylinder" || shape == "cone") && ev.pov_file && !options.segments_given)
+    object->meshes.back().remake = std::make_shared<const std::function<ShapeResult(int)>>([make, options](int n) {
+      Options o = options;
+      o.segments = n;
+      return make(o);
+    });
   for (const Modifier& m : modifiers) apply(ev, *object, m, true);
   return object;
 }

@@ -2,6 +2,10 @@
 // mesh { triangle { } smooth_triangle { } } and smooth_triangle. Tessellation is in lang/swept_shapes.cpp.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "lang/statements.h"
 
@@ -272,6 +276,73 @@ std::optional<ShapeMaker> read_pov_shape(Evaluator& ev, Cursor& c, const Item& w
     };
   }
   return std::nullopt;
+}
+
+// POV-Ray's spheres are exact, so how finely to draw one is thrifty's choice: a level-3 geodesic sphere (1280
+// triangles) for every small sphere made scenes of a thousand beads (sombrero.pov, the teapots) millions of
+// triangles. A sphere without `subdivisions` keeps as many levels as its edges need to stay within kMaxEdgeAngle
+// seen from the camera: a level's vertices are the first ones of the next level's (subdivide() appends the
+// midpoints), so the coarser sphere is the finer one's first vertices with the coarser faces, whatever affine
+// transforms moved it.
+void coarsen_spheres(SceneBuilder& b) {
+  constexpr double kMaxEdgeAngle = 0.02;  // radians: about 1 pixel in 50 across a 53-degree view
+  constexpr double kEdgeOfUnitLevel0 = 1.0515;  // the icosahedron's edge on the unit sphere
+  if (b.spheres.empty() || !b.scene.camera) return;
+  const glm::dvec3 eye(b.scene.camera->location);
+  const TriangleSet fine = make_sphere(glm::vec3(0.0f), 1.0f, 3).triangles;
+  for (std::uint32_t index : b.spheres) {
+    scene::Mesh& m = b.scene.meshes[index];
+    if (m.positions.size() != fine.positions.size() || m.indices.size() != fine.indices.size()) continue;
+    const bool flipped = m.indices[1] == fine.indices[2];  // inverse swapped each triangle's last two corners
+    glm::dvec3 centre(0.0);
+    for (const glm::vec3& p : m.positions) centre += glm::dvec3(p);
+    centre /= double(m.positions.size());
+    double radius = 0.0;
+    for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(glm::dvec3(p) - centre));
+    const double distance = glm::length(centre - eye) - radius;
+    int level = 3;
+    while (level > 0 && kEdgeOfUnitLevel0 * radius / double(1 << (level - 1)) <= kMaxEdgeAngle * distance) --level;
+    if (level == 3) continue;
+    const TriangleSet coarse = make_sphere(glm::vec3(0.0f), 1.0f, level).triangles;
+    m.positions.resize(coarse.positions.size());
+    m.indices = coarse.indices;
+    if (flipped)
+      for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) std::swap(m.indices[t + 1], m.indices[t + 2]);
+    b.triangles -= (fine.indices.size() - coarse.indices.size()) / 3;
+  }
+}
+
+// The same for POV-Ray's cylinders and cones: made again with the fewest segments (at least 8, at most the
+// default 32) whose steps round the axis subtend at most kMaxEdgeAngle from the camera, taking the shape's
+// bounding radius for its radius (so a long thin cylinder keeps more than it needs, never fewer).
+void coarsen_round_shapes(SceneBuilder& b) {
+  constexpr double kMaxEdgeAngle = 0.02;
+  constexpr int kFewest = 8, kDefault = 32;
+  if (!b.scene.camera) return;
+  const glm::dvec3 eye(b.scene.camera->location);
+  for (std::size_t k = 0; k < b.round_shapes.size(); ++k) {
+    const PendingMesh& shape = b.round_shapes[k];
+    scene::Mesh& m = b.scene.meshes[b.round_shape_meshes[k]];
+    glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (const glm::vec3& p : m.positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+    const glm::dvec3 centre = (lo + hi) / 2.0;
+    const double radius = glm::length(hi - lo) / 2.0;
+    const double distance = glm::length(centre - eye) - radius;
+    if (!(distance > 0.0)) continue;
+    const double wanted = std::ceil(2.0 * std::numbers::pi * radius / (kMaxEdgeAngle * distance));
+    const int segments = int(std::clamp(wanted, double(kFewest), double(kDefault)));
+    if (segments >= kDefault) continue;
+    ShapeResult coarse = (*shape.remake)(segments);
+    if (coarse.error || coarse.triangles.indices.empty()) continue;
+    transform(coarse.triangles, shape.world_from_shape);
+    if (shape.inverted)
+      for (std::size_t t = 0; t + 2 < coarse.triangles.indices.size(); t += 3)
+        std::swap(coarse.triangles.indices[t + 1], coarse.triangles.indices[t + 2]);
+    b.triangles -= m.triangle_count();
+    m.positions = std::move(coarse.triangles.positions);
+    m.indices = std::move(coarse.triangles.indices);
+    b.triangles += m.triangle_count();
+  }
 }
 
 }  // namespace thrifty::lang

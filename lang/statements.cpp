@@ -101,6 +101,7 @@ void check_power(Evaluator& ev, SceneBuilder& b, const scene::Mesh& mesh, const 
 }
 
 void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
+  b.lights.insert(b.lights.end(), object.lights.begin(), object.lights.end());
   for (const auto& [kind, where] : object.skipped)
     ev.warn_once("skipped " + kind, where,
                  "'" + kind + "' is not drawn: thrifty does not build this shape yet (reported once)");
@@ -144,6 +145,11 @@ void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
                            " triangles, the most thrifty reads; lower subdivisions, segments or loop counts");
     check_power(ev, b, mesh, p.where);
     if (p.plane) b.planes.push_back(static_cast<std::uint32_t>(b.scene.meshes.size()));
+    if (p.pov_sphere) b.spheres.push_back(static_cast<std::uint32_t>(b.scene.meshes.size()));
+    if (p.remake) {
+      b.round_shapes.push_back({{}, nullptr, false, {}, {}, false, false, p.remake, p.world_from_shape, p.inverted});
+      b.round_shape_meshes.push_back(static_cast<std::uint32_t>(b.scene.meshes.size()));
+    }
     b.scene.meshes.push_back(std::move(mesh));
   }
 }

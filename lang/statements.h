@@ -13,14 +13,6 @@
 
 namespace thrifty::lang {
 
-/// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).
-struct PendingLight {
-  enum class Kind { point, area, spot } kind = Kind::point;
-  glm::dvec3 position{0.0}, colour{1.0}, point_at{0.0}, axis1{0.0}, axis2{0.0};
-  double fade_distance = 0.0, fade_power = 0.0;
-  scene::SourceLocation where;
-};
-
 /// What the top-level statements build up: the scene plus what is resolved only at the end.
 struct SceneBuilder {
   scene::Scene& scene;
@@ -32,6 +24,10 @@ struct SceneBuilder {
   double emitted_power = 0.0;          ///< pi * L_e * A summed over the emitters so far, against kMaxEmittedPower
   std::vector<PendingLight> lights = {};       ///< POV-Ray light_sources, placed at the end
   std::vector<std::uint32_t> planes = {};      ///< meshes of POV-Ray planes, sized to the scene at the end
+  std::vector<std::uint32_t> spheres = {};     ///< meshes of POV-Ray spheres, tessellated by their size in view at the end
+  /// POV-Ray cylinders and cones as made (mesh index, remake, transform, inverted), tessellated again at the end.
+  std::vector<PendingMesh> round_shapes = {};
+  std::vector<std::uint32_t> round_shape_meshes = {};
   std::optional<glm::dvec3> sky_colour = {};       ///< POV-Ray's sky_sphere: an emitting dome at the end
   scene::SourceLocation sky_where = {};
   std::optional<glm::dvec3> camera_sky = {};       ///< POV-Ray's sky, the up direction of the camera being read
@@ -48,7 +44,9 @@ constexpr double kMaxEmittedPower = 1e34;
 /// How finely a shape is tessellated, and whether it is open (cylinder, cone, sor, prism without their caps).
 struct ShapeOptions {
   int subdivisions = 3;  ///< sphere
+  bool subdivisions_given = false;  ///< sphere: `subdivisions` written (else a POV-Ray sphere follows its size in view)
   int segments = 32;     ///< round shapes: steps round the axis
+  bool segments_given = false;  ///< `segments` written (else a POV-Ray cylinder or cone follows its size in view)
   bool open = false;
 };
 /// A shape as read, tessellated once its options are known.
@@ -104,7 +102,17 @@ void ignore_block(Evaluator& ev, Cursor& c, const Item& word);
 MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::SourceLocation& where);
 /// Reads `light_source { ... }` after the word; place_lights() turns the lights into emitters once the camera is
 /// known, size_planes() makes the planes squares well beyond the scene (pov_lights.cpp).
+/// POV-Ray spheres without `subdivisions`, made as many times coarser as their size in view allows (pov_shapes.cpp).
+void coarsen_spheres(SceneBuilder& builder);
+/// POV-Ray cylinders and cones without `segments`, made again with as few segments as their size in view allows.
+void coarsen_round_shapes(SceneBuilder& builder);
 void read_light(Evaluator& ev, Cursor& c, const Item& word, SceneBuilder& builder);
+/// A light_source block read where it stands (in a union, the union's transforms apply to it afterwards).
+PendingLight read_light_block(Evaluator& ev, Cursor& c, const Item& word);
+/// A declared light_source used as an object (`object { L rotate ... }`); `at` names the use.
+PendingLight read_declared_light(Evaluator& ev, const BlockValue& light, const Item& at);
+/// Transforms a light's position, aim and area axes by `m` (object space to the space `m` maps to).
+void transform_light(PendingLight& l, const glm::mat4& m);
 void place_lights(Evaluator& ev, SceneBuilder& builder);
 void size_planes(Evaluator& ev, SceneBuilder& builder);
 /// Reads `sky_sphere { pigment { ... } }` after the word; place_sky() makes it a dome beyond the scene.

@@ -1,11 +1,13 @@
 #pragma once
 /// The values a scene-language expression or declaration can hold. Private to lang/.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "lang/scene/scene.h"
@@ -26,6 +28,20 @@ struct PendingMesh {
   std::string name;
   scene::SourceLocation where;
   bool plane = false;  ///< a POV-Ray plane: resized to the scene's bounds at the end
+  bool pov_sphere = false;  ///< a POV-Ray sphere without `subdivisions`, not cut by CSG: coarsened at the end
+  /// A POV-Ray cylinder or cone without `segments`, not cut by CSG: the shape made again with that many segments
+  /// round its axis (in its own space), so the end can draw it as finely as its size in view needs.
+  std::shared_ptr<const std::function<ShapeResult(int)>> remake = nullptr;
+  glm::mat4 world_from_shape{1.0f};  ///< with `remake`: the transforms applied since it was made
+  bool inverted = false;             ///< with `remake`: turned inside out by inverse
+};
+
+/// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).
+struct PendingLight {
+  enum class Kind { point, area, spot } kind = Kind::point;
+  glm::dvec3 position{0.0}, colour{1.0}, point_at{0.0}, axis1{0.0}, axis2{0.0};
+  double fade_distance = 0.0, fade_power = 0.0;
+  scene::SourceLocation where;
 };
 
 /// An object: one mesh, or a union's meshes.
@@ -34,6 +50,8 @@ struct ObjectValue {
   /// Shapes thrifty does not build yet, read past in this object: their kind and place, warned about once the
   /// object is placed in the scene (so a declaration in an include file that is never used stays quiet).
   std::vector<std::pair<std::string, scene::SourceLocation>> skipped = {};
+  /// POV-Ray light_sources inside the object (a union of lights and shapes): they move with its transforms.
+  std::vector<PendingLight> lights = {};
 };
 
 using MaterialRef = std::shared_ptr<const MaterialValue>;

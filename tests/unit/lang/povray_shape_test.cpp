@@ -52,6 +52,62 @@ TEST(PovShapes, SuperellipsoidLatheSorPrism) {
   EXPECT_NEAR(highest(prism).y, 2.0f, 1e-6f);
 }
 
+// POV-Ray spheres without subdivisions are drawn as finely as their size in view needs: a far bead is the
+// 20-triangle icosahedron, a near ball keeps 1280 triangles, `subdivisions` is kept, an inverse bead still faces
+// in, and in a native .scene file every sphere keeps the default.
+TEST(PovShapes, SpheresFollowTheirSizeInView) {
+  const std::string text =
+      "camera { location <0, 0, -10> look_at <0, 0, 0> }\n"
+      "sphere { <0, 0, 100>, 0.1 }\n"
+      "sphere { <0, 0, 0>, 3 }\n"
+      "sphere { <0, 0, 100>, 0.1 subdivisions 2 }\n"
+      "sphere { <5, 0, 100>, 0.1 inverse }\n";
+  ParseResult pov = parse_string(text, "t.pov");
+  ASSERT_TRUE(pov.ok()) << pov.diagnostics.format_all();
+  ASSERT_EQ(pov.scene.meshes.size(), 4u);
+  EXPECT_EQ(pov.scene.meshes[0].triangle_count(), 20u);
+  EXPECT_EQ(pov.scene.meshes[1].triangle_count(), 1280u);
+  EXPECT_EQ(pov.scene.meshes[2].triangle_count(), 320u);
+  const scene::Mesh& inward = pov.scene.meshes[3];
+  ASSERT_EQ(inward.triangle_count(), 20u);
+  for (std::size_t t = 0; t < inward.triangle_count(); ++t) {
+    const glm::vec3 a = inward.positions[inward.indices[3 * t]], b = inward.positions[inward.indices[3 * t + 1]],
+                    c = inward.positions[inward.indices[3 * t + 2]];
+    EXPECT_LT(glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f - glm::vec3(5, 0, 100)), 0.0f);
+  }
+  ParseResult native = parse_string(text, "t.scene");
+  ASSERT_TRUE(native.ok()) << native.diagnostics.format_all();
+  EXPECT_EQ(native.scene.meshes[0].triangle_count(), 1280u);
+}
+
+// POV-Ray cylinders and cones without segments are made again with as few steps round their axis as their size
+// in view needs (at least 8), after their transforms: a far rod has as many triangles as one written with
+// `segments 8` and lies where it did; a near one and one with `segments` keep theirs; an inverse one faces in.
+TEST(PovShapes, CylindersFollowTheirSizeInView) {
+  const std::string camera = "camera { location <0, 0, -10> look_at <0, 0, 0> }\n";
+  const std::string rod = "cylinder { <0, 0, 0>, <1, 0, 0>, 0.05 rotate <0, 0, 90> translate <3, 0, 100> }\n";
+  ParseResult far = parse_string(camera + rod + "cone { <0, 0, 0>, 0.1, <0, 1, 0>, 0 translate <0, 0, 100> inverse }\n",
+                                 "t.pov");
+  ParseResult written = parse_string(camera + "cylinder { <0, 0, 0>, <1, 0, 0>, 0.05 segments 8 }\n"
+                                              "cylinder { <0, 0, 0>, <1, 0, 0>, 0.05 }\n", "t.pov");
+  ParseResult near = parse_string(camera + "cylinder { <0, -2, 0>, <0, 2, 0>, 2 }\n", "t.pov");
+  ASSERT_TRUE(far.ok() && written.ok() && near.ok()) << far.diagnostics.format_all();
+  ASSERT_EQ(far.scene.meshes.size(), 2u);
+  const scene::Mesh& coarse = far.scene.meshes[0];
+  EXPECT_EQ(coarse.triangle_count(), written.scene.meshes[0].triangle_count());
+  EXPECT_LT(coarse.triangle_count(), written.scene.meshes[1].triangle_count());  // the nearer rod keeps more
+  EXPECT_NEAR(highest(coarse).y, 1.0f, 1e-5f);
+  EXPECT_NEAR(highest(coarse).x, 3.05f, 1e-5f);
+  EXPECT_NEAR(highest(coarse).z, 100.05f, 1e-5f);
+  EXPECT_EQ(near.scene.meshes[0].triangle_count(), 128u);  // the default 32 segments: sides and two caps
+  const scene::Mesh& cone = far.scene.meshes[1];
+  for (std::size_t t = 0; t < cone.triangle_count(); ++t) {
+    const glm::vec3 a = cone.positions[cone.indices[3 * t]], b = cone.positions[cone.indices[3 * t + 1]],
+                    c = cone.positions[cone.indices[3 * t + 2]];
+    EXPECT_LT(glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f - glm::vec3(0, 0.3f, 100)), 0.0f);
+  }
+}
+
 TEST(PovShapes, MeshOfTrianglesAndMesh2) {
   const scene::Mesh tris = object_of(
       "mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> }\n"
