@@ -7,36 +7,30 @@
 #include <assimp/Exporter.hpp>
 #include <bit>
 #include <cctype>
-#include <cmath>
 #include <memory>
 #include <numbers>
 #include <set>
 #include <vector>
 
-#include "gather/image/image_io.h"
+#include <glm/common.hpp>
+
+#include "export/ply_file.h"
 
 namespace thrifty::exporter {
 namespace {
 
-aiColor4D vertex_colour(glm::vec3 B, double exposure, LitMeshFormat format) {
-  const glm::vec3 L = B * static_cast<float>(exposure / std::numbers::pi);
-  auto channel = [&](float v) {
-    float linear = std::clamp(v, 0.0f, 1.0f);
-    if (format == LitMeshFormat::glb) return linear;
-    // The PNG writer's 8-bit value, lround(255 sRGB(v)), a quarter step above it: assimp's conversion to 8 bits
-    // gives that value whether it rounds or truncates.
-    return (std::round(255.0f * gather::srgb_from_linear(linear)) + 0.25f) / 255.0f;
-  };
-  return {channel(L.x), channel(L.y), channel(L.z), 1.0f};
+// glTF 2.0 (3.7.2.1): COLOR_0 is linear and every component must lie in [0, 1].
+aiColor4D vertex_colour(glm::vec3 B, double exposure) {
+  const glm::vec3 L = glm::clamp(B * static_cast<float>(exposure / std::numbers::pi), 0.0f, 1.0f);
+  return {L.x, L.y, L.z, 1.0f};
 }
 
 // assimp's glTF exporter joins vertices at one position even when their colours differ (a box corner would take one
 // wall's colour onto the others). So the glb gets several meshes: the triangles that share vertices stay together,
-// and each such group goes into the first mesh that has none of its positions yet. PLY keeps one mesh.
-std::vector<std::uint32_t> mesh_of_triangles(const solver::LeafMesh& mesh, bool split) {
+// and each such group goes into the first mesh that has none of its positions yet.
+std::vector<std::uint32_t> mesh_of_triangles(const solver::LeafMesh& mesh) {
   const std::size_t n = mesh.triangle_count();
   std::vector<std::uint32_t> out(n, 0);
-  if (!split) return out;
   std::vector<std::uint32_t> root(mesh.positions.size());
   for (std::uint32_t v = 0; v < root.size(); ++v) root[v] = v;
   auto find = [&](std::uint32_t v) {
@@ -73,7 +67,7 @@ std::vector<std::uint32_t> mesh_of_triangles(const solver::LeafMesh& mesh, bool 
 
 // The triangles of one output mesh, with their vertices renumbered from 0 in order of first use.
 aiMesh* part_of(const solver::LeafMesh& mesh, const std::vector<std::uint32_t>& mesh_of, std::uint32_t part,
-                double exposure, LitMeshFormat format) {
+                double exposure) {
   std::vector<std::uint32_t> local(mesh.positions.size(), ~0u), vertices, triangles;
   for (std::uint32_t t = 0; t < mesh_of.size(); ++t) {
     if (mesh_of[t] != part) continue;
@@ -92,7 +86,7 @@ aiMesh* part_of(const solver::LeafMesh& mesh, const std::vector<std::uint32_t>& 
   for (unsigned int i = 0; i < m->mNumVertices; ++i) {
     const glm::vec3& p = mesh.positions[vertices[i]];
     m->mVertices[i] = aiVector3D(p.x, p.y, p.z);
-    m->mColors[0][i] = vertex_colour(mesh.vertex_B[vertices[i]], exposure, format);
+    m->mColors[0][i] = vertex_colour(mesh.vertex_B[vertices[i]], exposure);
   }
   m->mNumFaces = static_cast<unsigned int>(triangles.size());
   m->mFaces = new aiFace[m->mNumFaces];
@@ -106,8 +100,8 @@ aiMesh* part_of(const solver::LeafMesh& mesh, const std::vector<std::uint32_t>& 
 
 // One default material and one node over every mesh: the smallest scene assimp's exporters accept. aiScene's
 // destructor frees every array made here.
-std::unique_ptr<aiScene> scene_of(const solver::LeafMesh& mesh, double exposure, LitMeshFormat format) {
-  const std::vector<std::uint32_t> mesh_of = mesh_of_triangles(mesh, format == LitMeshFormat::glb);
+std::unique_ptr<aiScene> scene_of(const solver::LeafMesh& mesh, double exposure) {
+  const std::vector<std::uint32_t> mesh_of = mesh_of_triangles(mesh);
   std::uint32_t parts = 0;
   for (std::uint32_t m : mesh_of) parts = std::max(parts, m + 1);
   auto scene = std::make_unique<aiScene>();
@@ -119,7 +113,7 @@ std::unique_ptr<aiScene> scene_of(const solver::LeafMesh& mesh, double exposure,
   scene->mRootNode->mNumMeshes = parts;
   scene->mRootNode->mMeshes = new unsigned int[parts];
   for (std::uint32_t p = 0; p < parts; ++p) {
-    scene->mMeshes[p] = part_of(mesh, mesh_of, p, exposure, format);
+    scene->mMeshes[p] = part_of(mesh, mesh_of, p, exposure);
     scene->mRootNode->mMeshes[p] = p;
   }
   return scene;
@@ -141,10 +135,10 @@ std::optional<std::string> write_lit_mesh(const solver::LeafMesh& mesh, double e
                                           const std::string& path) {
   if (mesh.positions.empty() || mesh.vertex_B.size() != mesh.positions.size())
     return "cannot export " + path + ": the leaf mesh is empty";
-  std::unique_ptr<aiScene> scene = scene_of(mesh, exposure, format);
+  if (format == LitMeshFormat::ply) return write_lit_ply(mesh, exposure, path);
+  std::unique_ptr<aiScene> scene = scene_of(mesh, exposure);
   Assimp::Exporter exporter;
-  const char* id = format == LitMeshFormat::ply ? "ply" : "glb2";
-  if (exporter.Export(scene.get(), id, path) != aiReturn_SUCCESS)
+  if (exporter.Export(scene.get(), "glb2", path) != aiReturn_SUCCESS)
     return "cannot export " + path + ": " + std::string(exporter.GetErrorString());
   return std::nullopt;
 }

@@ -213,7 +213,7 @@ TEST(SolutionCli, ExportWritesTheLitMeshFromASolution) {
   Outcome ply = run(dir, "export s.scene --solution s.sol -o lit.ply");
   ASSERT_EQ(ply.status, 0) << ply.err;
   EXPECT_NE(ply.err.find("solution loaded"), std::string::npos) << ply.err;
-  EXPECT_EQ(read_all(dir.file("lit.ply")).rfind("ply\nformat ascii 1.0\n", 0), 0u);
+  EXPECT_EQ(read_all(dir.file("lit.ply")).rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   ASSERT_EQ(run(dir, "export s.scene -o lit.glb -q").status, 0);
   EXPECT_EQ(read_all(dir.file("lit.glb")).rfind("glTF", 0), 0u);
   Outcome obj = run(dir, "export s.scene -o lit.obj -q");

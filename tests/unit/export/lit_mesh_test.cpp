@@ -1,5 +1,6 @@
 // The exported lit mesh reads back with assimp: the leaf mesh's vertex and triangle counts, its triangles, and the
-// colours PLY (8-bit display values, as the PNG shows them) and glb (linear) promise.
+// colours PLY (8-bit display values, as the PNG shows them) and glb (linear) promise; the PLY's float radiance,
+// read by the test itself (assimp drops unknown properties), is the leaf mesh's vertex radiosity / pi.
 #include "export/lit_mesh.h"
 
 #include <assimp/scene.h>
@@ -7,10 +8,15 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
+#include "export/ply_file.h"
 #include "gather/image/image_io.h"
 #include "solver/input_geometry.h"
 #include "tests/unit/solver/test_scenes.h"
@@ -67,13 +73,53 @@ TEST(LitMesh, PlyReadsBackWithThePngDisplayValues) {
   for (unsigned int v = 0; v < back->mNumVertices; ++v) {
     glm::vec3 L = radiance(m, v, 2.0);
     for (int c = 0; c < 3; ++c) {
-      float expected = std::lround(255.0f * gather::srgb_from_linear(L[c])) / 255.0f;
+      float expected = std::lround(255.0f * gather::srgb_from_linear(std::min(L[c], 1.0f))) / 255.0f;
       ASSERT_NEAR((&back->mColors[0][v].r)[c], expected, 1e-6f) << "vertex " << v << " channel " << c;
     }
     ASSERT_EQ(back->mVertices[v].y, m.positions[v].y);
   }
   for (unsigned int t = 0; t < back->mNumFaces; ++t)
     for (int k = 0; k < 3; ++k) ASSERT_EQ(back->mFaces[t].mIndices[k], m.indices[3 * t + k]) << t;
+}
+
+TEST(LitMesh, PlyHoldsTheLinearRadianceAsFloats) {
+  // The PLY's radiance_red/green/blue are vertex_B / pi bit for bit, without the exposure, beside positions and
+  // 8-bit display values, in the binary little-endian layout its header declares.
+  const solver::LeafMesh& m = lit_room().leaf_mesh;
+  test::TempDir dir("lit-ply-float");
+  ASSERT_FALSE(write_lit_mesh(m, 2.0, LitMeshFormat::ply, dir.file("lit.ply")));
+  std::ifstream in(dir.file("lit.ply"), std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t end = file.find("end_header\n");
+  ASSERT_NE(end, std::string::npos);
+  const std::string head = file.substr(0, end);
+  EXPECT_NE(head.find("format binary_little_endian 1.0\n"), std::string::npos);
+  EXPECT_NE(head.find("element vertex " + std::to_string(m.positions.size()) +
+                      "\nproperty float x\nproperty float y\nproperty float z\n"
+                      "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                      "property float radiance_red\nproperty float radiance_green\nproperty float radiance_blue\n"
+                      "element face " + std::to_string(m.triangle_count()) + "\n"),
+            std::string::npos)
+      << head;
+  const std::size_t record = 3 * 4 + 3 + 3 * 4, body = end + std::strlen("end_header\n");
+  ASSERT_EQ(file.size(), body + m.positions.size() * record + m.triangle_count() * 13);
+  auto float_at = [&](std::size_t at) {
+    std::uint32_t bits = 0;
+    for (int i = 0; i < 4; ++i) bits |= std::uint32_t(static_cast<unsigned char>(file[at + i])) << (8 * i);
+    return std::bit_cast<float>(bits);
+  };
+  int bright = 0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const std::size_t at = body + v * record;
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_EQ(float_at(at + 4 * c), m.positions[v][c]) << "vertex " << v;
+      const float L = float_at(at + 15 + 4 * c);
+      ASSERT_EQ(L, vertex_radiance(m, v)[c]) << "vertex " << v << " channel " << c;
+      ASSERT_NEAR(L, m.vertex_B[v][c] / std::numbers::pi, 1e-6 * (1.0 + m.vertex_B[v][c]));
+    }
+    bright += float_at(at + 15) > 1.0f;
+  }
+  EXPECT_GT(bright, 0);  // the light's vertices (radiance 3) keep values above 1, where the 8-bit ones saturate
 }
 
 TEST(LitMesh, GlbReadsBackWithLinearColours) {
