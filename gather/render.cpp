@@ -7,6 +7,13 @@
 
 namespace thrifty::gather {
 
+RenderReuse::RenderReuse() : lists_(std::make_unique<SenderListCache>()) {}
+RenderReuse::~RenderReuse() = default;
+RenderReuse::RenderReuse(RenderReuse&&) noexcept = default;
+RenderReuse& RenderReuse::operator=(RenderReuse&&) noexcept = default;
+void RenderReuse::clear() { lists_->clear(); }
+SenderListCache& RenderReuse::lists() { return *lists_; }
+
 // One tile, the whole image: the same pixels as any split of it (gather/tiled_render.h).
 RenderOutput render(const RenderRequest& request, scene::Progress& progress) {
   TiledRender tiles(request, progress);

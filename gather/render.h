@@ -2,6 +2,7 @@
 /// Renders an image from a scene and its radiosity solution with the method the settings name:
 /// thrifty (paper section 2), brute (every sender resampled), radiosity (Gouraud over the leaf mesh),
 /// path (Monte Carlo reference, which needs no solution).
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,28 @@
 #include "solver/solution.h"
 
 namespace thrifty::gather {
+
+class SenderListCache;  // gather/final_gather/sender_list_cache.h
+
+/// What the renders of one solution share (docs/gather.md, "Reuse across renders"): the final gather's sender
+/// lists, which depend on the solution and the gather settings but not on the camera. The caller keeps it beside
+/// the solution, hands it to every render from that solution (the frames of a camera path, the cameras of
+/// --camera all), and clears it when the solution changes. Images are the same bit for bit with or without it.
+/// One render at a time.
+class RenderReuse {
+ public:
+  RenderReuse();
+  ~RenderReuse();
+  RenderReuse(RenderReuse&&) noexcept;
+  RenderReuse& operator=(RenderReuse&&) noexcept;
+
+  /// Forgets everything (a new solution).
+  void clear();
+  SenderListCache& lists();
+
+ private:
+  std::unique_ptr<SenderListCache> lists_;
+};
 
 /// What a render counted and timed: plain values, reduced once by render(); add_to_statistics() puts them into
 /// the statistics bag under the keys docs/rendering.md and docs/gather.md name.
@@ -61,6 +84,7 @@ struct RenderRequest {
   const solver::Solution* solution = nullptr;      ///< may be null for method path
   bool want_mesh = false;
   const scene::Camera* camera = nullptr;           ///< the camera to render from; null: scene->camera
+  RenderReuse* reuse = nullptr;                    ///< what earlier renders of this solution left; may be null
 };
 
 /// Renders with settings.gather.method. Deterministic per pixel whatever the thread count (threads are set by

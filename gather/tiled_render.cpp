@@ -171,7 +171,8 @@ void TiledRender::Impl::prepare(scene::Progress& progress) {
     scene::Stopwatch visible_clock;
     std::vector<std::uint32_t> seen = samples_per_triangle(*view, frame, coherent, progress);
     figures.gather->visible_seconds = visible_clock.seconds();
-    gather = std::make_unique<FinalGather>(*request.geometry, *request.solution, settings, progress, seen);
+    SenderListCache* lists = request.reuse ? &request.reuse->lists() : nullptr;
+    gather = std::make_unique<FinalGather>(*request.geometry, *request.solution, settings, progress, seen, lists);
     figures.gather->preparation = gather->preparation();
   }
 }

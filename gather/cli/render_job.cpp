@@ -55,6 +55,9 @@ JobResult run_job(const RenderJob& job, const scene::Scene& scene, const solver:
   if (every_rank) broadcast_solution(solution, held.key, progress.cancelled(), stats);
   if (progress.cancelled()) return {kExitInterrupted};
   gather::RenderRequest request{&scene, job.settings, &geometry, solution, options.mesh, job.camera};
+  // The renders of one held solution share the final gather's sender lists (docs/gather.md, "Reuse across
+  // renders"); a solution received from rank 0 is not the held one and renders without.
+  if (solution == &held.solution) request.reuse = &held.reuse;
   if (options.tile_count > 0) return render_farm_tile(job, request, options, clock, progress);
   scene::Stopwatch gather_clock;
   gather::RenderOutput out;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gather/cli/console_progress.h"
+#include "gather/render.h"
 #include "lang/scene/settings.h"
 #include "lang/scene/statistics.h"
 #include "solver/input_geometry.h"
@@ -26,6 +27,7 @@ struct HeldSolution {
   scene::Statistics stats;
   bool used = false;  ///< a render has used it already: the next one reports "radiosity.reused"
   int solves = 0;     ///< solves in this run so far (kept across solutions): "run.solves"
+  gather::RenderReuse reuse;  ///< what the renders of this solution share; cleared whenever the solution changes
 };
 
 /// The whole of a regular file; nullopt and `error` ("cannot read PATH: why") otherwise.

@@ -32,6 +32,7 @@ struct PreparationFigures {
   double vertices_listed = 0.0;       ///< with a sender list
   double vertices_prepared = 0.0;     ///< with the vertex pass
   double vertices_resampled = 0.0;    ///< corners left to full resampling
+  double vertices_reused = 0.0;       ///< listed vertices whose list an earlier render of the solution made
   double leaf_links = 0.0;            ///< pushed, summed over the chunks
   double senders_per_vertex = 0.0;    ///< mean over the listed vertices
   double vertex_shadow_rays = 0.0;    ///< traced by the vertex pass (thrifty)

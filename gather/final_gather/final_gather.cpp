@@ -40,12 +40,13 @@ struct FinalGather::Impl {
         adjacency(build_vertex_adjacency(s.leaf_mesh)), sampler(s, g.tracer, st.seed),
         shader(s.leaf_mesh, data, sampler, brute, &s) {}
 
-  void prepare(std::span<const std::uint32_t> samples, scene::Progress& progress);
+  void prepare(std::span<const std::uint32_t> samples, scene::Progress& progress, SenderListCache* cache);
 };
 
 // The preparation's steps (preparation.h) in order: roles, lists (with the push), the vertex pass and the drop of
 // invisible senders, the classification, the flat array. The figures are kept for the caller.
-void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::Progress& progress) {
+void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::Progress& progress,
+                                SenderListCache* cache) {
   const bool thrifty = !brute;
   const bool vertex_oracle = settings.gather.oracle == scene::Oracle::vertex;
   roles = assign_roles(solution.leaf_mesh, adjacency, samples, thrifty, vertex_oracle);
@@ -57,10 +58,11 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
 
   scene::Stopwatch vertex_clock;
   SenderLists listing = collect_sender_lists(solution, adjacency, roles.listed, settings.gather.samples,
-                                             thrifty && !vertex_oracle, progress, thrifty);
+                                             thrifty && !vertex_oracle, progress, thrifty, cache);
   std::vector<VertexSenderList>& lists = listing.lists;
   figures.push_seconds = listing.push_seconds;
   figures.leaf_links = static_cast<double>(listing.leaf_links);
+  figures.vertices_reused = static_cast<double>(listing.reused);
   figures.lists_seconds = vertex_clock.seconds() - figures.push_seconds;
   if (thrifty) {
     scene::Stopwatch pass_clock;
@@ -94,9 +96,9 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
 
 FinalGather::FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
                          const scene::Settings& settings, scene::Progress& progress,
-                         std::span<const std::uint32_t> samples)
+                         std::span<const std::uint32_t> samples, SenderListCache* lists)
     : impl_(std::make_unique<Impl>(geometry, solution, settings)) {
-  impl_->prepare(samples, progress);
+  impl_->prepare(samples, progress, lists);
 }
 
 FinalGather::~FinalGather() = default;
@@ -134,6 +136,7 @@ void add_to_statistics(const PreparationFigures& f, scene::Statistics& stats) {
   stats.set("gather.vertices_listed", f.vertices_listed);
   stats.set("gather.vertices_prepared", f.vertices_prepared);
   stats.set("gather.vertices_resampled", f.vertices_resampled);
+  stats.set("gather.vertices_reused", f.vertices_reused);
   stats.set("time.gather.push", f.push_seconds);
   stats.set("gather.leaf_links", f.leaf_links);
   stats.set("time.gather.lists", f.lists_seconds);

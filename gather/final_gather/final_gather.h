@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "gather/final_gather/costs.h"
+#include "gather/final_gather/sender_list_cache.h"
 #include "lang/scene/progress.h"
 #include "lang/scene/settings.h"
 #include "lang/scene/statistics.h"
@@ -26,9 +27,11 @@ class FinalGather {
   /// as if seen by many) says what radiance() will be asked about: only the corners of triangles with samples get
   /// sender lists, and the vertex pass and classification only where enough samples share a corner to repay
   /// them (plus the 1-ring the vertex oracle compares with); other corners resample every sender, as brute does.
+  /// `lists` (optional, of this solution, used by one gather at a time) gives the sender lists earlier renders
+  /// made and keeps this one's (sender_list_cache.h); the gather is the same bit for bit with or without it.
   FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
               const scene::Settings& settings, scene::Progress& progress,
-              std::span<const std::uint32_t> samples = {});
+              std::span<const std::uint32_t> samples = {}, SenderListCache* lists = nullptr);
   ~FinalGather();
   FinalGather(const FinalGather&) = delete;
   FinalGather& operator=(const FinalGather&) = delete;

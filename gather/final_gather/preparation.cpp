@@ -100,13 +100,26 @@ VertexRoles assign_roles(const solver::LeafMesh& mesh, const VertexAdjacency& ad
 
 // Paper 2.2, 2.4: links pushed to the leaves (F recomputed, visibility reused), then the sender lists and sample
 // numbers per vertex. Chunks of vertices bound the memory of the pushed links; a triangle on a chunk border is
-// pushed once per chunk it touches.
+// pushed once per chunk it touches. A list depends on its vertex alone (the push is per triangle), so the lists a
+// cache holds are copied and only the others pushed; which chunk a vertex falls in changes nothing.
 SenderLists collect_sender_lists(const solver::Solution& solution, const VertexAdjacency& adjacency,
-                                 std::span<const std::uint32_t> listed, int N, bool with_variation,
-                                 scene::Progress& progress, bool with_shafts) {
-  const std::size_t na = listed.size();
+                                 std::span<const std::uint32_t> all_listed, int N, bool with_variation,
+                                 scene::Progress& progress, bool with_shafts, SenderListCache* cache) {
   SenderLists out;
   out.lists.resize(adjacency.vertex_count());
+  std::vector<std::uint32_t> missing;
+  std::span<const std::uint32_t> listed = all_listed;
+  if (cache) {
+    cache->use_for(solution, adjacency.vertex_count(), N, with_variation, with_shafts);
+    for (std::uint32_t v : all_listed)
+      if (!cache->find(v)) missing.push_back(v);
+    for_each_index(all_listed.size(), [&](std::uint32_t i) {
+      if (const VertexSenderList* kept = cache->find(all_listed[i])) out.lists[all_listed[i]] = *kept;
+    });
+    out.reused = all_listed.size() - missing.size();
+    listed = missing;
+  }
+  const std::size_t na = listed.size();
   for (std::size_t begin = 0; begin < na && !progress.cancelled(); begin += kVertexChunk) {
     const std::size_t end = std::min(na, begin + kVertexChunk);
     scene::Stopwatch push_clock;
@@ -124,6 +137,8 @@ SenderLists collect_sender_lists(const solver::Solution& solution, const VertexA
       std::uint32_t v = listed[begin + i];
       out.lists[v] = collect_vertex_senders(solution, adjacency, table, v, N, with_variation);
     });
+    if (cache)
+      for (std::size_t i = begin; i < end; ++i) cache->keep(listed[i], out.lists[listed[i]]);
   }
   return out;
 }

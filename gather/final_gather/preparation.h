@@ -10,6 +10,7 @@
 
 #include "gather/final_gather/costs.h"
 #include "gather/final_gather/point_shader.h"
+#include "gather/final_gather/sender_list_cache.h"
 #include "gather/final_gather/sender_sampler.h"
 #include "gather/final_gather/vertex_senders.h"
 #include "lang/scene/progress.h"
@@ -48,16 +49,19 @@ VertexRoles assign_roles(const solver::LeafMesh& mesh, const VertexAdjacency& ad
 struct SenderLists {
   std::vector<VertexSenderList> lists;  ///< per leaf-mesh vertex
   std::size_t leaf_links = 0;           ///< leaf links pushed, summed over the chunks
+  std::size_t reused = 0;               ///< lists copied from the cache (no push)
   double push_seconds = 0.0;            ///< wall seconds of the push
 };
 
 /// Step 2 (paper 2.2, 2.4): links pushed to the triangles around `listed` (F recomputed, visibility reused),
 /// then each listed vertex's senders and sample numbers for N samples; `with_shafts` (thrifty) marks the senders
 /// whose shaft from a triangle around the vertex is occupied (shaft_occupied). Works in chunks of vertices to bound the
-/// memory of the pushed links. Stops early if progress is cancelled.
+/// memory of the pushed links. Stops early if progress is cancelled. With a `cache` (of this solution), a vertex
+/// whose list it holds gets a copy, the same list bit for bit, and the lists made here are kept in it.
 SenderLists collect_sender_lists(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                  std::span<const std::uint32_t> listed, int N, bool with_variation,
-                                 scene::Progress& progress, bool with_shafts = false);
+                                 scene::Progress& progress, bool with_shafts = false,
+                                 SenderListCache* cache = nullptr);
 
 /// Step 3's figures.
 struct VertexPassCosts {

@@ -190,6 +190,30 @@ TEST(SolutionCli, CameraPathSolvesOnceMovingObjectSolvesEveryFrame) {
   EXPECT_TRUE(stats_say(dir, "l-0001.stats.json", "\"clock\": 0.1666"));
 }
 
+TEST(SolutionCli, FramesOfOneRunEqualTheFramesRenderedAlone) {
+  // --frames 2 reuses frame 0's sender lists in frame 1 (gather.vertices_reused); each frame is bit-identical to
+  // the same frame rendered alone (--frame-range), for thrifty and brute.
+  test::TempDir dir("sol-frames-alone");
+  write(dir.file("path.scene"), box_scene("<-0.3 + 0.6 * clock, 1, -0.9>"));
+  for (std::string variant : {"", " --variant brute"}) {
+    const std::string suffix = variant.empty() ? "" : "-brute";
+    ASSERT_EQ(run(dir, "render path.scene --frames 2 -o run.exr -q" + variant).status, 0) << variant;
+    ASSERT_EQ(run(dir, "render path.scene --frames 2 --frame-range 0:0 -o a.exr -q" + variant).status, 0);
+    ASSERT_EQ(run(dir, "render path.scene --frames 2 --frame-range 1:1 -o b.exr -q" + variant).status, 0);
+    const std::string run0 = "run" + suffix + "-0000", run1 = "run" + suffix + "-0001";
+    for (auto [together, alone] : {std::pair{run0, "a" + suffix + "-0000"}, std::pair{run1, "b" + suffix + "-0001"}}) {
+      std::vector<float> x = pixels_of(dir.file(together + ".exr")), y = pixels_of(dir.file(alone + ".exr"));
+      ASSERT_EQ(x.size(), 20u * 14u * 3u) << together;
+      ASSERT_EQ(x.size(), y.size());
+      EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size() * sizeof(float)), 0) << together << " vs " << alone;
+    }
+    EXPECT_NE(pixels_of(dir.file(run0 + ".exr")), pixels_of(dir.file(run1 + ".exr"))) << "the camera moved";
+    EXPECT_TRUE(stats_say(dir, run0 + ".stats.json", "\"gather.vertices_reused\": 0,")) << variant;
+    EXPECT_FALSE(stats_say(dir, run1 + ".stats.json", "\"gather.vertices_reused\": 0,")) << variant;
+    EXPECT_TRUE(stats_say(dir, "b" + suffix + "-0001.stats.json", "\"gather.vertices_reused\": 0,")) << variant;
+  }
+}
+
 TEST(SolutionCli, AMistakeInAnyFrameWritesNothing) {
   // A scene that fails only at its last frame is refused before the first frame is rendered.
   test::TempDir dir("sol-frame-error");

@@ -1,5 +1,6 @@
 // Same scene, settings and seed give a bit-identical image with 1 and with 2 threads, for every method and both
-// oracles, the radiosity solve included (each run solves afresh inside its own thread arena).
+// oracles, the radiosity solve included (each run solves afresh inside its own thread arena); and a render that
+// reuses the sender lists of earlier renders of its solution (RenderReuse) is bit-identical to one without.
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -69,6 +70,49 @@ TEST(Determinism, ThriftyWithImageSpaceCoherence) {
 TEST(Determinism, Brute) { expect_thread_count_independent(scene::GatherMethod::brute, scene::Oracle::vertex); }
 TEST(Determinism, Radiosity) { expect_thread_count_independent(scene::GatherMethod::radiosity, scene::Oracle::vertex); }
 TEST(Determinism, Path) { expect_thread_count_independent(scene::GatherMethod::path, scene::Oracle::vertex); }
+
+// Renders the room from `camera` with the given reuse (or none); the image and how many lists were reused.
+std::pair<Image, double> render_from(const scene::Scene& s, const scene::Settings& settings,
+                                     const solver::InputGeometry& geometry, const solver::Solution& solution,
+                                     const scene::Camera& camera, RenderReuse* reuse) {
+  RenderRequest request{&s, settings, &geometry, &solution, false, &camera, reuse};
+  RenderOutput out = render(request, scene::silent_progress());
+  EXPECT_TRUE(out.error.empty()) << out.error;
+  return {std::move(out.image), out.figures.gather ? out.figures.gather->preparation.vertices_reused : -1.0};
+}
+
+void expect_reuse_changes_no_pixel(scene::GatherMethod method, scene::Oracle oracle) {
+  scene::Scene s = shadowed_room();
+  scene::Settings settings = test::small_settings(method, 12, 8);
+  settings.gather.oracle = oracle;
+  settings.gather.samples = 64;
+  solver::InputGeometry geometry = test::geometry_of(s);
+  scene::Statistics stats;
+  solver::Solution solution = solver::solve(geometry, settings.radiosity, settings.seed, stats, scene::silent_progress());
+  const scene::Camera first = *s.camera, second = test::camera_at({0.3f, 0.1f, -0.9f}, {-0.1f, -0.7f, 0.2f}, 75.0);
+  RenderReuse reuse;
+  EXPECT_EQ(render_from(s, settings, geometry, solution, first, &reuse).second, 0.0);
+  auto [again, reused] = render_from(s, settings, geometry, solution, second, &reuse);
+  EXPECT_GT(reused, 0.0) << "the second view lists vertices the first one did";
+  Image alone = render_from(s, settings, geometry, solution, second, nullptr).first;
+  EXPECT_TRUE(test::bit_identical(again, alone)) << to_string(method) << " / " << to_string(oracle);
+  // Other sample numbers make other lists: the cache starts afresh rather than hand over the old ones.
+  settings.gather.samples = 48;
+  auto [other, none] = render_from(s, settings, geometry, solution, second, &reuse);
+  EXPECT_EQ(none, 0.0);
+  EXPECT_TRUE(test::bit_identical(other, render_from(s, settings, geometry, solution, second, nullptr).first));
+  EXPECT_FALSE(test::bit_identical(other, alone));
+}
+
+TEST(Determinism, ReuseAcrossRendersThriftyVertexOracle) {
+  expect_reuse_changes_no_pixel(scene::GatherMethod::thrifty, scene::Oracle::vertex);
+}
+TEST(Determinism, ReuseAcrossRendersThriftyLinkOracle) {
+  expect_reuse_changes_no_pixel(scene::GatherMethod::thrifty, scene::Oracle::link);
+}
+TEST(Determinism, ReuseAcrossRendersBrute) {
+  expect_reuse_changes_no_pixel(scene::GatherMethod::brute, scene::Oracle::vertex);
+}
 
 }  // namespace
 }  // namespace thrifty::gather
