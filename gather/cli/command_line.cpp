@@ -79,10 +79,12 @@ constexpr CommandSpec kCommands[] = {
   {Command::render, "render an image", "writes OUT and OUT.stats.json (OUT without its extension), each atomically"},
   {Command::solve, "solve the radiosity and write the solution file",
    "writes OUT.sol atomically: the hierarchy, the links and the leaf mesh with its radiosity, and the hashes of\n"
-   "the geometry, materials and radiosity settings it was solved from; thrifty render --solution reads it"},
+   "the geometry, materials and radiosity settings it was solved from; thrifty render --solution reads it;\n"
+   "then OUT.sol.stats.json (solve, save, file size)"},
   {Command::export_mesh, "the leaf mesh with its radiosity",
-   "writes the conforming leaf mesh (no T-vertices) with the radiance at each vertex, atomically, through\n"
-   "assimp's exporters; any glTF viewer or MeshLab shows it"},
+   "writes the conforming leaf mesh (no T-vertices) with the radiance at each vertex, atomically: .ply with\n"
+   "8-bit display values and the float linear radiance, .glb with linear COLOR_0; then OUT.stats.json (OUT the\n"
+   "whole file name); any glTF viewer or MeshLab shows it"},
   {Command::check, "parse, validate, print a summary and the settings in force",
    "prints counts of objects, triangles, emitters, materials and variants, the cameras, and every setting\n"
    "with its value ('*' marks a value changed from the default)"},

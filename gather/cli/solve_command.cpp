@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <functional>
 #include <optional>
 
@@ -10,6 +11,7 @@
 #include "gather/cli/atomic_file.h"
 #include "gather/cli/commands.h"
 #include "gather/cli/interrupt.h"
+#include "gather/cli/json_text.h"
 #include "gather/cli/output_names.h"
 #include "gather/cli/render_report.h"
 #include "gather/cli/scene_setup.h"
@@ -66,6 +68,16 @@ std::string how_obtained(const scene::Statistics& stats) {
   return format("radiosity solved %.2f s", stats.get("time.radiosity"));
 }
 
+// OUT.stats.json beside a solution file or a lit mesh, named after the whole file name: a solve's default name
+// (image.output with .sol) shares its stem with the render's image, whose OUT.stats.json it would replace.
+std::string statistics_path(const std::string& output) { return output + ".stats.json"; }
+
+// The output and its statistics file must both be writable before any work.
+std::optional<std::string> check_outputs(const std::string& path) {
+  if (auto bad = check_output_path(path, false)) return bad;
+  return check_output_path(statistics_path(path), false);
+}
+
 std::string counts(const scene::Statistics& stats) {
   return format("%.0f nodes", stats.get("solution.nodes")) + format(", %.0f links", stats.get("solution.links")) +
          format(", %.0f leaf triangles", stats.get("solution.leaf_triangles"));
@@ -79,7 +91,7 @@ int run_solve(const RenderOptions& options) {
   InterruptGuard guard(progress);
   OutputFor output_for = [&](const scene::Settings& s, std::string& error) {
     std::string path = options.output.empty() ? without_extension(s.image.output) + ".sol" : options.output;
-    if (auto bad = check_output_path(path, false)) return (error = *bad), std::string();
+    if (auto bad = check_outputs(path)) return (error = *bad), std::string();
     return path;
   };
   scene::Settings settings;
@@ -87,6 +99,9 @@ int run_solve(const RenderOptions& options) {
   HeldSolution held;
   if (int status = obtain(options, output_for, progress, settings, path, held); status != kExitOk) return status;
   if (auto e = save_solution_file(path, held)) return print_error(*e), kExitInternal;
+  scene::Statistics stats = held.stats;
+  stats.set("time.total", run_clock.seconds());
+  if (auto e = write_text_atomically(statistics_path(path), statistics_json(stats))) return print_error(*e), kExitInternal;
   if (!options.quiet)
     progress.message("thrifty: wrote " + path + format(" (%.0f bytes; ", held.stats.get("solution.file_bytes")) +
                      counts(held.stats) + format(") in %.2f s: ", run_clock.seconds()) +
@@ -105,7 +120,7 @@ int run_export(const RenderOptions& options) {
     std::string path = options.output.empty() ? without_extension(s.image.output) + ".ply" : options.output;
     if (!exporter::lit_mesh_format_for(path))
       return (error = "cannot export " + path + ": the extension must be .ply or .glb"), std::string();
-    if (auto bad = check_output_path(path, false)) return (error = *bad), std::string();
+    if (auto bad = check_outputs(path)) return (error = *bad), std::string();
     return path;
   };
   scene::Settings settings;
@@ -118,11 +133,20 @@ int run_export(const RenderOptions& options) {
     return exporter::write_lit_mesh(held.solution.leaf_mesh, settings.image.exposure, format_of_path, temporary);
   };
   if (auto e = write_atomically(path, write)) return print_error(*e), kExitInternal;
+  const double export_seconds = export_clock.seconds();
   const solver::LeafMesh& m = held.solution.leaf_mesh;
+  scene::Statistics stats = held.stats;
+  stats.set("time.export", export_seconds);
+  std::error_code ec;
+  stats.set("export.file_bytes", static_cast<double>(std::filesystem::file_size(path, ec)));
+  stats.set("export.vertices", static_cast<double>(m.positions.size()));
+  stats.set("export.triangles", static_cast<double>(m.triangle_count()));
+  stats.set("time.total", run_clock.seconds());
+  if (auto e = write_text_atomically(statistics_path(path), statistics_json(stats))) return print_error(*e), kExitInternal;
   if (!options.quiet)
     progress.message("thrifty: wrote " + path + " (" + std::to_string(m.positions.size()) + " vertices, " +
                      std::to_string(m.triangle_count()) + " triangles) in " + format("%.2f s: ", run_clock.seconds()) +
-                     how_obtained(held.stats) + format(", export %.2f s.\n", export_clock.seconds()));
+                     how_obtained(held.stats) + format(", export %.2f s.\n", export_seconds));
   return kExitOk;
 }
 

@@ -4,15 +4,17 @@
 // against independent renders, each of which would solve again (their time is counted as frames x (solve +
 // the same frame's gather), since the gathers are the same work).
 // Run: cmake --build build --target bench_solution && build/tests/bench/bench_solution [--scene FILE] [--walk FILE]
-//      [--frames 24] [--width 320] [--height 240] [--threads 2] [--skip-scene] [--skip-walk]
+//      [--frames 24] [--width 320] [--height 240] [--independent K] [--threads 2] [--skip-scene] [--skip-walk]
 #include <tbb/global_control.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gather/render.h"
 #include "lang/parse.h"
@@ -27,7 +29,7 @@ namespace {
 struct Options {
   std::string scene = THRIFTY_SOURCE_DIR "/scenes/library.scene";
   std::string walk = THRIFTY_SOURCE_DIR "/scenes/walkthrough.scene";
-  int frames = 24, width = 320, height = 240, threads = 2;
+  int frames = 24, width = 320, height = 240, threads = 2, independent = 0;
   bool skip_scene = false, skip_walk = false;
 };
 
@@ -46,6 +48,8 @@ Options parse_options(int argc, char** argv) {
       o.width = std::stoi(next());
     else if (a == "--height")
       o.height = std::stoi(next());
+    else if (a == "--independent")
+      o.independent = std::stoi(next());
     else if (a == "--threads")
       o.threads = std::stoi(next());
     else if (a == "--skip-scene")
@@ -104,6 +108,41 @@ void solution_file_figures(const std::string& file) {
       load_s, 100.0 * load_s / solve_s, d.ok() && d.key == key ? "decoded, key matches" : d.error.c_str());
 }
 
+struct Frame {
+  double seconds = 0.0, gather_s = 0.0, reused = 0.0, listed = 0.0;
+  gather::Image image;
+};
+
+// Frame f of the walk as its own render would draw it: parse with its clock, geometry, the key check, the gather
+// (with the reuse of the run's earlier frames, or without).
+std::optional<Frame> walk_frame(const Options& o, int f, const solver::Solution& sol, const solver::SolutionKey& key,
+                                gather::RenderReuse* reuse, int& changed_key) {
+  scene::Stopwatch frame_clock;
+  std::optional<scene::Scene> s = parse(o.walk, o.frames == 1 ? 0.0 : double(f) / (o.frames - 1));
+  if (!s) return std::nullopt;
+  solver::InputGeometry g = geometry_of(*s);
+  changed_key += solver::solution_key(g, s->settings.radiosity, s->settings.seed) == key ? 0 : 1;
+  scene::Settings settings = s->settings;
+  settings.image.width = o.width, settings.image.height = o.height;
+  gather::RenderRequest request{&*s, settings, &g, &sol, false, nullptr, reuse};
+  scene::Stopwatch gather_clock;
+  gather::RenderOutput out = gather::render(request, scene::silent_progress());
+  Frame fr;
+  fr.gather_s = gather_clock.seconds();
+  fr.seconds = frame_clock.seconds();
+  if (out.figures.gather) {
+    fr.reused = out.figures.gather->preparation.vertices_reused;
+    fr.listed = out.figures.gather->preparation.vertices_listed;
+  }
+  if (!out.error.empty()) std::fprintf(stderr, "frame %d: %s\n", f, out.error.c_str());
+  fr.image = std::move(out.image);
+  return fr;
+}
+
+// Part 2: the frames as one `--frames` run renders them (one solve, the sender lists shared from frame to frame),
+// then `--independent K` of them (spread over the walk; default all) as independent renders would: a gather
+// without reuse, plus a solve each (the solve is deterministic: its time is the one measured). Each independent
+// frame must equal the run's frame bit for bit.
 void walkthrough_figures(const Options& o) {
   std::optional<scene::Scene> first = parse(o.walk, 0.0);
   if (!first) return;
@@ -114,31 +153,49 @@ void walkthrough_figures(const Options& o) {
   scene::Stopwatch solve_clock;
   solver::Solution sol = solver::solve(g0, radiosity, first->settings.seed, stats, scene::silent_progress());
   const double solve_s = solve_clock.seconds();
-  double frames_s = 0.0, gathers_s = 0.0;
-  int resolved = 0;
+  std::printf("%s: %d frames at %d x %d, %zu links, solve %.2f s\n", o.walk.c_str(), o.frames, o.width, o.height,
+              sol.links.size(), solve_s);
+  std::fflush(stdout);
+  gather::RenderReuse reuse;
+  std::vector<Frame> run;
+  double run_s = solve_s, run_gathers = 0.0;
+  int changed = 0;
   for (int f = 0; f < o.frames; ++f) {
-    scene::Stopwatch frame_clock;
-    std::optional<scene::Scene> s = parse(o.walk, o.frames == 1 ? 0.0 : double(f) / (o.frames - 1));
-    if (!s) return;
-    solver::InputGeometry g = geometry_of(*s);
-    resolved += solver::solution_key(g, s->settings.radiosity, s->settings.seed) == key0 ? 0 : 1;
-    scene::Settings settings = s->settings;
-    settings.image.width = o.width, settings.image.height = o.height;
-    gather::RenderRequest request{&*s, settings, &g, &sol, false};
-    scene::Stopwatch gather_clock;
-    gather::RenderOutput out = gather::render(request, scene::silent_progress());
-    gathers_s += gather_clock.seconds();
-    frames_s += frame_clock.seconds();
-    if (!out.error.empty()) std::fprintf(stderr, "frame %d: %s\n", f, out.error.c_str());
+    std::optional<Frame> fr = walk_frame(o, f, sol, key0, &reuse, changed);
+    if (!fr) return;
+    run_s += fr->seconds, run_gathers += fr->gather_s;
+    std::printf("  run frame %2d: gather %.2f s, %.0f of %.0f listed vertices reused\n", f, fr->gather_s, fr->reused,
+                fr->listed);
+    std::fflush(stdout);
+    run.push_back(std::move(*fr));
   }
-  std::printf("%s: %d frames at %d x %d, %zu links; %d frame(s) changed the solution key\n", o.walk.c_str(), o.frames,
-              o.width, o.height, sol.links.size(), resolved);
+  const int k = o.independent > 0 ? std::min(o.independent, o.frames) : o.frames;
+  double alone_s = 0.0, alone_gathers = 0.0;
+  int identical = 0;
+  for (int i = 0; i < k; ++i) {
+    const int f = k == 1 ? 0 : static_cast<int>(std::lround(double(i) * (o.frames - 1) / (k - 1)));
+    std::optional<Frame> fr = walk_frame(o, f, sol, key0, nullptr, changed);
+    if (!fr) return;
+    alone_s += fr->seconds, alone_gathers += fr->gather_s;
+    const bool same = fr->image.pixels.size() == run[f].image.pixels.size() &&
+                      std::memcmp(fr->image.pixels.data(), run[f].image.pixels.data(),
+                                  fr->image.pixels.size() * sizeof(glm::vec3)) == 0;
+    identical += same ? 1 : 0;
+    std::printf("  alone frame %2d: gather %.2f s (in the run %.2f s), %s\n", f, fr->gather_s, run[f].gather_s,
+                same ? "bit-identical to the run's" : "DIFFERS from the run's");
+    std::fflush(stdout);
+  }
+  const double scale = double(o.frames) / k;
+  const double independent = o.frames * solve_s + alone_s * scale, target = solve_s + alone_gathers * scale;
   std::printf(
-      "  one solve %.2f s + %d frames %.2f s (gathers %.2f s, %.2f s each) = %.2f s;\n"
-      "  %d independent renders = %.2f s (%.1fx); target: one solve + %d gathers = %.2f s\n",
-      solve_s, o.frames, frames_s, gathers_s, gathers_s / o.frames, solve_s + frames_s, o.frames,
-      o.frames * solve_s + frames_s, (o.frames * solve_s + frames_s) / (solve_s + frames_s), o.frames,
-      solve_s + gathers_s);
+      "  run (as --frames %d): one solve %.2f s + frames %.2f s (gathers %.2f s, %.2f s each) = %.2f s; %d frame(s) "
+      "changed the solution key\n"
+      "  independent renders: %d measured of %d, gather %.2f s each; %d x (solve + frame) = %.2f s%s (%.2fx the run)\n"
+      "  target, one solve + %d gathers without reuse: %.2f s; the run takes %.1f%% of it; %d of %d frames "
+      "bit-identical\n",
+      o.frames, solve_s, run_s - solve_s, run_gathers, run_gathers / o.frames, run_s, changed, k, o.frames,
+      alone_gathers / k, o.frames, independent, k < o.frames ? " (scaled)" : "", independent / run_s, o.frames,
+      target, 100.0 * run_s / target, identical, k);
 }
 
 }  // namespace

@@ -88,6 +88,7 @@ TEST(SolutionCli, SolutionOfOtherInputIsRefusedSayingWhichPart) {
   EXPECT_EQ(finer.status, 2);
   EXPECT_EQ(finer.err, "thrifty: s.sol was solved from other radiosity settings or seed than s.scene" + advice);
   EXPECT_FALSE(std::filesystem::exists(dir.file("box.exr")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("box.stats.json")));
   EXPECT_FALSE(has_temporary(dir));
   // The camera and the gather settings are not part of the solution: a new view renders from it.
   write(dir.file("view.scene"), box_scene("<0.5, 1.2, -0.8>"));
@@ -96,7 +97,8 @@ TEST(SolutionCli, SolutionOfOtherInputIsRefusedSayingWhichPart) {
 }
 
 TEST(SolutionCli, DamagedFilesAreRefused) {
-  // A truncated, a bit-flipped and a foreign file: exit 2 with the reason; the previous image stays.
+  // A truncated, a bit-flipped and a foreign file: exit 2 with the reason; the previous image stays, nothing is
+  // written.
   test::TempDir dir("sol-damaged");
   write(dir.file("s.scene"), box_scene());
   ASSERT_EQ(run(dir, "solve s.scene -o s.sol -q").status, 0);
@@ -118,6 +120,8 @@ TEST(SolutionCli, DamagedFilesAreRefused) {
   EXPECT_EQ(missing.status, 2);
   EXPECT_EQ(missing.err, "thrifty: cannot read none.sol: no such file\n");
   EXPECT_EQ(read_all(dir.file("box.exr")), "previous");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("box.stats.json")));  // nothing written
+  EXPECT_FALSE(has_temporary(dir));
 }
 
 TEST(SolutionCli, CacheSolvesOnlyWhenTheSolutionChanges) {
@@ -155,7 +159,8 @@ TEST(SolutionCli, EveryCameraRendersFromOneSolve) {
   Outcome all = run(dir, "render s.scene --camera all -o v.exr");
   ASSERT_EQ(all.status, 0) << all.err;
   for (std::string name : {"v.exr", "v-side.exr", "v-top.exr"}) EXPECT_TRUE(std::filesystem::exists(dir.file(name)));
-  EXPECT_TRUE(stats_say(dir, "v-top.stats.json", "\"run.solves\": 1,"));
+  for (std::string stats : {"v.stats.json", "v-side.stats.json", "v-top.stats.json"})
+    EXPECT_TRUE(stats_say(dir, stats, "\"run.solves\": 1,")) << stats;  // one solve, before the first camera
   EXPECT_TRUE(stats_say(dir, "v-top.stats.json", "\"radiosity.reused\": 1"));
   EXPECT_NE(all.err.find("base / top"), std::string::npos) << all.err;
   EXPECT_NE(pixels_of(dir.file("v.exr")), pixels_of(dir.file("v-side.exr")));
@@ -229,7 +234,8 @@ TEST(SolutionCli, AMistakeInAnyFrameWritesNothing) {
 }
 
 TEST(SolutionCli, ExportWritesTheLitMeshFromASolution) {
-  // thrifty export from a solution file writes .ply and .glb atomically; another extension, or a solution of other
+  // thrifty export from a solution file writes .ply and .glb atomically, each with OUT.stats.json (the solve's and
+  // the export's times and file sizes, as thrifty solve's file has); another extension, or a solution of other
   // input, is refused with exit 2 and nothing written.
   test::TempDir dir("sol-export");
   write(dir.file("s.scene"), box_scene());
@@ -238,6 +244,13 @@ TEST(SolutionCli, ExportWritesTheLitMeshFromASolution) {
   ASSERT_EQ(ply.status, 0) << ply.err;
   EXPECT_NE(ply.err.find("solution loaded"), std::string::npos) << ply.err;
   EXPECT_EQ(read_all(dir.file("lit.ply")).rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  const std::string ply_bytes = std::to_string(std::filesystem::file_size(dir.file("lit.ply")));
+  for (const std::string& key : std::vector<std::string>{"\"time.solution.load\"", "\"solution.file_bytes\"",
+                                                         "\"time.export\"", "\"export.file_bytes\": " + ply_bytes,
+                                                         "\"export.vertices\"", "\"export.triangles\""})
+    EXPECT_TRUE(stats_say(dir, "lit.ply.stats.json", key)) << key;
+  for (std::string key : {"\"time.radiosity\"", "\"time.solution.save\"", "\"solution.file_bytes\"", "\"hr."})
+    EXPECT_TRUE(stats_say(dir, "s.sol.stats.json", key)) << key;
   ASSERT_EQ(run(dir, "export s.scene -o lit.glb -q").status, 0);
   EXPECT_EQ(read_all(dir.file("lit.glb")).rfind("glTF", 0), 0u);
   Outcome obj = run(dir, "export s.scene -o lit.obj -q");
@@ -247,6 +260,7 @@ TEST(SolutionCli, ExportWritesTheLitMeshFromASolution) {
   Outcome moved = run(dir, "export moved.scene --solution s.sol -o moved.glb -q");
   EXPECT_EQ(moved.status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir.file("moved.glb")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("moved.glb.stats.json")));
   EXPECT_FALSE(has_temporary(dir));
 }
 
