@@ -7,6 +7,7 @@
 //      [--frames 24] [--width 320] [--height 240] [--independent K] [--threads 2] [--skip-scene] [--skip-walk]
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -109,7 +110,7 @@ void solution_file_figures(const std::string& file) {
 }
 
 struct Frame {
-  double seconds = 0.0, gather_s = 0.0, reused = 0.0, listed = 0.0;
+  double seconds = 0.0, gather_s = 0.0, reused = 0.0, listed = 0.0, push_s = 0.0, lists_s = 0.0;
   gather::Image image;
 };
 
@@ -133,6 +134,8 @@ std::optional<Frame> walk_frame(const Options& o, int f, const solver::Solution&
   if (out.figures.gather) {
     fr.reused = out.figures.gather->preparation.vertices_reused;
     fr.listed = out.figures.gather->preparation.vertices_listed;
+    fr.push_s = out.figures.gather->preparation.push_seconds;
+    fr.lists_s = out.figures.gather->preparation.lists_seconds;
   }
   if (!out.error.empty()) std::fprintf(stderr, "frame %d: %s\n", f, out.error.c_str());
   fr.image = std::move(out.image);
@@ -140,9 +143,10 @@ std::optional<Frame> walk_frame(const Options& o, int f, const solver::Solution&
 }
 
 // Part 2: the frames as one `--frames` run renders them (one solve, the sender lists shared from frame to frame),
-// then `--independent K` of them (spread over the walk; default all) as independent renders would: a gather
-// without reuse, plus a solve each (the solve is deterministic: its time is the one measured). Each independent
-// frame must equal the run's frame bit for bit.
+// and `--independent K` of them (spread over the walk; default all) as independent renders would: a gather
+// without reuse, plus a solve each (the solve is deterministic: its time is the one measured). An independent
+// frame is rendered right after the run's frame of the same clock, so that both see the same load on a shared
+// machine, and must equal it bit for bit.
 void walkthrough_figures(const Options& o) {
   std::optional<scene::Scene> first = parse(o.walk, 0.0);
   if (!first) return;
@@ -156,46 +160,46 @@ void walkthrough_figures(const Options& o) {
   std::printf("%s: %d frames at %d x %d, %zu links, solve %.2f s\n", o.walk.c_str(), o.frames, o.width, o.height,
               sol.links.size(), solve_s);
   std::fflush(stdout);
+  const int k = o.independent > 0 ? std::min(o.independent, o.frames) : o.frames;
+  std::vector<int> alone_frames;
+  for (int i = 0; i < k; ++i)
+    alone_frames.push_back(k == 1 ? 0 : static_cast<int>(std::lround(double(i) * (o.frames - 1) / (k - 1))));
   gather::RenderReuse reuse;
-  std::vector<Frame> run;
-  double run_s = solve_s, run_gathers = 0.0;
-  int changed = 0;
+  double run_s = solve_s, run_gathers = 0.0, run_push = 0.0, alone_s = 0.0, alone_gathers = 0.0, alone_push = 0.0;
+  double run_sampled = 0.0;  // the run's gathers of the frames also rendered alone
+  int changed = 0, identical = 0;
   for (int f = 0; f < o.frames; ++f) {
     std::optional<Frame> fr = walk_frame(o, f, sol, key0, &reuse, changed);
     if (!fr) return;
-    run_s += fr->seconds, run_gathers += fr->gather_s;
-    std::printf("  run frame %2d: gather %.2f s, %.0f of %.0f listed vertices reused\n", f, fr->gather_s, fr->reused,
-                fr->listed);
+    run_s += fr->seconds, run_gathers += fr->gather_s, run_push += fr->push_s + fr->lists_s;
+    std::printf("  run frame %2d: gather %.2f s (push + lists %.2f s), %.0f of %.0f listed vertices reused\n", f,
+                fr->gather_s, fr->push_s + fr->lists_s, fr->reused, fr->listed);
     std::fflush(stdout);
-    run.push_back(std::move(*fr));
-  }
-  const int k = o.independent > 0 ? std::min(o.independent, o.frames) : o.frames;
-  double alone_s = 0.0, alone_gathers = 0.0;
-  int identical = 0;
-  for (int i = 0; i < k; ++i) {
-    const int f = k == 1 ? 0 : static_cast<int>(std::lround(double(i) * (o.frames - 1) / (k - 1)));
-    std::optional<Frame> fr = walk_frame(o, f, sol, key0, nullptr, changed);
-    if (!fr) return;
-    alone_s += fr->seconds, alone_gathers += fr->gather_s;
-    const bool same = fr->image.pixels.size() == run[f].image.pixels.size() &&
-                      std::memcmp(fr->image.pixels.data(), run[f].image.pixels.data(),
+    if (std::find(alone_frames.begin(), alone_frames.end(), f) == alone_frames.end()) continue;
+    std::optional<Frame> alone = walk_frame(o, f, sol, key0, nullptr, changed);
+    if (!alone) return;
+    alone_s += alone->seconds, alone_gathers += alone->gather_s, alone_push += alone->push_s + alone->lists_s;
+    run_sampled += fr->gather_s;
+    const bool same = alone->image.pixels.size() == fr->image.pixels.size() &&
+                      std::memcmp(alone->image.pixels.data(), fr->image.pixels.data(),
                                   fr->image.pixels.size() * sizeof(glm::vec3)) == 0;
     identical += same ? 1 : 0;
-    std::printf("  alone frame %2d: gather %.2f s (in the run %.2f s), %s\n", f, fr->gather_s, run[f].gather_s,
-                same ? "bit-identical to the run's" : "DIFFERS from the run's");
+    std::printf("  alone frame %2d: gather %.2f s (push + lists %.2f s), %s\n", f, alone->gather_s,
+                alone->push_s + alone->lists_s, same ? "bit-identical to the run's" : "DIFFERS from the run's");
     std::fflush(stdout);
   }
   const double scale = double(o.frames) / k;
   const double independent = o.frames * solve_s + alone_s * scale, target = solve_s + alone_gathers * scale;
   std::printf(
-      "  run (as --frames %d): one solve %.2f s + frames %.2f s (gathers %.2f s, %.2f s each) = %.2f s; %d frame(s) "
-      "changed the solution key\n"
-      "  independent renders: %d measured of %d, gather %.2f s each; %d x (solve + frame) = %.2f s%s (%.2fx the run)\n"
+      "  run (as --frames %d): one solve %.2f s + frames %.2f s (gathers %.2f s, %.2f s each; push + lists %.2f s "
+      "in all) = %.2f s; %d frame(s) changed the solution key\n"
+      "  independent renders: %d measured of %d, gather %.2f s each (push + lists %.2f s each; the run's gathers of "
+      "the same frames %.2f s each); %d x (solve + frame) = %.2f s%s (%.2fx the run)\n"
       "  target, one solve + %d gathers without reuse: %.2f s; the run takes %.1f%% of it; %d of %d frames "
       "bit-identical\n",
-      o.frames, solve_s, run_s - solve_s, run_gathers, run_gathers / o.frames, run_s, changed, k, o.frames,
-      alone_gathers / k, o.frames, independent, k < o.frames ? " (scaled)" : "", independent / run_s, o.frames,
-      target, 100.0 * run_s / target, identical, k);
+      o.frames, solve_s, run_s - solve_s, run_gathers, run_gathers / o.frames, run_push, run_s, changed, k, o.frames,
+      alone_gathers / k, alone_push / k, run_sampled / k, o.frames, independent, k < o.frames ? " (scaled)" : "",
+      independent / run_s, o.frames, target, 100.0 * run_s / target, identical, k);
 }
 
 }  // namespace
