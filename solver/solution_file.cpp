@@ -264,6 +264,12 @@ std::string check_mesh(const Solution& s, std::uint32_t triangles) {
   if (m.indices.size() != 3 * m.element.size()) return "is corrupt: its leaf mesh has a partial triangle";
   if (!s.closure.empty() && s.closure.filled.size() != s.nodes.size())
     return "is corrupt: its closure records do not match its nodes";
+  for (std::size_t i = 0; i < s.closure.filled.size(); ++i) {
+    const float r = s.closure.reflecting[i], f = s.closure.filled[i];
+    const glm::vec3 B = s.closure.met_B[i];
+    if (!(r >= 0.0f && r <= 1.0f && f >= 0.0f && f <= 1.0f && B.x >= 0.0f && B.y >= 0.0f && B.z >= 0.0f))
+      return "is corrupt: closure record " + std::to_string(i) + " holds a share outside [0, 1] or a negative B";
+  }
   for (std::uint32_t v : m.indices)
     if (v >= m.positions.size()) return "is corrupt: a leaf triangle names a vertex it does not have";
   for (NodeId e : m.element)

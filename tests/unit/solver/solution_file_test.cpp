@@ -151,6 +151,11 @@ TEST(SolutionFile, CraftedIndicesAreRefused) {
   put_u32(bytes, kNodesAt + 1, 0x7fffffff);
   reseal(bytes);
   EXPECT_EQ(decode_solution(bytes).error, "is corrupt: node 0 points outside the hierarchy");
+  // A closure record whose filled share is outside [0, 1] (the gather would take a square root of a negative).
+  bytes = solved().bytes;
+  put_u32(bytes, bytes.size() - 8 - 16, 0x40a00000);  // the last node's filled share: 5
+  reseal(bytes);
+  EXPECT_EQ(decode_solution(bytes).error.rfind("is corrupt: closure record ", 0), 0u) << decode_solution(bytes).error;
   // A non-finite coordinate is refused too.
   bytes = solved().bytes;
   put_u32(bytes, kNodesAt + 1 + 24, 0x7fc00000);  // the first corner's x: a NaN
