@@ -11,7 +11,6 @@
 
 namespace thrifty::gather {
 
-
 PointShader::PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler,
                          bool brute, const solver::Solution* solution)
     : mesh_(mesh), data_(data), sampler_(sampler), brute_(brute), solution_(solution) {}
