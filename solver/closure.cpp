@@ -105,7 +105,8 @@ std::vector<float> reflecting_shares(const std::vector<Node>& nodes, const std::
   std::vector<float> area_share(nodes.size(), 0.0f), share(nodes.size(), 0.0f);
   for (std::size_t i = nodes.size(); i-- > 0;) {
     const Node& node = nodes[i];
-    share[i] = node.is_leaf() ? (light[i] ? 0.0f : 1.0f) : area_share[i] / node.area;
+    // The area mean, kept within [0, 1] against rounding (a solution file holds no share above 1).
+    share[i] = node.is_leaf() ? (light[i] ? 0.0f : 1.0f) : std::min(1.0f, area_share[i] / node.area);
     if (node.parent != kNoNode) area_share[node.parent] += node.area * share[i];
   }
   return share;
