@@ -27,9 +27,9 @@ float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& ligh
                  std::vector<SeenLeaf>& met, std::uint32_t& rays) {
   const Node& leaf = state.solution.nodes[id];
   const InputGeometry& geometry = state.geometry;
-  int tested = 0;
-  std::vector<glm::vec3> origins = open_probes(geometry, leaf, tested);
-  rays += 3 * static_cast<std::uint32_t>(tested);
+  OpenProbes probes = open_probes(geometry, leaf);
+  std::vector<glm::vec3>& origins = probes.points;
+  rays += 3 * static_cast<std::uint32_t>(probes.tested);
   if (origins.empty()) return 0.0f;
   for (glm::vec3& o : origins) o += geometry.tracer.epsilon() * leaf.normal;
   rays += kClosureRays;

@@ -48,7 +48,8 @@ RTCRay make_ray(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far
   return ray;
 }
 
-// The triangles of one Embree geometry: their indices in the soup, and (for the front-only ones) their normals.
+// The triangles of one Embree geometry: their indices in the soup and their normals (right-handed:
+// cross(c1 - c0, c2 - c0), the soup's convention).
 struct TriangleSet {
   std::vector<std::uint32_t> index;
   std::vector<glm::vec3> normal;
@@ -63,6 +64,26 @@ void front_only_filter(const RTCFilterFunctionNArguments* args) {
     const glm::vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
                       RTCRayN_dir_z(args->ray, args->N, i));
     if (glm::dot(set->normal[RTCHitN_primID(args->hit, args->N, i)], d) > 0.0f) args->valid[i] = 0;
+  }
+}
+
+// The context of back_at(): its filter keeps only hits on the back of an ordinary triangle (the front-only
+// geometry's own filter has already dropped its backs), so the query reports whether any back lies in the ray's
+// interval, whatever Embree would have reported first there.
+struct BackContext {
+  RTCIntersectContext base;  // first member: Embree hands the filter a pointer to it
+  const TriangleSet* sets;
+};
+
+void backs_only_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* context = reinterpret_cast<const BackContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned geometry = RTCHitN_geomID(args->hit, args->N, i);
+    const glm::vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                      RTCRayN_dir_z(args->ray, args->N, i));
+    if (geometry != 0 || !(glm::dot(context->sets[0].normal[RTCHitN_primID(args->hit, args->N, i)], d) > 0.0f))
+      args->valid[i] = 0;
   }
 }
 
@@ -144,7 +165,7 @@ void RayTracer::Impl::attach(std::span<const glm::vec3> corners, TriangleSet& se
       vertices[9 * t + 3 * k + 2] = c[k].z;
       indices[3 * t + k] = static_cast<unsigned>(3 * t + k);
     }
-    if (front_only) set.normal.push_back(glm::cross(c[1] - c[0], c[2] - c[0]));
+    set.normal.push_back(glm::cross(c[1] - c[0], c[2] - c[0]));
   }
   if (front_only) {
     rtcSetGeometryUserData(geometry, &set);
@@ -163,7 +184,7 @@ RayTracer::RayTracer(std::span<const glm::vec3> corners, std::span<const std::ui
                                           std::to_string(rtcGetDeviceError(nullptr)) + ")");
   rtcSetDeviceErrorFunction(m.device, on_device_error, &m.errors);
   m.scene = rtcNewScene(m.device);
-  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
 
   m.triangles = static_cast<std::uint32_t>(corners.size() / 3);
@@ -191,6 +212,17 @@ Hit RayTracer::intersect(glm::vec3 origin, glm::vec3 direction, float t_max) con
   float length = glm::length(direction);
   if (!(length > 0.0f) || impl_->triangles == 0) return {};
   return impl_->nearest(make_ray(origin, direction, impl_->epsilon / length, t_max));
+}
+
+bool RayTracer::back_at(glm::vec3 origin, glm::vec3 direction, float t, float tolerance) const {
+  if (impl_->triangles == 0 || !(glm::length(direction) > 0.0f)) return false;
+  RTCRay ray = make_ray(origin, direction, std::max(0.0f, t - tolerance), t + tolerance);
+  BackContext context;
+  rtcInitIntersectContext(&context.base);
+  context.base.filter = backs_only_filter;
+  context.sets = impl_->sets;
+  rtcOccluded1(impl_->scene, &context.base, &ray);
+  return ray.tfar < 0.0f;
 }
 
 bool RayTracer::occluded(glm::vec3 from, glm::vec3 to) const {

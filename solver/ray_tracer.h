@@ -40,6 +40,10 @@ class RayTracer {
   /// Nearest hit with t in (epsilon, t_max). `direction` need not be normalised; t is in its units.
   Hit intersect(glm::vec3 origin, glm::vec3 direction,
                 float t_max = std::numeric_limits<float>::infinity()) const;
+  /// True if the back of a triangle (never of a front-only one) faces the ray within `tolerance` of `t` along it,
+  /// t and tolerance in `direction`'s units. Where two faces coincide, intersect() reports either; this tells
+  /// whether one of them is a back (docs/solver.md S6, "leaves across a contact").
+  bool back_at(glm::vec3 origin, glm::vec3 direction, float t, float tolerance) const;
   /// True if a triangle blocks the segment, excluding `epsilon()` at both ends.
   bool occluded(glm::vec3 from, glm::vec3 to) const;
   /// Batched: blocked[i] = occluded(segments[i]). Spans must have equal length.

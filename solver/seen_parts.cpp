@@ -46,7 +46,8 @@ std::uint32_t parts_of(const SolverState& state, const Link& l, std::vector<Seen
 // Three rays, along n and tilted 45 degrees either way about it, and two of them must agree: one ray along n
 // alone was fooled where it ends on two coincident faces, as at a shelf board flush between two side panels: the
 // ray along the panel's normal runs the board's length inside it and meets, at the far panel, the board's end
-// (a back) and that panel's inner face (a front) at the same distance, and Embree may report either.
+// (a back) and that panel's inner face (a front) at the same distance, and Embree may report either. So a ray
+// whose first hit is a front also asks whether a back lies at that distance (RayTracer::back_at).
 bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n) {
   const glm::vec3 other = std::fabs(n.x) < 0.9f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
   const glm::vec3 t = glm::normalize(glm::cross(n, other));
@@ -54,7 +55,13 @@ bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n) {
   int backs = 0;
   for (const glm::vec3 d : {n, glm::normalize(n + t), glm::normalize(n - t)}) {
     const Hit hit = geometry.tracer.intersect(o, d);
-    backs += hit.valid && glm::dot(geometry.triangles[hit.triangle].normal, d) > 0.0f ? 1 : 0;
+    if (!hit.valid) continue;
+    // A front at the first distance may hide a coincident back there (a book standing on a plinth: from inside
+    // the plinth a ray meets the plinth's top, a back, and the book's bottom, a front, at once): any back counts.
+    backs += glm::dot(geometry.triangles[hit.triangle].normal, d) > 0.0f ||
+                     geometry.tracer.back_at(o, d, hit.t, geometry.tracer.epsilon())
+                 ? 1
+                 : 0;
   }
   return backs >= 2;
 }
@@ -64,20 +71,63 @@ glm::vec3 probe_point(const Node& leaf, int k) {
   return numerics::point_on_triangle(u, leaf.corner[0], leaf.corner[1], leaf.corner[2]);
 }
 
-std::vector<glm::vec3> open_probes(const InputGeometry& geometry, const Node& leaf, int& tested) {
-  std::vector<glm::vec3> open;
+// The third tier of open_probes(): probes a small inset from each edge; from each open one, a bisection along the
+// line to the centroid finds how far the open strip reaches (pressed beyond, as every grid probe was), and the
+// strip's piece is that depth, measured across the edge, times the edge's length over kEdgeProbes. Origins sit
+// halfway into the strip.
+void open_strips(const InputGeometry& geometry, const Node& leaf, OpenProbes& out) {
+  const glm::vec3 g = (leaf.corner[0] + leaf.corner[1] + leaf.corner[2]) / 3.0f;
+  const float inset = 10.0f * geometry.tracer.epsilon();
+  double area = 0.0;
+  for (int e = 0; e < 3; ++e) {
+    const glm::vec3 a = leaf.corner[e], edge = leaf.corner[(e + 1) % 3] - a;
+    glm::vec3 across = glm::cross(leaf.normal, edge);
+    const float across_length = glm::length(across);
+    if (!(across_length > 0.0f)) continue;
+    across /= across_length;
+    if (glm::dot(across, g - a) < 0.0f) across = -across;
+    for (int m = 0; m < kEdgeProbes; ++m) {
+      const glm::vec3 q = a + ((static_cast<float>(m) + 0.5f) / kEdgeProbes) * edge;
+      const float reach = glm::length(g - q);
+      if (!(reach > 2.0f * inset)) continue;
+      const glm::vec3 towards = (g - q) / reach;
+      ++out.tested;
+      if (pressed(geometry, q + inset * towards, leaf.normal)) continue;
+      float open = inset, shut = reach;
+      for (int k = 0; k < kStripSteps; ++k, ++out.tested) {
+        const float mid = 0.5f * (open + shut);
+        (pressed(geometry, q + mid * towards, leaf.normal) ? shut : open) = mid;
+      }
+      area += static_cast<double>(glm::length(edge) / kEdgeProbes) * open * glm::dot(towards, across);
+      out.points.push_back(q + 0.5f * open * towards);
+    }
+  }
+  out.share = leaf.area > 0.0f ? std::clamp(static_cast<float>(area / leaf.area), 0.0f, 1.0f) : 0.0f;
+}
+
+OpenProbes open_probes(const InputGeometry& geometry, const Node& leaf) {
+  OpenProbes out;
   for (int k = 0; k < kExposedProbes; ++k)
-    if (const glm::vec3 p = probe_point(leaf, k); !pressed(geometry, p, leaf.normal)) open.push_back(p);
-  tested = kExposedProbes;
-  if (!open.empty()) return open;
-  for (int k = 0; k < kFineProbeColumns * kFineProbeColumns; ++k) {
+    if (const glm::vec3 p = probe_point(leaf, k); !pressed(geometry, p, leaf.normal)) out.points.push_back(p);
+  out.tested = kExposedProbes;
+  if (!out.points.empty()) {
+    out.share = static_cast<float>(out.points.size()) / kExposedProbes;
+    return out;
+  }
+  constexpr int kFine = kFineProbeColumns * kFineProbeColumns;
+  for (int k = 0; k < kFine; ++k) {
     const glm::vec2 u((k % kFineProbeColumns + 0.5f) / kFineProbeColumns,
                       (k / kFineProbeColumns + 0.5f) / kFineProbeColumns);
     const glm::vec3 p = numerics::point_on_triangle(u, leaf.corner[0], leaf.corner[1], leaf.corner[2]);
-    if (!pressed(geometry, p, leaf.normal)) open.push_back(p);
+    if (!pressed(geometry, p, leaf.normal)) out.points.push_back(p);
   }
-  tested = kFineProbeColumns * kFineProbeColumns;
-  return open;
+  out.tested += kFine;
+  if (!out.points.empty()) {
+    out.share = static_cast<float>(out.points.size()) / kFine;
+    return out;
+  }
+  open_strips(geometry, leaf, out);
+  return out;
 }
 
 std::vector<float> exposed_shares(const SolverState& state) {
@@ -86,9 +136,7 @@ std::vector<float> exposed_shares(const SolverState& state) {
   tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t i) {
     const Node& n = nodes[i];
     if (n.kind != NodeKind::surface || !n.is_leaf()) return;
-    int tested = 0;
-    const std::size_t open = open_probes(state.geometry, n, tested).size();
-    share[i] = static_cast<float>(open) / static_cast<float>(tested);
+    share[i] = open_probes(state.geometry, n).share;
   });
   // Parents: the area-weighted share of their children (children follow their parent).
   std::vector<double> exposed_area(nodes.size(), 0.0);

@@ -50,10 +50,24 @@ bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n);
 /// Columns of the finer grid of probes a leaf tries when every one of its kExposedProbes is pressed.
 inline constexpr int kFineProbeColumns = 8;
 
-/// The probes of a leaf that are not pressed: of the kExposedProbes grid, or, if every one of those is pressed,
-/// of the finer kFineProbeColumns^2 grid (the strip of a shelf board left open in front of a row of books).
-/// `tested` is set to the number of probes tested: the leaf's exposed share is the open ones over it.
-std::vector<glm::vec3> open_probes(const InputGeometry& geometry, const Node& leaf, int& tested);
+/// Probes per edge, and bisection steps per open one, of the third tier of open_probes().
+inline constexpr int kEdgeProbes = 16;
+inline constexpr int kStripSteps = 8;
+
+/// What of a leaf is not pressed against another surface: open points on it and the share of its area they stand
+/// for.
+struct OpenProbes {
+  std::vector<glm::vec3> points;  ///< unpressed probes, where rays may leave the leaf
+  float share = 0.0f;             ///< the leaf's exposed share of area
+  int tested = 0;                 ///< pressed() tests made, three rays each
+};
+
+/// The open probes of a leaf, in three tiers, each tried only if the one before found none open: the
+/// kExposedProbes grid (share: open over 16), the finer kFineProbeColumns^2 grid (the strip of a shelf board left
+/// open in front of a row of books; open over 64), then kEdgeProbes probes along each edge, each open one bisected
+/// towards the centroid to measure the width of the open strip there (a book's bottom overhanging a plinth by 5 mm
+/// of its 29 cm; the share is the strips' area). docs/solver.md S6, "Leaves across a contact".
+OpenProbes open_probes(const InputGeometry& geometry, const Node& leaf);
 
 /// The share of each surface node's area that is not pressed against another surface (the floor under a block, a
 /// board under a book): what a leaf's links average over includes that hidden part, where no light arrives, so the

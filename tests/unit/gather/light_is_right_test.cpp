@@ -69,10 +69,11 @@ TEST(LightIsRight, BookcaseFurnaceIsExactAtTheMeanWithEveryMethod) {
   // reflectance 0.6, so 2.5 everywhere. Radiosity, brute and thrifty within 1% at the mean at 48 x 36. Measured
   // at 80 x 60: radiosity 0.999, brute 0.995, thrifty 0.995; without the closure rule (radiosity.closure off)
   // radiosity 0.941 and brute 0.960, the near field between the books being what the links miss.
-  // Pixels: with the closure at every shading point (docs/gather.md), brute and thrifty have 1 pixel of the 1728
-  // more than 5% off (8.1% dark, the plinth's face, whose floor strip is priced dark: docs/solver.md S6); the
-  // issue's "no pixel beyond 5%" is not met here. Before it: brute 1.97 to 2.83, 205 of 6912 pixels beyond 5%
-  // at 96 x 72.
+  // Pixels: every one within 5% (the target; worst 4.5% at 48 x 36, 4.1% at 96 x 72). Before the closure
+  // at every shading point (docs/gather.md): brute 1.97 to 2.83, 205 of 6912 pixels beyond 5% at 96 x 72; then 1
+  // pixel of the 1728 here 8% dark and 3 of 6912 up to 11%, the plinth's face below the books' bottoms, whose
+  // 5 mm overhang no probe found (open_probes' edge tier) and whose coincident faces fooled the probes
+  // (RayTracer::back_at; docs/solver.md S6).
   const Solved s = solve_file("furnace-bookcase.scene");
   scene::Scene small = s.scene;
   small.settings.image.width = 48;
@@ -85,10 +86,9 @@ TEST(LightIsRight, BookcaseFurnaceIsExactAtTheMeanWithEveryMethod) {
     int beyond = 0;
     for (const glm::vec3& p : image.pixels) {
       const float off = std::fabs(numerics::luminance(p) - 2.5f);
-      EXPECT_LT(off, 0.25f) << scene::to_string(method);  // none beyond 10%
       beyond += off > 0.125f ? 1 : 0;
     }
-    EXPECT_LE(beyond, 2) << scene::to_string(method);  // at most 2 of 1728 beyond 5%
+    EXPECT_EQ(beyond, 0) << scene::to_string(method);  // none beyond 5%
   }
 }
 

@@ -78,5 +78,36 @@ TEST(PressedProbe, AFaceASmallGapFromAnotherIsOpen) {
   EXPECT_FALSE(pressed(g, glm::vec3(0.032f, 0.1f, 0.1f), glm::vec3(-1.0f, 0.0f, 0.0f)));
 }
 
+TEST(PressedProbe, AnOverhangingStripOfAPressedFaceIsFoundAndMeasured) {
+  // A book (x in [0.1, 0.13]) stands on a plinth whose front is z = 0 and overhangs it by 5 mm (z from -0.005).
+  // Its bottom is pressed but for that strip, narrower than any cell of both probe grids: the edge tier finds it
+  // (docs/solver.md S6). Before it, the leaf had no open probe, kept B = Be, and the plinth's face below, which
+  // sees the strip with 29% of its view in tests/unit/gather/data/furnace-bookcase.scene, was priced 11% dark.
+  scene::Scene s;
+  scene::Mesh& m = add_mesh(s, add_material(s, glm::vec3(0.5f)));
+  add_box(m, glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(1.0f, 0.08f, 0.3f), false);
+  add_box(m, glm::vec3(0.1f, 0.08f, -0.005f), glm::vec3(0.13f, 0.33f, 0.285f), false);
+  const InputGeometry g = geometry_of(s);
+  Node leaf;
+  leaf.kind = NodeKind::surface;
+  leaf.corner[0] = glm::vec3(0.1f, 0.08f, -0.005f);
+  leaf.corner[1] = glm::vec3(0.13f, 0.08f, -0.005f);
+  leaf.corner[2] = glm::vec3(0.13f, 0.08f, 0.285f);
+  leaf.normal = glm::vec3(0.0f, -1.0f, 0.0f);
+  leaf.area = 0.5f * 0.03f * 0.29f;
+  const OpenProbes probes = open_probes(g, leaf);
+  ASSERT_FALSE(probes.points.empty());
+  for (const glm::vec3& p : probes.points) EXPECT_LT(p.z, 0.0f);  // every origin in the strip
+  // The strip's exact share of the triangle: the part with z < 0, (1 - (0.285 / 0.29)^2) of it.
+  const float exact = 1.0f - (0.285f / 0.29f) * (0.285f / 0.29f);
+  EXPECT_NEAR(probes.share, exact, 0.25f * exact);
+  // Without the overhang, nothing is open.
+  scene::Scene flush;
+  scene::Mesh& f = add_mesh(flush, add_material(flush, glm::vec3(0.5f)));
+  add_box(f, glm::vec3(0.0f, 0.0f, -0.01f), glm::vec3(1.0f, 0.08f, 0.3f), false);
+  add_box(f, glm::vec3(0.1f, 0.08f, -0.005f), glm::vec3(0.13f, 0.33f, 0.285f), false);
+  EXPECT_EQ(open_probes(geometry_of(flush), leaf).share, 0.0f);
+}
+
 }  // namespace
 }  // namespace thrifty::solver

@@ -1,6 +1,7 @@
 // The Embree-backed tracer: nearest hits with barycentrics, segment occlusion trimmed at both ends, batches.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "solver/ray_tracer.h"
@@ -65,6 +66,25 @@ TEST(RayTracer, NearestBlockerToTheEnd) {
   ASSERT_TRUE(hit.valid);
   glm::vec3 p = floor_point + hit.t * (light - floor_point);
   EXPECT_NEAR(p.z, 1.0f, 1e-4f);
+}
+
+TEST(RayTracer, BackAtFindsABackCoincidentWithTheReportedFront) {
+  // Two coincident unit squares at z = 1: one faces down (-z), one up (+z). A ray going up meets the first's front
+  // and the second's back at t = 1, and intersect() may report either; back_at() finds the back all the same.
+  const std::vector<glm::vec3> down = {{0, 0, 1}, {1, 1, 1}, {1, 0, 1}, {0, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+  const std::vector<glm::vec3> up = {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  std::vector<glm::vec3> both = down;
+  both.insert(both.end(), up.begin(), up.end());
+  const glm::vec3 o(0.3f, 0.6f, 0.0f), d(0.0f, 0.0f, 1.0f);
+  const float tol = 1e-4f;
+  EXPECT_TRUE(RayTracer(both).back_at(o, d, 1.0f, tol));
+  EXPECT_TRUE(RayTracer(up).back_at(o, d, 1.0f, tol));
+  EXPECT_FALSE(RayTracer(down).back_at(o, d, 1.0f, tol));  // a front alone
+  EXPECT_FALSE(RayTracer(both).back_at(o, d, 0.5f, tol));  // nothing at that distance
+  EXPECT_FALSE(RayTracer(both).back_at(o, -d, 1.0f, tol)); // behind the origin
+  // The back of a front-only triangle (one side of a double-sided surface) never counts, as in intersect().
+  const std::vector<std::uint8_t> front_only = {0, 0, 1, 1};
+  EXPECT_FALSE(RayTracer(both, front_only).back_at(o, d, 1.0f, tol));
 }
 
 TEST(RayTracer, EmptySceneBlocksNothing) {
