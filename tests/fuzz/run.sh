@@ -7,6 +7,8 @@
 # Environment: THRIFTY_FUZZ_BUILD (build folder, default build-fuzz next to the sources, build-fuzz-fast with
 #              THRIFTY_FUZZ_FAST=1),
 #              THRIFTY_FUZZ_TARGETS (default "fuzz_scene_parser fuzz_mesh_file fuzz_solution_file"),
+#              THRIFTY_FUZZ_FLAGS (more libFuzzer options, e.g. "-runs=1000000 -max_len=4096": stop a run at
+#              10^6 executions, keep inputs at the seeds' 4 KB),
 #              THRIFTY_FUZZ_TIMEOUT (seconds of wall time an input may take, default 2; raise it on a loaded
 #              machine, where a starved process passes 2 s on inputs that take 0.1 s of CPU),
 #              THRIFTY_FUZZ_FAST=1: LSan and UBSan (trap mode) instead of ASan and UBSan, and the targets
@@ -27,6 +29,7 @@ else
   sanitizers=(-DTHRIFTY_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link)
 fi
 targets=${THRIFTY_FUZZ_TARGETS:-"fuzz_scene_parser fuzz_mesh_file fuzz_solution_file"}
+read -r -a flags <<<"${THRIFTY_FUZZ_FLAGS:-}"
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -72,7 +75,7 @@ for target in $targets; do
     set +e
     # -entropic=0: the entropic schedule's feature bookkeeping cost five times the parse itself here.
     "$build/tests/fuzz/$target" -max_total_time="$left" -timeout="$timeout" -rss_limit_mb=2048 -entropic=0 \
-      -print_final_stats=1 -artifact_prefix="$work/artifacts/" "${extra[@]}" "$work/corpus" >>"$log" 2>&1
+      -print_final_stats=1 -artifact_prefix="$work/artifacts/" "${extra[@]}" "${flags[@]}" "$work/corpus" >>"$log" 2>&1
     set -e
     for artifact in "$work"/artifacts/*; do
       [ -f "$artifact" ] || continue
