@@ -36,13 +36,21 @@ struct LeafReceiver {
 /// The receiver of leaf-mesh triangle `t`.
 LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 
+/// What the push's shaft tests read besides the solution, made once per push: per node, the smallest altitude of
+/// the input triangles at or below it, so that a subtree with no blocker narrow enough to count is skipped whole.
+struct ShaftIndex {
+  std::vector<float> min_altitude;
+};
+
+ShaftIndex make_shaft_index(const solver::Solution& solution);
+
 /// Pushes every link into t's element and its ancestors down to t, sorted by sender id. Links with F = 0 or with
 /// a black sender are dropped. With `with_bounds`, F_spread and V_factor are filled too (the link oracle's
 /// needs: six more analytic form factors per link, the centroid's being F; none for a link with V = 0).
 /// With `with_shafts`, `shaft` is filled (shaft_occupied): the visibility may swing inside t although the HR's
 /// rays and t's corners all agree.
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
-                                         bool with_shafts = false);
+                                         bool with_shafts = false, const ShaftIndex* index = nullptr);
 
 /// Conservative test (docs/gather.md, "Shadows between the vertices"): true if some input triangle other than
 /// the sender's own may cut a segment from a point of receiver r to a point of sender s, i.e. its bounding sphere
@@ -51,7 +59,7 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
 /// blockers whose shadow may be narrower than r's longest edge count (altitude + eq. 5 penumbra): a wider shadow
 /// covers one of r's corners, where the vertex values see it. Walks the cluster hierarchy.
 bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const LeafReceiver& r,
-                    bool narrow_only = true);
+                    bool narrow_only = true, const ShaftIndex* index = nullptr);
 
 /// shaft_occupied for the cone from the point x (normal n) to s, every blocker counted: false means nothing can
 /// block any segment from x to s.
