@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <glm/geometric.hpp>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "gather/final_gather/sender_geometry.h"
@@ -335,7 +336,7 @@ ShaftIndex make_shaft_index(const solver::Solution& solution) {
 }
 
 bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r, bool narrow_only,
-                    const ShaftIndex* index) {
+                    const ShaftIndex* index, solver::NodeId* hint) {
   if (solution.root == solver::kNoNode) return false;
   const solver::Node& s = solution.nodes[sid];
   float r_radius = 0.0f;
@@ -391,6 +392,30 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     // A point receiver and a triangle sender: the exact test against the tetrahedron they span.
     return !(point && surface_sender) || meets_point_shaft(r.centroid, s, q);
   };
+  // Whether the walk opens cluster n: it may hold a blocker.
+  // Every test must pass, so their order changes no answer: the cheapest first, the sphere hull (which refuses
+  // little once the planes have been asked) last.
+  auto opens = [&](const solver::Node& n, solver::NodeId id) {
+    if (!may_block(n.box_lo, n.box_hi) || planes.separates_box(n.box_lo, n.box_hi)) return false;
+    if (narrow_only && wide_below(n, id)) return false;
+    return hull.meets(n.centroid, n.radius);
+  };
+  // The hint first: a blocker found for a neighbouring receiver often blocks this shaft too. It counts only if the
+  // walk below would reach it (every cluster above it opened, none of them the sender) and it blocks, so the answer
+  // is the walk's whatever the hint: the walk answers whether some reachable triangle blocks.
+  if (hint && *hint < solution.nodes.size() && *hint != sid) {
+    const solver::NodeId q = *hint;
+    const solver::Node& n = solution.nodes[q];
+    bool reached = n.kind == solver::NodeKind::surface && n.parent != solver::kNoNode &&
+                   solution.nodes[n.parent].kind == solver::NodeKind::cluster;
+    for (solver::NodeId a = n.parent; reached && a != solver::kNoNode; a = solution.nodes[a].parent)
+      reached = a != sid && opens(solution.nodes[a], a);
+    if (reached && triangle_blocks(n, q)) return true;
+  }
+  auto found = [&](solver::NodeId q) {
+    if (hint) *hint = q;
+    return true;
+  };
   thread_local std::vector<solver::NodeId> stack;  // called per point by the shader: no allocation per call
   stack.assign(1, solution.root);
   while (!stack.empty()) {
@@ -399,16 +424,14 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     if (id == sid) continue;  // the sender's own parts (a convex light does not shadow itself)
     const solver::Node& n = solution.nodes[id];
     if (n.kind == solver::NodeKind::surface) {
-      if (triangle_blocks(n, id)) return true;
+      if (triangle_blocks(n, id)) return found(id);
       continue;
     }
-    if (narrow_only && wide_below(n, id)) continue;
-    if (!may_block(n.box_lo, n.box_hi) || planes.separates_box(n.box_lo, n.box_hi) || !hull.meets(n.centroid, n.radius))
-      continue;
+    if (!opens(n, id)) continue;
     if (n.child_count == 0) {
       for (std::uint32_t k = 0; k < n.member_count; ++k) {
         const solver::NodeId q = solution.triangle_root[solution.cluster_members[n.first_member + k]];
-        if (q != sid && triangle_blocks(solution.nodes[q], q)) return true;
+        if (q != sid && triangle_blocks(solution.nodes[q], q)) return found(q);
       }
       continue;
     }
@@ -452,7 +475,7 @@ float penumbra_width(const solver::Node& s, glm::vec3 blocker, glm::vec3 receive
 constexpr float kShaftShare = 1e-3f;
 
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
-                                         bool with_shafts, const ShaftIndex* index) {
+                                         bool with_shafts, const ShaftIndex* index, std::vector<solver::NodeId>* hints) {
   const LeafReceiver r = leaf_receiver(solution, t);
   std::vector<LeafLink> out;
   // Paper 2.2: links arriving at every level above the leaf, clusters included.
@@ -484,7 +507,7 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
     for (const LeafLink& l : out) total += l.F * numerics::luminance(solution.nodes[l.sender].B);
     for (LeafLink& l : out)
       if (l.F * numerics::luminance(solution.nodes[l.sender].B) >= kShaftShare * total)
-        l.shaft = shaft_occupied(solution, l.sender, r, true, index);
+        l.shaft = shaft_occupied(solution, l.sender, r, true, index, hints ? &(*hints)[l.sender] : nullptr);
   }
   std::sort(out.begin(), out.end(), [](const LeafLink& p, const LeafLink& q) { return p.sender < q.sender; });
   return out;
@@ -509,8 +532,16 @@ LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector
   table.links.resize(table.triangles.size());
   if (solution.link_offsets.empty()) return table;
   const ShaftIndex index = with_shafts ? make_shaft_index(solution) : ShaftIndex{};
+  // Per thread, the last blocker found per sender (shaft_occupied's hint; the answers do not depend on it).
+  tbb::enumerable_thread_specific<std::vector<solver::NodeId>> hints;
   tbb::parallel_for(std::size_t(0), table.triangles.size(), [&](std::size_t i) {
-    table.links[i] = push_links_to_leaf(solution, table.triangles[i], with_bounds, with_shafts, with_shafts ? &index : nullptr);
+    std::vector<solver::NodeId>* mine = nullptr;
+    if (with_shafts) {
+      mine = &hints.local();
+      if (mine->size() != solution.nodes.size()) mine->assign(solution.nodes.size(), solver::kNoNode);
+    }
+    table.links[i] = push_links_to_leaf(solution, table.triangles[i], with_bounds, with_shafts,
+                                        with_shafts ? &index : nullptr, mine);
   });
   return table;
 }

@@ -36,8 +36,9 @@ struct LeafReceiver {
 /// The receiver of leaf-mesh triangle `t`.
 LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 
-/// What the push's shaft tests read besides the solution, made once per push: per node, the smallest altitude of
-/// the input triangles at or below it, so that a subtree with no blocker narrow enough to count is skipped whole.
+/// What the push's shaft tests read besides the solution, made once per push (docs/gather.md, "Shadows between the
+/// vertices", cost): per node, the smallest altitude of the triangles the walk can reach below it, so that a
+/// subtree with no blocker narrow enough to count is skipped whole. It changes no answer.
 struct ShaftIndex {
   std::vector<float> min_altitude;
 };
@@ -48,18 +49,24 @@ ShaftIndex make_shaft_index(const solver::Solution& solution);
 /// a black sender are dropped. With `with_bounds`, F_spread and V_factor are filled too (the link oracle's
 /// needs: six more analytic form factors per link, the centroid's being F; none for a link with V = 0).
 /// With `with_shafts`, `shaft` is filled (shaft_occupied): the visibility may swing inside t although the HR's
-/// rays and t's corners all agree.
+/// rays and t's corners all agree; `index` and `hints` (one hint per sender id, kept by the caller's thread) only
+/// make the tests faster.
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
-                                         bool with_shafts = false, const ShaftIndex* index = nullptr);
+                                         bool with_shafts = false, const ShaftIndex* index = nullptr,
+                                         std::vector<solver::NodeId>* hints = nullptr);
 
 /// Conservative test (docs/gather.md, "Shadows between the vertices"): true if some input triangle other than
-/// the sender's own may cut a segment from a point of receiver r to a point of sender s, i.e. its bounding sphere
-/// meets the convex hull of r's and s's bounding spheres and it is not wholly behind r's plane (nor behind a
-/// surface sender's plane). False means V(x, s) is the same at every point x of r. With `narrow_only`, only
-/// blockers whose shadow may be narrower than r's longest edge count (altitude + eq. 5 penumbra): a wider shadow
-/// covers one of r's corners, where the vertex values see it. Walks the cluster hierarchy.
+/// the sender's own may cut a segment from a point of receiver r to a point of sender s: it meets the convex hull
+/// of r and s (a triangle sender's corners; a cluster sender's box and bounding sphere), as far as that hull's box,
+/// the planes of its faces through an edge of r or s, and the hull of r's and s's bounding spheres can tell, and
+/// it is not wholly behind r's plane (nor behind a surface sender's plane). False means V(x, s) is the same at
+/// every point x of r. With `narrow_only`, only blockers whose shadow may be narrower than r's longest edge count
+/// (altitude + eq. 5 penumbra): a wider shadow covers one of r's corners, where the vertex values see it. Walks the
+/// cluster hierarchy. `index` (make_shaft_index of this solution) skips subtrees with no narrow blocker; `hint`, a
+/// blocker found for a neighbouring receiver, is tried first and set to the blocker found. Neither changes the
+/// answer.
 bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const LeafReceiver& r,
-                    bool narrow_only = true, const ShaftIndex* index = nullptr);
+                    bool narrow_only = true, const ShaftIndex* index = nullptr, solver::NodeId* hint = nullptr);
 
 /// shaft_occupied for the cone from the point x (normal n) to s, every blocker counted: false means nothing can
 /// block any segment from x to s.
