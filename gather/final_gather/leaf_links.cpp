@@ -84,21 +84,33 @@ class BallHull {
   bool degenerate_ = true;
 };
 
-// docs/gather.md, "Shadows between the vertices" (the tighter hull): every segment from a point of r to a point of
-// the sender lies in the convex hull of the two, so a piece wholly beyond a plane that holds that hull on one side
-// blocks none of them. Such a plane is sound whatever its direction, as long as its offset is the hull's extent
-// along it, which is computed from the hull's points (and, for a cluster sender, from its box and ball, both of
-// which hold every member triangle); the planes kept are the faces of the hull through an edge of one end, where
-// it is narrow. The box of the hull is tested first. A piece counts as beyond only by more than a margin that
-// covers rounding and the rays' start offset from the receiver (the tracer's epsilon, 1e-5 of the scene's
-// diagonal), so the test never frees a shaft that a traced segment crosses.
-class HullPlanes {
+// The point shader's shaft from a point x to a triangle sender s is their tetrahedron, which meets_point_shaft
+// tests exactly for each candidate triangle. Its three side faces (through x and an edge of s) are asked first,
+// of whole clusters too: a box beyond a face by more than the margin has every triangle in it beyond that face,
+// and the face is one of meets_point_shaft's separating axes, whose margin (1e-5 of the coordinates' size, at most
+// the scene's reach) is a quarter of this one; so a subtree is skipped only if meets_point_shaft would refuse
+// every triangle in it, and the answers stay the same. (The fourth face, the sender's plane, is may_block's.)
+class TetrahedronSides {
  public:
-  static constexpr int kMax = 24;
+  TetrahedronSides() = default;
+  TetrahedronSides(const solver::Solution& solution, glm::vec3 x, const solver::Node& s) {
+    const solver::Node& root = solution.nodes[solution.root];
+    margin_ = 4e-5f * (glm::length(root.centroid) + root.radius + 1.0f);
+    const glm::vec3 points[4] = {x, s.corner[0], s.corner[1], s.corner[2]};
+    for (int i = 0; i < 3; ++i) {
+      glm::vec3 n = glm::cross(s.corner[(i + 1) % 3] - s.corner[i], x - s.corner[i]);
+      const float len = glm::length(n);
+      if (!(len > 0.0f)) continue;
+      n /= len;
+      float lo = std::numeric_limits<float>::max(), hi = -lo;
+      for (const glm::vec3& p : points) lo = std::min(lo, glm::dot(n, p)), hi = std::max(hi, glm::dot(n, p));
+      n_[count_] = n, lo_[count_] = lo, hi_[count_] = hi;
+      ++count_;
+    }
+  }
 
-  // Whether the box [lo, hi] lies beyond one of the planes, or outside the hull's box.
-  bool separates_box(glm::vec3 lo, glm::vec3 hi) const {
-    if (use_box_ && outside_box(lo, hi)) return true;
+  // Whether the box [lo, hi] lies wholly beyond one of the faces.
+  bool separates(glm::vec3 lo, glm::vec3 hi) const {
     const glm::vec3 mid = 0.5f * (lo + hi), half = 0.5f * (hi - lo);
     for (int k = 0; k < count_; ++k) {
       const glm::vec3& n = n_[k];
@@ -109,9 +121,8 @@ class HullPlanes {
     return false;
   }
 
-  // Whether the triangle p (box [lo, hi]) lies beyond one of the planes, or outside the hull's box.
-  bool separates_triangle(const glm::vec3 (&p)[3], glm::vec3 lo, glm::vec3 hi) const {
-    if (use_box_ && outside_box(lo, hi)) return true;
+  // Whether the triangle p lies wholly beyond one of the faces.
+  bool separates(const glm::vec3 (&p)[3]) const {
     for (int k = 0; k < count_; ++k) {
       const glm::vec3& n = n_[k];
       const float a = glm::dot(n, p[0]), b = glm::dot(n, p[1]), c = glm::dot(n, p[2]);
@@ -120,132 +131,12 @@ class HullPlanes {
     return false;
   }
 
-  void set_margin(float m) { margin_ = m; }
-  void set_box(glm::vec3 lo, glm::vec3 hi) { box_lo_ = lo, box_hi_ = hi, use_box_ = true; }
-  void add(glm::vec3 n, float lo, float hi) {
-    if (count_ == kMax) return;  // fewer planes only make the test looser, never wrong
-    n_[count_] = n, lo_[count_] = lo, hi_[count_] = hi;
-    ++count_;
-  }
-  int count() const { return count_; }
-
  private:
-  bool outside_box(glm::vec3 lo, glm::vec3 hi) const {
-    return lo.x > box_hi_.x + margin_ || lo.y > box_hi_.y + margin_ || lo.z > box_hi_.z + margin_ ||
-           hi.x < box_lo_.x - margin_ || hi.y < box_lo_.y - margin_ || hi.z < box_lo_.z - margin_;
-  }
-
-  glm::vec3 n_[kMax];
-  float lo_[kMax], hi_[kMax];
+  glm::vec3 n_[3];
+  float lo_[3] = {}, hi_[3] = {};
   int count_ = 0;
   float margin_ = 0.0f;
-  glm::vec3 box_lo_{0.0f}, box_hi_{0.0f};
-  bool use_box_ = false;
 };
-
-// The planes of the hull of receiver r and sender s (HullPlanes). `point`: r is the point r.corner[0]; then, for a
-// surface sender, the planes are the three side faces of the tetrahedron x-s (a subset of meets_point_shaft's axes,
-// with a larger margin, so they reject only what that exact test rejects), and no box is used; for a cluster sender
-// the hull's box alone. The sender's extent along n: its corners (surface), or the tighter of its ball and its box
-// (cluster).
-HullPlanes hull_planes(const solver::Solution& solution, const solver::Node& s, const LeafReceiver& r, bool point) {
-  HullPlanes h;
-  const solver::Node& root = solution.nodes[solution.root];
-  // Rounding of coordinates up to the scene's size, and the tracer's start offset (1e-5 of the diagonal, which is
-  // at most 2 sqrt(3) root radii): 4e-5 of the scene's reach covers both with room.
-  h.set_margin(4e-5f * (glm::length(root.centroid) + root.radius + 1.0f));
-  const bool surface = s.kind == solver::NodeKind::surface;
-  const int r_points = point ? 1 : 3;
-  auto extent = [&](glm::vec3 n, float& lo, float& hi) {
-    lo = std::numeric_limits<float>::max(), hi = -lo;
-    for (int i = 0; i < r_points; ++i) {
-      const float d = glm::dot(n, r.corner[i]);
-      lo = std::min(lo, d), hi = std::max(hi, d);
-    }
-    if (surface) {
-      for (const glm::vec3& p : s.corner) {
-        const float d = glm::dot(n, p);
-        lo = std::min(lo, d), hi = std::max(hi, d);
-      }
-      return;
-    }
-    const glm::vec3 mid = 0.5f * (s.box_lo + s.box_hi), half = 0.5f * (s.box_hi - s.box_lo);
-    const float c = glm::dot(n, mid);
-    const float e = std::fabs(n.x) * half.x + std::fabs(n.y) * half.y + std::fabs(n.z) * half.z;
-    const float b = glm::dot(n, s.centroid);
-    lo = std::min(lo, std::max(c - e, b - s.radius));
-    hi = std::max(hi, std::min(c + e, b + s.radius));
-  };
-  const float reach = glm::length(r.centroid - s.centroid) + glm::length(r.corner[0] - r.centroid) + s.radius;
-  const float tol = 1e-3f * reach;
-  // The plane through a, b and c, kept if the hull lies on one side of it (a face, up to tol).
-  auto try_plane = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-    glm::vec3 n = glm::cross(b - a, c - a);
-    const float len = glm::length(n);
-    if (!(len > 1e-12f * reach * reach)) return;
-    n /= len;
-    float lo, hi;
-    extent(n, lo, hi);
-    const float d = glm::dot(n, a);
-    if (hi - d <= tol || d - lo <= tol) h.add(n, lo, hi);
-  };
-  if (surface) {
-    if (!point) {
-      h.set_box(glm::min(glm::min(r.corner[0], r.corner[1]), glm::min(r.corner[2], s.box_lo)),
-                glm::max(glm::max(r.corner[0], r.corner[1]), glm::max(r.corner[2], s.box_hi)));
-      for (int i = 0; i < 3; ++i)
-        for (const glm::vec3& y : s.corner) try_plane(r.corner[i], r.corner[(i + 1) % 3], y);
-    }
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < r_points; ++j) try_plane(s.corner[i], s.corner[(i + 1) % 3], r.corner[j]);
-    return h;
-  }
-  h.set_box(glm::min(glm::min(r.corner[0], r.corner[1]), glm::min(r.corner[2], s.box_lo)),
-            glm::max(glm::max(r.corner[0], r.corner[1]), glm::max(r.corner[2], s.box_hi)));
-  if (point) return h;
-  for (int i = 0; i < 3; ++i) {
-    const glm::vec3 a = r.corner[i], b = r.corner[(i + 1) % 3];
-    const float edge = glm::length(b - a);
-    if (!(edge > 0.0f)) continue;
-    // The two planes through the edge tangent to the sender's ball: n = alpha w + beta v, perpendicular to the
-    // edge, with n . (c - a) = -radius.
-    const glm::vec3 u = (b - a) / edge;
-    glm::vec3 w = (s.centroid - a) - glm::dot(s.centroid - a, u) * u;
-    const float dist = glm::length(w);
-    if (dist > s.radius) {
-      w /= dist;
-      const glm::vec3 v = glm::cross(u, w);
-      const float alpha = -s.radius / dist, beta = std::sqrt(std::max(0.0f, 1.0f - alpha * alpha));
-      for (float sign : {1.0f, -1.0f}) {
-        const glm::vec3 n = glm::normalize(alpha * w + sign * beta * v);
-        float lo, hi;
-        extent(n, lo, hi);
-        const float d = glm::dot(n, a);
-        if (hi - d <= tol || d - lo <= tol) h.add(n, lo, hi);
-      }
-    }
-    // The planes through the edge and a corner of the sender's box that hold the box and r on one side (faces of
-    // the hull of r and the box; their extent then takes the tighter of ball and box).
-    glm::vec3 corners[8];
-    for (int k = 0; k < 8; ++k)
-      corners[k] = glm::vec3((k & 1) ? s.box_hi.x : s.box_lo.x, (k & 2) ? s.box_hi.y : s.box_lo.y,
-                             (k & 4) ? s.box_hi.z : s.box_lo.z);
-    const glm::vec3 z = r.corner[(i + 2) % 3];
-    for (const glm::vec3& corner : corners) {
-      glm::vec3 n = glm::cross(b - a, corner - a);
-      const float len = glm::length(n);
-      if (!(len > 1e-12f * reach * reach)) continue;
-      n /= len;
-      const float d = glm::dot(n, a);
-      float lo = glm::dot(n, z) - d, hi = lo;
-      for (const glm::vec3& q : corners) lo = std::min(lo, glm::dot(n, q) - d), hi = std::max(hi, glm::dot(n, q) - d);
-      if (hi > tol && lo < -tol) continue;
-      extent(n, lo, hi);
-      h.add(n, lo, hi);
-    }
-  }
-  return h;
-}
 
 // The smallest altitude of triangle q: twice its area over its longest edge (the narrowest shadow its own width
 // can cast).
@@ -309,7 +200,7 @@ ShaftIndex make_shaft_index(const solver::Solution& solution) {
   index.min_altitude.assign(solution.nodes.size(), std::numeric_limits<float>::infinity());
   if (solution.root == solver::kNoNode) return index;
   // Post-order from the root over what the walk reaches: a surface node is tested as a whole (its own altitude), a
-  // cluster takes the least over its children and over its member triangles' roots.
+  // cluster takes the least over its children, or, without children, over its member triangles' roots.
   std::vector<std::pair<solver::NodeId, bool>> stack{{solution.root, false}};
   while (!stack.empty()) {
     const auto [id, children_done] = stack.back();
@@ -326,9 +217,13 @@ ShaftIndex make_shaft_index(const solver::Solution& solution) {
     }
     float lo = std::numeric_limits<float>::infinity();
     for (std::uint32_t k = 0; k < n.child_count; ++k) lo = std::min(lo, index.min_altitude[n.first_child + k]);
-    for (std::uint32_t k = 0; k < n.member_count; ++k) {
+    for (std::uint32_t k = 0; n.child_count == 0 && k < n.member_count; ++k) {
       const std::uint32_t t = solution.cluster_members[n.first_member + k];
-      if (t < solution.triangle_root.size()) lo = std::min(lo, smallest_altitude(solution.nodes[solution.triangle_root[t]]));
+      if (t >= solution.triangle_root.size()) continue;
+      // A cluster without children hands the walk its members' roots.
+      const solver::NodeId q = solution.triangle_root[t];
+      index.min_altitude[q] = smallest_altitude(solution.nodes[q]);
+      lo = std::min(lo, index.min_altitude[q]);
     }
     index.min_altitude[id] = lo;
   }
@@ -359,8 +254,8 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
   const float cos_r = std::max(kMinCosR, std::fabs(glm::dot(r.normal, axis)));
   const float spread = sender_diameter(s) * cos_s / cos_r;
   const BallHull hull(r.centroid, r_radius, s.centroid, s.radius);
-  const bool point = !(r_radius > 0.0f);
-  const HullPlanes planes = hull_planes(solution, s, r, point);
+  const bool tetrahedron = !(r_radius > 0.0f) && surface_sender;  // a point receiver and a triangle sender
+  const TetrahedronSides sides = tetrahedron ? TetrahedronSides(solution, r.centroid, s) : TetrahedronSides();
   // `altitude`: smallest_altitude(q), from the index when there is one.
   auto narrow_shadow = [&](const solver::Node& q, float altitude) {
     const float d_br = std::max(0.0f, glm::dot(r.normal, q.centroid - r.centroid));
@@ -387,16 +282,15 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     if (narrow_only && !narrow_shadow(q, index ? index->min_altitude[id] : smallest_altitude(q))) return false;
     glm::vec3 lo = glm::min(q.corner[0], glm::min(q.corner[1], q.corner[2]));
     glm::vec3 hi = glm::max(q.corner[0], glm::max(q.corner[1], q.corner[2]));
-    if (!may_block(lo, hi) || planes.separates_triangle(q.corner, lo, hi) || !hull.meets(q.centroid, q.radius))
-      return false;
-    // A point receiver and a triangle sender: the exact test against the tetrahedron they span.
-    return !(point && surface_sender) || meets_point_shaft(r.centroid, s, q);
+    if (!may_block(lo, hi) || !hull.meets(q.centroid, q.radius)) return false;
+    // A point receiver and a triangle sender: the exact test against the tetrahedron they span, its side faces
+    // (three of its axes) first.
+    return !tetrahedron || (!sides.separates(q.corner) && meets_point_shaft(r.centroid, s, q));
   };
   // Whether the walk opens cluster n: it may hold a blocker.
-  // Every test must pass, so their order changes no answer: the cheapest first, the sphere hull (which refuses
-  // little once the planes have been asked) last.
+  // Every test must pass, so their order changes no answer: the cheapest first.
   auto opens = [&](const solver::Node& n, solver::NodeId id) {
-    if (!may_block(n.box_lo, n.box_hi) || planes.separates_box(n.box_lo, n.box_hi)) return false;
+    if (!may_block(n.box_lo, n.box_hi) || (tetrahedron && sides.separates(n.box_lo, n.box_hi))) return false;
     if (narrow_only && wide_below(n, id)) return false;
     return hull.meets(n.centroid, n.radius);
   };

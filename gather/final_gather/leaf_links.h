@@ -56,15 +56,14 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
                                          std::vector<solver::NodeId>* hints = nullptr);
 
 /// Conservative test (docs/gather.md, "Shadows between the vertices"): true if some input triangle other than
-/// the sender's own may cut a segment from a point of receiver r to a point of sender s: it meets the convex hull
-/// of r and s (a triangle sender's corners; a cluster sender's box and bounding sphere), as far as that hull's box,
-/// the planes of its faces through an edge of r or s, and the hull of r's and s's bounding spheres can tell, and
-/// it is not wholly behind r's plane (nor behind a surface sender's plane). False means V(x, s) is the same at
-/// every point x of r. With `narrow_only`, only blockers whose shadow may be narrower than r's longest edge count
-/// (altitude + eq. 5 penumbra): a wider shadow covers one of r's corners, where the vertex values see it. Walks the
-/// cluster hierarchy. `index` (make_shaft_index of this solution) skips subtrees with no narrow blocker; `hint`, a
+/// the sender's own may cut a segment from a point of receiver r to a point of sender s, i.e. its bounding sphere
+/// meets the convex hull of r's and s's bounding spheres and it is not wholly behind r's plane (nor behind a
+/// surface sender's plane). False means V(x, s) is the same at every point x of r. With `narrow_only`, only
+/// blockers whose shadow may be narrower than r's longest edge count (altitude + eq. 5 penumbra): a wider shadow
+/// covers one of r's corners, where the vertex values see it. Walks the cluster hierarchy, skipping the subtrees
+/// that can hold no such blocker; `index` (make_shaft_index of this solution) lets it skip more, and `hint`, a
 /// blocker found for a neighbouring receiver, is tried first and set to the blocker found. Neither changes the
-/// answer.
+/// answer (docs/performance.md, "Slow spots left", 4).
 bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const LeafReceiver& r,
                     bool narrow_only = true, const ShaftIndex* index = nullptr, solver::NodeId* hint = nullptr);
 

@@ -1,7 +1,7 @@
 // The shaft test of the push and of the point shader (leaf_links.h, shaft_occupied; docs/gather.md, "Shadows
-// between the vertices"): conservative (a blocker of some segment between receiver and sender is always found),
-// and tight to the hull of the two triangles (a blocker off every such segment does not count, even where its
-// bounding ball meets the hull of the two end balls).
+// between the vertices"): conservative (a blocker of some segment between receiver and sender is always found), and
+// its speed-ups (the index of smallest altitudes, the hint, the tetrahedron's faces asked of whole clusters) change
+// no answer.
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -128,25 +128,19 @@ TEST(Shaft, ABlockerInsideTheShaftIsFound) {
   EXPECT_FALSE(point_shaft_occupied(sol, 1, {0.9f, 0.05f, 0.0f}, {0, 0, 1}));
 }
 
-TEST(Shaft, ABlockerBesideTheTrianglesHullDoesNotCount) {
-  const LeafReceiver r = receiver(kR0, kR1, kR2);
-  // Over (0.75, 0.75): inside the hull of the two end balls (the receiver's ball has radius 0.745 about
-  // (1/3, 1/3)), but 0.3 beyond the hull of the two triangles (x + y <= 1 at every height): no segment from r to s
-  // meets it, so V is the same all over r.
-  const glm::vec3 c{0.75f, 0.75f, 2.0f};
-  solver::Solution sol = scene_of(kSender, c, c + glm::vec3(0.05f, 0, 0), c + glm::vec3(0, 0.05f, 0));
-  EXPECT_FALSE(shaft_occupied(sol, 1, r, false));
-  // A cluster sender over the same triangle split in two: its box and ball are the sender's bounds now.
+TEST(Shaft, APointsShaftToATriangleIsTheirTetrahedron) {
+  // Over (0.7, 0.7) at half the height: inside the cone from the point (0.6, 0.6) to the sender's bounding ball
+  // (0.33 from its axis, radius 0.37 there), but beyond the tetrahedron of the point and the sender triangle
+  // (x + y <= 1.1 there): no segment from the point to the sender meets it. Seen from the receiver triangle, the
+  // hull of the two bounding balls holds it.
+  const glm::vec3 x{0.6f, 0.6f, 0.0f}, c{0.7f, 0.7f, 2.0f};
+  solver::Solution sol = scene_of(kSender, c, c + glm::vec3(0.03f, 0, 0), c + glm::vec3(0, 0.03f, 0));
+  EXPECT_FALSE(point_shaft_occupied(sol, 1, x, {0, 0, 1}));
+  EXPECT_TRUE(shaft_occupied(sol, 1, receiver(kR0, kR1, kR2), false));
+  // A cluster sender over the same triangle split in two: the point's cone to its ball meets the blocker.
   const std::vector<glm::vec3> split{{0, 0, 4}, {0, 1, 4}, {0.5f, 0.5f, 4}, {0, 0, 4}, {0.5f, 0.5f, 4}, {1, 0, 4}};
-  solver::Solution clustered = scene_of(split, c, c + glm::vec3(0.05f, 0, 0), c + glm::vec3(0, 0.05f, 0));
-  EXPECT_FALSE(shaft_occupied(clustered, 1, r, false));
-  // Over (0.55, 0.55) it lies beyond the triangles' hull still, but inside the hull of r and the cluster's box and
-  // ball (which is all the test knows of a cluster sender's shape): occupied for the cluster, free for the triangle.
-  const glm::vec3 mid{0.55f, 0.55f, 2.0f};
-  solver::Solution inside = scene_of(split, mid, mid + glm::vec3(0.02f, 0, 0), mid + glm::vec3(0, 0.02f, 0));
-  EXPECT_TRUE(shaft_occupied(inside, 1, r, false));
-  solver::Solution single = scene_of(kSender, mid, mid + glm::vec3(0.02f, 0, 0), mid + glm::vec3(0, 0.02f, 0));
-  EXPECT_FALSE(shaft_occupied(single, 1, r, false));
+  solver::Solution clustered = scene_of(split, c, c + glm::vec3(0.03f, 0, 0), c + glm::vec3(0, 0.03f, 0));
+  EXPECT_TRUE(point_shaft_occupied(clustered, 1, x, {0, 0, 1}));
 }
 
 // Random receivers, senders (a triangle, or a cluster of two) and blockers: whenever the test says free, no
@@ -176,9 +170,16 @@ TEST(Shaft, FreeMeansNoSegmentMeetsTheBlocker) {
     const bool says = shaft_occupied(sol, 1, r, false);
     const bool says_point = point_shaft_occupied(sol, 1, r.corner[0], r.normal);
     // The push's narrow-only test gives the same answer with the index as without it (the index only skips
-    // subtrees that hold no narrow blocker).
+    // subtrees that hold no narrow blocker), and with any hint (a hint counts only where the walk reaches it).
     const ShaftIndex index = make_shaft_index(sol);
-    EXPECT_EQ(shaft_occupied(sol, 1, r, true, &index), shaft_occupied(sol, 1, r, true)) << "trial " << trial;
+    const bool narrow = shaft_occupied(sol, 1, r, true);
+    EXPECT_EQ(shaft_occupied(sol, 1, r, true, &index), narrow) << "trial " << trial;
+    for (solver::NodeId h : {solver::NodeId(0), solver::NodeId(1), solver::NodeId(2), solver::NodeId(3), solver::kNoNode}) {
+      solver::NodeId hint = h;
+      EXPECT_EQ(shaft_occupied(sol, 1, r, true, &index, &hint), narrow) << "trial " << trial << " hint " << h;
+      hint = h;
+      EXPECT_EQ(shaft_occupied(sol, 1, r, false, nullptr, &hint), says) << "trial " << trial << " hint " << h;
+    }
     // Only points in front of a triangle sender receive from it (one-sided senders, docs/gather.md "Sender
     // radiosity"); a cluster sender has no plane.
     const solver::Node& sn = sol.nodes[1];
@@ -195,8 +196,12 @@ TEST(Shaft, FreeMeansNoSegmentMeetsTheBlocker) {
       meets = meets || (receives(x) && segment_meets(x, y, b0, b1, b2));
       meets_point = meets_point || (receives(r.corner[0]) && segment_meets(r.corner[0], y, b0, b1, b2));
     }
-    if (meets) EXPECT_TRUE(says) << "trial " << trial << ": a segment meets the blocker, the shaft was called free";
-    if (meets_point) EXPECT_TRUE(says_point) << "trial " << trial << ": the point's shaft was called free";
+    if (meets) {
+      EXPECT_TRUE(says) << "trial " << trial << ": a segment meets the blocker, the shaft was called free";
+    }
+    if (meets_point) {
+      EXPECT_TRUE(says_point) << "trial " << trial << ": the point's shaft was called free";
+    }
     free += says ? 0 : 1;
     occupied += says ? 1 : 0;
     blocked_found += meets ? 1 : 0;
