@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -266,11 +267,14 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
   // Whether no triangle in the box of node n can cast a shadow narrow enough (narrow_shadow): the smallest altitude
   // below n plus the least penumbra over the box (its lowest height above t's plane over its farthest reach from
   // the sender's centroid; every member centroid lies in the box) reach t's longest edge. The bound is shrunk by
-  // far more than rounding, so it skips only subtrees whose every triangle narrow_shadow refuses.
+  // far more than rounding (the height by 1e-5 of the distances it is taken from, the penumbra by 0.1%), so it
+  // skips only subtrees whose every triangle narrow_shadow refuses.
   auto wide_below = [&](const solver::Node& n, solver::NodeId id) {
     const glm::vec3 mid = 0.5f * (n.box_lo + n.box_hi), half = 0.5f * (n.box_hi - n.box_lo);
+    const glm::vec3 d = glm::abs(mid - r.centroid);
     const float height = glm::dot(r.normal, mid - r.centroid) -
-                         (std::fabs(r.normal.x) * half.x + std::fabs(r.normal.y) * half.y + std::fabs(r.normal.z) * half.z);
+                         (std::fabs(r.normal.x) * half.x + std::fabs(r.normal.y) * half.y + std::fabs(r.normal.z) * half.z) -
+                         1e-5f * (d.x + d.y + d.z + half.x + half.y + half.z);
     const float reach = glm::length(mid - s.centroid) + glm::length(half);
     const float penumbra = height > 0.0f && reach > 0.0f ? spread * height / reach : 0.0f;
     const float altitude = index ? index->min_altitude[id] : 0.0f;
