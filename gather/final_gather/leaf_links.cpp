@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "gather/final_gather/sender_geometry.h"
@@ -83,6 +85,68 @@ class BallHull {
   bool degenerate_ = true;
 };
 
+// The point shader's shaft from a point x to a triangle sender s is their tetrahedron, which meets_point_shaft
+// tests exactly for each candidate triangle. Its three side faces (through x and an edge of s) are asked first,
+// of whole clusters too: a box beyond a face by more than the margin has every triangle in it beyond that face,
+// and the face is one of meets_point_shaft's separating axes, whose margin (1e-5 of the coordinates' size, at most
+// the scene's reach) is a quarter of this one; so a subtree is skipped only if meets_point_shaft would refuse
+// every triangle in it, and the answers stay the same. (The fourth face, the sender's plane, is may_block's.)
+class TetrahedronSides {
+ public:
+  TetrahedronSides() = default;
+  TetrahedronSides(const solver::Solution& solution, glm::vec3 x, const solver::Node& s) {
+    const solver::Node& root = solution.nodes[solution.root];
+    margin_ = 4e-5f * (glm::length(root.centroid) + root.radius + 1.0f);
+    const glm::vec3 points[4] = {x, s.corner[0], s.corner[1], s.corner[2]};
+    for (int i = 0; i < 3; ++i) {
+      glm::vec3 n = glm::cross(s.corner[(i + 1) % 3] - s.corner[i], x - s.corner[i]);
+      const float len = glm::length(n);
+      if (!(len > 0.0f)) continue;
+      n /= len;
+      float lo = std::numeric_limits<float>::max(), hi = -lo;
+      for (const glm::vec3& p : points) lo = std::min(lo, glm::dot(n, p)), hi = std::max(hi, glm::dot(n, p));
+      n_[count_] = n, lo_[count_] = lo, hi_[count_] = hi;
+      ++count_;
+    }
+  }
+
+  // Whether the box [lo, hi] lies wholly beyond one of the faces.
+  bool separates(glm::vec3 lo, glm::vec3 hi) const {
+    const glm::vec3 mid = 0.5f * (lo + hi), half = 0.5f * (hi - lo);
+    for (int k = 0; k < count_; ++k) {
+      const glm::vec3& n = n_[k];
+      const float c = glm::dot(n, mid);
+      const float e = std::fabs(n.x) * half.x + std::fabs(n.y) * half.y + std::fabs(n.z) * half.z;
+      if (c - e > hi_[k] + margin_ || c + e < lo_[k] - margin_) return true;
+    }
+    return false;
+  }
+
+  // Whether the triangle p lies wholly beyond one of the faces.
+  bool separates(const glm::vec3 (&p)[3]) const {
+    for (int k = 0; k < count_; ++k) {
+      const glm::vec3& n = n_[k];
+      const float a = glm::dot(n, p[0]), b = glm::dot(n, p[1]), c = glm::dot(n, p[2]);
+      if (std::min({a, b, c}) > hi_[k] + margin_ || std::max({a, b, c}) < lo_[k] - margin_) return true;
+    }
+    return false;
+  }
+
+ private:
+  glm::vec3 n_[3];
+  float lo_[3] = {}, hi_[3] = {};
+  int count_ = 0;
+  float margin_ = 0.0f;
+};
+
+// The smallest altitude of triangle q: twice its area over its longest edge (the narrowest shadow its own width
+// can cast).
+float smallest_altitude(const solver::Node& q) {
+  const float edge = std::max({glm::length(q.corner[1] - q.corner[0]), glm::length(q.corner[2] - q.corner[1]),
+                               glm::length(q.corner[0] - q.corner[2])});
+  return edge > 0.0f ? 2.0f * q.area / edge : 0.0f;
+}
+
 // Largest signed distance of a box from the plane (n, through p0).
 float box_front(glm::vec3 lo, glm::vec3 hi, glm::vec3 n, glm::vec3 p0) {
   glm::vec3 mid = 0.5f * (lo + hi), half = 0.5f * (hi - lo);
@@ -132,7 +196,43 @@ bool meets_point_shaft(glm::vec3 x, const solver::Node& s, const solver::Node& q
 
 }  // namespace
 
-bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r, bool narrow_only) {
+ShaftIndex make_shaft_index(const solver::Solution& solution) {
+  ShaftIndex index;
+  index.min_altitude.assign(solution.nodes.size(), std::numeric_limits<float>::infinity());
+  if (solution.root == solver::kNoNode) return index;
+  // Post-order from the root over what the walk reaches: a surface node is tested as a whole (its own altitude), a
+  // cluster takes the least over its children, or, without children, over its member triangles' roots.
+  std::vector<std::pair<solver::NodeId, bool>> stack{{solution.root, false}};
+  while (!stack.empty()) {
+    const auto [id, children_done] = stack.back();
+    stack.pop_back();
+    const solver::Node& n = solution.nodes[id];
+    if (n.kind == solver::NodeKind::surface) {
+      index.min_altitude[id] = smallest_altitude(n);
+      continue;
+    }
+    if (!children_done) {
+      stack.push_back({id, true});
+      for (std::uint32_t k = 0; k < n.child_count; ++k) stack.push_back({n.first_child + k, false});
+      continue;
+    }
+    float lo = std::numeric_limits<float>::infinity();
+    for (std::uint32_t k = 0; k < n.child_count; ++k) lo = std::min(lo, index.min_altitude[n.first_child + k]);
+    for (std::uint32_t k = 0; n.child_count == 0 && k < n.member_count; ++k) {
+      const std::uint32_t t = solution.cluster_members[n.first_member + k];
+      if (t >= solution.triangle_root.size()) continue;
+      // A cluster without children hands the walk its members' roots.
+      const solver::NodeId q = solution.triangle_root[t];
+      index.min_altitude[q] = smallest_altitude(solution.nodes[q]);
+      lo = std::min(lo, index.min_altitude[q]);
+    }
+    index.min_altitude[id] = lo;
+  }
+  return index;
+}
+
+bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r, bool narrow_only,
+                    const ShaftIndex* index, solver::NodeId* hint) {
   if (solution.root == solver::kNoNode) return false;
   const solver::Node& s = solution.nodes[sid];
   float r_radius = 0.0f;
@@ -155,24 +255,64 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
   const float cos_r = std::max(kMinCosR, std::fabs(glm::dot(r.normal, axis)));
   const float spread = sender_diameter(s) * cos_s / cos_r;
   const BallHull hull(r.centroid, r_radius, s.centroid, s.radius);
-  auto narrow_shadow = [&](const solver::Node& q) {
-    const float edge = std::max({glm::length(q.corner[1] - q.corner[0]), glm::length(q.corner[2] - q.corner[1]),
-                                 glm::length(q.corner[0] - q.corner[2])});
-    const float altitude = edge > 0.0f ? 2.0f * q.area / edge : 0.0f;
+  const bool tetrahedron = !(r_radius > 0.0f) && surface_sender;  // a point receiver and a triangle sender
+  const TetrahedronSides sides = tetrahedron ? TetrahedronSides(solution, r.centroid, s) : TetrahedronSides();
+  // `altitude`: smallest_altitude(q), from the index when there is one.
+  auto narrow_shadow = [&](const solver::Node& q, float altitude) {
     const float d_br = std::max(0.0f, glm::dot(r.normal, q.centroid - r.centroid));
     const float d_sb = glm::length(q.centroid - s.centroid);
     const float penumbra = d_sb > 0.0f ? spread * d_br / d_sb : 0.0f;
-    return !narrow_only || altitude + penumbra < r.longest_edge;
+    return altitude + penumbra < r.longest_edge;
   };
-  auto triangle_blocks = [&](const solver::Node& q) {
+  // Whether no triangle in the box of node n can cast a shadow narrow enough (narrow_shadow): the smallest altitude
+  // below n plus the least penumbra over the box (its lowest height above t's plane over its farthest reach from
+  // the sender's centroid; every member centroid lies in the box) reach t's longest edge. The bound is shrunk by
+  // far more than rounding (the height by 1e-5 of the distances it is taken from, the penumbra by 0.1%), so it
+  // skips only subtrees whose every triangle narrow_shadow refuses.
+  auto wide_below = [&](const solver::Node& n, solver::NodeId id) {
+    const glm::vec3 mid = 0.5f * (n.box_lo + n.box_hi), half = 0.5f * (n.box_hi - n.box_lo);
+    const glm::vec3 d = glm::abs(mid - r.centroid);
+    const float height = glm::dot(r.normal, mid - r.centroid) -
+                         (std::fabs(r.normal.x) * half.x + std::fabs(r.normal.y) * half.y + std::fabs(r.normal.z) * half.z) -
+                         1e-5f * (d.x + d.y + d.z + half.x + half.y + half.z);
+    const float reach = glm::length(mid - s.centroid) + glm::length(half);
+    const float penumbra = height > 0.0f && reach > 0.0f ? spread * height / reach : 0.0f;
+    const float altitude = index ? index->min_altitude[id] : 0.0f;
+    return altitude + 0.999f * penumbra >= 1.000001f * r.longest_edge;
+  };
+  auto triangle_blocks = [&](const solver::Node& q, solver::NodeId id) {
     if (surface_sender && q.input_triangle == s.input_triangle) return false;
+    // The cheap refusals first; every test must pass, so their order changes no answer.
+    if (narrow_only && !narrow_shadow(q, index ? index->min_altitude[id] : smallest_altitude(q))) return false;
     glm::vec3 lo = glm::min(q.corner[0], glm::min(q.corner[1], q.corner[2]));
     glm::vec3 hi = glm::max(q.corner[0], glm::max(q.corner[1], q.corner[2]));
-    if (!may_block(lo, hi) || !hull.meets(q.centroid, q.radius))
-      return false;
-    // A point receiver and a triangle sender: the exact test against the tetrahedron they span.
-    if (!(r_radius > 0.0f) && surface_sender && !meets_point_shaft(r.centroid, s, q)) return false;
-    return narrow_shadow(q);
+    if (!may_block(lo, hi) || !hull.meets(q.centroid, q.radius)) return false;
+    // A point receiver and a triangle sender: the exact test against the tetrahedron they span, its side faces
+    // (three of its axes) first.
+    return !tetrahedron || (!sides.separates(q.corner) && meets_point_shaft(r.centroid, s, q));
+  };
+  // Whether the walk opens cluster n: it may hold a blocker.
+  // Every test must pass, so their order changes no answer: the cheapest first.
+  auto opens = [&](const solver::Node& n, solver::NodeId id) {
+    if (!may_block(n.box_lo, n.box_hi) || (tetrahedron && sides.separates(n.box_lo, n.box_hi))) return false;
+    if (narrow_only && wide_below(n, id)) return false;
+    return hull.meets(n.centroid, n.radius);
+  };
+  // The hint first: a blocker found for a neighbouring receiver often blocks this shaft too. It counts only if the
+  // walk below would reach it (every cluster above it opened, none of them the sender) and it blocks, so the answer
+  // is the walk's whatever the hint: the walk answers whether some reachable triangle blocks.
+  if (hint && *hint < solution.nodes.size() && *hint != sid) {
+    const solver::NodeId q = *hint;
+    const solver::Node& n = solution.nodes[q];
+    bool reached = n.kind == solver::NodeKind::surface && n.parent != solver::kNoNode &&
+                   solution.nodes[n.parent].kind == solver::NodeKind::cluster;
+    for (solver::NodeId a = n.parent; reached && a != solver::kNoNode; a = solution.nodes[a].parent)
+      reached = a != sid && opens(solution.nodes[a], a);
+    if (reached && triangle_blocks(n, q)) return true;
+  }
+  auto found = [&](solver::NodeId q) {
+    if (hint) *hint = q;
+    return true;
   };
   thread_local std::vector<solver::NodeId> stack;  // called per point by the shader: no allocation per call
   stack.assign(1, solution.root);
@@ -182,16 +322,14 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     if (id == sid) continue;  // the sender's own parts (a convex light does not shadow itself)
     const solver::Node& n = solution.nodes[id];
     if (n.kind == solver::NodeKind::surface) {
-      if (triangle_blocks(n)) return true;
+      if (triangle_blocks(n, id)) return found(id);
       continue;
     }
-    if (!may_block(n.box_lo, n.box_hi) ||
-        !hull.meets(n.centroid, n.radius))
-      continue;
+    if (!opens(n, id)) continue;
     if (n.child_count == 0) {
       for (std::uint32_t k = 0; k < n.member_count; ++k) {
         const solver::NodeId q = solution.triangle_root[solution.cluster_members[n.first_member + k]];
-        if (q != sid && triangle_blocks(solution.nodes[q])) return true;
+        if (q != sid && triangle_blocks(solution.nodes[q], q)) return found(q);
       }
       continue;
     }
@@ -235,7 +373,7 @@ float penumbra_width(const solver::Node& s, glm::vec3 blocker, glm::vec3 receive
 constexpr float kShaftShare = 1e-3f;
 
 std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
-                                         bool with_shafts) {
+                                         bool with_shafts, const ShaftIndex* index, std::vector<solver::NodeId>* hints) {
   const LeafReceiver r = leaf_receiver(solution, t);
   std::vector<LeafLink> out;
   // Paper 2.2: links arriving at every level above the leaf, clusters included.
@@ -267,7 +405,7 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
     for (const LeafLink& l : out) total += l.F * numerics::luminance(solution.nodes[l.sender].B);
     for (LeafLink& l : out)
       if (l.F * numerics::luminance(solution.nodes[l.sender].B) >= kShaftShare * total)
-        l.shaft = shaft_occupied(solution, l.sender, r);
+        l.shaft = shaft_occupied(solution, l.sender, r, true, index, hints ? &(*hints)[l.sender] : nullptr);
   }
   std::sort(out.begin(), out.end(), [](const LeafLink& p, const LeafLink& q) { return p.sender < q.sender; });
   return out;
@@ -291,8 +429,17 @@ LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector
   table.triangles = std::move(triangles);
   table.links.resize(table.triangles.size());
   if (solution.link_offsets.empty()) return table;
+  const ShaftIndex index = with_shafts ? make_shaft_index(solution) : ShaftIndex{};
+  // Per thread, the last blocker found per sender (shaft_occupied's hint; the answers do not depend on it).
+  tbb::enumerable_thread_specific<std::vector<solver::NodeId>> hints;
   tbb::parallel_for(std::size_t(0), table.triangles.size(), [&](std::size_t i) {
-    table.links[i] = push_links_to_leaf(solution, table.triangles[i], with_bounds, with_shafts);
+    std::vector<solver::NodeId>* mine = nullptr;
+    if (with_shafts) {
+      mine = &hints.local();
+      if (mine->size() != solution.nodes.size()) mine->assign(solution.nodes.size(), solver::kNoNode);
+    }
+    table.links[i] = push_links_to_leaf(solution, table.triangles[i], with_bounds, with_shafts,
+                                        with_shafts ? &index : nullptr, mine);
   });
   return table;
 }
