@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -38,6 +39,18 @@ struct ReceiverQuadrature {
   glm::vec3 n;
   glm::vec3 centroid;  ///< of the whole receiver: boundary points are pulled towards it
   float lo = 1.0f, hi = 0.0f;
+  // The oracle's split test, if the caller gave one: once the range seen so far makes power * (Fmax - Fmin) pass
+  // the threshold, the link is split whatever the other points give (they only widen the range), so the
+  // quadrature stops there (`cut`).
+  const SplitTest* split = nullptr;
+  bool cut = false;
+
+  float Fmin() const { return (1.0f - kWiden) * lo; }
+  float Fmax() const { return std::min(1.0f, (1.0f + kWiden) * hi); }
+  bool decided() {
+    if (split != nullptr && split->power * (Fmax() - Fmin()) > split->threshold) cut = true;
+    return cut;
+  }
 
   // The form factor jumps to 0 exactly on the sender's plane (a shared edge); its limit from inside the
   // receiver is what the quadrature needs, so points on the receiver's boundary are pulled a hair inside.
@@ -49,29 +62,76 @@ struct ReceiverQuadrature {
     return f;
   }
 
-  // Mean F over triangle (a, b, c), `share` its fraction of the receiver's area; `edge[i]` says whether edge
-  // (i, i+1) lies on the receiver's boundary. Pieces whose seven values spread widely are split in four: the
-  // seven-point rule alone gave two faces 2 mm apart F = 0.69 where the truth is 0.98 (F is about 1 inside and
-  // falls to 1/4 at the corners within a few gaps of the edge).
-  float mean(const glm::vec3 (&t)[3], const bool (&edge)[3], float share, int depth) {
-    const glm::vec3 m[3] = {0.5f * (t[0] + t[1]), 0.5f * (t[1] + t[2]), 0.5f * (t[2] + t[0])};
-    const float f[7] = {at(t[0], edge[2] || edge[0]), at(t[1], edge[0] || edge[1]), at(t[2], edge[1] || edge[2]),
-                        at(m[0], edge[0]),           at(m[1], edge[1]),           at(m[2], edge[2]),
-                        at((t[0] + t[1] + t[2]) / 3.0f, false)};
+  // Mean F over triangle t, `share` its fraction of the receiver's area; `edge[i]` says whether edge (i, i+1) lies
+  // on the receiver's boundary; `known` holds F at its corners and then at its edge midpoints 0.5 (t[i] + t[i+1]).
+  // Pieces whose seven values spread widely are split in four: the seven-point rule alone gave two faces 2 mm
+  // apart F = 0.69 where the truth is 0.98 (F is about 1 inside and falls to 1/4 at the corners within a few gaps
+  // of the edge). A piece's corners and edge midpoints are points of its parent (three of them from the parent's
+  // seven, the others midpoints the parent evaluates once for the children that share them), so each split
+  // evaluates 13 new points instead of 28 (up to 16 along the receiver's boundary), and the values, and F, are
+  // those of evaluating every piece afresh.
+  float mean(const glm::vec3 (&t)[3], const bool (&edge)[3], const float (&known)[6], float share, int depth) {
+    float f[7];
+    std::copy(known, known + 6, f);
+    f[6] = at((t[0] + t[1] + t[2]) / 3.0f, false);
+    if (decided()) return 0.0f;
     float spread = *std::max_element(f, f + 7) - *std::min_element(f, f + 7);
     if (depth >= kMaxQuadratureDepth || spread * share <= kQuadratureTolerance) {
       float sum = 0.0f;
       for (int i = 0; i < 7; ++i) sum += kWeight[i] * f[i];
       return sum;
     }
-    // The midpoint split of hierarchy.cpp: three corner children and the centre one.
+    // The midpoint split of hierarchy.cpp: three corner children and the centre one. F at the midpoints of the
+    // six half edges of the boundary (h[2 i], h[2 i + 1] on edge i, from t[i]) and of the three inner edges
+    // (m[0] m[2], m[0] m[1], m[1] m[2]); 0.5 (a + b) is 0.5 (b + a), so a midpoint shared by two children is
+    // the same point either way.
+    const glm::vec3 m[3] = {0.5f * (t[0] + t[1]), 0.5f * (t[1] + t[2]), 0.5f * (t[2] + t[0])};
+    const glm::vec3 h_at[6] = {t[0], m[0], t[1], m[1], t[2], m[2]}, h_to[6] = {m[0], t[1], m[1], t[2], m[2], t[0]};
+    float h[6], inner[3];
+    for (int i = 0; i < 6; ++i) {
+      h[i] = at(0.5f * (h_at[i] + h_to[i]), edge[i / 2]);
+      if (decided()) return 0.0f;
+    }
+    const glm::vec3 inner_at[3] = {m[0], m[0], m[1]}, inner_to[3] = {m[2], m[1], m[2]};
+    for (int i = 0; i < 3; ++i) {
+      inner[i] = at(0.5f * (inner_at[i] + inner_to[i]), false);
+      if (decided()) return 0.0f;
+    }
     const glm::vec3 c0[3] = {t[0], m[0], m[2]}, c1[3] = {m[0], t[1], m[1]}, c2[3] = {m[2], m[1], t[2]},
                     c3[3] = {m[1], m[2], m[0]};
     const bool e0[3] = {edge[0], false, edge[2]}, e1[3] = {edge[0], edge[1], false},
                e2[3] = {false, edge[1], edge[2]}, e3[3] = {false, false, false};
+    // The centre child takes its corners as inner points, unpulled, though a midpoint of the piece's boundary edge
+    // lies on the receiver's boundary: where it does, its value is evaluated again for it.
+    float centre[3];
+    for (int i = 0; i < 3; ++i) {
+      centre[i] = edge[i] ? at(m[i], false) : f[3 + i];
+      if (decided()) return 0.0f;
+    }
+    const float k0[6] = {f[0], f[3], f[5], h[0], inner[0], h[5]}, k1[6] = {f[3], f[1], f[4], h[1], h[2], inner[1]},
+                k2[6] = {f[5], f[4], f[2], inner[2], h[3], h[4]},
+                k3[6] = {centre[1], centre[2], centre[0], inner[2], inner[0], inner[1]};
     const float s = 0.25f * share;
-    return 0.25f * (mean(c0, e0, s, depth + 1) + mean(c1, e1, s, depth + 1) + mean(c2, e2, s, depth + 1) +
-                    mean(c3, e3, s, depth + 1));
+    float sum = 0.0f;
+    for (const auto& [c, e, k] : {std::tuple{&c0, &e0, &k0}, std::tuple{&c1, &e1, &k1}, std::tuple{&c2, &e2, &k2},
+                                  std::tuple{&c3, &e3, &k3}}) {
+      sum += mean(*c, *e, *k, s, depth + 1);
+      if (cut) return 0.0f;
+    }
+    return 0.25f * sum;
+  }
+
+  // Mean F over the whole receiver t.
+  float integrate(const glm::vec3 (&t)[3]) {
+    const bool edge[3] = {true, true, true};
+    const glm::vec3 m[3] = {0.5f * (t[0] + t[1]), 0.5f * (t[1] + t[2]), 0.5f * (t[2] + t[0])};
+    const glm::vec3 point[6] = {t[0], t[1], t[2], m[0], m[1], m[2]};
+    float known[6];
+    for (int i = 0; i < 6; ++i) {
+      known[i] = at(point[i], true);
+      if (decided()) return 0.0f;
+    }
+    return mean(t, edge, known, 1.0f, 0);
   }
 };
 
@@ -142,16 +202,17 @@ bool facing_parallel(const Node& r, const glm::vec3 (&q)[3], LinkEstimate& e) {
 }
 
 // Paper 2 / docs/solver.md S2: the analytic point-to-triangle form factor integrated over the receiver.
-LinkEstimate surface_to_surface(const Node& r, const Node& s) {
+LinkEstimate surface_to_surface(const Node& r, const Node& s, const SplitTest* split) {
   LinkEstimate e;
   const glm::vec3 q[3] = {s.corner[0], s.corner[1], s.corner[2]};
   if (facing_parallel(r, q, e)) return e;
   ReceiverQuadrature quadrature{q, r.normal, r.centroid};
+  quadrature.split = split;
   const glm::vec3 t[3] = {r.corner[0], r.corner[1], r.corner[2]};
-  const bool edge[3] = {true, true, true};
-  e.F = std::clamp(quadrature.mean(t, edge, 1.0f, 0), 0.0f, 1.0f);
-  e.Fmin = (1.0f - kWiden) * quadrature.lo;
-  e.Fmax = std::min(1.0f, (1.0f + kWiden) * quadrature.hi);
+  e.F = std::clamp(quadrature.integrate(t), 0.0f, 1.0f);
+  e.Fmin = quadrature.Fmin();
+  e.Fmax = quadrature.Fmax();
+  e.cut = quadrature.cut;
   return e;
 }
 
@@ -223,7 +284,7 @@ LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, con
 
 }  // namespace
 
-LinkEstimate estimate_link(const SolverState& state, NodeId r, NodeId s) {
+LinkEstimate estimate_link(const SolverState& state, NodeId r, NodeId s, const SplitTest* split) {
   const std::vector<Node>& nodes = state.solution.nodes;
   if (r == s) {
     LinkEstimate self;
@@ -233,7 +294,7 @@ LinkEstimate estimate_link(const SolverState& state, NodeId r, NodeId s) {
   const Node& rn = nodes[r];
   const Node& sn = nodes[s];
   if (hidden_behind(rn, sn) || hidden_behind(sn, rn)) return {};
-  if (rn.kind == NodeKind::surface && sn.kind == NodeKind::surface) return surface_to_surface(rn, sn);
+  if (rn.kind == NodeKind::surface && sn.kind == NodeKind::surface) return surface_to_surface(rn, sn, split);
   const bool built = sn.kind == NodeKind::cluster && s < state.facing.size();
   return with_cluster(rn, state.extra[r], sn, state.extra[s], built ? &state.facing[s] : nullptr);
 }

@@ -1,7 +1,9 @@
 #include "solver/refine.h"
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
+#include <optional>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -32,14 +34,15 @@ constexpr double kReceiverKeepShare = 0.25;
 constexpr std::size_t kLinksPerTriangle = 64;
 constexpr std::size_t kMinLinkBudget = 1'000'000;
 
-WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable) {
-  LinkEstimate e = estimate_link(state, r, s);
+WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable, const SplitTest* split = nullptr) {
+  LinkEstimate e = estimate_link(state, r, s, split);
   WorkLink w;
   w.link.receiver = r;
   w.link.sender = s;
   w.link.F = e.F;
   w.link.Fmin = e.Fmin;
   w.link.Fmax = e.Fmax;
+  w.estimate_cut = e.cut;
   usable = e.Fmax > 0.0f;
   return w;
 }
@@ -89,6 +92,20 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
   return s_ok ? Action::split_sender : Action::keep;
 }
 
+// The test under which decide_without_visibility splits a new surface-surface link, for estimate_link to stop its
+// quadrature at (docs/solver.md "Less work per link"): such a link splits once power * (Fmax - Fmin) passes the
+// threshold (a surface sender holds no light of a cluster's, and power * Fmax is then past it too), if one of its
+// ends can split. nullopt where the oracle decides otherwise.
+std::optional<SplitTest> split_test(const SolverState& state, NodeId r, NodeId s) {
+  const std::vector<Node>& nodes = state.solution.nodes;
+  if (r == s || nodes[r].kind != NodeKind::surface || nodes[s].kind != NodeKind::surface) return std::nullopt;
+  WorkLink w;
+  w.link.receiver = r;
+  w.link.sender = s;
+  if (choose_split(state, w) == Action::keep) return std::nullopt;
+  return SplitTest{power_per_form_factor(state, w), state.threshold};
+}
+
 // The oracle's error of a traced link (docs/solver.md S3): a partial link may vary over [0, Fmax].
 double link_error(const SolverState& state, const WorkLink& w) {
   const Link& l = w.link;
@@ -129,7 +146,16 @@ Action decide_without_visibility(const SolverState& state, const WorkLink& w) {
   return std::max(power * (l.Fmax - l.Fmin), light) > state.threshold ? split : Action::need_visibility;
 }
 
-void trace_links(const SolverState& state, WorkLinks& work, const std::vector<Action>& action,
+// True if the oracle splits the link once its rays find it partial: decide_with_visibility reads V only for links
+// that are not partial, so a partial link's V is never used (its finer links get their own rays).
+bool splits_if_partial(const SolverState& state, const WorkLink& w) {
+  WorkLink partial = w;
+  partial.link.partial = true;
+  return decide_with_visibility(state, partial) >= Action::split_receiver;
+}
+
+// `stop`: the pass keeps every link (budget, cancelled), so each needs its whole estimate.
+void trace_links(const SolverState& state, WorkLinks& work, const std::vector<Action>& action, bool stop,
                  RefineCounters& counters) {
   scene::Stopwatch clock;
   std::vector<std::uint32_t> rays(work.size(), 0);
@@ -140,9 +166,11 @@ void trace_links(const SolverState& state, WorkLinks& work, const std::vector<Ac
       work[i].link.V = 0.0f;
       return;
     }
-    VisibilityEstimate v = estimate_visibility(state, work[i].link.receiver, work[i].link.sender);
+    VisibilityEstimate v = estimate_visibility(state, work[i].link.receiver, work[i].link.sender,
+                                               !stop && splits_if_partial(state, work[i]));
     work[i].link.V = v.V;
     work[i].link.partial = v.partial;
+    work[i].blocked = v.blocked;
     rays[i] = v.rays;
   });
   for (std::uint32_t n : rays) counters.shadow_rays += n;
@@ -193,7 +221,8 @@ WorkLinks split_links(const SolverState& state, const WorkLinks& work, const std
     child_pairs(state, work[i], action[i], pairs);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       bool ok = false;
-      next[offset[i] + k] = make_link(state, pairs[k].first, pairs[k].second, ok);
+      const std::optional<SplitTest> split = split_test(state, pairs[k].first, pairs[k].second);
+      next[offset[i] + k] = make_link(state, pairs[k].first, pairs[k].second, ok, split ? &*split : nullptr);
       usable[offset[i] + k] = ok ? 1 : 0;
     }
   });
@@ -217,11 +246,24 @@ class KeptLinks {
  public:
   std::size_t size() const { return size_; }
 
-  // Appends the links of `work` that are not split, in order, and counts the others.
-  void keep_unsplit(const WorkLinks& work, const std::vector<Action>& action, RefineCounters& counters) {
+  // Appends the links of `work` that are not split, in order, and counts the others. Their receivers are marked
+  // in `fresh` (sized to the nodes here) for the receiver rule.
+  void keep_unsplit(const WorkLinks& work, const std::vector<Action>& action, RefineCounters& counters,
+                    std::vector<std::uint8_t>& fresh) {
     parts_.push_back(ordered_compact(work, [&](std::size_t i) { return action[i] < Action::split_receiver; }));
     counters.splits += work.size() - parts_.back().size();
     size_ += parts_.back().size();
+    const WorkLinks& added = parts_.back();
+    tbb::parallel_for(std::size_t(0), added.size(), [&](std::size_t i) {
+      std::atomic_ref<std::uint8_t>(fresh[added[i].link.receiver]).store(1, std::memory_order_relaxed);
+    });
+  }
+
+  // The parts, in the order kept; a part may be replaced by its compaction (the receiver rule), then recount().
+  std::vector<WorkLinks>& parts() { return parts_; }
+  void recount() {
+    size_ = 0;
+    for (const WorkLinks& p : parts_) size_ += p.size();
   }
 
   // Every kept link, in the order kept; the parts are emptied.
@@ -232,41 +274,10 @@ class KeptLinks {
     return all;
   }
 
-  void put_back(WorkLinks links) {
-    size_ += links.size();
-    parts_.push_back(std::move(links));
-  }
-
  private:
   std::vector<WorkLinks> parts_;
   std::size_t size_ = 0;
 };
-
-// The indices of `links` grouped by receiver, each group in link order.
-std::vector<std::uint32_t> receiver_groups(const WorkLinks& links) {
-  std::vector<std::uint64_t, FillLater<std::uint64_t>> keys(links.size());
-  tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {
-    keys[i] = (std::uint64_t(links[i].link.receiver) << 32) | i;
-  });
-  tbb::parallel_sort(keys.begin(), keys.end());  // unique keys: one order whatever the thread count
-  std::vector<std::uint32_t> order(links.size());
-  tbb::parallel_for(std::size_t(0), links.size(),
-                    [&](std::size_t k) { order[k] = static_cast<std::uint32_t>(keys[k]); });
-  return order;
-}
-
-// Where each receiver's group starts in `order`, and order.size() at the end.
-std::vector<std::size_t> group_starts(const WorkLinks& links, const std::vector<std::uint32_t>& order) {
-  const std::size_t n = order.size();
-  const std::vector<std::size_t> at = ordered_offsets(n, [&](std::size_t k) -> std::size_t {
-    return k == 0 || links[order[k]].link.receiver != links[order[k - 1]].link.receiver ? 1 : 0;
-  });
-  std::vector<std::size_t> starts(at[n] + 1, n);
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
-    if (at[k + 1] != at[k]) starts[at[k]] = k;
-  });
-  return starts;
-}
 
 }  // namespace
 
@@ -296,43 +307,96 @@ WorkLinks initial_links(const SolverState& state) {
   return links;
 }
 
+// A kept link, by its part and its index in it (KeptLinks).
+struct Place {
+  std::uint32_t part = 0;
+  std::uint32_t index = 0;
+};
+
 // docs/solver.md S6, the receiver's own error: each link into a coarse surface may pass the threshold while
 // their errors, which add up over the receiver (a floor piece half under a block, lit by a hundred wall pieces
 // each partly hidden), do not. Receivers whose links' errors sum past the threshold give their links to their
 // children. Returns those links, taken out of `kept` (which keeps its order), ready for split_links.
-WorkLinks over_receivers(SolverState& state, WorkLinks& kept, RefineCounters& counters) {
-  std::vector<double> error(kept.size(), 0.0);
-  tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
-    if (kept[i].link.receiver != kept[i].link.sender) error[i] = link_error(state, kept[i]);
+//
+// Only the receivers marked `fresh` (new kept links since the last call; the marks are cleared) are looked at:
+// B does not change within a round, so every other receiver has the links and errors it had when it was last
+// found under the threshold, or has just handed its costliest links on, leaving at most kReceiverKeepShare of it
+// (docs/solver.md "Less work per link": looking at every link again after each pass was a tenth of the solve).
+WorkLinks over_receivers(SolverState& state, KeptLinks& kept, std::vector<std::uint8_t>& fresh,
+                         RefineCounters& counters) {
+  std::vector<WorkLinks>& parts = kept.parts();
+  // The links into fresh receivers, in link order (parts in order, each in its order).
+  std::vector<Place> places;
+  for (std::uint32_t p = 0; p < parts.size(); ++p) {
+    const WorkLinks& part = parts[p];
+    const std::vector<std::size_t> at = ordered_offsets(
+        part.size(), [&](std::size_t i) -> std::size_t { return fresh[part[i].link.receiver] != 0 ? 1 : 0; });
+    const std::size_t base = places.size();
+    places.resize(base + at.back());
+    tbb::parallel_for(std::size_t(0), part.size(), [&](std::size_t i) {
+      if (at[i + 1] != at[i]) places[base + at[i]] = {p, static_cast<std::uint32_t>(i)};
+    });
+  }
+  std::fill(fresh.begin(), fresh.end(), std::uint8_t(0));
+  auto link_at = [&](std::size_t k) -> const WorkLink& { return parts[places[k].part][places[k].index]; };
+  const std::size_t n = places.size();
+  std::vector<double> error(n, 0.0);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
+    const WorkLink& w = link_at(k);
+    if (w.link.receiver != w.link.sender) error[k] = link_error(state, w);
+  });
+  // Grouped by receiver, each group in link order: the keys are unique, so the order is one whatever the thread
+  // count.
+  std::vector<std::uint64_t, FillLater<std::uint64_t>> keys(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
+    keys[k] = (std::uint64_t(link_at(k).link.receiver) << 32) | k;
+  });
+  tbb::parallel_sort(keys.begin(), keys.end());
+  auto place_of = [&](std::size_t g) { return static_cast<std::uint32_t>(keys[g]); };
+  const std::vector<std::size_t> at = ordered_offsets(n, [&](std::size_t g) -> std::size_t {
+    return g == 0 || keys[g] >> 32 != keys[g - 1] >> 32 ? 1 : 0;
+  });
+  std::vector<std::size_t> starts(at[n] + 1, n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t g) {
+    if (at[g + 1] != at[g]) starts[at[g]] = g;
   });
   // Of an over receiver's links, those with the largest errors move to its children, until what stays sums to at
   // most kReceiverKeepShare of the threshold: moving every link multiplied the cheap ones fourfold too, level after
   // level (the bookcase furnace ran into the link budget). Each receiver is decided on its own, in parallel; its
-  // links' errors are summed in link order (receiver_groups), as a serial loop would.
-  std::vector<std::uint8_t> move(kept.size(), 0);
-  const std::vector<std::uint32_t> order = receiver_groups(kept);
-  const std::vector<std::size_t> starts = group_starts(kept, order);
+  // links' errors are summed in link order, as a serial loop would.
+  std::vector<std::uint8_t> move(n, 0);
   tbb::parallel_for(std::size_t(0), starts.size() - 1, [&](std::size_t g) {
-    const NodeId r = kept[order[starts[g]]].link.receiver;
+    const NodeId r = static_cast<NodeId>(keys[starts[g]] >> 32);
     double total = 0.0;
-    for (std::size_t k = starts[g]; k < starts[g + 1]; ++k) total += error[order[k]];
+    for (std::size_t k = starts[g]; k < starts[g + 1]; ++k) total += error[place_of(k)];
     if (state.solution.nodes[r].kind != NodeKind::surface || !(total > state.threshold) || !splittable(state, r))
       return;
     std::vector<std::uint32_t> candidates;
     for (std::size_t k = starts[g]; k < starts[g + 1]; ++k)
-      if (kept[order[k]].link.sender != r) candidates.push_back(order[k]);
+      if (link_at(place_of(k)).link.sender != r) candidates.push_back(place_of(k));
     std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
       return error[a] != error[b] ? error[a] > error[b] : a < b;
     });
     double remaining = total;
-    for (std::uint32_t i : candidates) {
+    for (std::uint32_t k : candidates) {
       if (remaining <= kReceiverKeepShare * state.threshold) break;
-      move[i] = 1;
-      remaining -= error[i];
+      move[k] = 1;
+      remaining -= error[k];
     }
   });
-  WorkLinks over = ordered_compact(kept, [&](std::size_t i) { return move[i] != 0; });
-  kept = ordered_compact(kept, [&](std::size_t i) { return move[i] == 0; });
+  std::vector<Place> moved_places = ordered_compact(places, [&](std::size_t k) { return move[k] != 0; });
+  WorkLinks over(moved_places.size());
+  tbb::parallel_for(std::size_t(0), moved_places.size(), [&](std::size_t k) {
+    over[k] = parts[moved_places[k].part][moved_places[k].index];
+  });
+  // The parts that gave links lose them, each compacted in its order.
+  for (std::size_t k = 0; k < moved_places.size();) {
+    const std::uint32_t p = moved_places[k].part;
+    std::vector<std::uint8_t> gone(parts[p].size(), 0);
+    for (; k < moved_places.size() && moved_places[k].part == p; ++k) gone[moved_places[k].index] = 1;
+    parts[p] = ordered_compact(parts[p], [&](std::size_t i) { return gone[i] == 0; });
+  }
+  kept.recount();
   // New children in link order (split_surfaces), so node ids never depend on scheduling.
   std::vector<NodeId> targets(over.size());
   for (std::size_t i = 0; i < over.size(); ++i) targets[i] = over[i].link.receiver;
@@ -345,6 +409,7 @@ void refine_round(SolverState& state, WorkLinks& links, RefineCounters& counters
                   const scene::Progress& progress) {
   WorkLinks work = std::move(links);
   KeptLinks kept;
+  std::vector<std::uint8_t> fresh;  // per node: took kept links since the receiver rule last looked (over_receivers)
   // The link budget: refinement can run away (docs/solver.md S6: the bookcase furnace with the near rule gated at
   // the threshold), so past this many links a round keeps what it has, like a cancelled one.
   const std::size_t budget = std::max<std::size_t>(kMinLinkBudget, kLinksPerTriangle * state.geometry.triangles.size());
@@ -352,6 +417,13 @@ void refine_round(SolverState& state, WorkLinks& links, RefineCounters& counters
     const bool over_budget = work.size() + kept.size() > budget;
     if (over_budget) counters.over_budget = true;
     const bool stop = progress.cancelled() || over_budget;
+    // A link whose quadrature stopped at the split test (split_test) has no F; kept now, it needs one.
+    if (stop)
+      tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
+        if (!work[i].estimate_cut) return;
+        bool ok = false;
+        work[i] = make_link(state, work[i].link.receiver, work[i].link.sender, ok);
+      });
     std::vector<Action> action(work.size());
     // Paper 2 / docs/solver.md S3: the oracle, first without visibility, then with it where it decides.
     tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
@@ -359,7 +431,7 @@ void refine_round(SolverState& state, WorkLinks& links, RefineCounters& counters
       else action[i] = work[i].has_visibility ? decide_with_visibility(state, work[i])
                                               : decide_without_visibility(state, work[i]);
     });
-    trace_links(state, work, action, counters);
+    trace_links(state, work, action, stop, counters);
     tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
       if (action[i] == Action::need_visibility) action[i] = stop ? Action::keep : decide_with_visibility(state, work[i]);
       if (action[i] >= Action::split_receiver && work[i].link.receiver == work[i].link.sender &&
@@ -368,12 +440,11 @@ void refine_round(SolverState& state, WorkLinks& links, RefineCounters& counters
     });
     // New surface children are numbered in link order (split_surfaces), so node ids never depend on scheduling.
     split_surfaces(state, split_targets(work, action));
-    kept.keep_unsplit(work, action, counters);
+    fresh.resize(state.solution.nodes.size(), 0);
+    kept.keep_unsplit(work, action, counters, fresh);
     work = split_links(state, work, action);
     if (work.empty() && !stop) {
-      WorkLinks all = kept.take();
-      WorkLinks over = over_receivers(state, all, counters);
-      kept.put_back(std::move(all));
+      WorkLinks over = over_receivers(state, kept, fresh, counters);
       work = split_links(state, over, std::vector<Action>(over.size(), Action::split_receiver));
     }
   }

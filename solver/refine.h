@@ -15,6 +15,8 @@ namespace thrifty::solver {
 struct WorkLink {
   Link link;
   bool has_visibility = false;  ///< V and partial are estimated
+  bool estimate_cut = false;    ///< F not estimated: the quadrature stopped once the link was sure to split
+  std::uint16_t blocked = 0;    ///< VisibilityEstimate::blocked of its rays, for the passes over the final links
 };
 
 /// Links in the solver's hands: sized without a serial initialisation, then filled by parallel tasks.

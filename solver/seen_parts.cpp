@@ -19,11 +19,13 @@ bool wants_parts(const SolverState& state, const WorkLink& w) {
 }
 
 // The seen leaves of one link, merged and normalised, in order of first appearance. Returns the rays traced.
-std::uint32_t parts_of(const SolverState& state, const Link& l, std::vector<SeenLeaf>& out) {
+std::uint32_t parts_of(const SolverState& state, const WorkLink& w, std::vector<SeenLeaf>& out) {
+  const Link& l = w.link;
   SenderPoint points[kMaxShadowRays];
   std::uint32_t traced = 0;
-  // A link with V > 0 that is not partial had every pair open: no need to trace them again.
-  const int open = open_sender_points(state, l.receiver, l.sender, l.partial, points, traced);
+  // A link with V > 0 that is not partial had every pair open, and a partial one's rays say which are: no need
+  // to trace them again.
+  const int open = open_sender_points(state, l.receiver, l.sender, l.partial, points, traced, &w.blocked);
   double total = 0.0;
   for (int i = 0; i < open; ++i) {
     const NodeId leaf = leaf_containing(state.solution, state.solution.triangle_root[points[i].triangle], points[i].p);
@@ -105,7 +107,7 @@ SeenParts find_seen_parts(const SolverState& state, const WorkLinks& links) {
   std::vector<std::vector<SeenLeaf>> per_link(links.size());
   std::vector<std::uint32_t> rays(links.size(), 0);
   tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {
-    if (wants_parts(state, links[i])) rays[i] = parts_of(state, links[i].link, per_link[i]);
+    if (wants_parts(state, links[i])) rays[i] = parts_of(state, links[i], per_link[i]);
   });
   SeenParts parts;
   parts.offsets.assign(links.size() + 1, 0);

@@ -34,7 +34,7 @@ std::uint64_t find_blockers(const SolverState& state, WorkLinks& links) {
   tbb::parallel_for(std::size_t(0), links.size(), [&](std::size_t i) {
     Link& l = links[i].link;
     if (!l.partial) return;
-    BlockerEstimate b = nearest_blocker(state, l.receiver, l.sender);
+    BlockerEstimate b = nearest_blocker(state, l.receiver, l.sender, &links[i].blocked);
     l.has_blocker = b.valid;
     l.blocker = b.point;
     rays[i] = b.rays;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -31,32 +32,51 @@ glm::vec3 on_triangle(const glm::vec3 (&c)[3], float u, float v) {
   return numerics::point_on_triangle({u, v}, c[0], c[1], c[2]);
 }
 
-// A sample point on triangle c, pulled towards its centroid so that it lies a few epsilons inside every edge. A
-// segment to a point on an edge where another face meets the triangle (the inside of a box's wall at its corner,
-// seen from outside) crosses that face within the epsilon the tracer trims at the segment's ends, and so passed
-// through the wall: a lamp inside a closed box lit the floor outside.
-glm::vec3 inside_point(const SolverState& state, const glm::vec3 (&c)[3], float u, float v) {
-  const glm::vec3 centre = (c[0] + c[1] + c[2]) / 3.0f;
-  const float reach = std::max({glm::length(c[0] - centre), glm::length(c[1] - centre), glm::length(c[2] - centre)});
-  const float pull = reach > 0.0f ? std::clamp(16.0f * state.geometry.tracer.epsilon() / reach, 1e-4f, 0.05f) : 0.0f;
-  const glm::vec3 p = on_triangle(c, u, v);
-  return centre + (1.0f - pull) * (p - centre);
-}
+// How far a sample point on triangle c is pulled towards its centroid, so that it lies a few epsilons inside every
+// edge. A segment to a point on an edge where another face meets the triangle (the inside of a box's wall at its
+// corner, seen from outside) crosses that face within the epsilon the tracer trims at the segment's ends, and so
+// passed through the wall: a lamp inside a closed box lit the floor outside.
+struct Inset {
+  glm::vec3 centre;
+  float pull = 0.0f;
 
-SurfacePoint sample_node(const SolverState& state, NodeId id, float u, float v) {
-  const Node& node = state.solution.nodes[id];
-  if (node.kind == NodeKind::surface) return {inside_point(state, node.corner, u, v), node.normal, node.input_triangle};
+  Inset(const SolverState& state, const glm::vec3 (&c)[3]) : centre((c[0] + c[1] + c[2]) / 3.0f) {
+    const float reach =
+        std::max({glm::length(c[0] - centre), glm::length(c[1] - centre), glm::length(c[2] - centre)});
+    pull = reach > 0.0f ? std::clamp(16.0f * state.geometry.tracer.epsilon() / reach, 1e-4f, 0.05f) : 0.0f;
+  }
+
+  glm::vec3 point(const glm::vec3 (&c)[3], float u, float v) const {
+    const glm::vec3 p = on_triangle(c, u, v);
+    return centre + (1.0f - pull) * (p - centre);
+  }
+};
+
+// One end of a link, prepared once for all its samples: a surface end's inset is the same for every one of them
+// (computing it per sample was the largest single cost of the visibility, docs/performance.md).
+struct End {
+  const Node& node;
+  std::optional<Inset> inset;  ///< a surface end's
+
+  End(const SolverState& state, NodeId id) : node(state.solution.nodes[id]) {
+    if (node.kind == NodeKind::surface) inset.emplace(state, node.corner);
+  }
+};
+
+SurfacePoint sample_node(const SolverState& state, const End& end, float u, float v) {
+  const Node& node = end.node;
+  if (node.kind == NodeKind::surface) return {end.inset->point(node.corner, u, v), node.normal, node.input_triangle};
   // A cluster end: choose a member triangle by area with u, then reuse the remainder of u inside it.
   const std::vector<double>& cdf = state.member_cdf;
   const double lo = cdf[node.first_member], hi = cdf[node.first_member + node.member_count];
   const double target = lo + u * (hi - lo);
-  auto begin = cdf.begin() + node.first_member + 1, end = cdf.begin() + node.first_member + node.member_count;
-  std::size_t k = static_cast<std::size_t>(std::upper_bound(begin, end, target) - cdf.begin()) - 1;
+  auto begin = cdf.begin() + node.first_member + 1, end_it = cdf.begin() + node.first_member + node.member_count;
+  std::size_t k = static_cast<std::size_t>(std::upper_bound(begin, end_it, target) - cdf.begin()) - 1;
   double width = cdf[k + 1] - cdf[k];
   float rest = width > 0.0 ? static_cast<float>(std::clamp((target - cdf[k]) / width, 0.0, 0.99999994)) : 0.5f;
   const std::uint32_t triangle = state.solution.cluster_members[k];
   const InputTriangle& t = state.geometry.triangles[triangle];
-  return {inside_point(state, t.p, rest, v), t.normal, triangle};
+  return {Inset(state, t.p).point(t.p, rest, v), t.normal, triangle};
 }
 
 // Latin-hypercube strata in the unit square: u stratified in order, v through a hashed permutation.
@@ -132,6 +152,9 @@ bool fallback_pair(const SolverState& state, NodeId r, NodeId s, Segment& out) {
   return true;
 }
 
+// How many of a link's sample pairs are traced first when the caller needs only to know whether it is partial.
+constexpr int kFirstRays = 4;
+
 // The point-to-point form-factor kernel cos cos / d^2 of a facing pair (without the 1 / pi), the weight of the
 // pair in the visibility estimate.
 float kernel(const SurfacePoint& x, const SurfacePoint& y) {
@@ -151,10 +174,11 @@ int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out, flo
   float ur[kMaxShadowRays], vr[kMaxShadowRays], us[kMaxShadowRays], vs[kMaxShadowRays];
   stratify(stream, n, ur, vr);
   stratify(stream, n, us, vs);
+  const End receiver(state, r), sender(state, s);
   int count = 0;
   for (int i = 0; i < n; ++i) {
-    SurfacePoint x = sample_node(state, r, ur[i], vr[i]);
-    SurfacePoint y = sample_node(state, s, us[i], vs[i]);
+    SurfacePoint x = sample_node(state, receiver, ur[i], vr[i]);
+    SurfacePoint y = sample_node(state, sender, us[i], vs[i]);
     if (!faces(x, y.p) || !faces(y, x.p)) continue;
     weight[count] = kernel(x, y);
     if (sender_triangle) sender_triangle[count] = y.triangle;
@@ -167,14 +191,47 @@ int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out, flo
 
 }  // namespace
 
-VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeId s) {
+VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeId s, bool stop_when_partial) {
   Segment segments[kMaxShadowRays];
   std::uint8_t blocked[kMaxShadowRays];
   float weight[kMaxShadowRays];
   VisibilityEstimate e;
   int count = facing_pairs(state, r, s, segments, weight);
   if (count == 0) return e;
-  state.geometry.tracer.occluded(std::span<const Segment>(segments, count), std::span<std::uint8_t>(blocked, count));
+  const RayTracer& tracer = state.geometry.tracer;
+  if (stop_when_partial && count > kFirstRays) {
+    // A spread subset first (every count / kFirstRays-th pair, across the receiver's u strata): a link that shows
+    // an open and a blocked pair among them is partial, whatever the others show, and the caller only needs that.
+    Segment first[kFirstRays];
+    std::uint8_t first_blocked[kFirstRays];
+    int index[kFirstRays];
+    for (int k = 0; k < kFirstRays; ++k) index[k] = k * count / kFirstRays, first[k] = segments[index[k]];
+    tracer.occluded(std::span<const Segment>(first, kFirstRays), std::span<std::uint8_t>(first_blocked, kFirstRays));
+    int open = 0;
+    for (int k = 0; k < kFirstRays; ++k) open += first_blocked[k] ? 0 : 1;
+    if (open > 0 && open < kFirstRays) {
+      e.partial = true;
+      e.V = static_cast<float>(open) / static_cast<float>(kFirstRays);  // not the estimate; the caller splits
+      e.rays = kFirstRays;
+      return e;
+    }
+    // They agree: the rest decide. Each pair's result does not depend on which rays are traced with it.
+    Segment rest[kMaxShadowRays];
+    std::uint8_t rest_blocked[kMaxShadowRays];
+    int rest_index[kMaxShadowRays], n = 0;
+    for (int i = 0, k = 0; i < count; ++i) {
+      if (k < kFirstRays && index[k] == i) {
+        blocked[i] = first_blocked[k++];
+        continue;
+      }
+      rest_index[n] = i;
+      rest[n++] = segments[i];
+    }
+    tracer.occluded(std::span<const Segment>(rest, n), std::span<std::uint8_t>(rest_blocked, n));
+    for (int k = 0; k < n; ++k) blocked[rest_index[k]] = rest_blocked[k];
+  } else {
+    tracer.occluded(std::span<const Segment>(segments, count), std::span<std::uint8_t>(blocked, count));
+  }
   // Paper eq. (6): V weighted by the form-factor kernel of each pair, so that the pairs that carry the light
   // decide. The plain fraction of open pairs gave a bookcase's back 1 mm from the wall V = 0.035 from the whole
   // wall: the few pairs that see each other are the ones at 1 mm, which carry nearly all of F.
@@ -189,16 +246,20 @@ VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeI
                          : static_cast<float>(open) / static_cast<float>(count);
   e.partial = open > 0 && open < count;
   e.rays = static_cast<std::uint32_t>(count);
+  for (int i = 0; i < std::min(count, kKnownPairs); ++i) e.blocked |= static_cast<std::uint16_t>(blocked[i] ? 1u << i : 0u);
   return e;
 }
 
-BlockerEstimate nearest_blocker(const SolverState& state, NodeId r, NodeId s) {
+BlockerEstimate nearest_blocker(const SolverState& state, NodeId r, NodeId s, const std::uint16_t* blocked) {
   Segment segments[kMaxShadowRays];
   float weight[kMaxShadowRays];
   BlockerEstimate e;
   int count = facing_pairs(state, r, s, segments, weight);
+  // A pair the link's own rays found open has no blocker: the segment is the same ray.
+  const bool known = blocked != nullptr && count <= kKnownPairs;
   float best = std::numeric_limits<float>::infinity();
   for (int i = 0; i < count; ++i) {
+    if (known && !(*blocked >> i & 1u)) continue;
     // The segment runs receiver -> sender; the tracer starts at its `to` end, so pass the sender as `from`.
     Hit hit = state.geometry.tracer.nearest_blocker_to_end(segments[i].to, segments[i].from);
     ++e.rays;
@@ -215,16 +276,21 @@ BlockerEstimate nearest_blocker(const SolverState& state, NodeId r, NodeId s) {
 }
 
 int open_sender_points(const SolverState& state, NodeId r, NodeId s, bool trace, SenderPoint* out,
-                       std::uint32_t& traced) {
+                       std::uint32_t& traced, const std::uint16_t* known_blocked) {
   Segment segments[kMaxShadowRays];
   std::uint8_t blocked[kMaxShadowRays];
   float weight[kMaxShadowRays];
   std::uint32_t triangle[kMaxShadowRays];
   std::fill(triangle, triangle + kMaxShadowRays, kNoNode);
   int count = facing_pairs(state, r, s, segments, weight, triangle);
+  if (known_blocked != nullptr && count <= kKnownPairs) {
+    for (int i = 0; i < count; ++i) blocked[i] = trace && (*known_blocked >> i & 1u) ? 1 : 0;
+    trace = false;
+  } else {
+    std::fill(blocked, blocked + count, std::uint8_t(0));
+  }
   traced = trace ? static_cast<std::uint32_t>(count) : 0u;
   if (count == 0) return 0;
-  std::fill(blocked, blocked + count, std::uint8_t(0));
   if (trace)
     state.geometry.tracer.occluded(std::span<const Segment>(segments, count), std::span<std::uint8_t>(blocked, count));
   int open = 0;
