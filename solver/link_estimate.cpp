@@ -39,18 +39,6 @@ struct ReceiverQuadrature {
   glm::vec3 n;
   glm::vec3 centroid;  ///< of the whole receiver: boundary points are pulled towards it
   float lo = 1.0f, hi = 0.0f;
-  // The oracle's split test, if the caller gave one: once the range seen so far makes power * (Fmax - Fmin) pass
-  // the threshold, the link is split whatever the other points give (they only widen the range), so the
-  // quadrature stops there (`cut`).
-  const SplitTest* split = nullptr;
-  bool cut = false;
-
-  float Fmin() const { return (1.0f - kWiden) * lo; }
-  float Fmax() const { return std::min(1.0f, (1.0f + kWiden) * hi); }
-  bool decided() {
-    if (split != nullptr && split->power * (Fmax() - Fmin()) > split->threshold) cut = true;
-    return cut;
-  }
 
   // The form factor jumps to 0 exactly on the sender's plane (a shared edge); its limit from inside the
   // receiver is what the quadrature needs, so points on the receiver's boundary are pulled a hair inside.
@@ -74,7 +62,6 @@ struct ReceiverQuadrature {
     float f[7];
     std::copy(known, known + 6, f);
     f[6] = at((t[0] + t[1] + t[2]) / 3.0f, false);
-    if (decided()) return 0.0f;
     float spread = *std::max_element(f, f + 7) - *std::min_element(f, f + 7);
     if (depth >= kMaxQuadratureDepth || spread * share <= kQuadratureTolerance) {
       float sum = 0.0f;
@@ -88,36 +75,25 @@ struct ReceiverQuadrature {
     const glm::vec3 m[3] = {0.5f * (t[0] + t[1]), 0.5f * (t[1] + t[2]), 0.5f * (t[2] + t[0])};
     const glm::vec3 h_at[6] = {t[0], m[0], t[1], m[1], t[2], m[2]}, h_to[6] = {m[0], t[1], m[1], t[2], m[2], t[0]};
     float h[6], inner[3];
-    for (int i = 0; i < 6; ++i) {
-      h[i] = at(0.5f * (h_at[i] + h_to[i]), edge[i / 2]);
-      if (decided()) return 0.0f;
-    }
+    for (int i = 0; i < 6; ++i) h[i] = at(0.5f * (h_at[i] + h_to[i]), edge[i / 2]);
     const glm::vec3 inner_at[3] = {m[0], m[0], m[1]}, inner_to[3] = {m[2], m[1], m[2]};
-    for (int i = 0; i < 3; ++i) {
-      inner[i] = at(0.5f * (inner_at[i] + inner_to[i]), false);
-      if (decided()) return 0.0f;
-    }
+    for (int i = 0; i < 3; ++i) inner[i] = at(0.5f * (inner_at[i] + inner_to[i]), false);
     const glm::vec3 c0[3] = {t[0], m[0], m[2]}, c1[3] = {m[0], t[1], m[1]}, c2[3] = {m[2], m[1], t[2]},
                     c3[3] = {m[1], m[2], m[0]};
     const bool e0[3] = {edge[0], false, edge[2]}, e1[3] = {edge[0], edge[1], false},
                e2[3] = {false, edge[1], edge[2]}, e3[3] = {false, false, false};
-    // The centre child takes its corners as inner points, unpulled, though a midpoint of the piece's boundary edge
-    // lies on the receiver's boundary: where it does, its value is evaluated again for it.
+    // The centre child's corners count as inner points (e3), so they are not pulled inside even where a midpoint
+    // lies on the receiver's boundary; there its value is evaluated again, unpulled, as the rule always had it.
     float centre[3];
-    for (int i = 0; i < 3; ++i) {
-      centre[i] = edge[i] ? at(m[i], false) : f[3 + i];
-      if (decided()) return 0.0f;
-    }
+    for (int i = 0; i < 3; ++i) centre[i] = edge[i] ? at(m[i], false) : f[3 + i];
     const float k0[6] = {f[0], f[3], f[5], h[0], inner[0], h[5]}, k1[6] = {f[3], f[1], f[4], h[1], h[2], inner[1]},
                 k2[6] = {f[5], f[4], f[2], inner[2], h[3], h[4]},
                 k3[6] = {centre[1], centre[2], centre[0], inner[2], inner[0], inner[1]};
     const float s = 0.25f * share;
     float sum = 0.0f;
     for (const auto& [c, e, k] : {std::tuple{&c0, &e0, &k0}, std::tuple{&c1, &e1, &k1}, std::tuple{&c2, &e2, &k2},
-                                  std::tuple{&c3, &e3, &k3}}) {
-      sum += mean(*c, *e, *k, s, depth + 1);
-      if (cut) return 0.0f;
-    }
+                                  std::tuple{&c3, &e3, &k3}})
+      sum += mean(*c, *e, *k, s, depth + 1);  // in this order: the sum of the four calls as it always was
     return 0.25f * sum;
   }
 
@@ -127,10 +103,7 @@ struct ReceiverQuadrature {
     const glm::vec3 m[3] = {0.5f * (t[0] + t[1]), 0.5f * (t[1] + t[2]), 0.5f * (t[2] + t[0])};
     const glm::vec3 point[6] = {t[0], t[1], t[2], m[0], m[1], m[2]};
     float known[6];
-    for (int i = 0; i < 6; ++i) {
-      known[i] = at(point[i], true);
-      if (decided()) return 0.0f;
-    }
+    for (int i = 0; i < 6; ++i) known[i] = at(point[i], true);
     return mean(t, edge, known, 1.0f, 0);
   }
 };
@@ -202,17 +175,15 @@ bool facing_parallel(const Node& r, const glm::vec3 (&q)[3], LinkEstimate& e) {
 }
 
 // Paper 2 / docs/solver.md S2: the analytic point-to-triangle form factor integrated over the receiver.
-LinkEstimate surface_to_surface(const Node& r, const Node& s, const SplitTest* split) {
+LinkEstimate surface_to_surface(const Node& r, const Node& s) {
   LinkEstimate e;
   const glm::vec3 q[3] = {s.corner[0], s.corner[1], s.corner[2]};
   if (facing_parallel(r, q, e)) return e;
   ReceiverQuadrature quadrature{q, r.normal, r.centroid};
-  quadrature.split = split;
   const glm::vec3 t[3] = {r.corner[0], r.corner[1], r.corner[2]};
   e.F = std::clamp(quadrature.integrate(t), 0.0f, 1.0f);
-  e.Fmin = quadrature.Fmin();
-  e.Fmax = quadrature.Fmax();
-  e.cut = quadrature.cut;
+  e.Fmin = (1.0f - kWiden) * quadrature.lo;
+  e.Fmax = std::min(1.0f, (1.0f + kWiden) * quadrature.hi);
   return e;
 }
 
@@ -284,7 +255,7 @@ LinkEstimate with_cluster(const Node& r, const NodeExtra& er, const Node& s, con
 
 }  // namespace
 
-LinkEstimate estimate_link(const SolverState& state, NodeId r, NodeId s, const SplitTest* split) {
+LinkEstimate estimate_link(const SolverState& state, NodeId r, NodeId s) {
   const std::vector<Node>& nodes = state.solution.nodes;
   if (r == s) {
     LinkEstimate self;
@@ -294,7 +265,7 @@ LinkEstimate estimate_link(const SolverState& state, NodeId r, NodeId s, const S
   const Node& rn = nodes[r];
   const Node& sn = nodes[s];
   if (hidden_behind(rn, sn) || hidden_behind(sn, rn)) return {};
-  if (rn.kind == NodeKind::surface && sn.kind == NodeKind::surface) return surface_to_surface(rn, sn, split);
+  if (rn.kind == NodeKind::surface && sn.kind == NodeKind::surface) return surface_to_surface(rn, sn);
   const bool built = sn.kind == NodeKind::cluster && s < state.facing.size();
   return with_cluster(rn, state.extra[r], sn, state.extra[s], built ? &state.facing[s] : nullptr);
 }

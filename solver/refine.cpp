@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <numeric>
-#include <optional>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -34,15 +33,14 @@ constexpr double kReceiverKeepShare = 0.25;
 constexpr std::size_t kLinksPerTriangle = 64;
 constexpr std::size_t kMinLinkBudget = 1'000'000;
 
-WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable, const SplitTest* split = nullptr) {
-  LinkEstimate e = estimate_link(state, r, s, split);
+WorkLink make_link(const SolverState& state, NodeId r, NodeId s, bool& usable) {
+  LinkEstimate e = estimate_link(state, r, s);
   WorkLink w;
   w.link.receiver = r;
   w.link.sender = s;
   w.link.F = e.F;
   w.link.Fmin = e.Fmin;
   w.link.Fmax = e.Fmax;
-  w.estimate_cut = e.cut;
   usable = e.Fmax > 0.0f;
   return w;
 }
@@ -90,20 +88,6 @@ Action choose_split(const SolverState& state, const WorkLink& w) {
   bool receiver_larger = node_size(nodes[r], areas) >= node_size(nodes[s], areas);
   if (r_ok && (receiver_larger || !s_ok)) return Action::split_receiver;
   return s_ok ? Action::split_sender : Action::keep;
-}
-
-// The test under which decide_without_visibility splits a new surface-surface link, for estimate_link to stop its
-// quadrature at (docs/solver.md "Less work per link"): such a link splits once power * (Fmax - Fmin) passes the
-// threshold (a surface sender holds no light of a cluster's, and power * Fmax is then past it too), if one of its
-// ends can split. nullopt where the oracle decides otherwise.
-std::optional<SplitTest> split_test(const SolverState& state, NodeId r, NodeId s) {
-  const std::vector<Node>& nodes = state.solution.nodes;
-  if (r == s || nodes[r].kind != NodeKind::surface || nodes[s].kind != NodeKind::surface) return std::nullopt;
-  WorkLink w;
-  w.link.receiver = r;
-  w.link.sender = s;
-  if (choose_split(state, w) == Action::keep) return std::nullopt;
-  return SplitTest{power_per_form_factor(state, w), state.threshold};
 }
 
 // The oracle's error of a traced link (docs/solver.md S3): a partial link may vary over [0, Fmax].
@@ -221,8 +205,7 @@ WorkLinks split_links(const SolverState& state, const WorkLinks& work, const std
     child_pairs(state, work[i], action[i], pairs);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       bool ok = false;
-      const std::optional<SplitTest> split = split_test(state, pairs[k].first, pairs[k].second);
-      next[offset[i] + k] = make_link(state, pairs[k].first, pairs[k].second, ok, split ? &*split : nullptr);
+      next[offset[i] + k] = make_link(state, pairs[k].first, pairs[k].second, ok);
       usable[offset[i] + k] = ok ? 1 : 0;
     }
   });
@@ -417,13 +400,6 @@ void refine_round(SolverState& state, WorkLinks& links, RefineCounters& counters
     const bool over_budget = work.size() + kept.size() > budget;
     if (over_budget) counters.over_budget = true;
     const bool stop = progress.cancelled() || over_budget;
-    // A link whose quadrature stopped at the split test (split_test) has no F; kept now, it needs one.
-    if (stop)
-      tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
-        if (!work[i].estimate_cut) return;
-        bool ok = false;
-        work[i] = make_link(state, work[i].link.receiver, work[i].link.sender, ok);
-      });
     std::vector<Action> action(work.size());
     // Paper 2 / docs/solver.md S3: the oracle, first without visibility, then with it where it decides.
     tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {

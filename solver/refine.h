@@ -15,7 +15,6 @@ namespace thrifty::solver {
 struct WorkLink {
   Link link;
   bool has_visibility = false;  ///< V and partial are estimated
-  bool estimate_cut = false;    ///< F not estimated: the quadrature stopped once the link was sure to split
   std::uint16_t blocked = 0;    ///< VisibilityEstimate::blocked of its rays, for the passes over the final links
 };
 
