@@ -223,6 +223,12 @@ std::vector<NodeId> split_targets(const WorkLinks& work, const std::vector<Actio
   return targets;
 }
 
+// A kept link, by its part and its index in it (KeptLinks).
+struct Place {
+  std::uint32_t part = 0;
+  std::uint32_t index = 0;
+};
+
 // The links a round keeps, pass after pass, as parts joined only when the whole list is needed: appending to one
 // vector copied every kept link again at each growth, serially.
 class KeptLinks {
@@ -242,24 +248,30 @@ class KeptLinks {
     });
   }
 
-  // The parts, in the order kept; a part may be replaced by its compaction (the receiver rule), then recount().
-  std::vector<WorkLinks>& parts() { return parts_; }
-  void recount() {
-    size_ = 0;
-    for (const WorkLinks& p : parts_) size_ += p.size();
+  // The parts, in the order kept. A link taken out (remove) stays in its part with receiver kNoNode until take().
+  const std::vector<WorkLinks>& parts() const { return parts_; }
+
+  // Takes the links at `places` out: they are only marked, as compacting a part of millions of links for the few
+  // a receiver hands on was most of what the receiver rule cost.
+  void remove(const std::vector<Place>& places) {
+    for (const Place& at : places) parts_[at.part][at.index].link.receiver = kNoNode;
+    size_ -= places.size();
+    removed_ += places.size();
   }
 
   // Every kept link, in the order kept; the parts are emptied.
   WorkLinks take() {
     WorkLinks all = parts_.size() == 1 ? std::move(parts_.front()) : ordered_concat(parts_);
+    if (removed_ > 0) all = ordered_compact(all, [&](std::size_t i) { return all[i].link.receiver != kNoNode; });
     parts_.clear();
-    size_ = 0;
+    size_ = removed_ = 0;
     return all;
   }
 
  private:
   std::vector<WorkLinks> parts_;
-  std::size_t size_ = 0;
+  std::size_t size_ = 0;     // links kept and not removed
+  std::size_t removed_ = 0;
 };
 
 }  // namespace
@@ -290,12 +302,6 @@ WorkLinks initial_links(const SolverState& state) {
   return links;
 }
 
-// A kept link, by its part and its index in it (KeptLinks).
-struct Place {
-  std::uint32_t part = 0;
-  std::uint32_t index = 0;
-};
-
 // docs/solver.md S6, the receiver's own error: each link into a coarse surface may pass the threshold while
 // their errors, which add up over the receiver (a floor piece half under a block, lit by a hundred wall pieces
 // each partly hidden), do not. Receivers whose links' errors sum past the threshold give their links to their
@@ -307,13 +313,16 @@ struct Place {
 // (docs/solver.md "Less work per link": looking at every link again after each pass was a tenth of the solve).
 WorkLinks over_receivers(SolverState& state, KeptLinks& kept, std::vector<std::uint8_t>& fresh,
                          RefineCounters& counters) {
-  std::vector<WorkLinks>& parts = kept.parts();
+  const std::vector<WorkLinks>& parts = kept.parts();
   // The links into fresh receivers, in link order (parts in order, each in its order).
   std::vector<Place> places;
   for (std::uint32_t p = 0; p < parts.size(); ++p) {
     const WorkLinks& part = parts[p];
     const std::vector<std::size_t> at = ordered_offsets(
-        part.size(), [&](std::size_t i) -> std::size_t { return fresh[part[i].link.receiver] != 0 ? 1 : 0; });
+        part.size(), [&](std::size_t i) -> std::size_t {
+          const NodeId r = part[i].link.receiver;
+          return r != kNoNode && fresh[r] != 0 ? 1 : 0;
+        });
     const std::size_t base = places.size();
     places.resize(base + at.back());
     tbb::parallel_for(std::size_t(0), part.size(), [&](std::size_t i) {
@@ -372,14 +381,7 @@ WorkLinks over_receivers(SolverState& state, KeptLinks& kept, std::vector<std::u
   tbb::parallel_for(std::size_t(0), moved_places.size(), [&](std::size_t k) {
     over[k] = parts[moved_places[k].part][moved_places[k].index];
   });
-  // The parts that gave links lose them, each compacted in its order.
-  for (std::size_t k = 0; k < moved_places.size();) {
-    const std::uint32_t p = moved_places[k].part;
-    std::vector<std::uint8_t> gone(parts[p].size(), 0);
-    for (; k < moved_places.size() && moved_places[k].part == p; ++k) gone[moved_places[k].index] = 1;
-    parts[p] = ordered_compact(parts[p], [&](std::size_t i) { return gone[i] == 0; });
-  }
-  kept.recount();
+  kept.remove(moved_places);
   // New children in link order (split_surfaces), so node ids never depend on scheduling.
   std::vector<NodeId> targets(over.size());
   for (std::size_t i = 0; i < over.size(); ++i) targets[i] = over[i].link.receiver;
