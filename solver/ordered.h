@@ -8,16 +8,28 @@
 #include <cstdint>
 #include <vector>
 
+#include <cstdlib>
 #include <memory>
+#include <new>
 #include <utility>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include <tbb/parallel_for.h>
 
 namespace thrifty::solver {
 
+/// Allocations of at least this many bytes ask for transparent huge pages (FillLater).
+inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
+
 /// An allocator whose value-less construction leaves the memory as it is, for plain data (aggregates of numbers)
 /// only: a vector of it is sized without a serial pass of stores and page faults, and its pages are first touched
 /// by the parallel tasks that fill it. The fill must write every element before it is read.
+/// A block of kHugePageBytes or more is aligned to them and advised as huge pages (Linux, where transparent huge
+/// pages are on for advised memory): the link vectors a refinement pass allocates afresh took one page fault per
+/// 4 KB, a sixth of the library's solve (docs/performance.md, "Less work per link").
 template <class T>
 struct FillLater : std::allocator<T> {
   template <class U>
@@ -27,6 +39,21 @@ struct FillLater : std::allocator<T> {
   FillLater() = default;
   template <class U>
   FillLater(const FillLater<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kHugePageBytes) return std::allocator<T>::allocate(n);
+    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    void* p = std::aligned_alloc(kHugePageBytes, rounded);
+    if (p == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    madvise(p, rounded, MADV_HUGEPAGE);  // advice only: without huge pages the memory is as before
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < kHugePageBytes) std::allocator<T>::deallocate(p, n);
+    else std::free(p);
+  }
   template <class U>
   void construct(U*) noexcept {}
   template <class U, class... Args>
