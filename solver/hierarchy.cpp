@@ -13,6 +13,7 @@
 #include <tbb/parallel_sort.h>
 
 #include "solver/ordered.h"
+#include "solver/visibility.h"
 
 namespace thrifty::solver {
 namespace {
@@ -59,6 +60,7 @@ class BvhBuilder {
     sol.nodes.clear();
     state_.extra.clear();
     state_.member_cdf.assign(1, 0.0);
+    state_.member_samples.clear();
     if (n == 0) {
       sol.root = kNoNode;
       return;
@@ -85,6 +87,7 @@ class BvhBuilder {
     state_.member_cdf.assign(n + 1, 0.0);
     for (std::size_t i = 0; i < n; ++i)
       state_.member_cdf[i + 1] = state_.member_cdf[i] + tris_[sol.cluster_members[i]].area;
+    prepare_member_samples(state_);
   }
 
  private:

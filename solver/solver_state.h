@@ -37,6 +37,15 @@ inline float facing_area(const std::array<glm::vec3, 6>& facing, glm::vec3 d) {
   return area;
 }
 
+/// A cluster member as the visibility samples it (visibility.cpp), stored in cluster_members order: a cluster's
+/// members lie side by side, and a sample reads one record instead of cluster_members and the input triangle.
+struct MemberSample {
+  glm::vec3 p[3];
+  glm::vec3 normal;
+  float pull = 0.0f;            ///< how far sample points are pulled towards the centroid (visibility.cpp)
+  std::uint32_t triangle = 0;   ///< the input triangle
+};
+
 struct SolverState {
   const InputGeometry& geometry;
   const scene::RadiositySettings& settings;
@@ -49,6 +58,8 @@ struct SolverState {
   /// members whose normal's largest component is +x, -x, +y, -y, +z, -z. A cluster's front-facing projected area
   /// towards unit d is about sum over the six of max(0, a . d): exact for a box along the axes (facing_area()).
   std::vector<std::array<glm::vec3, 6>> facing;
+  /// Per entry of solution.cluster_members (prepare_member_samples, visibility.h); empty: read the triangles.
+  std::vector<MemberSample> member_samples{};
 };
 
 }  // namespace thrifty::solver

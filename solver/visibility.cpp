@@ -5,6 +5,7 @@
 #include <optional>
 
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 #include "lang/numerics/counter_stream.h"
 #include "lang/numerics/hash.h"
@@ -45,6 +46,8 @@ struct Inset {
         std::max({glm::length(c[0] - centre), glm::length(c[1] - centre), glm::length(c[2] - centre)});
     pull = reach > 0.0f ? std::clamp(16.0f * state.geometry.tracer.epsilon() / reach, 1e-4f, 0.05f) : 0.0f;
   }
+  // A member's, with the pull computed once for it (MemberSample).
+  explicit Inset(const MemberSample& m) : centre((m.p[0] + m.p[1] + m.p[2]) / 3.0f), pull(m.pull) {}
 
   glm::vec3 point(const glm::vec3 (&c)[3], float u, float v) const {
     const glm::vec3 p = on_triangle(c, u, v);
@@ -74,6 +77,10 @@ SurfacePoint sample_node(const SolverState& state, const End& end, float u, floa
   std::size_t k = static_cast<std::size_t>(std::upper_bound(begin, end_it, target) - cdf.begin()) - 1;
   double width = cdf[k + 1] - cdf[k];
   float rest = width > 0.0 ? static_cast<float>(std::clamp((target - cdf[k]) / width, 0.0, 0.99999994)) : 0.5f;
+  if (!state.member_samples.empty()) {
+    const MemberSample& m = state.member_samples[k];
+    return {Inset(m).point(m.p, rest, v), m.normal, m.triangle};
+  }
   const std::uint32_t triangle = state.solution.cluster_members[k];
   const InputTriangle& t = state.geometry.triangles[triangle];
   return {Inset(state, t.p).point(t.p, rest, v), t.normal, triangle};
@@ -190,6 +197,19 @@ int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out, flo
 }
 
 }  // namespace
+
+void prepare_member_samples(SolverState& state) {
+  const std::vector<std::uint32_t>& members = state.solution.cluster_members;
+  state.member_samples.resize(members.size());
+  tbb::parallel_for(std::size_t(0), members.size(), [&](std::size_t k) {
+    const InputTriangle& t = state.geometry.triangles[members[k]];
+    MemberSample& m = state.member_samples[k];
+    std::copy(t.p, t.p + 3, m.p);
+    m.normal = t.normal;
+    m.pull = Inset(state, t.p).pull;
+    m.triangle = members[k];
+  });
+}
 
 VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeId s, bool stop_when_partial) {
   Segment segments[kMaxShadowRays];

@@ -30,6 +30,9 @@ inline constexpr int kKnownPairs = 16;
 /// partial, docs/solver.md "Rays only where they decide"); otherwise the result is the same with or without it.
 VisibilityEstimate estimate_visibility(const SolverState& state, NodeId r, NodeId s, bool stop_when_partial = false);
 
+/// Fills state.member_samples from the cluster members and the tracer's epsilon (after the hierarchy is built).
+void prepare_member_samples(SolverState& state);
+
 /// An unblocked sample pair's sender end: where it lies, on which input triangle, and the pair's kernel weight.
 struct SenderPoint {
   glm::vec3 p{0.0f};
