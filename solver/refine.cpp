@@ -268,10 +268,13 @@ class KeptLinks {
     }
   }
 
-  // Every kept link, in the order kept; the parts are emptied.
+  // Every kept link, in the order kept; the parts are emptied. Marked links leave their parts first, part by
+  // part, so that no more than the parts and their concatenation are held at once.
   WorkLinks take() {
+    removed_.resize(parts_.size(), 0);
+    for (std::size_t p = 0; p < parts_.size(); ++p)
+      if (removed_[p] > 0) parts_[p] = live(parts_[p]);
     WorkLinks all = parts_.size() == 1 ? std::move(parts_.front()) : ordered_concat(parts_);
-    if (std::any_of(removed_.begin(), removed_.end(), [](std::size_t n) { return n > 0; })) all = live(all);
     parts_.clear();
     removed_.clear();
     size_ = 0;
