@@ -15,6 +15,7 @@ namespace thrifty::solver {
 struct WorkLink {
   Link link;
   bool has_visibility = false;  ///< V and partial are estimated
+  std::uint16_t blocked = 0;    ///< VisibilityEstimate::blocked of its rays, for the passes over the final links
 };
 
 /// Links in the solver's hands: sized without a serial initialisation, then filled by parallel tasks.
