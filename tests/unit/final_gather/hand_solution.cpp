@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
@@ -149,6 +150,22 @@ HandScene make_hand_scene(const HandSceneSpec& spec) {
     for (int k = 0; k < 3; ++k) mesh.vertex_B[indices[3 * t + k]] += sol.nodes[t + 1].B, count[indices[3 * t + k]] += 1;
   for (std::size_t v = 0; v < grid_points.size(); ++v) mesh.vertex_B[v] /= std::max(1.0f, count[v]);
   return scene;
+}
+
+solver::Node surface(glm::vec3 a, glm::vec3 b, glm::vec3 c, solver::NodeId parent, std::uint32_t input) {
+  solver::Node n;
+  n.kind = solver::NodeKind::surface;
+  n.parent = parent;
+  n.input_triangle = input;
+  n.corner[0] = a, n.corner[1] = b, n.corner[2] = c;
+  n.normal = glm::normalize(glm::cross(b - a, c - a));
+  n.area = 0.5f * glm::length(glm::cross(b - a, c - a));
+  n.centroid = (a + b + c) / 3.0f;
+  n.radius = std::max({glm::length(a - n.centroid), glm::length(b - n.centroid), glm::length(c - n.centroid)});
+  n.box_lo = glm::min(glm::min(a, b), c);
+  n.box_hi = glm::max(glm::max(a, b), c);
+  n.rho = glm::vec3(0.5f);
+  return n;
 }
 
 }  // namespace thrifty::gather::testing

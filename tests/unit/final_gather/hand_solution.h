@@ -36,4 +36,8 @@ struct HandScene {
 
 HandScene make_hand_scene(const HandSceneSpec& spec);
 
+/// A surface node over triangle (a, b, c) with its derived fields (normal, area, centroid, ball, box) and
+/// reflectance 0.5, for solutions built by hand.
+solver::Node surface(glm::vec3 a, glm::vec3 b, glm::vec3 c, solver::NodeId parent, std::uint32_t input);
+
 }  // namespace thrifty::gather::testing

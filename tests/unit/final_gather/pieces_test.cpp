@@ -18,21 +18,7 @@
 namespace thrifty::gather {
 namespace {
 
-solver::Node surface(glm::vec3 a, glm::vec3 b, glm::vec3 c, solver::NodeId parent, std::uint32_t input) {
-  solver::Node n;
-  n.kind = solver::NodeKind::surface;
-  n.parent = parent;
-  n.input_triangle = input;
-  n.corner[0] = a, n.corner[1] = b, n.corner[2] = c;
-  n.normal = glm::normalize(glm::cross(b - a, c - a));
-  n.area = 0.5f * glm::length(glm::cross(b - a, c - a));
-  n.centroid = (a + b + c) / 3.0f;
-  n.radius = std::max({glm::length(a - n.centroid), glm::length(b - n.centroid), glm::length(c - n.centroid)});
-  n.box_lo = glm::min(glm::min(a, b), c);
-  n.box_hi = glm::max(glm::max(a, b), c);
-  n.rho = glm::vec3(0.5f);
-  return n;
-}
+using testing::surface;
 
 // Node 0: root cluster over {1, 2}. 1: the receiver (input triangle 0, z = 0, facing up), split into leaves 3-6.
 // 2: a cluster over the two light triangles 7, 8 (input 1, 2) at z = 1 facing down, B = 1.

@@ -10,27 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "gather/final_gather/leaf_links.h"
+#include "hand_solution.h"
 #include "lang/numerics/hash.h"
 #include "solver/solution.h"
 
 namespace thrifty::gather {
 namespace {
 
-solver::Node surface(glm::vec3 a, glm::vec3 b, glm::vec3 c, solver::NodeId parent, std::uint32_t input) {
-  solver::Node n;
-  n.kind = solver::NodeKind::surface;
-  n.parent = parent;
-  n.input_triangle = input;
-  n.corner[0] = a, n.corner[1] = b, n.corner[2] = c;
-  n.normal = glm::normalize(glm::cross(b - a, c - a));
-  n.area = 0.5f * glm::length(glm::cross(b - a, c - a));
-  n.centroid = (a + b + c) / 3.0f;
-  n.radius = std::max({glm::length(a - n.centroid), glm::length(b - n.centroid), glm::length(c - n.centroid)});
-  n.box_lo = glm::min(glm::min(a, b), c);
-  n.box_hi = glm::max(glm::max(a, b), c);
-  n.rho = glm::vec3(0.5f);
-  return n;
-}
+using testing::surface;
 
 // A cluster over the surface nodes [first, first + count) of `nodes`, with the solver's bounds (area-weighted
 // centroid, the ball about it and the box over the member corners).
