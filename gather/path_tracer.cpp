@@ -26,8 +26,8 @@ float max_component(glm::vec3 c) { return std::max(c.x, std::max(c.y, c.z)); }
 
 }  // namespace
 
-PathTracer::PathTracer(const solver::InputGeometry& geometry, int max_bounces)
-    : geometry_(geometry), max_bounces_(std::max(1, max_bounces)), area_pdf_(geometry.triangles.size(), 0.0f) {
+PathTracer::PathTracer(const solver::InputGeometry& geometry, int max_bounces, const SurfaceTextures* textures)
+    : geometry_(geometry), max_bounces_(std::max(1, max_bounces)), textures_(textures), area_pdf_(geometry.triangles.size(), 0.0f) {
   // Emitters are chosen in proportion to their power A * Y(Be); the sum runs in index order (deterministic).
   double total = 0.0;
   std::vector<double> power;
@@ -91,8 +91,9 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertex
     // A surface seen from behind reflects nothing (the tracer shows a double-sided surface's facing side).
     if (cos_front <= 0.0f) break;
     const glm::vec3 n = tri.normal;
-    if (max_component(tri.rho) <= 0.0f) break;
-    glm::vec3 reflect = beta * tri.rho;
+    const glm::vec3 rho = textures_ ? textures_->rho(hit.triangle, x, tri.rho) : tri.rho;
+    if (max_component(rho) <= 0.0f) break;
+    glm::vec3 reflect = beta * rho;
     bool stratified = first != nullptr && bounce == 0;
     glm::vec2 u_light = stratified ? first->light : rng.uniform2();
     glm::vec2 u_bounce = stratified ? first->bounce : rng.uniform2();
@@ -106,7 +107,7 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertex
     if (bounce + 1 >= kRouletteAfter) {
       // Survival by the vertex's albedo: the path ends at the rate its energy decays, and the throughput of a
       // survivor stays near its value at the first roulette instead of jumping up.
-      float survive = std::min(1.0f, max_component(tri.rho));
+      float survive = std::min(1.0f, max_component(rho));
       if (rng.uniform() >= survive) break;
       beta /= survive;
     }

@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "gather/final_gather/surface_textures.h"
 #include "gather/screen/camera.h"
 #include "gather/screen/pixel_sampling.h"
 #include "solver/input_geometry.h"
@@ -24,8 +25,9 @@ struct FirstVertexSample {
 class PathTracer {
  public:
   /// Builds the emitter distribution over `geometry` (which must outlive the tracer). `max_bounces` >= 1 is the
-  /// most reflections a path may have (1: direct light only).
-  PathTracer(const solver::InputGeometry& geometry, int max_bounces);
+  /// most reflections a path may have (1: direct light only). `textures` (optional, outliving the tracer): each
+  /// hit reflects with its texture's reflectance there (docs/rendering.md, "Textures").
+  PathTracer(const solver::InputGeometry& geometry, int max_bounces, const SurfaceTextures* textures = nullptr);
 
   /// Radiance (W / (m^2 sr) per channel) arriving at ray.origin from -ray.direction; one sample, random numbers
   /// from `first` at the first hit (from `rng` if null) and from `rng` after it. Thread-safe.
@@ -39,6 +41,7 @@ class PathTracer {
 
   const solver::InputGeometry& geometry_;
   int max_bounces_;
+  const SurfaceTextures* textures_;
   std::vector<std::uint32_t> emitters_;  ///< emitting triangle indices
   std::vector<float> cdf_;               ///< cumulative power share per emitter, last = 1
   std::vector<float> area_pdf_;          ///< per input triangle: P(pick it) / area, 0 for non-emitters

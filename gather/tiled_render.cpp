@@ -141,6 +141,7 @@ struct TiledRender::Impl {
   Frame frame;
   bool coherent = false;
   std::unique_ptr<LeafMeshView> view;
+  SurfaceTextures textures;  // the scene's textures for thrifty, brute and path (method radiosity keeps the mean)
   std::unique_ptr<PathTracer> tracer;
   std::unique_ptr<FinalGather> gather;
   mutable RenderFigures figures;  // render() adds the coherence report
@@ -159,8 +160,9 @@ void TiledRender::Impl::prepare(scene::Progress& progress) {
   bool needs_view = method != scene::GatherMethod::path || request.want_mesh;
   if (request.solution && needs_view) view = std::make_unique<LeafMeshView>(*request.solution);
   figures.primary_rays = static_cast<double>(frame.width) * frame.height * frame.antialias * frame.antialias;
+  if (request.scene && request.geometry) textures = SurfaceTextures(*request.scene, *request.geometry);
   if (method == scene::GatherMethod::path) {
-    tracer = std::make_unique<PathTracer>(*request.geometry, settings.gather.path_depth);
+    tracer = std::make_unique<PathTracer>(*request.geometry, settings.gather.path_depth, &textures);
     double pixels = static_cast<double>(frame.width) * frame.height, samples = settings.gather.path_samples;
     figures.primary_rays = pixels * samples;
     figures.path = RenderFigures::Path{pixels * samples, samples, static_cast<double>(tracer->emitter_count())};
@@ -172,7 +174,8 @@ void TiledRender::Impl::prepare(scene::Progress& progress) {
     std::vector<std::uint32_t> seen = samples_per_triangle(*view, frame, coherent, progress);
     figures.gather->visible_seconds = visible_clock.seconds();
     SenderListCache* lists = request.reuse ? &request.reuse->lists() : nullptr;
-    gather = std::make_unique<FinalGather>(*request.geometry, *request.solution, settings, progress, seen, lists);
+    gather = std::make_unique<FinalGather>(*request.geometry, *request.solution, settings, progress, seen, lists,
+                                           &textures);
     figures.gather->preparation = gather->preparation();
   }
 }

@@ -24,6 +24,7 @@ struct Modifier {
   std::string text = {};
   ObjectRef clipper = nullptr;  ///< clipped_by's object
   Item at = {};                 ///< clipped_by's word, for errors
+  glm::mat4 frame{1.0f};        ///< material: the object's transforms written after its texture (they move it)
 };
 
 using Maker = ShapeMaker;
@@ -219,6 +220,7 @@ Maker read_mesh(Evaluator& ev, Cursor& c) {
 struct PovLook {
   std::optional<TextureValue> texture;
   std::optional<Item> at;
+  std::size_t after = 0;  ///< the modifiers written before the last texture or pigment (which do not move it)
 };
 
 bool read_look(Evaluator& ev, Cursor& c, const Item& item, PovLook& look) {
@@ -242,7 +244,16 @@ bool read_look(Evaluator& ev, Cursor& c, const Item& item, PovLook& look) {
 // The look's material, as a modifier after the others (a material does not depend on where it is applied).
 void add_look(Evaluator& ev, const PovLook& look, std::vector<Modifier>& out) {
   if (!look.texture) return;
-  out.push_back({Modifier::Kind::material, {}, texture_material(ev, *look.texture, ev.location(*look.at))});
+  glm::mat4 frame(1.0f);
+  for (std::size_t i = look.after; i < out.size(); ++i) {
+    const Modifier& m = out[i];
+    if (m.kind == Modifier::Kind::translate) frame = translate_matrix(f(m.v)) * frame;
+    if (m.kind == Modifier::Kind::rotate) frame = rotate_matrix(f(m.v)) * frame;
+    if (m.kind == Modifier::Kind::scale) frame = scale_matrix(f(m.v)) * frame;
+  }
+  Modifier m{Modifier::Kind::material, {}, texture_material(ev, *look.texture, ev.location(*look.at))};
+  m.frame = frame;
+  out.push_back(m);
 }
 
 // clipped_by { objects }: the objects to clip by (POV-Ray clips by each), or none for POV-Ray's
@@ -280,6 +291,7 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
   using K = Modifier::Kind;
   const std::string flag = item.node->is(NodeKind::identifier) ? item.node->string() : std::string();
   if (read_look(ev, c, item, look)) {
+    if (w == "texture" || w == "pigment") look.after = out.size();
     return true;
   } else if (flag == "inverse") {
     out.push_back({K::inverse});
@@ -336,13 +348,17 @@ void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
                             : m.kind == K::scale   ? scale_matrix(f(m.v))
                                                    : glm::mat4(1.0f);
     p.world_from_shape = moved * p.world_from_shape;
+    p.world_from_texture = moved * p.world_from_texture;
     if (m.kind == K::inverse) p.inverted = !p.inverted;
     switch (m.kind) {
       case K::translate: transform(p.triangles, moved); break;
       case K::rotate: transform(p.triangles, moved); break;
       case K::scale: transform(p.triangles, moved); break;
       case K::material:
-        if (own || !p.material) p.material = m.material;
+        if (own || !p.material) {
+          p.material = m.material;
+          p.world_from_texture = m.frame;
+        }
         break;
       case K::double_sided: p.double_sided = true; break;
       case K::name:

@@ -4,6 +4,11 @@
 // ignored with one warning per kind.
 #include <algorithm>
 #include <cstdio>
+#include <optional>
+
+#include <glm/matrix.hpp>
+
+#include "lang/shapes.h"
 
 #include "lang/statements.h"
 
@@ -68,7 +73,8 @@ ColourValue colour_of(Evaluator& ev, const Item& item, const Value& v, std::stri
 // The colours of a colour_map / pigment_map: `[value colour]` or `[value pigment]` entries (or the old
 // `[v1, v2 colour1 colour2]`), or a declared map, which thrifty's includes declare as a pigment of its mean;
 // numbers are the entries' places, the rest colours.
-void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out) {
+// With `values`, each colour's place in the map goes there too (a declared map's one colour at 0).
+void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out, std::vector<double>* values) {
   Cursor c(ev, block);
   while (std::optional<Item> entry = c.next()) {
     if (entry->node->is(NodeKind::identifier) && !ev.lookup(entry->node->string())) {
@@ -77,19 +83,37 @@ void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out
     }
     if (kind_of(*entry->node) == ItemKind::expression) {  // a declared map (woodmaps.inc declares them as pigments)
       out.push_back(colour_of(ev, *entry, ev.evaluate(*entry), "in a map"));
+      if (values) values->push_back(0.0);
       continue;
     }
     if (kind_of(*entry->node) != ItemKind::bracket) misplaced(ev, *entry, "in a map", "'[value colour]' entries");
     Cursor e(ev, *entry);
+    std::vector<double> places;  // the entry's numbers: `[v colour]`, or the old `[v1, v2 colour1 colour2]`
+    std::size_t colours = 0;
+    auto place = [&] {
+      if (!values) return;
+      values->push_back(places.empty() ? 0.0 : places[std::min(colours, places.size() - 1)]);
+      ++colours;
+    };
     while (std::optional<Item> item = e.next()) {
       if (kind_of(*item->node) == ItemKind::comma || kind_of(*item->node) == ItemKind::block) continue;
       if (word_of(*item) == "pigment") {
         out.push_back(read_pigment_block(ev, *item, expect_block(ev, e, *item))->colour);
+        place();
         continue;
       }
       const std::string name = name_of(*item);
       if (name == "color_map" || name == "colour_map" || name == "pigment_map") {  // a pattern's own map
-        map_colours(ev, expect_block(ev, e, *item), out);
+        if (!values) {  // for the mean alone: every colour of the inner map counts, as before textures were drawn
+          map_colours(ev, expect_block(ev, e, *item), out, nullptr);
+          continue;
+        }
+        std::vector<ColourValue> inner;
+        map_colours(ev, expect_block(ev, e, *item), inner, nullptr);
+        ColourValue mean{glm::dvec3(inner.empty() ? 0.5 : 0.0)};  // an entry's own pattern: its mean, here
+        for (const ColourValue& l : inner) mean.rgb += l.rgb / double(inner.size());
+        out.push_back(mean);
+        place();
         continue;
       }
       if (kind_of(*item->node) == ItemKind::word) {  // a pattern's transform: scale, rotate, ...
@@ -100,8 +124,12 @@ void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out
       if (item->node->is(NodeKind::identifier) && !ev.lookup(item->node->string())) continue;
       if (item->node->is(NodeKind::function_literal)) continue;
       Value v = ev.evaluate(*item);
-      if (std::holds_alternative<double>(v) && !item->node->is(NodeKind::colour_expression)) continue;
+      if (std::holds_alternative<double>(v) && !item->node->is(NodeKind::colour_expression)) {
+        if (colours == 0) places.push_back(std::get<double>(v));
+        continue;
+      }
       out.push_back(colour_of(ev, *item, v, "in a map entry"));
+      place();
     }
   }
 }
@@ -117,12 +145,37 @@ bool pattern_modifier(std::string_view w) {
   return false;
 }
 
+// The patterns thrifty draws (lang/scene/texture.h), by POV-Ray name; the others show their mean colour.
+std::optional<scene::Pattern> drawn_pattern(std::string_view name) {
+  using P = scene::Pattern;
+  static const std::pair<std::string_view, P> kDrawn[] = {
+      {"checker", P::checker}, {"hexagon", P::hexagon}, {"brick", P::brick},   {"gradient", P::gradient},
+      {"bozo", P::bozo},       {"spotted", P::spotted}, {"wood", P::wood},     {"onion", P::onion},
+      {"marble", P::marble},   {"leopard", P::leopard}, {"granite", P::granite}, {"agate", P::agate}};
+  for (const auto& [n, k] : kDrawn)
+    if (n == name) return k;
+  return std::nullopt;
+}
+
+// How many listed colours a cell pattern takes (0: the pattern reads a colour map).
+std::size_t cell_colours(scene::Pattern kind) {
+  return kind == scene::Pattern::checker ? 2 : kind == scene::Pattern::hexagon ? 3 : kind == scene::Pattern::brick ? 2 : 0;
+}
+
+// POV-Ray's default colours of the cell patterns: checker blue and green, hexagon blue, green and red; brick
+// thrifty's own (light grey mortar, brick red).
+std::vector<glm::vec3> default_colours(scene::Pattern kind) {
+  if (kind == scene::Pattern::checker) return {{0, 0, 1}, {0, 1, 0}};
+  if (kind == scene::Pattern::hexagon) return {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
+  return {{0.8f, 0.8f, 0.8f}, {0.6f, 0.2f, 0.1f}};
+}
+
 }  // namespace
 
 PigmentRef read_map_block(Evaluator& ev, const Item& word, const Item& block) {
   EvalLevel level(ev, word);
   std::vector<ColourValue> listed;
-  map_colours(ev, block, listed);
+  map_colours(ev, block, listed, nullptr);
   auto p = std::make_shared<PigmentValue>();
   p->colour = ColourValue{glm::dvec3(listed.empty() ? 0.5 : 0.0)};
   for (const ColourValue& l : listed) p->colour.rgb += l.rgb / double(listed.size());
@@ -136,6 +189,10 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
   p->name.clear();
   std::string pattern;
   std::vector<ColourValue> listed;
+  std::vector<double> places;  // per listed colour from a map: its place in the map
+  scene::Texture drawn;        // the pattern's settings, if it is one thrifty draws
+  glm::mat4 moved(1.0f);       // the block's transforms, in written order: pigment space from pattern space
+  bool transformed = false;
   bool first = true;
   while (std::optional<Item> item = c.next()) {
     const std::string name = name_of(*item);
@@ -143,7 +200,12 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
     first = false;
     if (pattern_word(name)) {
       pattern = name;
-      if (pattern_takes_argument(name) && c.peek()) c.next();  // its direction, count or block
+      if (name == "gradient" && c.peek()) {
+        Item v = *c.next();
+        drawn.direction = glm::vec3(ev.vector(v, "after 'gradient'"));
+      } else if (pattern_takes_argument(name) && c.peek()) {
+        c.next();  // its direction, count or block
+      }
       continue;
     }
     if (item->node->is(NodeKind::function_literal)) {  // a function pattern
@@ -168,11 +230,40 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
       continue;
     }
     if (name == "color_map" || name == "colour_map" || name == "pigment_map") {
-      map_colours(ev, expect_block(ev, c, *item), listed);
+      places.resize(listed.size(), 0.0);
+      map_colours(ev, expect_block(ev, c, *item), listed, &places);
+      continue;
+    }
+    if (name == "scale" || name == "rotate" || name == "translate") {
+      // They move the pattern (and a declared pigment's pattern this block starts from).
+      Item v = need_item(ev, c, "the value after '" + name + "'");
+      const glm::vec3 a(ev.vector(v, "after '" + name + "'"));
+      if (name == "scale" && (a.x == 0 || a.y == 0 || a.z == 0)) ev.fail(v, "a pattern's scale cannot be zero");
+      moved = (name == "scale" ? scale_matrix(a) : name == "rotate" ? rotate_matrix(a) : translate_matrix(a)) * moved;
+      transformed = true;
+      continue;
+    }
+    // The modifiers of the patterns thrifty draws.
+    if (name == "turbulence") {
+      Item v = need_item(ev, c, "the turbulence");
+      drawn.turbulence = glm::vec3(ev.vector(v, "after 'turbulence'"));
+      continue;
+    }
+    if (name == "octaves" || name == "omega" || name == "lambda" || name == "mortar") {
+      const double d = read_number(ev, c, "the " + name);
+      if (name == "octaves") drawn.octaves = std::clamp(static_cast<int>(d), 1, 10);
+      if (name == "omega") drawn.omega = static_cast<float>(d);
+      if (name == "lambda") drawn.lambda = static_cast<float>(d);
+      if (name == "mortar") drawn.mortar = static_cast<float>(d);
+      continue;
+    }
+    if (name == "brick_size") {
+      Item v = need_item(ev, c, "the brick size");
+      drawn.brick_size = glm::vec3(ev.vector(v, "after 'brick_size'"));
       continue;
     }
     if (kind_of(*item->node) == ItemKind::word) {
-      // scale, rotate, translate and the like move the pattern: nothing to show without one.
+      // Other transforms (matrix, transform) move the pattern too: not followed.
       if (c.peek() && kind_of(*c.peek()->node) != ItemKind::word) c.next();
       continue;
     }
@@ -192,7 +283,7 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
       continue;
     }
     if (kind_of(*item->node) == ItemKind::block || kind_of(*item->node) == ItemKind::comma) continue;
-    // Pattern modifiers (turbulence, octaves, lambda, warp { }, ...): they change detail thrifty does not show.
+    // Other pattern modifiers (warp { }, ramp_wave, ...): they change detail thrifty does not follow.
     if ((!pattern.empty() || pattern_modifier(name)) && item->node->is(NodeKind::identifier)) {
       skip_values(ev, c);
       continue;
@@ -200,16 +291,48 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
     misplaced(ev, *item, "in a pigment", "a colour, a declared pigment or a pattern");
   }
   if (!pattern.empty()) {
-    ev.warn_once("pattern", *word.node, word.context,
-                 "pigment patterns ('" + pattern + "' here) are shown as the mean of the colours they list: "
-                 "texture detail is not shown yet (reported once)");
+    const std::optional<scene::Pattern> kind = drawn_pattern(pattern);
+    if (!kind)
+      ev.warn_once("pattern " + pattern, *word.node, word.context,
+                   "pigment pattern '" + pattern + "' is not drawn yet: it shows the mean of the colours it lists "
+                   "(reported once per pattern)");
+    std::vector<glm::vec3> colours;
+    for (const ColourValue& l : listed) colours.push_back(glm::vec3(l.rgb));
     ColourValue mean{glm::dvec3(listed.empty() ? 0.5 : 0.0)};
     for (const ColourValue& l : listed) {
       mean.rgb += l.rgb / double(listed.size());
       mean.filter += l.filter / double(listed.size());
       mean.transmit += l.transmit / double(listed.size());
     }
+    p->pattern = nullptr;
+    if (kind) {
+      drawn.pattern = *kind;
+      const std::size_t cells = cell_colours(*kind);
+      if (cells > 0) {
+        // POV-Ray's default colours where fewer are listed; the mean is then of the colours drawn.
+        const std::vector<glm::vec3> defaults = default_colours(*kind);
+        for (std::size_t i = colours.size(); i < cells; ++i) colours.push_back(defaults[i]);
+        colours.resize(cells);
+        drawn.colours = colours;
+        if (listed.size() != cells) {
+          mean = ColourValue{};
+          for (const glm::vec3& k : colours) mean.rgb += glm::dvec3(k) / double(cells);
+        }
+      } else {
+        places.resize(listed.size(), 0.0);
+        for (std::size_t i = 0; i < listed.size(); ++i)
+          drawn.map.push_back({static_cast<float>(places[i]), colours[i]});
+        std::stable_sort(drawn.map.begin(), drawn.map.end(),
+                         [](const scene::ColourMapEntry& a, const scene::ColourMapEntry& b) { return a.value < b.value; });
+      }
+      drawn.pattern_from_world = glm::inverse(moved);
+      p->pattern = std::make_shared<const scene::Texture>(drawn);
+    }
     p->colour = mean;
+  } else if (p->pattern && transformed) {  // a declared patterned pigment, moved here
+    auto t = std::make_shared<scene::Texture>(*p->pattern);
+    t->pattern_from_world = t->pattern_from_world * glm::inverse(moved);
+    p->pattern = t;
   }
   return p;
 }
@@ -331,7 +454,15 @@ bool read_texture_item(Evaluator& ev, Cursor& c, const Item& item, TextureValue&
   } else if (w == "normal" || w == "interior" || w == "photons" || w == "media") {
     ignore_block(ev, c, item);
   } else if (w == "scale" || w == "rotate" || w == "translate") {
-    need_item(ev, c, "the value after '" + std::string(w) + "'");  // moves texture detail, not shown yet
+    // Moves the pattern of the pigment given so far (a later pigment is not moved, as in POV-Ray).
+    Item v = need_item(ev, c, "the value after '" + std::string(w) + "'");
+    const glm::vec3 a(ev.vector(v, "after '" + std::string(w) + "'"));
+    if (t.pigment.pattern && !(w == "scale" && (a.x == 0 || a.y == 0 || a.z == 0))) {
+      const glm::mat4 m = w == "scale" ? scale_matrix(a) : w == "rotate" ? rotate_matrix(a) : translate_matrix(a);
+      auto moved = std::make_shared<scene::Texture>(*t.pigment.pattern);
+      moved->pattern_from_world = moved->pattern_from_world * glm::inverse(m);
+      t.pigment.pattern = moved;
+    }
   } else if (is_name(item, "uv_mapping")) {  // places texture detail, not shown yet
   } else {
     return false;
@@ -389,7 +520,8 @@ MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::
   std::string name = t.name;
   if (name.empty()) name = t.pigment.name;
   char key[400];
-  std::snprintf(key, sizeof key, "%a %a %a %a %a %a ", rho.x, rho.y, rho.z, emission.x, emission.y, emission.z);
+  std::snprintf(key, sizeof key, "%a %a %a %a %a %a %p ", rho.x, rho.y, rho.z, emission.x, emission.y, emission.z,
+                static_cast<const void*>(t.pigment.pattern.get()));
   auto& cached = ev.pov.materials[key + name];
   if (!cached) {
     auto m = std::make_shared<MaterialValue>();
@@ -397,6 +529,11 @@ MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::
     m->material.diffuse = glm::vec3(rho);
     m->material.emission = glm::vec3(emission);
     m->material.where = where;
+    if (t.pigment.pattern) {  // the solution reflects the mean above; the gathers draw the pattern
+      auto texture = std::make_shared<scene::Texture>(*t.pigment.pattern);
+      texture->diffuse = static_cast<float>(t.finish.diffuse);
+      m->texture = texture;
+    }
     cached = m;
   }
   return cached;

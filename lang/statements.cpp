@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <glm/matrix.hpp>
+
 #include "lang/statements.h"
 
 namespace thrifty::lang {
@@ -138,6 +140,19 @@ void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
       b.scene.materials.push_back(p.material->material);
       b.material_index[p.material.get()] = mesh.material;
       b.used_materials.push_back(p.material);
+    }
+    // A drawn pattern, in the world: its own transforms, then the object's after it was given.
+    const MaterialValue* look = p.material ? p.material.get() : nullptr;
+    glm::mat4 world_from_texture = p.world_from_texture;
+    if (!p.material && ev.pov.default_set) {
+      look = texture_material(ev, ev.pov.default_texture, p.where).get();
+      world_from_texture = glm::mat4(1.0f);
+    }
+    if (look && look->texture) {
+      scene::Texture texture = *look->texture;
+      texture.pattern_from_world = texture.pattern_from_world * glm::inverse(world_from_texture);
+      mesh.texture = static_cast<std::uint32_t>(b.scene.textures.size());
+      b.scene.textures.push_back(std::move(texture));
     }
     b.triangles += mesh.triangle_count();
     if (b.triangles > kMaxTriangles)

@@ -18,6 +18,8 @@ namespace thrifty::lang {
 /// A material as written: the plain scene material it will become.
 struct MaterialValue {
   scene::Material material;
+  /// A POV-Ray pattern thrifty draws (the material then holds its mean colour), in its texture's space, or null.
+  std::shared_ptr<const scene::Texture> texture = nullptr;
 };
 
 /// One finished object's triangles in world space, before it is placed into the scene.
@@ -34,6 +36,9 @@ struct PendingMesh {
   std::shared_ptr<const std::function<ShapeResult(int)>> remake = nullptr;
   glm::mat4 world_from_shape{1.0f};  ///< with `remake`: the transforms applied since it was made
   bool inverted = false;             ///< with `remake`: turned inside out by inverse
+  /// With a textured material: the transforms applied to the object since its texture was given (a pattern
+  /// follows its object's later transforms, as in POV-Ray).
+  glm::mat4 world_from_texture{1.0f};
 };
 
 /// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).
@@ -67,10 +72,13 @@ struct ColourValue {
   bool operator==(const ColourValue&) const = default;
 };
 
-/// POV-Ray's pigment: one colour (a pattern is reduced to its average colour, pov_appearance.cpp).
+/// POV-Ray's pigment: one colour (a pattern's mean colour, pov_appearance.cpp) and, for a pattern thrifty draws,
+/// the pattern (its pattern_from_world maps the pigment's space to the pattern's; its diffuse is set later, from
+/// the finish).
 struct PigmentValue {
   ColourValue colour;
   std::string name;  ///< declared name, or empty
+  std::shared_ptr<const scene::Texture> pattern = nullptr;
 };
 
 /// POV-Ray's finish: what a diffuse renderer honours of it.

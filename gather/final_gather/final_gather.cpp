@@ -41,6 +41,8 @@ struct FinalGather::Impl {
         shader(s.leaf_mesh, data, sampler, brute, &s) {}
 
   void prepare(std::span<const std::uint32_t> samples, scene::Progress& progress, SenderListCache* cache);
+
+  const SurfaceTextures* textures = nullptr;
 };
 
 // The preparation's steps (preparation.h) in order: roles, lists (with the push), the vertex pass and the drop of
@@ -96,8 +98,10 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
 
 FinalGather::FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
                          const scene::Settings& settings, scene::Progress& progress,
-                         std::span<const std::uint32_t> samples, SenderListCache* lists)
+                         std::span<const std::uint32_t> samples, SenderListCache* lists,
+                         const SurfaceTextures* textures)
     : impl_(std::make_unique<Impl>(geometry, solution, settings)) {
+  impl_->textures = textures;
   impl_->prepare(samples, progress, lists);
 }
 
@@ -116,7 +120,9 @@ glm::vec3 FinalGather::radiance(std::uint32_t triangle, float u, float v, Sample
   r.n = e.normal;
   const double before = ts.timers.visibility + ts.timers.form_factor;
   glm::vec3 E = impl_->shader.irradiance(triangle, l, r, counts, ts.timers, ts.point);
-  glm::vec3 B = e.Be + e.rho * E;
+  // The texture's reflectance at the point where there is one (the solution reflected its mean).
+  const glm::vec3 rho = impl_->textures ? impl_->textures->rho(e.input_triangle, r.x, e.rho) : e.rho;
+  glm::vec3 B = e.Be + rho * E;
   double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ts.rest += spent - (ts.timers.visibility + ts.timers.form_factor - before);
   return B / glm::pi<float>();

@@ -10,6 +10,7 @@
 
 #include "gather/final_gather/costs.h"
 #include "gather/final_gather/sender_list_cache.h"
+#include "gather/final_gather/surface_textures.h"
 #include "lang/scene/progress.h"
 #include "lang/scene/settings.h"
 #include "lang/scene/statistics.h"
@@ -29,9 +30,12 @@ class FinalGather {
   /// them (plus the 1-ring the vertex oracle compares with); other corners resample every sender, as brute does.
   /// `lists` (optional, of this solution, used by one gather at a time) gives the sender lists earlier renders
   /// made and keeps this one's (sender_list_cache.h); the gather is the same bit for bit with or without it.
+  /// `textures` (optional, outliving the gather): radiance() reflects the irradiance with the texture's
+  /// reflectance at the point instead of the element's mean (docs/rendering.md, "Textures").
   FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
               const scene::Settings& settings, scene::Progress& progress,
-              std::span<const std::uint32_t> samples = {}, SenderListCache* lists = nullptr);
+              std::span<const std::uint32_t> samples = {}, SenderListCache* lists = nullptr,
+              const SurfaceTextures* textures = nullptr);
   ~FinalGather();
   FinalGather(const FinalGather&) = delete;
   FinalGather& operator=(const FinalGather&) = delete;

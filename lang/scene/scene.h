@@ -11,6 +11,7 @@
 
 #include "lang/scene/settings.h"
 #include "lang/scene/source_location.h"
+#include "lang/scene/texture.h"
 
 namespace thrifty::scene {
 
@@ -25,11 +26,16 @@ struct Material {
 };
 
 /// One object's triangles in world space. Each triangle's front normal is normalize(cross(b - a, c - a)).
+inline constexpr std::uint32_t kNoTexture = 0xFFFFFFFFu;
+
 struct Mesh {
   std::string name;                        ///< from `name "label"`, or empty
   std::vector<glm::vec3> positions;
   std::vector<std::uint32_t> indices;      ///< three per triangle, into positions
   std::uint32_t material = 0;              ///< index into Scene::materials
+  /// Index into Scene::textures, or kNoTexture. A textured mesh's material holds the texture's mean colour (what
+  /// the radiosity solution uses); the gathers shade with the texture (lang/scene/texture.h).
+  std::uint32_t texture = kNoTexture;
   bool double_sided = false;               ///< reflects on both sides (emission stays front-only)
   SourceLocation where;                    ///< where the object was written
 
@@ -51,6 +57,7 @@ struct Scene {
   std::string file;                   ///< the main scene file
   std::vector<Material> materials;
   std::vector<Mesh> meshes;
+  std::vector<Texture> textures;      ///< per textured mesh (a pattern follows its own object's transforms)
   std::optional<Camera> camera;       ///< the default camera: the unnamed one, else the first named; a render needs one
   std::vector<Camera> named_cameras;  ///< `camera "name" { ... }`, in file order
   Settings settings;                  ///< the base settings, defaults overridden by the file's settings block
