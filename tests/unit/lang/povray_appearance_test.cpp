@@ -147,7 +147,8 @@ TEST(PovAppearance, UnionPigment) {
   expect_near(r.scene.materials[r.scene.meshes[2].material].diffuse, {0.0f, 0.6f, 0.0f});
 }
 
-// A pattern is shown as the mean of the colours it lists (colour maps included), with one warning.
+// A drawn pattern's material is the mean of the colours it lists (colour maps included): what the radiosity
+// solution reflects; the pattern itself is the mesh's texture (povray_texture_test.cpp), without a warning.
 TEST(PovAppearance, PatternsAverage) {
   ParseResult ok = parse_snippet(
       "box { 0, 1 pigment { checker color rgb 1 color rgb 0 scale 0.5 } }\n"
@@ -155,10 +156,9 @@ TEST(PovAppearance, PatternsAverage) {
   ASSERT_TRUE(ok.ok()) << ok.diagnostics.format_all();
   expect_near(ok.scene.materials[ok.scene.meshes[1].material].diffuse, glm::vec3(0.3f));
   expect_near(ok.scene.materials[ok.scene.meshes[2].material].diffuse, {0.3f, 0.0f, 0.3f});
-  ASSERT_EQ(ok.diagnostics.items.size(), 1u);
-  EXPECT_EQ(ok.diagnostics.items[0].message,
-            "pigment patterns ('checker' here) are shown as the mean of the colours they list: texture detail is "
-            "not shown yet (reported once)");
+  EXPECT_NE(ok.scene.meshes[1].texture, scene::kNoTexture);
+  EXPECT_NE(ok.scene.meshes[2].texture, scene::kNoTexture);
+  EXPECT_TRUE(ok.diagnostics.items.empty()) << ok.diagnostics.format_all();
 }
 
 // Mistakes in appearance: exact diagnostics.

@@ -56,12 +56,13 @@ TEST(PovIncludes, ShapesMacrosMakeObjects) {
 }
 
 TEST(PovIncludes, DeclaredColourMapsFromWoodmaps) {
-  // woods.inc brings woodmaps.inc: color_map { M_Wood1A } takes a declared map; a pattern shows its mean.
+  // woods.inc brings woodmaps.inc: color_map { M_Wood1A } takes a declared map, which is its mean colour; wood
+  // is drawn, so no warning.
   ParseResult r = parse_snippet("#include \"woods.inc\"\n"
                                 "sphere { 0, 1 pigment { wood color_map { M_Wood1A } } finish { diffuse 1 } }\n"
                                 "sphere { 0, 1 pigment { P_WoodGrain18A color_map { M_Wood1B } } }\n");
   ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
-  ASSERT_EQ(r.diagnostics.items.size(), 1u);  // the pattern's one warning
+  EXPECT_TRUE(r.diagnostics.items.empty()) << r.diagnostics.format_all();
   EXPECT_NEAR(diffuse_of(r, 1).x, 0.72f, 1e-5f);
 }
 

@@ -1,0 +1,165 @@
+// POV-Ray patterns as textures (lang/scene/texture.h): what each pattern reads into the scene's texture, the
+// mean colour the material keeps for the radiosity solution, the pattern's frame through its own and its
+// object's transforms, and the one warning per pattern not drawn yet.
+#include <gtest/gtest.h>
+
+#include "lang/scene/texture.h"
+#include "lang_test_util.h"
+
+namespace thrifty::lang {
+namespace {
+
+using testing::parse_snippet;
+
+void expect_near(glm::vec3 a, glm::vec3 b, float tolerance = 1e-5f) {
+  EXPECT_NEAR(a.x, b.x, tolerance);
+  EXPECT_NEAR(a.y, b.y, tolerance);
+  EXPECT_NEAR(a.z, b.z, tolerance);
+}
+
+// The last mesh's texture of a snippet that parses without diagnostics.
+scene::Texture last_texture(const std::string& text, const scene::Material** material = nullptr) {
+  static ParseResult r;
+  r = parse_snippet(text);
+  EXPECT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_TRUE(r.diagnostics.items.empty()) << r.diagnostics.format_all();
+  if (r.scene.meshes.empty() || r.scene.meshes.back().texture == scene::kNoTexture) {
+    ADD_FAILURE() << "no texture";
+    return {};
+  }
+  if (material) *material = &r.scene.materials[r.scene.meshes.back().material];
+  return r.scene.textures[r.scene.meshes.back().texture];
+}
+
+// checker: POV-Ray's cell rule (colour 1 where floor x + floor y + floor z is even), the finish's diffuse, the
+// mean for the solution.
+TEST(PovTextures, Checker) {
+  const scene::Material* m = nullptr;
+  scene::Texture t = last_texture("box { -2, 2 pigment { checker rgb 1, rgb <0.2, 0.4, 0> } finish { diffuse 0.5 } }\n",
+                                  &m);
+  EXPECT_EQ(t.pattern, scene::Pattern::checker);
+  EXPECT_FLOAT_EQ(t.diffuse, 0.5f);
+  expect_near(scene::texture_colour(t, {0.5f, 0.0f, 0.5f}), glm::vec3(1.0f));
+  expect_near(scene::texture_colour(t, {1.5f, 0.0f, 0.5f}), {0.2f, 0.4f, 0.0f});
+  expect_near(scene::texture_colour(t, {-0.5f, 0.0f, 0.5f}), {0.2f, 0.4f, 0.0f});
+  expect_near(scene::texture_colour(t, {-0.5f, 0.0f, -0.5f}), glm::vec3(1.0f));
+  // A floor at y = 0 (or a hair below it) is in the y = 0 layer of cells.
+  expect_near(scene::texture_colour(t, {0.5f, -1e-6f, 0.5f}), glm::vec3(1.0f));
+  expect_near(scene::texture_reflectance(t, {1.5f, 0.0f, 0.5f}), {0.1f, 0.2f, 0.0f});
+  expect_near(m->diffuse, {0.3f, 0.35f, 0.25f});  // the mean of the two, times diffuse
+}
+
+// checker without colours: POV-Ray's blue and green.
+TEST(PovTextures, CheckerDefaultColours) {
+  const scene::Material* m = nullptr;
+  scene::Texture t = last_texture("box { 0, 1 pigment { checker } finish { diffuse 1 } }\n", &m);
+  expect_near(scene::texture_colour(t, {0.5f, 0.5f, 0.5f}), {0.0f, 0.0f, 1.0f});
+  expect_near(scene::texture_colour(t, {1.5f, 0.5f, 0.5f}), {0.0f, 1.0f, 0.0f});
+  expect_near(m->diffuse, {0.0f, 0.5f, 0.5f});
+}
+
+// The pattern's own scale, then the object's transforms written after the pigment move it; those before do not.
+TEST(PovTextures, FrameFollowsTheObject) {
+  scene::Texture t = last_texture("box { 0, 1 pigment { checker rgb 1, rgb 0 scale 0.5 } translate <0.5, 0, 0> }\n");
+  expect_near(scene::texture_colour(t, {0.75f, 0.1f, 0.1f}), glm::vec3(1.0f));  // pattern point (0.5, .2, .2)
+  expect_near(scene::texture_colour(t, {0.25f, 0.1f, 0.1f}), glm::vec3(0.0f));  // pattern point (-0.5, .2, .2)
+  scene::Texture before = last_texture("box { 0, 1 translate <0.5, 0, 0> pigment { checker rgb 1, rgb 0 } }\n");
+  expect_near(scene::texture_colour(before, {0.75f, 0.1f, 0.1f}), glm::vec3(1.0f));
+  expect_near(scene::texture_colour(before, {1.25f, 0.1f, 0.1f}), glm::vec3(0.0f));
+  // A declared object placed twice: each copy's pattern moves with it (a shared material cannot hold it).
+  ParseResult r = parse_snippet("#declare B = box { 0, 1 pigment { checker rgb 1, rgb 0 } }\n"
+                                "object { B } object { B translate x }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const std::size_t n = r.scene.meshes.size();
+  const scene::Texture& a = r.scene.textures[r.scene.meshes[n - 2].texture];
+  const scene::Texture& b = r.scene.textures[r.scene.meshes[n - 1].texture];
+  expect_near(scene::texture_colour(a, {1.5f, 0.5f, 0.5f}), glm::vec3(0.0f));
+  expect_near(scene::texture_colour(b, {1.5f, 0.5f, 0.5f}), glm::vec3(1.0f));
+  EXPECT_EQ(r.scene.meshes[n - 2].material, r.scene.meshes[n - 1].material);
+  // A texture's own transform moves its pigment's pattern.
+  scene::Texture moved = last_texture("box { 0, 1 texture { pigment { checker rgb 1, rgb 0 } scale 2 } }\n");
+  expect_near(scene::texture_colour(moved, {1.5f, 0.5f, 0.5f}), glm::vec3(1.0f));
+}
+
+// gradient: the map at frac(p . direction), interpolated linearly between entries, clamped at the ends.
+TEST(PovTextures, GradientColourMap) {
+  const scene::Material* m = nullptr;
+  scene::Texture t = last_texture(
+      "box { 0, 1 pigment { gradient y color_map { [0.2 rgb <1, 0, 0>] [0.6 rgb <0, 0, 1>] } } "
+      "finish { diffuse 1 } }\n",
+      &m);
+  EXPECT_EQ(t.pattern, scene::Pattern::gradient);
+  expect_near(scene::texture_colour(t, {0.0f, 0.1f, 0.0f}), {1.0f, 0.0f, 0.0f});
+  expect_near(scene::texture_colour(t, {0.0f, 0.4f, 0.0f}), {0.5f, 0.0f, 0.5f});
+  expect_near(scene::texture_colour(t, {0.0f, 0.9f, 0.0f}), {0.0f, 0.0f, 1.0f});
+  expect_near(scene::texture_colour(t, {0.0f, 1.4f, 0.0f}), {0.5f, 0.0f, 0.5f});  // repeats every unit
+  expect_near(m->diffuse, {0.5f, 0.0f, 0.5f});  // the mean of the listed colours, as before
+  // The old two-place entries `[v1, v2 colour1 colour2]`.
+  scene::Texture old = last_texture("box { 0, 1 pigment { gradient x color_map { [0, 1 rgb 0 rgb 1] } } }\n");
+  expect_near(scene::texture_colour(old, {0.25f, 0.0f, 0.0f}), glm::vec3(0.25f));
+}
+
+// hexagon: three colours, no two alike side by side; brick: mortar and brick.
+TEST(PovTextures, HexagonAndBrick) {
+  scene::Texture h = last_texture("box { 0, 1 pigment { hexagon rgb <1, 0, 0>, rgb <0, 1, 0>, rgb <0, 0, 1> } }\n");
+  EXPECT_EQ(h.pattern, scene::Pattern::hexagon);
+  expect_near(scene::texture_colour(h, {0.0f, 0.0f, 0.0f}), {1.0f, 0.0f, 0.0f});
+  const glm::vec3 east = scene::texture_colour(h, {1.732f, 0.0f, 0.0f});
+  const glm::vec3 north = scene::texture_colour(h, {0.866f, 0.0f, 1.5f});
+  EXPECT_NE(east, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_NE(north, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_NE(east, north);
+  scene::Texture b = last_texture("box { 0, 1 pigment { brick rgb 1, rgb <0.5, 0, 0> brick_size <2, 1, 2> "
+                                  "mortar 0.2 } }\n");
+  expect_near(scene::texture_colour(b, {1.0f, 0.5f, 1.0f}), {0.5f, 0.0f, 0.0f});
+  expect_near(scene::texture_colour(b, {0.05f, 0.5f, 1.0f}), glm::vec3(1.0f));
+  expect_near(scene::texture_colour(b, {1.0f, 0.98f, 1.0f}), glm::vec3(1.0f));
+}
+
+// The noise patterns read their map and turbulence; their values stay within the map's colours and are smooth.
+TEST(PovTextures, NoisePatterns) {
+  for (const char* name : {"bozo", "spotted", "wood", "marble", "onion", "leopard", "granite", "agate"}) {
+    scene::Texture t = last_texture(std::string("box { 0, 1 pigment { ") + name +
+                                    " color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.3 octaves 4 scale 0.5 } }\n");
+    EXPECT_EQ(t.turbulence, glm::vec3(0.3f)) << name;
+    EXPECT_EQ(t.octaves, 4) << name;
+    float lo = 1.0f, hi = 0.0f;
+    for (int i = 0; i < 200; ++i) {
+      const glm::vec3 p(0.037f * i, 0.011f * i, 0.023f * i);
+      const float v = scene::texture_colour(t, p).x;
+      EXPECT_GE(v, 0.0f) << name;
+      EXPECT_LE(v, 1.0f) << name;
+      lo = std::min(lo, v), hi = std::max(hi, v);
+      const float near = scene::texture_colour(t, p + glm::vec3(1e-4f)).x;
+      EXPECT_NEAR(v, near, 0.05f) << name << " at " << i;
+    }
+    EXPECT_GT(hi - lo, 0.1f) << name << " varies";
+  }
+  EXPECT_FLOAT_EQ(scene::gradient_noise({1.0f, 2.0f, -3.0f}), 0.5f);
+}
+
+// A pattern not drawn yet shows its mean colour with one warning per pattern kind, exact text.
+TEST(PovTextures, UndrawnPatternsWarnOncePerKind) {
+  ParseResult r = parse_snippet(
+      "box { 0, 1 pigment { ripples color_map { [0 rgb 1] [1 rgb 0] } } }\n"
+      "box { 0, 1 pigment { ripples color_map { [0 rgb 1] [1 rgb 0] } } }\n"
+      "box { 0, 1 pigment { radial color_map { [0 rgb <1, 0, 0>] [1 rgb 0] } } finish { diffuse 1 } }\n"
+      "box { 0, 1 pigment { checker rgb 1, rgb 0 } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.diagnostics.format_all(),
+            "t.scene:3:12: warning: pigment pattern 'ripples' is not drawn yet: it shows the mean of the colours it "
+            "lists (reported once per pattern)\n"
+            "  box { 0, 1 pigment { ripples color_map { [0 rgb 1] [1 rgb 0] } } }\n"
+            "             ^\n"
+            "t.scene:5:12: warning: pigment pattern 'radial' is not drawn yet: it shows the mean of the colours it "
+            "lists (reported once per pattern)\n"
+            "  box { 0, 1 pigment { radial color_map { [0 rgb <1, 0, 0>] [1 rgb 0] } } finish { diffuse 1 } }\n"
+            "             ^\n");
+  const std::size_t n = r.scene.meshes.size();
+  EXPECT_EQ(r.scene.meshes[n - 2].texture, scene::kNoTexture);
+  expect_near(r.scene.materials[r.scene.meshes[n - 2].material].diffuse, {0.5f, 0.0f, 0.0f});
+  EXPECT_NE(r.scene.meshes[n - 1].texture, scene::kNoTexture);
+}
+
+}  // namespace
+}  // namespace thrifty::lang
