@@ -82,7 +82,16 @@ void map_colours(Evaluator& ev, const Item& block, std::vector<ColourValue>& out
       continue;
     }
     if (kind_of(*entry->node) == ItemKind::expression) {  // a declared map (woodmaps.inc declares them as pigments)
-      out.push_back(colour_of(ev, *entry, ev.evaluate(*entry), "in a map"));
+      const Value v = ev.evaluate(*entry);
+      const PigmentRef* map = std::get_if<PigmentRef>(&v);
+      if (values && map && !(*map)->map.empty()) {  // a map the scene declared: its entries
+        for (const scene::ColourMapEntry& e : (*map)->map) {
+          out.push_back(ColourValue{glm::dvec3(e.colour)});
+          values->push_back(e.value);
+        }
+        continue;
+      }
+      out.push_back(colour_of(ev, *entry, v, "in a map"));
       if (values) values->push_back(0.0);
       continue;
     }
@@ -175,10 +184,13 @@ std::vector<glm::vec3> default_colours(scene::Pattern kind) {
 PigmentRef read_map_block(Evaluator& ev, const Item& word, const Item& block) {
   EvalLevel level(ev, word);
   std::vector<ColourValue> listed;
-  map_colours(ev, block, listed, nullptr);
+  std::vector<double> places;
+  map_colours(ev, block, listed, &places);
   auto p = std::make_shared<PigmentValue>();
   p->colour = ColourValue{glm::dvec3(listed.empty() ? 0.5 : 0.0)};
   for (const ColourValue& l : listed) p->colour.rgb += l.rgb / double(listed.size());
+  for (std::size_t i = 0; i < listed.size(); ++i)
+    p->map.push_back({static_cast<float>(places[i]), glm::vec3(listed[i].rgb)});
   return p;
 }
 

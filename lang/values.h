@@ -79,6 +79,8 @@ struct PigmentValue {
   ColourValue colour;
   std::string name;  ///< declared name, or empty
   std::shared_ptr<const scene::Texture> pattern = nullptr;
+  /// A declared colour map (`#declare M = color_map { ... }`): its entries, so a pattern using it draws them.
+  std::vector<scene::ColourMapEntry> map = {};
 };
 
 /// POV-Ray's finish: what a diffuse renderer honours of it.

@@ -99,6 +99,17 @@ TEST(PovTextures, GradientColourMap) {
   expect_near(scene::texture_colour(old, {0.25f, 0.0f, 0.0f}), glm::vec3(0.25f));
 }
 
+// A colour map the scene declares is drawn entry by entry; its mean stays the material's.
+TEST(PovTextures, DeclaredColourMap) {
+  const scene::Material* m = nullptr;
+  scene::Texture t = last_texture("#declare M = color_map { [0 rgb 0] [0.5 rgb <1, 0, 0>] [1 rgb 1] }\n"
+                                  "box { 0, 1 pigment { gradient x color_map { M } } finish { diffuse 1 } }\n",
+                                  &m);
+  expect_near(scene::texture_colour(t, {0.25f, 0.0f, 0.0f}), {0.5f, 0.0f, 0.0f});
+  expect_near(scene::texture_colour(t, {0.75f, 0.0f, 0.0f}), {1.0f, 0.5f, 0.5f});
+  expect_near(m->diffuse, {2.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f});
+}
+
 // hexagon: three colours, no two alike side by side; brick: mortar and brick.
 TEST(PovTextures, HexagonAndBrick) {
   scene::Texture h = last_texture("box { 0, 1 pigment { hexagon rgb <1, 0, 0>, rgb <0, 1, 0>, rgb <0, 0, 1> } }\n");
