@@ -545,6 +545,7 @@ MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::
       auto texture = std::make_shared<scene::Texture>(*t.pigment.pattern);
       texture->diffuse = static_cast<float>(t.finish.diffuse);
       m->texture = texture;
+      m->pattern = t.pigment.pattern;
     }
     cached = m;
   }

@@ -20,6 +20,9 @@ struct MaterialValue {
   scene::Material material;
   /// A POV-Ray pattern thrifty draws (the material then holds its mean colour), in its texture's space, or null.
   std::shared_ptr<const scene::Texture> texture = nullptr;
+  /// The pigment's pattern the texture was made from: held, so that its address (in the material cache's key)
+  /// is never another pattern's.
+  std::shared_ptr<const scene::Texture> pattern = nullptr;
 };
 
 /// One finished object's triangles in world space, before it is placed into the scene.

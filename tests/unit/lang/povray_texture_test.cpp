@@ -99,6 +99,18 @@ TEST(PovTextures, GradientColourMap) {
   expect_near(scene::texture_colour(old, {0.25f, 0.0f, 0.0f}), glm::vec3(0.25f));
 }
 
+// Objects one after the other each keep their own pattern (a freed pattern's address is not taken for another's).
+TEST(PovTextures, EachObjectItsOwnPattern) {
+  ParseResult r = parse_snippet("sphere { 0, 1 pigment { checker rgb 1, rgb 0 } }\n"
+                                "sphere { 0, 1 pigment { onion } }\n"
+                                "sphere { 0, 1 pigment { leopard } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  const std::size_t n = r.scene.meshes.size();
+  EXPECT_EQ(r.scene.textures[r.scene.meshes[n - 3].texture].pattern, scene::Pattern::checker);
+  EXPECT_EQ(r.scene.textures[r.scene.meshes[n - 2].texture].pattern, scene::Pattern::onion);
+  EXPECT_EQ(r.scene.textures[r.scene.meshes[n - 1].texture].pattern, scene::Pattern::leopard);
+}
+
 // A colour map the scene declares is drawn entry by entry; its mean stays the material's.
 TEST(PovTextures, DeclaredColourMap) {
   const scene::Material* m = nullptr;
