@@ -3,6 +3,7 @@
 // object's transforms, and the one warning per pattern not drawn yet.
 #include <gtest/gtest.h>
 
+#include "lang/parse.h"
 #include "lang/scene/texture.h"
 #include "lang_test_util.h"
 
@@ -182,6 +183,16 @@ TEST(PovTextures, UndrawnPatternsWarnOncePerKind) {
   EXPECT_EQ(r.scene.meshes[n - 2].texture, scene::kNoTexture);
   expect_near(r.scene.materials[r.scene.meshes[n - 2].material].diffuse, {0.5f, 0.0f, 0.0f});
   EXPECT_NE(r.scene.meshes[n - 1].texture, scene::kNoTexture);
+}
+
+// The example scene parses without a warning and draws every pattern it names.
+TEST(PovTextures, ExampleScene) {
+  ParseResult r = parse_file(std::string(THRIFTY_SOURCE_DIR) + "/scenes/povray/patterns.pov");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_TRUE(r.diagnostics.items.empty()) << r.diagnostics.format_all();
+  std::size_t textured = 0;
+  for (const scene::Mesh& m : r.scene.meshes) textured += m.texture != scene::kNoTexture;
+  EXPECT_EQ(textured, 8u);
 }
 
 }  // namespace
