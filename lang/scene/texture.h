@@ -2,8 +2,9 @@
 /// A surface's texture: a POV-Ray pigment pattern and its colours, placed in the world, times the finish's
 /// diffuse. The radiosity solution uses the mesh's material (the pattern's mean colour); the final gather and the
 /// path tracer multiply the irradiance at a point by the texture's reflectance there (docs/rendering.md,
-/// "Textures"; docs/povray.md). The patterns are thrifty's own: checker, gradient, hexagon and brick follow
-/// POV-Ray's cell rules, the noise patterns use thrifty's own gradient noise, not POV-Ray's numbers.
+/// "Textures"; docs/povray.md). The code is thrifty's own: checker and gradient follow POV-Ray's documented rules,
+/// hexagon and brick its layouts (cell sizes and placement checked against no POV-Ray image), and the noise
+/// patterns use thrifty's own gradient noise, not POV-Ray's numbers.
 #include <cstdint>
 #include <vector>
 
