@@ -21,11 +21,7 @@ Furnace make_furnace() {
   test::add_closed_box(s, test::add_material(s, glm::vec3(kRho), glm::vec3(kLe)));
   s.camera = test::camera_at({0.2f, 0.1f, -0.3f}, {-0.4f, 0.3f, 1.0f}, 100.0);
   solver::InputGeometry g = test::geometry_of(s);
-  scene::RadiositySettings settings;
-  settings.min_area = 0.064;
-  settings.error = 1e-5;
-  scene::Statistics stats;
-  solver::Solution solution = solver::solve(g, settings, 1, stats, scene::silent_progress());
+  solver::Solution solution = test::solve_fine(g);
   return Furnace{std::move(s), std::move(g), std::move(solution)};
 }
 

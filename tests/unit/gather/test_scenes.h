@@ -7,8 +7,10 @@
 
 #include "gather/render.h"
 #include "lang/scene/diagnostic.h"
+#include "lang/scene/progress.h"
 #include "lang/scene/scene.h"
 #include "solver/input_geometry.h"
+#include "solver/solution.h"
 
 namespace thrifty::gather::test {
 
@@ -74,6 +76,16 @@ inline scene::Settings small_settings(scene::GatherMethod method, int size, int 
 inline solver::InputGeometry geometry_of(const scene::Scene& s) {
   scene::Diagnostics diagnostics;
   return solver::build_input_geometry(s, diagnostics);
+}
+
+/// The fine solution of the furnace-box tests (min_area 0.064, error 1e-5, one thread): fine enough that every
+/// leaf of a closed box of one material is within a fraction of a percent of L_e / (1 - rho).
+inline solver::Solution solve_fine(const solver::InputGeometry& g) {
+  scene::RadiositySettings settings;
+  settings.min_area = 0.064;
+  settings.error = 1e-5;
+  scene::Statistics stats;
+  return solver::solve(g, settings, 1, stats, scene::silent_progress());
 }
 
 inline bool bit_identical(const Image& a, const Image& b) {

@@ -38,11 +38,7 @@ TexturedFurnace make_textured_furnace() {
   for (scene::Mesh& m : s.meshes) m.texture = 0;
   s.camera = test::camera_at({0.2f, 0.1f, -0.3f}, {-0.4f, -0.5f, 1.0f}, 100.0);
   solver::InputGeometry g = test::geometry_of(s);
-  scene::RadiositySettings settings;
-  settings.min_area = 0.064;
-  settings.error = 1e-5;
-  scene::Statistics stats;
-  solver::Solution solution = solver::solve(g, settings, 1, stats, scene::silent_progress());
+  solver::Solution solution = test::solve_fine(g);
   return TexturedFurnace{std::move(s), std::move(g), std::move(solution)};
 }
 
