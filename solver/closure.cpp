@@ -71,7 +71,7 @@ Closure trace_closure(const SolverState& state) {
     const Node& n = nodes[i];
     const float Be = luminance(n.Be), B = luminance(n.B);
     closure.light[i] =
-        n.kind == NodeKind::surface && n.is_leaf() && Be > 0.0f && Be > kLightShare * B && B > bright;
+        n.kind == NodeKind::surface && n.is_leaf() && Be > 0.0f && (Be > kLightShare * B || Be > bright) && B > bright;
   }
   closure.filled.assign(nodes.size(), 0.0f);
   std::vector<std::uint32_t> rays(nodes.size(), 0);

@@ -34,8 +34,10 @@ struct Closure {
   }
 };
 
-/// A leaf whose emission is more than this share of its radiosity, and whose radiosity is more than
-/// kLightBrightness times the area mean over the leaves, is a light. Its light reaches the others through the
+/// A leaf whose radiosity is more than kLightBrightness times the area mean over the leaves is a light if its
+/// emission is more than kLightShare of its radiosity, or is itself above that brightness (a lamp that reflects
+/// too, in a bright cavity: the lit room's lamp 8 cm under the ceiling has a fifth of its B from emission, and
+/// priced as a reflecting leaf it made the ceiling's closure take away its B for view the wall links invented). Its light reaches the others through the
 /// links, which resolve it (the refinement follows power); a few rays would only add noise to it: one that
 /// happens to meet a small bright lamp would carry the lamp's B. A furnace's surfaces (emission 1, reflectance
 /// rho >= 0.25) are not lights: there the rule covers everything. The brightness test keeps out an emitting leaf

@@ -4,7 +4,10 @@
 // A_r (F V - truth) B_s is summed by kind of link, so the kind of link that loses (or spreads) light shows.
 // For a furnace scene (one material everywhere) it also prints the leaves' B against the exact Be / (1 - rho)
 // and the darkest leaves; DUMP=k lists the links of the k-th darkest; TOP=k the k fully blocked links whose truth
-// says they lose the most (the worst of many links each measured by few rays: expect noise among them). docs/solver.md S6 has what it found.
+// says they lose the most (the worst of many links each measured by few rays: expect noise among them).
+// PROBE="x y z" dumps the leaf nearest that point (its exposed share, its links); with PROBE_RAYS=N also its
+// links' view and light against N cosine rays, lamps apart, and its closure figures. LEAF_TRUTH=k prices every
+// leaf's irradiance with k rays (LEAF_LIST=1 prints each leaf's loss). docs/solver.md S6 has what it found.
 // Run: cmake --build build --target bench_link_truth && build/tests/bench/bench_link_truth SCENE [--rays N]
 //      [--error E] [--min-area A]
 #include <algorithm>
@@ -26,6 +29,7 @@
 #include "lang/parse.h"
 #include "lang/scene/progress.h"
 #include "solver/input_geometry.h"
+#include "solver/seen_parts.h"
 #include "solver/solution.h"
 
 using namespace thrifty;
@@ -131,6 +135,62 @@ void dump_leaf(const solver::InputGeometry& geometry, const Owner& owner, NodeId
                   p.z, at, by->sender, by->F, by->V);
   }
   std::printf("    covered %d uncovered %d\n", covered, uncovered);
+  if (const char* pr = std::getenv("PROBE_RAYS")) {
+    // Per link into the leaf or an ancestor: F V against the share of N cosine rays from the leaf it carries.
+    const int N = std::atoi(pr);
+    std::vector<std::pair<NodeId, const solver::Link*>> all;
+    for (NodeId a = id; a != solver::kNoNode; a = sol.nodes[a].parent)
+      for (const solver::Link& l : sol.links_into(a)) all.push_back({a, &l});
+    std::vector<int> hits(all.size(), 0);
+    int lamp_hits = 0;
+    Stream r2(4242, numerics::kGoldenGamma, 1);
+    for (int q = 0; q < N; ++q) {
+      float a = r2.uniform(), b = r2.uniform();
+      if (a + b > 1) a = 1 - a, b = 1 - b;
+      glm::vec3 x = n.corner[0] + a * (n.corner[1] - n.corner[0]) + b * (n.corner[2] - n.corner[0]) + eps * n.normal;
+      glm::vec3 d = numerics::cosine_direction(n.normal, r2.uniform2());
+      solver::Hit hit = geometry.tracer.intersect(x, d);
+      if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) > 0) continue;
+      glm::vec3 p = x + hit.t * d;
+      if (geometry.triangles[hit.triangle].Be.y > 0) ++lamp_hits;
+      for (std::size_t k = 0; k < all.size(); ++k)
+        if (owner.holds(all[k].second->sender, hit.triangle, p)) { ++hits[k]; break; }
+    }
+    {
+      double h_lamp = 0, h_other = 0, t_lamp = 0, t_other = 0;
+      Stream r3(4243, numerics::kGoldenGamma, 1);
+      for (int q = 0; q < N; ++q) {
+        float a = r3.uniform(), b = r3.uniform();
+        if (a + b > 1) a = 1 - a, b = 1 - b;
+        glm::vec3 x = n.corner[0] + a * (n.corner[1] - n.corner[0]) + b * (n.corner[2] - n.corner[0]) + eps * n.normal;
+        glm::vec3 d = numerics::cosine_direction(n.normal, r3.uniform2());
+        solver::Hit hit = geometry.tracer.intersect(x, d);
+        if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) > 0) continue;
+        NodeId leaf = leaf_at(sol, hit.triangle, x + hit.t * d);
+        if (leaf == solver::kNoNode) continue;
+        (geometry.triangles[hit.triangle].Be.y > 0 ? t_lamp : t_other) += sol.nodes[leaf].B.y / N;
+      }
+      for (NodeId a = id; a != solver::kNoNode; a = sol.nodes[a].parent)
+        for (const solver::Link& l : sol.links_into(a)) {
+          const Node& sn = sol.nodes[l.sender];
+          (sn.Be.y > 0 ? h_lamp : h_other) += l.F * l.V * sn.B.y;
+        }
+      double H = (n.B.y - n.Be.y) / n.rho.y;
+      std::printf("    H solution %.3f; links F V B: lamp %.3f other %.3f (sum %.3f); rays: lamp %.3f other %.3f (sum %.3f); "
+                  "closure filled %.4f met_B %.3f\n", H, h_lamp, h_other, h_lamp + h_other, t_lamp, t_other, t_lamp + t_other,
+                  sol.closure.filled.empty() ? -1.0f : sol.closure.filled[id], sol.closure.met_B.empty() ? -1.0f : sol.closure.met_B[id].y);
+    }
+    double fv_lamp = 0, truth_lamp = 0, fv_all = 0;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      const solver::Link& l = *all[k].second;
+      const Node& sn = sol.nodes[l.sender];
+      bool lamp = sn.Be.y > 0;
+      fv_all += l.F * l.V;
+      if (lamp) fv_lamp += l.F * l.V, truth_lamp += double(hits[k]) / N;
+    }
+    std::printf("    lamp links: sum F V %.4f, their rays %.4f, rays meeting any lamp %.4f; all links F V %.4f\n", fv_lamp,
+                truth_lamp, double(lamp_hits) / N, fv_all);
+  }
 }
 
 }  // namespace
@@ -302,6 +362,12 @@ int main(int argc, char** argv) {
       std::printf("probe: leaf %u at (%.3f %.3f %.3f) n (%.2f %.2f %.2f) B/exact %.3f\n", best, n.centroid.x, n.centroid.y,
                   n.centroid.z, n.normal.x, n.normal.y, n.normal.z,
                   numerics::luminance(n.B) * (1.0 - n.rho.y) / numerics::luminance(n.Be));
+      solver::OpenProbes op = solver::open_probes(geometry, n);
+      std::printf("  corners (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f) exposed share %.3f, %zu open probes, H %.4f\n",
+                  n.corner[0].x, n.corner[0].y, n.corner[0].z, n.corner[1].x, n.corner[1].y, n.corner[1].z, n.corner[2].x,
+                  n.corner[2].y, n.corner[2].z, op.share, op.points.size(), (n.B.y - n.Be.y) / n.rho.y);
+      for (std::size_t k = 0; k < std::min<std::size_t>(4, op.points.size()); ++k)
+        std::printf("    open probe (%.4f %.4f %.4f)\n", op.points[k].x, op.points[k].y, op.points[k].z);
       dump_leaf(geometry, owner, best);
     }
   }
@@ -334,6 +400,9 @@ int main(int argc, char** argv) {
       t.second += n.area * n.rho.y * H_true;
       loss += n.area * n.rho.y * (H_true - H);
       truth_power += n.area * n.rho.y * H_true;
+      if (std::getenv("LEAF_LIST"))
+        std::printf("leafloss %u %.6e %.4f %.4f %.4f n %.0f %.0f %.0f H %.4f Htrue %.4f\n", id, n.area * n.rho.y * (H_true - H),
+                    n.centroid.x, n.centroid.y, n.centroid.z, n.normal.x, n.normal.y, n.normal.z, H, H_true);
     }
     std::vector<std::pair<double, std::string>> order;
     for (const auto& [k, v] : by_object) order.push_back({-v.first, k});
@@ -356,6 +425,28 @@ int main(int argc, char** argv) {
       if (n.rho.y > 0) arrived += n.area * (n.B.y - n.Be.y) / n.rho.y;
     }
     std::printf("closed-room balance: sum A H / sum A B = %.4f (1 in a closed room)\n", arrived / left);
+    {
+      // The same sum over the exposed part of each leaf only: 64 stratified points, each pressed when a ray along
+      // the normal meets a back first (the point lies inside a solid).
+      double exposed_B = 0;
+      for (const Node& n : sol.nodes) {
+        if (n.kind != NodeKind::surface || !n.is_leaf()) continue;
+        int open = 0;
+        for (int i = 0; i < 8; ++i)
+          for (int j = 0; j < 8; ++j) {
+            float a = (i + 0.5f) / 8, b = (j + 0.5f) / 8;
+            if (a + b > 1) a = 1 - a, b = 1 - b;
+            glm::vec3 x = n.corner[0] + a * (n.corner[1] - n.corner[0]) + b * (n.corner[2] - n.corner[0]);
+            solver::Hit h = geometry.tracer.intersect(x + eps * n.normal, n.normal);
+            if (h.valid && glm::dot(geometry.triangles[h.triangle].normal, n.normal) > 0) continue;
+            ++open;
+          }
+        exposed_B += n.area * n.B.y * open / 64.0;
+      }
+      double emitted = 0;
+      for (const auto& t : geometry.triangles) emitted += t.area * t.Be.y;
+      std::printf("exposed sum A B / (sum A Be / (1 - rho)) = %.4f\n", exposed_B * (1 - geometry.triangles[0].rho.y) / emitted);
+    }
     // With one reflectance everywhere a closed room holds sum A B = sum A Be / (1 - rho) exactly.
     double emitted = 0;
     for (const auto& t : geometry.triangles) emitted += t.area * t.Be.y;

@@ -9,7 +9,10 @@
 #include <glm/geometric.hpp>
 
 #include "gather/render.h"
+#include "lang/numerics/counter_stream.h"
+#include "lang/numerics/hash.h"
 #include "lang/numerics/luminance.h"
+#include "lang/numerics/square_maps.h"
 #include "lang/parse.h"
 #include "solver/solution.h"
 #include "test_scenes.h"
@@ -111,14 +114,50 @@ TEST(LightIsRight, FurnishedFurnaceSolutionBalancesItsEnergy) {
   EXPECT_NEAR(got / exact, 1.0, 0.01);
 }
 
+TEST(LightIsRight, TheCeilingAboveAReflectingLampReceivesWhatItSees) {
+  // The lit room's lamp is a box 8 cm under the ceiling that reflects (0.78) as well as emits, so most of its
+  // radiosity is the ceiling's light sent back: its emission is a fifth of its B. The closure rule (docs/solver.md
+  // S6) took it for a reflecting leaf, not a light, and priced the view that the ceiling's coarse wall links
+  // invent (up to 19% of it) at the lamp's B instead of the walls': over the lamp the ceiling received 94.8% of
+  // what its rays see (81% at the worst leaves); 100.0% since lights are told by their emission too. Each leaf's irradiance H = (B - Be) / rho against cosine rays from its points, each priced with the
+  // B of the leaf it meets.
+  const Solved s = solve_file("lit-room.scene");
+  const solver::Solution& sol = s.solution;
+  const float eps = s.geometry.tracer.epsilon();
+  numerics::CounterStream stream(2024, numerics::kGoldenGamma, 1);
+  double H = 0.0, seen = 0.0;
+  int leaves = 0;
+  for (const solver::Node& n : sol.nodes) {
+    if (n.kind != solver::NodeKind::surface || !n.is_leaf() || n.normal.y > -0.9f || n.centroid.y < 2.69f) continue;
+    if (std::fabs(n.centroid.x) > 0.25f || n.centroid.z < 0.6f || n.centroid.z > 1.6f) continue;
+    constexpr int kRays = 256;
+    double sum = 0.0;
+    for (int k = 0; k < kRays; ++k) {
+      const glm::vec3 x = numerics::point_on_triangle(stream.uniform2(), n.corner[0], n.corner[1], n.corner[2]) +
+                          eps * n.normal;
+      const glm::vec3 d = numerics::cosine_direction(n.normal, stream.uniform2());
+      const solver::Hit hit = s.geometry.tracer.intersect(x, d);
+      if (!hit.valid || glm::dot(s.geometry.triangles[hit.triangle].normal, d) > 0.0f) continue;
+      const solver::NodeId at = solver::leaf_containing(sol, sol.triangle_root[hit.triangle], x + hit.t * d);
+      if (at != solver::kNoNode) sum += numerics::luminance(sol.nodes[at].B);
+    }
+    H += n.area * (numerics::luminance(n.B) - numerics::luminance(n.Be)) / numerics::luminance(n.rho);
+    seen += n.area * sum / kRays;
+    ++leaves;
+  }
+  ASSERT_GT(leaves, 20);
+  EXPECT_NEAR(H / seen, 1.0, 0.02) << leaves << " leaves";
+}
+
 TEST(LightIsRight, LitRoomSolutionBalancesItsEnergy) {
   // A lit closed room of one reflectance everywhere (lamp, block, shelf board): sum A B = sum A Be / (1 - rho),
   // though B is far from uniform. Links that carried their sender's mean B got 1.155 here: the ceiling over the
   // lamp is very bright, and the lamp hides that spot from most of the room, yet every receiver linked to a coarse
   // piece of ceiling took the piece's mean. Carrying the B of the leaves each receiver sees: 0.996, but that
   // figure hid an invented 19% of view at the ceiling above the lamp, which the closure rule takes away; with it
-  // 0.986 (docs/solver.md S6), while the image is within 1% of path's (radiosity 1.009, brute 0.991). The issue's
-  // 1% is not met: the test holds what is reached, 2%.
+  // 0.986, as the rule priced that view at the lamp's B (TheCeilingAboveAReflectingLampReceivesWhatItSees); with
+  // the lamp a light, 1.011: the rule adds 0.3-0.6% too much on every wall (docs/solver.md S6). The 1% is
+  // not met: the test holds what is reached, 2%.
   const Solved s = solve_file("lit-room.scene");
   const float rho = 0.78f;
   double got = 0.0, emitted = 0.0;
