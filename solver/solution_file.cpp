@@ -42,8 +42,14 @@ std::uint64_t material_hash(const InputGeometry& g) {
   return h.h;
 }
 
+// The solver's revision: raised whenever a change to the solver changes the numbers it computes for the same
+// scene and settings, so that a solution file or cache entry of an older thrifty is refused (as solved from other
+// radiosity settings) instead of being taken for today's. 1: the closure's lights told by emission too (a448fef).
+constexpr std::uint64_t kSolverRevision = 1;
+
 std::uint64_t radiosity_hash(const scene::RadiositySettings& s, std::uint64_t seed) {
   Hasher h;
+  h.add(kSolverRevision);
   h.add(s.error), h.add(s.min_area);
   h.add(static_cast<std::uint64_t>(s.shadow_rays)), h.add(static_cast<std::uint64_t>(s.iterations));
   h.add(static_cast<std::uint64_t>(s.clustering)), h.add(static_cast<std::uint64_t>(s.closure)), h.add(seed);
