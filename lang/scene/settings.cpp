@@ -139,7 +139,7 @@ const std::vector<Entry>& entries() {
               [](Settings& s) -> int& { return s.gather.coherence; }, 0, 256),
       integer("gather.path_samples", "1024", "samples per pixel for method path",
               [](Settings& s) -> int& { return s.gather.path_samples; }, 1, 10000000),
-      integer("gather.path_depth", "16", "longest path for method path",
+      integer("gather.path_depth", "256", "longest path for method path",
               [](Settings& s) -> int& { return s.gather.path_depth; }, 1, 1000),
       integer("threads", "0", "worker threads; 0 uses every core", [](Settings& s) -> int& { return s.threads; },
               0, 4096),

@@ -40,7 +40,7 @@ struct GatherSettings {
   int antialias = 1;          ///< n x n stratified samples per pixel
   int coherence = 0;          ///< image-space coherence block edge in pixels, thrifty and brute (0: off)
   int path_samples = 1024;    ///< samples per pixel for method path
-  int path_depth = 16;        ///< longest path for method path
+  int path_depth = 256;       ///< longest path for method path (Russian roulette ends most far sooner)
 };
 
 struct Settings {
