@@ -48,7 +48,8 @@ echo "| scene | method | mean / path | mean Delta E | p99 Delta E | seconds |"
 echo "|---|---|---|---|---|---|"
 for scene in "${scenes[@]}"; do
   base=$(basename "$scene" .scene)
-  # The reference runs to 64 bounces: at the default 16 a room of reflectance 0.78 loses 1.3% in the tail.
+  # The reference runs to 64 bounces, as it did when the default was 16 (which lost 1.9% of a room of reflectance
+  # 0.78 in the tail); the default is 256 since, and 64 keeps the table comparable with docs/results.md.
   render "$scene" "$base-path" path --set "gather.path_samples=$spp" --set gather.path_depth=64
   path_mean=$(mean_of "$out/$base-path.exr")
   echo "| $base | path ($spp spp) | mean $path_mean | | | $(cat "$out/$base-path.seconds") |"
