@@ -338,11 +338,12 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
   return false;
 }
 
-bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n) {
+bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
+                          solver::NodeId* hint) {
   LeafReceiver r;
   r.corner[0] = r.corner[1] = r.corner[2] = r.centroid = x;
   r.normal = n;
-  return shaft_occupied(solution, s, r, false);
+  return shaft_occupied(solution, s, r, false, nullptr, hint);
 }
 
 LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t) {

@@ -68,8 +68,10 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const Le
                     bool narrow_only = true, const ShaftIndex* index = nullptr, solver::NodeId* hint = nullptr);
 
 /// shaft_occupied for the cone from the point x (normal n) to s, every blocker counted: false means nothing can
-/// block any segment from x to s.
-bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n);
+/// block any segment from x to s. `hint` as for shaft_occupied (a blocker found for a nearby point; it changes no
+/// answer).
+bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
+                          solver::NodeId* hint = nullptr);
 
 /// The pushed links of a set of triangles (a chunk of the mesh, so the whole scene's leaf links never exist at
 /// once; docs/gather.md G1).

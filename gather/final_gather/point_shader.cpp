@@ -92,7 +92,9 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
       bool only = true;
       for (int i = 0; i < 3; ++i)
         if (at[i] && (at[i]->classes & kSampleV) && !(at[i]->classes & kShaftOnly)) only = false;
-      if (only && !point_shaft_occupied(*solution_, e.sender, r.x, r.n)) {
+      if (only && scratch.shaft_hints.size() != solution_->nodes.size())
+        scratch.shaft_hints.assign(solution_->nodes.size(), solver::kNoNode);
+      if (only && !point_shaft_occupied(*solution_, e.sender, r.x, r.n, &scratch.shaft_hints[e.sender])) {
         e.skip_V = true;
         classes &= static_cast<std::uint8_t>(~kSampleV);
       }

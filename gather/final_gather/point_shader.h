@@ -43,6 +43,7 @@ struct PointScratch {
   std::vector<SenderRequest> requests;
   std::vector<SenderResult> results;
   SamplerScratch sampler;
+  std::vector<solver::NodeId> shaft_hints;  ///< per sender id, the blocker the last point test found (a hint only)
 };
 
 class PointShader {

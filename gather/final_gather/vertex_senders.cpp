@@ -19,18 +19,34 @@ struct PatchSums {
   bool touched = false, shaft = false;
 };
 
+// Per-thread buffers of collect_vertex_senders: a vertex's list is built from a few hundred senders, and the sums
+// per sender were a dozen small allocations per vertex.
+struct ListScratch {
+  std::vector<std::uint32_t> slot;  // per node id: its index in `ids`, or kNoSlot (reset after each vertex)
+  std::vector<solver::NodeId> ids;
+  std::vector<std::uint32_t> top;
+  std::vector<double> N_sum, V_weight, V_seen;
+  std::vector<glm::vec3> Eu_sum, Eu_max;
+  std::vector<float> view_sum;
+  std::vector<LinkVariation> var;
+  std::vector<PatchSums> patch;
+  std::vector<std::uint8_t> shaft;
+  std::vector<std::uint32_t> touched;
+};
+
+constexpr std::uint32_t kNoSlot = ~0u;
+
 // The topmost ancestor-or-self of each id that is itself in the sorted list `ids` (paper 2.2: senders arrive at
-// different levels on neighbouring patches; a region must be counted once per vertex).
-std::vector<std::uint32_t> lift_to_topmost(const solver::Solution& solution, const std::vector<solver::NodeId>& ids) {
-  std::vector<std::uint32_t> top(ids.size());
+// different levels on neighbouring patches; a region must be counted once per vertex). `slot` maps a node id to
+// its index in `ids`.
+void lift_to_topmost(const solver::Solution& solution, const std::vector<solver::NodeId>& ids,
+                     const std::vector<std::uint32_t>& slot, std::vector<std::uint32_t>& top) {
+  top.resize(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     top[i] = static_cast<std::uint32_t>(i);
-    for (solver::NodeId a = solution.nodes[ids[i]].parent; a != solver::kNoNode; a = solution.nodes[a].parent) {
-      auto it = std::lower_bound(ids.begin(), ids.end(), a);
-      if (it != ids.end() && *it == a) top[i] = static_cast<std::uint32_t>(it - ids.begin());
-    }
+    for (solver::NodeId a = solution.nodes[ids[i]].parent; a != solver::kNoNode; a = solution.nodes[a].parent)
+      if (slot[a] != kNoSlot) top[i] = slot[a];
   }
-  return top;
 }
 
 }  // namespace
@@ -63,34 +79,49 @@ VertexAdjacency build_vertex_adjacency(const solver::LeafMesh& mesh) {
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                         const LeafLinkTable& links, std::uint32_t v, int N,
                                         bool with_variation) {
+  thread_local ListScratch scratch;
+  ListScratch& w = scratch;
+  if (w.slot.size() != solution.nodes.size()) w.slot.assign(solution.nodes.size(), kNoSlot);
   std::span<const std::uint32_t> around = adjacency.around(v);
   // Paper 2.2: the union of the senders of the patches around v.
-  std::vector<solver::NodeId> ids;
+  std::vector<solver::NodeId>& ids = w.ids;
+  ids.clear();
   for (std::uint32_t t : around)
     for (const LeafLink& l : links.of(t)) ids.push_back(l.sender);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  std::vector<std::uint32_t> top = lift_to_topmost(solution, ids);
+  for (std::size_t i = 0; i < ids.size(); ++i) w.slot[ids[i]] = static_cast<std::uint32_t>(i);
+  std::vector<std::uint32_t>& top = w.top;
+  lift_to_topmost(solution, ids, w.slot, top);
 
-  std::vector<double> N_sum(ids.size(), 0.0), V_weight(ids.size(), 0.0), V_seen(ids.size(), 0.0);
-  std::vector<glm::vec3> Eu_sum(ids.size(), glm::vec3(0.0f));
-  std::vector<float> view_sum(ids.size(), 0.0f);
+  const std::size_t n = ids.size();
+  w.N_sum.assign(n, 0.0);
+  w.V_weight.assign(n, 0.0);
+  w.V_seen.assign(n, 0.0);
+  w.Eu_sum.assign(n, glm::vec3(0.0f));
+  w.view_sum.assign(n, 0.0f);
+  w.var.assign(n, LinkVariation{});
+  w.patch.assign(n, PatchSums{});
+  w.shaft.assign(n, 0);
+  w.Eu_max.assign(n, glm::vec3(0.0f));
+  std::vector<double>&N_sum = w.N_sum, &V_weight = w.V_weight, &V_seen = w.V_seen;
+  std::vector<glm::vec3>&Eu_sum = w.Eu_sum, &Eu_max = w.Eu_max;
+  std::vector<float>& view_sum = w.view_sum;
+  std::vector<LinkVariation>& var = w.var;
+  std::vector<PatchSums>& patch = w.patch;
+  std::vector<std::uint8_t>& shaft = w.shaft;
+  std::vector<std::uint32_t>& touched = w.touched;
   const std::vector<float>& reflecting = solution.closure.reflecting;
-  std::vector<LinkVariation> var(ids.size());
-  std::vector<PatchSums> patch(ids.size());
-  std::vector<std::uint8_t> shaft(ids.size(), 0);
-  std::vector<glm::vec3> Eu_max(ids.size(), glm::vec3(0.0f));
-  std::vector<std::uint32_t> touched;
   for (std::uint32_t t : around) {
-    const glm::vec3 centroid = leaf_receiver(solution, t).centroid;
+    const std::span<const LeafLink> of_t = links.of(t);
     // Paper 2.4 [R-h]: N_ts = N Eu_ts / sum_s' Eu_ts', with the unoccluded irradiance.
     double total = 0.0;
-    for (const LeafLink& l : links.of(t))
+    for (const LeafLink& l : of_t)
       total += numerics::luminance(solution.nodes[l.sender].B) * l.F;
     if (!(total > 0.0)) continue;
     touched.clear();
-    for (const LeafLink& l : links.of(t)) {
-      std::uint32_t i = top[std::lower_bound(ids.begin(), ids.end(), l.sender) - ids.begin()];
+    for (const LeafLink& l : of_t) {
+      std::uint32_t i = top[w.slot[l.sender]];
       glm::vec3 B = solution.nodes[l.sender].B;
       PatchSums& p = patch[i];
       if (!p.touched) {
@@ -124,9 +155,15 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
       p.touched = false;
     }
   }
+  for (solver::NodeId id : ids) w.slot[id] = kNoSlot;
   VertexSenderList out;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) kept += top[i] == i && V_weight[i] > 0.0 ? 1 : 0;
+  out.senders.reserve(kept);
+  out.invisible.reserve(kept);
+  if (with_variation) out.variation.reserve(kept);
   const float count = static_cast<float>(std::max<std::size_t>(1, around.size()));
-  for (std::size_t i = 0; i < ids.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (top[i] != i || !(V_weight[i] > 0.0)) continue;
     VertexSender s;
     s.sender = ids[i];

@@ -166,6 +166,9 @@ TEST(Shaft, FreeMeansNoSegmentMeetsTheBlocker) {
       EXPECT_EQ(shaft_occupied(sol, 1, r, true, &index, &hint), narrow) << "trial " << trial << " hint " << h;
       hint = h;
       EXPECT_EQ(shaft_occupied(sol, 1, r, false, nullptr, &hint), says) << "trial " << trial << " hint " << h;
+      hint = h;  // the point shader's hint, per sender (point_shader.cpp)
+      EXPECT_EQ(point_shaft_occupied(sol, 1, r.corner[0], r.normal, &hint), says_point)
+          << "trial " << trial << " point hint " << h;
     }
     // Only points in front of a triangle sender receive from it (one-sided senders, docs/gather.md "Sender
     // radiosity"); a cluster sender has no plane.
