@@ -194,6 +194,135 @@ bool meets_point_shaft(glm::vec3 x, const solver::Node& s, const solver::Node& q
   return !separated(tet, tri, std::span<const glm::vec3>(axes, n));
 }
 
+// The walk of a shaft test down the cluster hierarchy: whether some triangle it reaches (through clusters `opens`
+// accepts, never the sender's own parts) passes `triangle_blocks`.
+// The hint first: a blocker found for a neighbouring receiver often blocks this shaft too. It counts only if the
+// walk below would reach it (every cluster above it opened, none of them the sender) and it blocks, so the answer
+// is the walk's whatever the hint: the walk answers whether some reachable triangle blocks.
+// With `hint_only`, only the hint is tried (false: it does not block, the walk was not made).
+template <class Opens, class Blocks>
+bool walk_shaft(const solver::Solution& solution, solver::NodeId sid, Opens&& opens, Blocks&& triangle_blocks,
+                solver::NodeId* hint, bool hint_only = false) {
+  if (hint && *hint < solution.nodes.size() && *hint != sid) {
+    const solver::NodeId q = *hint;
+    const solver::Node& n = solution.nodes[q];
+    bool reached = n.kind == solver::NodeKind::surface && n.parent != solver::kNoNode &&
+                   solution.nodes[n.parent].kind == solver::NodeKind::cluster;
+    for (solver::NodeId a = n.parent; reached && a != solver::kNoNode; a = solution.nodes[a].parent)
+      reached = a != sid && opens(solution.nodes[a], a);
+    if (reached && triangle_blocks(n, q)) return true;
+  }
+  if (hint_only) return false;
+  auto found = [&](solver::NodeId q) {
+    if (hint) *hint = q;
+    return true;
+  };
+  thread_local std::vector<solver::NodeId> stack;  // called per point by the shader: no allocation per call
+  stack.assign(1, solution.root);
+  while (!stack.empty()) {
+    const solver::NodeId id = stack.back();
+    stack.pop_back();
+    if (id == sid) continue;  // the sender's own parts (a convex light does not shadow itself)
+    const solver::Node& n = solution.nodes[id];
+    if (n.kind == solver::NodeKind::surface) {
+      if (triangle_blocks(n, id)) return found(id);
+      continue;
+    }
+    if (!opens(n, id)) continue;
+    if (n.child_count == 0) {
+      for (std::uint32_t k = 0; k < n.member_count; ++k) {
+        const solver::NodeId q = solution.triangle_root[solution.cluster_members[n.first_member + k]];
+        if (q != sid && triangle_blocks(solution.nodes[q], q)) return found(q);
+      }
+      continue;
+    }
+    for (std::uint32_t k = 0; k < n.child_count; ++k) stack.push_back(n.first_child + k);
+  }
+  return false;
+}
+
+// The push's narrow-only shaft test for several coplanar receivers at once (siblings of one HR node, all with the
+// same normal): every test of shaft_occupied relaxed so that it refuses a node or a triangle only if it refuses
+// it for each receiver (their hull is inside the hull of one ball about them all, their planes within `slack` of
+// the group's, their penumbra spread at least the least of theirs, their longest edge at most the largest), with
+// margins far above rounding. So a group found free is free for every member; an occupied group says nothing.
+bool group_shaft_occupied(const solver::Solution& solution, solver::NodeId sid, std::span<const LeafReceiver* const> rs,
+                          const ShaftIndex* index, solver::NodeId* hint) {
+  if (solution.root == solver::kNoNode) return false;
+  const solver::Node& s = solution.nodes[sid];
+  const bool surface_sender = s.kind == solver::NodeKind::surface;
+  const glm::vec3 normal = rs[0]->normal;
+  glm::vec3 centre(0.0f);
+  for (const LeafReceiver* r : rs) centre += r->centroid;
+  centre /= static_cast<float>(rs.size());
+  float radius = 0.0f, slack = 0.0f, longest = 0.0f, eps = std::numeric_limits<float>::max();
+  float spread = std::numeric_limits<float>::max();
+  for (const LeafReceiver* r : rs) {
+    float r_radius = 0.0f;
+    for (const glm::vec3& p : r->corner) r_radius = std::max(r_radius, glm::length(p - r->centroid));
+    radius = std::max(radius, glm::length(r->centroid - centre) + r_radius);
+    slack = std::max(slack, std::fabs(glm::dot(normal, r->centroid - centre)));
+    longest = std::max(longest, r->longest_edge);
+    const float scale = std::max({std::fabs(r->centroid.x), std::fabs(r->centroid.y), std::fabs(r->centroid.z), 1.0f});
+    eps = std::min(eps, std::max(1e-4f * r->longest_edge, 1e-5f * scale));
+    const glm::vec3 axis = glm::normalize(r->centroid - s.centroid);
+    const float cos_s = surface_sender ? std::fabs(glm::dot(s.normal, axis)) : 1.0f;
+    const float cos_r = std::max(kMinCosR, std::fabs(glm::dot(r->normal, axis)));
+    spread = std::min(spread, sender_diameter(s) * cos_s / cos_r);
+  }
+  const float scale = std::max({std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z), 1.0f}) + radius;
+  radius = radius * (1.0f + 1e-5f) + 1e-6f * scale;
+  spread *= 1.0f - 1e-4f;
+  const float reach_edge = longest * (1.0f + 1e-5f);
+  const float s_eps = 1e-4f * (2.0f * s.radius) + 1e-6f;
+  auto l1 = [](glm::vec3 v) { return std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z); };
+  // Refused only if every member's plane test refuses: its box_front exceeds the group's by at most `slack`, and
+// `tol` bounds the rounding of both (a few ulps of the terms summed). It must stay far below `eps`: the
+// receivers' own coplanar neighbours are refused only by this test.
+  auto may_block = [&](glm::vec3 lo, glm::vec3 hi) {
+    const glm::vec3 mid = 0.5f * (lo + hi), half = 0.5f * (hi - lo);
+    const float tol = 2e-6f * (l1(mid - centre) + l1(half) + 3.0f * radius);
+    if (box_front(lo, hi, normal, centre) + slack + tol <= eps) return false;
+    return !surface_sender || box_front(lo, hi, s.normal, s.centroid) > s_eps;
+  };
+  const BallHull hull(centre, radius, s.centroid, s.radius);
+  auto hull_meets = [&](glm::vec3 c, float rc) {
+    const float tol = 2e-6f * (glm::length(c - centre) + radius + s.radius + glm::length(centre - s.centroid) + rc);
+    return hull.meets(c, rc + tol);
+  };
+  auto narrow_shadow = [&](const solver::Node& q, float altitude) {
+    const float h = glm::dot(normal, q.centroid - centre) - slack - 1e-5f * (l1(q.centroid - centre) + scale);
+    const float d_br = std::max(0.0f, h);
+    const float d_sb = glm::length(q.centroid - s.centroid);
+    const float penumbra = d_sb > 0.0f ? spread * d_br / d_sb : 0.0f;
+    return altitude + penumbra * (1.0f - 1e-5f) < reach_edge;
+  };
+  auto wide_below = [&](const solver::Node& n, solver::NodeId id) {
+    const glm::vec3 mid = 0.5f * (n.box_lo + n.box_hi), half = 0.5f * (n.box_hi - n.box_lo);
+    const glm::vec3 d = glm::abs(mid - centre);
+    const float height = glm::dot(normal, mid - centre) -
+                         (std::fabs(normal.x) * half.x + std::fabs(normal.y) * half.y + std::fabs(normal.z) * half.z) -
+                         slack - 1e-5f * (d.x + d.y + d.z + half.x + half.y + half.z + 3.0f * radius) -
+                         1e-5f * (l1(mid - centre) + l1(half) + scale);
+    const float reach = glm::length(mid - s.centroid) + glm::length(half);
+    const float penumbra = height > 0.0f && reach > 0.0f ? spread * height / reach : 0.0f;
+    const float altitude = index ? index->min_altitude[id] : 0.0f;
+    return altitude + 0.999f * penumbra * (1.0f - 1e-5f) >= 1.000001f * reach_edge * (1.0f + 1e-5f);
+  };
+  auto triangle_blocks = [&](const solver::Node& q, solver::NodeId id) {
+    if (surface_sender && q.input_triangle == s.input_triangle) return false;
+    if (!narrow_shadow(q, index ? index->min_altitude[id] : smallest_altitude(q))) return false;
+    glm::vec3 lo = glm::min(q.corner[0], glm::min(q.corner[1], q.corner[2]));
+    glm::vec3 hi = glm::max(q.corner[0], glm::max(q.corner[1], q.corner[2]));
+    return may_block(lo, hi) && hull_meets(q.centroid, q.radius);
+  };
+  auto opens = [&](const solver::Node& n, solver::NodeId id) {
+    if (!may_block(n.box_lo, n.box_hi) || wide_below(n, id)) return false;
+    return hull_meets(n.centroid, n.radius);
+  };
+  return walk_shaft(solution, sid, opens, triangle_blocks, hint);
+}
+
 }  // namespace
 
 ShaftIndex make_shaft_index(const solver::Solution& solution) {
@@ -231,8 +360,11 @@ ShaftIndex make_shaft_index(const solver::Solution& solution) {
   return index;
 }
 
-bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r, bool narrow_only,
-                    const ShaftIndex* index, solver::NodeId* hint) {
+namespace {
+
+// shaft_occupied; with `hint_only`, true only if the hint blocks (no walk).
+bool shaft_test(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r, bool narrow_only,
+                const ShaftIndex* index, solver::NodeId* hint, bool hint_only) {
   if (solution.root == solver::kNoNode) return false;
   const solver::Node& s = solution.nodes[sid];
   float r_radius = 0.0f;
@@ -298,44 +430,14 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
     if (narrow_only && wide_below(n, id)) return false;
     return hull.meets(n.centroid, n.radius);
   };
-  // The hint first: a blocker found for a neighbouring receiver often blocks this shaft too. It counts only if the
-  // walk below would reach it (every cluster above it opened, none of them the sender) and it blocks, so the answer
-  // is the walk's whatever the hint: the walk answers whether some reachable triangle blocks.
-  if (hint && *hint < solution.nodes.size() && *hint != sid) {
-    const solver::NodeId q = *hint;
-    const solver::Node& n = solution.nodes[q];
-    bool reached = n.kind == solver::NodeKind::surface && n.parent != solver::kNoNode &&
-                   solution.nodes[n.parent].kind == solver::NodeKind::cluster;
-    for (solver::NodeId a = n.parent; reached && a != solver::kNoNode; a = solution.nodes[a].parent)
-      reached = a != sid && opens(solution.nodes[a], a);
-    if (reached && triangle_blocks(n, q)) return true;
-  }
-  auto found = [&](solver::NodeId q) {
-    if (hint) *hint = q;
-    return true;
-  };
-  thread_local std::vector<solver::NodeId> stack;  // called per point by the shader: no allocation per call
-  stack.assign(1, solution.root);
-  while (!stack.empty()) {
-    const solver::NodeId id = stack.back();
-    stack.pop_back();
-    if (id == sid) continue;  // the sender's own parts (a convex light does not shadow itself)
-    const solver::Node& n = solution.nodes[id];
-    if (n.kind == solver::NodeKind::surface) {
-      if (triangle_blocks(n, id)) return found(id);
-      continue;
-    }
-    if (!opens(n, id)) continue;
-    if (n.child_count == 0) {
-      for (std::uint32_t k = 0; k < n.member_count; ++k) {
-        const solver::NodeId q = solution.triangle_root[solution.cluster_members[n.first_member + k]];
-        if (q != sid && triangle_blocks(solution.nodes[q], q)) return found(q);
-      }
-      continue;
-    }
-    for (std::uint32_t k = 0; k < n.child_count; ++k) stack.push_back(n.first_child + k);
-  }
-  return false;
+  return walk_shaft(solution, sid, opens, triangle_blocks, hint, hint_only);
+}
+
+}  // namespace
+
+bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const LeafReceiver& r, bool narrow_only,
+                    const ShaftIndex* index, solver::NodeId* hint) {
+  return shaft_test(solution, sid, r, narrow_only, index, hint, false);
 }
 
 bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
@@ -373,9 +475,12 @@ float penumbra_width(const solver::Node& s, glm::vec3 blocker, glm::vec3 receive
 // The least share of a triangle's unoccluded irradiance for which a sender's shaft is tested.
 constexpr float kShaftShare = 1e-3f;
 
-std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
-                                         bool with_shafts, const ShaftIndex* index, std::vector<solver::NodeId>* hints) {
-  const LeafReceiver r = leaf_receiver(solution, t);
+namespace {
+
+// The links of t (paper 2.2), unsorted, and with `with_shafts` the shaft flag set on the links whose shaft is to be
+// tested (the share rule below), not yet tested.
+std::vector<LeafLink> collect_leaf_links(const solver::Solution& solution, const LeafReceiver& r, std::uint32_t t,
+                                         bool with_bounds, bool with_shafts) {
   std::vector<LeafLink> out;
   // Paper 2.2: links arriving at every level above the leaf, clusters included.
   for (solver::NodeId a = solution.leaf_mesh.element[t]; a != solver::kNoNode; a = solution.nodes[a].parent) {
@@ -404,11 +509,24 @@ std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::
   if (with_shafts) {
     float total = 0.0f;
     for (const LeafLink& l : out) total += l.F * numerics::luminance(solution.nodes[l.sender].B);
-    for (LeafLink& l : out)
-      if (l.F * numerics::luminance(solution.nodes[l.sender].B) >= kShaftShare * total)
-        l.shaft = shaft_occupied(solution, l.sender, r, true, index, hints ? &(*hints)[l.sender] : nullptr);
+    for (LeafLink& l : out) l.shaft = l.F * numerics::luminance(solution.nodes[l.sender].B) >= kShaftShare * total;
   }
-  std::sort(out.begin(), out.end(), [](const LeafLink& p, const LeafLink& q) { return p.sender < q.sender; });
+  return out;
+}
+
+void sort_by_sender(std::vector<LeafLink>& links) {
+  std::sort(links.begin(), links.end(), [](const LeafLink& p, const LeafLink& q) { return p.sender < q.sender; });
+}
+
+}  // namespace
+
+std::vector<LeafLink> push_links_to_leaf(const solver::Solution& solution, std::uint32_t t, bool with_bounds,
+                                         bool with_shafts, const ShaftIndex* index, std::vector<solver::NodeId>* hints) {
+  const LeafReceiver r = leaf_receiver(solution, t);
+  std::vector<LeafLink> out = collect_leaf_links(solution, r, t, with_bounds, with_shafts);
+  for (LeafLink& l : out)
+    if (l.shaft) l.shaft = shaft_occupied(solution, l.sender, r, true, index, hints ? &(*hints)[l.sender] : nullptr);
+  sort_by_sender(out);
   return out;
 }
 
@@ -424,23 +542,95 @@ std::size_t LeafLinkTable::link_count() const {
   return n;
 }
 
+namespace {
+
+// The key of the group a leaf triangle's shafts are first tested with: the parent of its HR leaf if that is a
+// surface node (its siblings lie in its plane, around it), else the leaf.
+solver::NodeId shaft_group_key(const solver::Solution& solution, std::uint32_t t) {
+  const solver::NodeId e = solution.leaf_mesh.element[t];
+  const solver::NodeId p = solution.nodes[e].parent;
+  return p != solver::kNoNode && solution.nodes[p].kind == solver::NodeKind::surface ? p : e;
+}
+
+}  // namespace
+
 LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
                                    bool with_bounds, bool with_shafts) {
   LeafLinkTable table;
   table.triangles = std::move(triangles);
-  table.links.resize(table.triangles.size());
+  const std::size_t n = table.triangles.size();
+  table.links.resize(n);
   if (solution.link_offsets.empty()) return table;
-  const ShaftIndex index = with_shafts ? make_shaft_index(solution) : ShaftIndex{};
+  std::vector<LeafReceiver> receivers(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    receivers[i] = leaf_receiver(solution, table.triangles[i]);
+    table.links[i] = collect_leaf_links(solution, receivers[i], table.triangles[i], with_bounds, with_shafts);
+    if (!with_shafts) sort_by_sender(table.links[i]);
+  });
+  if (!with_shafts) return table;
+  // docs/gather.md, "Shadows between the vertices", cost: the shafts of sibling triangles (one group per parent
+  // HR node, same plane) to one sender are first tested together; a group found free is free for each of them
+  // (group_shaft_occupied), else each is tested alone. Only the work changes, never an answer.
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::vector<solver::NodeId> key(n);
+  for (std::size_t i = 0; i < n; ++i) key[i] = shaft_group_key(solution, table.triangles[i]);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return key[a] != key[b] ? key[a] < key[b] : a < b;
+  });
+  std::vector<std::uint32_t> group_begin;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    if (k == 0 || key[i] != key[order[k - 1]] || receivers[i].normal != receivers[order[k - 1]].normal)
+      group_begin.push_back(static_cast<std::uint32_t>(k));
+  }
+  group_begin.push_back(static_cast<std::uint32_t>(n));
+  const ShaftIndex index = make_shaft_index(solution);
   // Per thread, the last blocker found per sender (shaft_occupied's hint; the answers do not depend on it).
-  tbb::enumerable_thread_specific<std::vector<solver::NodeId>> hints;
-  tbb::parallel_for(std::size_t(0), table.triangles.size(), [&](std::size_t i) {
-    std::vector<solver::NodeId>* mine = nullptr;
-    if (with_shafts) {
-      mine = &hints.local();
-      if (mine->size() != solution.nodes.size()) mine->assign(solution.nodes.size(), solver::kNoNode);
+  struct Scratch {
+    std::vector<solver::NodeId> hints;
+    std::vector<std::pair<solver::NodeId, std::uint64_t>> asked;  // (sender, member << 32 | link)
+    std::vector<const LeafReceiver*> members;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
+  tbb::parallel_for(std::size_t(0), group_begin.size() - 1, [&](std::size_t g) {
+    Scratch& w = scratch.local();
+    if (w.hints.size() != solution.nodes.size()) w.hints.assign(solution.nodes.size(), solver::kNoNode);
+    const std::uint32_t begin = group_begin[g], end = group_begin[g + 1];
+    auto alone = [&](std::uint32_t i, LeafLink& l) {
+      l.shaft = shaft_occupied(solution, l.sender, receivers[i], true, &index, &w.hints[l.sender]);
+    };
+    w.asked.clear();
+    for (std::uint32_t k = begin; k < end; ++k) {
+      std::vector<LeafLink>& links = table.links[order[k]];
+      for (std::uint32_t j = 0; j < links.size(); ++j)
+        if (links[j].shaft) w.asked.push_back({links[j].sender, (std::uint64_t(order[k]) << 32) | j});
     }
-    table.links[i] = push_links_to_leaf(solution, table.triangles[i], with_bounds, with_shafts,
-                                        with_shafts ? &index : nullptr, mine);
+    std::sort(w.asked.begin(), w.asked.end());
+    for (std::size_t a = 0; a < w.asked.size();) {
+      std::size_t b = a;
+      while (b < w.asked.size() && w.asked[b].first == w.asked[a].first) ++b;
+      auto link_of = [&](std::size_t k) -> std::pair<std::uint32_t, LeafLink*> {
+        const std::uint32_t i = static_cast<std::uint32_t>(w.asked[k].second >> 32);
+        return {i, &table.links[i][w.asked[k].second & 0xffffffffu]};
+      };
+      // A group with an occupied member is occupied: where the sender's last blocker blocks the first member (the
+      // office: most shafts, found by the hint), the group test is not made.
+      bool together = b - a >= 2 && !shaft_test(solution, w.asked[a].first, receivers[link_of(a).first], true, &index,
+                                                &w.hints[w.asked[a].first], true);
+      if (together) {
+        w.members.clear();
+        for (std::size_t k = a; k < b; ++k) w.members.push_back(&receivers[link_of(k).first]);
+        together = !group_shaft_occupied(solution, w.asked[a].first, w.members, &index, &w.hints[w.asked[a].first]);
+      }
+      for (std::size_t k = a; k < b; ++k) {
+        auto [i, l] = link_of(k);
+        if (together) l->shaft = false;
+        else alone(i, *l);
+      }
+      a = b;
+    }
+    for (std::uint32_t k = begin; k < end; ++k) sort_by_sender(table.links[order[k]]);
   });
   return table;
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gather/final_gather/final_gather.h"
+#include "gather/final_gather/leaf_links.h"
 #include "lang/scene/scene.h"
 #include "solver/input_geometry.h"
 #include "solver/solution.h"
@@ -132,6 +133,38 @@ TEST(SolvedScene, ContinuousAcrossSharedEdgesOfTheLeafMesh) {
       ++checked;
     }
   EXPECT_GT(checked, 50);
+}
+
+TEST(SolvedScene, ShaftsTestedBySiblingGroupsGiveEachTrianglesOwnAnswer) {
+  // push_links_to_leaves tests the shafts of sibling triangles together first (leaf_links.cpp,
+  // group_shaft_occupied): every link must get the answer the triangle's own test gives. Thin strips just above
+  // the floor cast shadows narrower than its triangles, so both answers occur.
+  scene::Scene sc = shadow_scene();
+  for (int k = 0; k < 4; ++k)
+    add_quad(add_mesh(sc, glm::vec3(0.5f), glm::vec3(0)), {-0.8f + 0.4f * k, -0.6f, 0.03f}, {0.02f, 0, 0},
+             {0, 1.2f, 0}, {0, 0, 1});
+  Solved s = solve_scene(sc);
+  const solver::Solution& sol = s.solution;
+  std::vector<std::uint32_t> all(sol.leaf_mesh.triangle_count());
+  for (std::uint32_t t = 0; t < all.size(); ++t) all[t] = t;
+  const LeafLinkTable table = push_links_to_leaves(sol, all, false, true);
+  int occupied = 0, free = 0, siblings = 0;
+  for (std::uint32_t t : all) {
+    const std::vector<LeafLink> own = push_links_to_leaf(sol, t, false, true);
+    const std::span<const LeafLink> got = table.of(t);
+    ASSERT_EQ(got.size(), own.size()) << t;
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      EXPECT_EQ(got[i].sender, own[i].sender) << t;
+      EXPECT_EQ(got[i].F, own[i].F) << t;
+      EXPECT_EQ(got[i].shaft, own[i].shaft) << "triangle " << t << " sender " << own[i].sender;
+      (own[i].shaft ? occupied : free) += 1;
+    }
+    const solver::NodeId p = sol.nodes[sol.leaf_mesh.element[t]].parent;
+    siblings += p != solver::kNoNode && sol.nodes[p].kind == solver::NodeKind::surface ? 1 : 0;
+  }
+  EXPECT_GT(occupied, 20);
+  EXPECT_GT(free, 20);
+  EXPECT_GT(siblings, 20);
 }
 
 }  // namespace
