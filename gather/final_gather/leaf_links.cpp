@@ -544,12 +544,16 @@ std::size_t LeafLinkTable::link_count() const {
 
 namespace {
 
-// The key of the group a leaf triangle's shafts are first tested with: the parent of its HR leaf if that is a
-// surface node (its siblings lie in its plane, around it), else the leaf.
-solver::NodeId shaft_group_key(const solver::Solution& solution, std::uint32_t t) {
-  const solver::NodeId e = solution.leaf_mesh.element[t];
-  const solver::NodeId p = solution.nodes[e].parent;
-  return p != solver::kNoNode && solution.nodes[p].kind == solver::NodeKind::surface ? p : e;
+// The key of the group a leaf triangle's shafts are tested with: the ancestor `up` levels above its HR leaf, or the
+// topmost surface node below that (siblings and cousins lie in its plane, around it).
+solver::NodeId shaft_group_key(const solver::Solution& solution, std::uint32_t t, int up) {
+  solver::NodeId p = solution.leaf_mesh.element[t];
+  for (int k = 0; k < up; ++k) {
+    const solver::NodeId q = solution.nodes[p].parent;
+    if (q == solver::kNoNode || solution.nodes[q].kind != solver::NodeKind::surface) break;
+    p = q;
+  }
+  return p;
 }
 
 }  // namespace
@@ -568,13 +572,17 @@ LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector
     if (!with_shafts) sort_by_sender(table.links[i]);
   });
   if (!with_shafts) return table;
-  // docs/gather.md, "Shadows between the vertices", cost: the shafts of sibling triangles (one group per parent
-  // HR node, same plane) to one sender are first tested together; a group found free is free for each of them
-  // (group_shaft_occupied), else each is tested alone. Only the work changes, never an answer.
+  // docs/gather.md, "Shadows between the vertices", cost: the shafts of the triangles under one grandparent HR node
+  // (same plane) to one sender are first tested together, then those under each parent; a group found free is
+  // free for each of them (group_shaft_occupied), and only the triangles of occupied groups are tested alone. Only
+  // the work changes, never an answer.
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
-  std::vector<solver::NodeId> key(n);
-  for (std::size_t i = 0; i < n; ++i) key[i] = shaft_group_key(solution, table.triangles[i]);
+  std::vector<solver::NodeId> key(n), sub(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    key[i] = shaft_group_key(solution, table.triangles[i], 2);
+    sub[i] = shaft_group_key(solution, table.triangles[i], 1);
+  }
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return key[a] != key[b] ? key[a] < key[b] : a < b;
   });
@@ -586,10 +594,17 @@ LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector
   }
   group_begin.push_back(static_cast<std::uint32_t>(n));
   const ShaftIndex index = make_shaft_index(solution);
+  struct Asked {
+    solver::NodeId sender, sub;
+    std::uint32_t triangle, link;  // table.links[triangle][link]
+    bool operator<(const Asked& o) const {
+      return sender != o.sender ? sender < o.sender : sub != o.sub ? sub < o.sub : triangle != o.triangle ? triangle < o.triangle : link < o.link;
+    }
+  };
   // Per thread, the last blocker found per sender (shaft_occupied's hint; the answers do not depend on it).
   struct Scratch {
     std::vector<solver::NodeId> hints;
-    std::vector<std::pair<solver::NodeId, std::uint64_t>> asked;  // (sender, member << 32 | link)
+    std::vector<Asked> asked;
     std::vector<const LeafReceiver*> members;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
@@ -597,36 +612,44 @@ LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector
     Scratch& w = scratch.local();
     if (w.hints.size() != solution.nodes.size()) w.hints.assign(solution.nodes.size(), solver::kNoNode);
     const std::uint32_t begin = group_begin[g], end = group_begin[g + 1];
-    auto alone = [&](std::uint32_t i, LeafLink& l) {
-      l.shaft = shaft_occupied(solution, l.sender, receivers[i], true, &index, &w.hints[l.sender]);
-    };
     w.asked.clear();
     for (std::uint32_t k = begin; k < end; ++k) {
-      std::vector<LeafLink>& links = table.links[order[k]];
+      const std::uint32_t i = order[k];
+      const std::vector<LeafLink>& links = table.links[i];
       for (std::uint32_t j = 0; j < links.size(); ++j)
-        if (links[j].shaft) w.asked.push_back({links[j].sender, (std::uint64_t(order[k]) << 32) | j});
+        if (links[j].shaft) w.asked.push_back({links[j].sender, sub[i], i, j});
     }
     std::sort(w.asked.begin(), w.asked.end());
+    // Whether the shafts of asked[a, b) (one sender) are all free by one group test. A group with an occupied
+    // member is occupied: where the sender's last blocker blocks the first member (the office: most shafts, found
+    // by the hint), the group test is not made.
+    auto free_together = [&](std::size_t a, std::size_t b) {
+      const solver::NodeId s = w.asked[a].sender;
+      if (b - a < 2 || shaft_test(solution, s, receivers[w.asked[a].triangle], true, &index, &w.hints[s], true))
+        return false;
+      w.members.clear();
+      for (std::size_t k = a; k < b; ++k) w.members.push_back(&receivers[w.asked[k].triangle]);
+      return !group_shaft_occupied(solution, s, w.members, &index, &w.hints[s]);
+    };
     for (std::size_t a = 0; a < w.asked.size();) {
       std::size_t b = a;
-      while (b < w.asked.size() && w.asked[b].first == w.asked[a].first) ++b;
-      auto link_of = [&](std::size_t k) -> std::pair<std::uint32_t, LeafLink*> {
-        const std::uint32_t i = static_cast<std::uint32_t>(w.asked[k].second >> 32);
-        return {i, &table.links[i][w.asked[k].second & 0xffffffffu]};
-      };
-      // A group with an occupied member is occupied: where the sender's last blocker blocks the first member (the
-      // office: most shafts, found by the hint), the group test is not made.
-      bool together = b - a >= 2 && !shaft_test(solution, w.asked[a].first, receivers[link_of(a).first], true, &index,
-                                                &w.hints[w.asked[a].first], true);
-      if (together) {
-        w.members.clear();
-        for (std::size_t k = a; k < b; ++k) w.members.push_back(&receivers[link_of(k).first]);
-        together = !group_shaft_occupied(solution, w.asked[a].first, w.members, &index, &w.hints[w.asked[a].first]);
+      while (b < w.asked.size() && w.asked[b].sender == w.asked[a].sender) ++b;
+      const bool one_sub = w.asked[a].sub == w.asked[b - 1].sub;
+      if (!one_sub && free_together(a, b)) {
+        for (std::size_t k = a; k < b; ++k) table.links[w.asked[k].triangle][w.asked[k].link].shaft = false;
+        a = b;
+        continue;
       }
-      for (std::size_t k = a; k < b; ++k) {
-        auto [i, l] = link_of(k);
-        if (together) l->shaft = false;
-        else alone(i, *l);
+      for (std::size_t c = a; c < b;) {
+        std::size_t d = c;
+        while (d < b && w.asked[d].sub == w.asked[c].sub) ++d;
+        const bool together = free_together(c, d);
+        for (std::size_t k = c; k < d; ++k) {
+          LeafLink& l = table.links[w.asked[k].triangle][w.asked[k].link];
+          l.shaft = !together && shaft_occupied(solution, l.sender, receivers[w.asked[k].triangle], true, &index,
+                                                &w.hints[l.sender]);
+        }
+        c = d;
       }
       a = b;
     }

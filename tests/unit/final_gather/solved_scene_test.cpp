@@ -135,10 +135,10 @@ TEST(SolvedScene, ContinuousAcrossSharedEdgesOfTheLeafMesh) {
   EXPECT_GT(checked, 50);
 }
 
-TEST(SolvedScene, ShaftsTestedBySiblingGroupsGiveEachTrianglesOwnAnswer) {
-  // push_links_to_leaves tests the shafts of sibling triangles together first (leaf_links.cpp,
-  // group_shaft_occupied): every link must get the answer the triangle's own test gives. Thin strips just above
-  // the floor cast shadows narrower than its triangles, so both answers occur.
+TEST(SolvedScene, ShaftsTestedByGroupsGiveEachTrianglesOwnAnswer) {
+  // push_links_to_leaves tests the shafts of the triangles under one grandparent, then under one parent, together
+  // first (leaf_links.cpp, group_shaft_occupied): every link must get the answer the triangle's own test gives.
+  // Thin strips just above the floor cast shadows narrower than its triangles, so both answers occur.
   scene::Scene sc = shadow_scene();
   for (int k = 0; k < 4; ++k)
     add_quad(add_mesh(sc, glm::vec3(0.5f), glm::vec3(0)), {-0.8f + 0.4f * k, -0.6f, 0.03f}, {0.02f, 0, 0},
