@@ -84,7 +84,9 @@ struct LeafLinkTable {
   std::size_t link_count() const;
 };
 
-/// Pushes the links of every triangle in `triangles` (sorted, unique), in parallel (TBB). Deterministic.
+/// Pushes the links of every triangle in `triangles` (sorted, unique), in parallel (TBB). Deterministic. With
+/// `with_shafts`, each link's flag is push_links_to_leaf's; the shafts of the triangles under one HR node are
+/// tested together first, which changes only the work (docs/gather.md, "Shadows between the vertices", cost).
 LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
                                    bool with_bounds, bool with_shafts = false);
 
