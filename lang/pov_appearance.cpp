@@ -8,6 +8,7 @@
 
 #include <glm/matrix.hpp>
 
+#include "lang/image_file.h"
 #include "lang/shapes.h"
 
 #include "lang/statements.h"
@@ -179,6 +180,109 @@ std::vector<glm::vec3> default_colours(scene::Pattern kind) {
   return {{0.8f, 0.8f, 0.8f}, {0.6f, 0.2f, 0.1f}};
 }
 
+// POV-Ray's image file types, written before the file name (3.7 also takes the name alone).
+bool image_type_word(std::string_view w) {
+  for (std::string_view k : {"gif", "tga", "iff", "ppm", "pgm", "png", "jpeg", "tiff", "sys", "exr", "hdr", "bmp"})
+    if (w == k) return true;
+  return false;
+}
+
+// image_map { [type] "file" [map_type N] [interpolate N] [once] [gamma G] ... }: reads the file into
+// `drawn` (pattern image). False for the forms thrifty does not draw (an image made by a function), which then show
+// their mean colour like the other patterns not drawn.
+bool read_image_map(Evaluator& ev, const Item& word, const Item& block, scene::Texture& drawn) {
+  Cursor c(ev, block);
+  std::optional<Item> name_item;
+  std::string name;
+  ImageDecoding decoding;
+  if (ev.version() < 3.7) decoding.kind = ImageDecoding::Kind::raw;
+  while (std::optional<Item> item = c.next()) {
+    const std::string key = name_of(*item);
+    if (kind_of(*item->node) == ItemKind::comma) continue;
+    if (item->node->is(NodeKind::function_literal) || key == "function") return false;
+    if (!name_item && image_type_word(key) && !ev.lookup(key)) continue;
+    if (key == "map_type") {
+      Item v = need_item(ev, c, "the map type");
+      const double d = ev.number(v, "after 'map_type'");
+      if (d == 0) drawn.mapping = scene::ImageMapping::planar;
+      else if (d == 1) drawn.mapping = scene::ImageMapping::spherical;
+      else if (d == 2) drawn.mapping = scene::ImageMapping::cylindrical;
+      else if (d == 5 || d == 7)
+        ev.warn_once("map_type", *v.node, v.context,
+                     "map_type " + number_text(d) + " is not drawn yet: the image is mapped as map_type 0 (planar) "
+                     "(reported once)");
+      else
+        ev.fail(v, "map_type must be 0 (planar), 1 (spherical), 2 (cylindrical), 5 (torus) or 7 (angular), not " +
+                       number_text(d));
+      continue;
+    }
+    if (key == "interpolate") {
+      Item v = need_item(ev, c, "the interpolation");
+      const double d = ev.number(v, "after 'interpolate'");
+      if (d != 0 && d != 2 && d != 3 && d != 4)
+        ev.fail(v, "interpolate must be 2 (bilinear), 3 (bicubic) or 4 (normalized distance), not " + number_text(d));
+      drawn.interpolate = d != 0;  // 3 and 4 are drawn bilinear
+      continue;
+    }
+    if (key == "once") {
+      drawn.once = true;
+      continue;
+    }
+    if (key == "gamma") {  // `gamma srgb` does not get here: the grammar reads srgb as a colour
+      const double g = read_number(ev, c, "the image's gamma");
+      if (!(g > 0) || g > 100) ev.fail(block, "an image's gamma must be positive (and at most 100), not " + number_text(g));
+      decoding.kind = ImageDecoding::Kind::power;
+      decoding.gamma = static_cast<float>(g);
+      continue;
+    }
+    if (key == "filter" || key == "transmit") {  // `filter all 0.5`, `transmit 3, 0.8`: dropped
+      ev.warn_once("filter", *item->node, item->context,
+                   "filter and transmit are dropped: thrifty draws opaque surfaces (reported once)");
+      if (const Item* next = c.peek(); next && name_of(*next) == "all") c.next();
+      skip_values(ev, c);
+      continue;
+    }
+    if (key == "premultiplied" || key == "use_color" || key == "use_colour" || key == "use_index" ||
+        key == "use_alpha" || key == "repeat" || key == "offset" || key == "alpha") {
+      skip_values(ev, c);
+      continue;
+    }
+    if (!name_item && kind_of(*item->node) == ItemKind::expression &&
+        !(item->node->is(NodeKind::identifier) && !ev.lookup(key))) {
+      name = ev.string(*item, "(the image file's name)");
+      name_item = *item;
+      continue;
+    }
+    if (item->node->is(NodeKind::identifier) && !key.empty()) {
+      ev.warn_once("image_map " + key, *item->node, item->context,
+                   "'" + key + "' in an image_map is ignored (reported once)");
+      skip_values(ev, c);
+      continue;
+    }
+    misplaced(ev, *item, "in an image_map", "the image file's name, map_type, interpolate, once or gamma");
+  }
+  if (!name_item) ev.fail(word, "an image_map needs the image file's name, e.g. image_map { png \"wall.png\" }");
+  std::optional<std::string> path = ev.find_file(name, name_item->context);
+  if (!path)
+    ev.fail(*name_item, "cannot find image file '" + name + "' (searched the scene file's folder" +
+                            (ev.options.include_dirs.empty() ? ")" : " and the -I folders)"));
+  const std::string key = *path + (decoding.kind == ImageDecoding::Kind::automatic ? " auto"
+                                   : decoding.kind == ImageDecoding::Kind::srgb   ? " srgb"
+                                   : decoding.kind == ImageDecoding::Kind::raw    ? " raw"
+                                                                                 : " " + number_text(decoding.gamma));
+  std::shared_ptr<const scene::TextureImage>& cached = ev.pov.images[key];
+  if (!cached) {
+    ImageFileResult file = read_image_file(*path, decoding);
+    if (!file.image) ev.fail(*name_item, "cannot read image file '" + *path + "': " + file.error);
+    if (file.had_alpha)
+      ev.warn_once("image alpha", *name_item->node, name_item->context,
+                   "the image's alpha channel is dropped: thrifty draws opaque surfaces (reported once)");
+    cached = file.image;
+  }
+  drawn.image = cached;
+  return true;
+}
+
 }  // namespace
 
 PigmentRef read_map_block(Evaluator& ev, const Item& word, const Item& block) {
@@ -212,7 +316,11 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
     first = false;
     if (pattern_word(name)) {
       pattern = name;
-      if (name == "gradient" && c.peek()) {
+      if (name == "image_map" && c.peek() && kind_of(*c.peek()->node) == ItemKind::block) {
+        Item b = *c.next();
+        drawn.image = nullptr;
+        if (!read_image_map(ev, *item, b, drawn)) drawn.image = nullptr;
+      } else if (name == "gradient" && c.peek()) {
         Item v = *c.next();
         drawn.direction = glm::vec3(ev.vector(v, "after 'gradient'"));
       } else if (pattern_takes_argument(name) && c.peek()) {
@@ -303,7 +411,8 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
     misplaced(ev, *item, "in a pigment", "a colour, a declared pigment or a pattern");
   }
   if (!pattern.empty()) {
-    const std::optional<scene::Pattern> kind = drawn_pattern(pattern);
+    std::optional<scene::Pattern> kind = drawn_pattern(pattern);
+    if (pattern == "image_map" && drawn.image) kind = scene::Pattern::image;
     if (!kind)
       ev.warn_once("pattern " + pattern, *word.node, word.context,
                    "pigment pattern '" + pattern + "' is not drawn yet: it shows the mean of the colours it lists "
@@ -339,6 +448,7 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
       }
       drawn.pattern_from_world = glm::inverse(moved);
       p->pattern = std::make_shared<const scene::Texture>(drawn);
+      if (*kind == scene::Pattern::image) mean = ColourValue{glm::dvec3(drawn.image->mean)};
     }
     p->colour = mean;
   } else if (p->pattern && transformed) {  // a declared patterned pigment, moved here

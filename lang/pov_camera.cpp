@@ -20,6 +20,10 @@ void move_camera(scene::Camera& camera, SceneBuilder& b, const glm::mat4& m) {
   camera.location = glm::vec3(m * glm::vec4(camera.location, 1.0f));
   camera.look_at = glm::vec3(m * glm::vec4(camera.look_at, 1.0f));
   camera.up = glm::vec3(m * glm::vec4(camera.up, 0.0f));
+  // POV-Ray turns direction and right with the camera (their lengths and handedness are what thrifty reads).
+  if (b.camera_direction) b.camera_direction = glm::dvec3(m * glm::vec4(glm::vec3(*b.camera_direction), 0.0f));
+  if (b.camera_right) b.camera_right = glm::dvec3(m * glm::vec4(glm::vec3(*b.camera_right), 0.0f));
+  b.camera_turn = m * b.camera_turn;
   if (b.camera_sky) b.camera_sky = glm::dvec3(m * glm::vec4(glm::vec3(*b.camera_sky), 0.0f));
 }
 
@@ -75,9 +79,6 @@ bool read_pov_camera_item(Evaluator& ev, Cursor& c, const Item& item, scene::Cam
     Item value = need_item(ev, c, "the camera's right vector");
     const glm::dvec3 right = ev.vector(value, "after 'right'");
     b.camera_right = right;
-    if (right.x < 0)
-      ev.warn_once("mirror", *item.node, item.context,
-                   "a negative 'right' (a mirrored image) is not supported yet: the image is not mirrored");
   } else if (w == "direction") {
     b.camera_direction = read_vector(ev, c, "the camera's direction");
   } else if (w == "sky") {
@@ -98,9 +99,17 @@ bool read_pov_camera_item(Evaluator& ev, Cursor& c, const Item& item, scene::Cam
 }
 
 void finish_pov_camera(Evaluator& ev, const Item& word, scene::Camera& camera, SceneBuilder& b) {
+  // POV-Ray's frame is left-handed: right along cross(up, direction). A right against it (a negative `right` with
+  // up y and direction z) mirrors the image, and look_at keeps that handedness.
+  if (b.camera_right) {
+    const glm::dvec3 direction =
+        b.camera_direction.value_or(glm::dvec3(b.camera_turn * glm::vec4(0.0f, 0.0f, 1.0f, 0.0f)));
+    camera.mirrored = glm::dot(glm::cross(glm::dvec3(camera.up), direction), *b.camera_right) < 0;
+  }
   if (b.camera_projection == "orthographic") orthographic_as_perspective(camera, b);
   b.camera_projection.clear();
   b.camera_right.reset();
+  b.camera_turn = glm::mat4(1.0f);
   if (b.camera_sky) camera.up = glm::vec3(*b.camera_sky);
   // Paper-independent: POV-Ray's image plane is `direction` away and `up` tall, so without an angle the vertical
   // field of view is 2 atan(|up| / (2 |direction|)).

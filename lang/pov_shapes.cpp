@@ -300,6 +300,11 @@ void coarsen_spheres(SceneBuilder& b) {
     double radius = 0.0;
     for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(glm::dvec3(p) - centre));
     const double distance = glm::length(centre - eye) - radius;
+    // POV-Ray's surfaces emit on both sides, thrifty's on their front: an emitting sphere round the camera (the
+    // sky of POV-Ray's radiosity demos, a `hollow` sphere of radius 3000) would light only the world outside it.
+    // It faces in instead, as with `inverse`.
+    if (distance < 0.0 && !flipped && b.scene.materials[m.material].emission != glm::vec3(0.0f))
+      for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) std::swap(m.indices[t + 1], m.indices[t + 2]);
     int level = 3;
     while (level > 0 && kEdgeOfUnitLevel0 * radius / double(1 << (level - 1)) <= kMaxEdgeAngle * distance) --level;
     if (level == 3) continue;

@@ -34,6 +34,7 @@ struct SceneBuilder {
   std::optional<glm::dvec3> camera_direction = {}; ///< POV-Ray's direction (its length with up's sets the fov)
   std::optional<glm::dvec3> camera_right = {};     ///< POV-Ray's right (its length is an orthographic view's width)
   std::string camera_projection = {};              ///< POV-Ray's camera type, "" for perspective
+  glm::mat4 camera_turn{1.0f};                     ///< the camera's transforms so far (its default direction's turn)
   std::vector<std::pair<std::size_t, double>> named_camera_angles = {};  ///< (index in named_cameras, `angle`)
 };
 

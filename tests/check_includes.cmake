@@ -2,7 +2,8 @@
 # Each library publishes a few headers; everything else in its folder is internal to it.
 #   lang/numerics : std and GLM only (and lang/numerics itself): the numerics kernel below every stage
 #   lang/scene    : std and GLM only (and lang/scene itself)
-#   lang          : never solver/ or gather/; its public headers never name PEGTL or assimp; CGAL in lang/csg.cpp only
+#   lang          : never solver/ or gather/; its public headers never name PEGTL or assimp; CGAL in lang/csg.cpp only,
+#                   OpenImageIO (image_map files) in lang/image_file.cpp only
 #   solver        : from lang only lang/scene/ and lang/numerics/; never gather/; its public headers never name Embree
 #   gather        : from lang only lang/scene/ and lang/numerics/; from solver only its public headers; never
 #                   Embree, PEGTL, assimp; OpenImageIO only in gather/image/*.cpp. Inside gather the rooms include
@@ -65,8 +66,16 @@ check(DIR lang/numerics FORBIDDEN "^(solver/|gather/|tao/|embree|assimp/|OpenIma
       SOLVER "^$")
 check(DIR lang/scene FORBIDDEN "^(solver/|gather/|tao/|embree|assimp/|OpenImageIO/|tbb/)" LANG "^lang/scene/"
       SOLVER "^$")
-check(DIR lang SKIP "^lang/(scene|numerics)/" FORBIDDEN "^(solver/|gather/|embree|OpenImageIO/)" LANG "^lang/"
-      SOLVER "^$")
+check(DIR lang SKIP "^lang/(scene|numerics)/|^lang/image_file\\.cpp$" FORBIDDEN "^(solver/|gather/|embree|OpenImageIO/)"
+      LANG "^lang/" SOLVER "^$")
+# lang/image_file.cpp: the lang rules, OpenImageIO allowed.
+if(EXISTS ${ROOT}/lang/image_file.cpp)
+  file(STRINGS ${ROOT}/lang/image_file.cpp lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](solver/|gather/|embree)")
+  if(lines)
+    message(SEND_ERROR "lang/image_file.cpp: crosses a forbidden edge: ${lines}")
+    set(bad 1)
+  endif()
+endif()
 check(DIR solver FORBIDDEN "^(gather/|tao/|assimp/|OpenImageIO/)" LANG "${below_stages}" SOLVER "^solver/")
 check(DIR gather/image FORBIDDEN "${private_deps}" HEADER_FORBIDDEN "^OpenImageIO/" LANG "^lang/numerics/"
       SOLVER "^$" GATHER "^gather/image/")

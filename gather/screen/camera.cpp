@@ -25,6 +25,7 @@ Camera::Camera(const scene::Camera& camera, int width, int height)
     right_ = glm::normalize(glm::cross(other, forward_));
   }
   up_ = glm::cross(forward_, right_);
+  if (camera.mirrored) right_ = -right_;  // POV-Ray's mirrored image: the same view, left and right swapped
   double fov = camera.fov > 0.0 && camera.fov < 180.0 ? camera.fov : 45.0;
   tan_half_fov_ = static_cast<float>(std::tan(0.5 * fov * glm::pi<double>() / 180.0));
   aspect_ = static_cast<float>(width_) / static_cast<float>(height_);

@@ -1,7 +1,8 @@
 #pragma once
 /// The pinhole camera of a render: rays through continuous pixel positions and the projection of world points
 /// back onto the image. Left-handed like POV-Ray: forward = normalize(look_at - location),
-/// right = normalize(cross(up, forward)), true up = cross(forward, right); pixel row 0 is the top.
+/// right = normalize(cross(up, forward)), true up = cross(forward, right); pixel row 0 is the top. A mirrored
+/// camera (scene::Camera::mirrored) has right = -normalize(cross(up, forward)).
 #include <optional>
 
 #include <glm/vec2.hpp>

@@ -48,6 +48,9 @@ struct Camera {
   glm::vec3 look_at{0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   double fov = 45.0;  ///< vertical field of view in degrees
+  /// The image mirrored left to right (POV-Ray's `right` pointing against its left-handed frame, e.g. a negative
+  /// `right` with up y and direction z): the image's right is the frame's left.
+  bool mirrored = false;
   std::string name;   ///< `camera "name" { ... }`; empty for the unnamed, default camera
   SourceLocation where;
 };

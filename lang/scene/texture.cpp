@@ -139,7 +139,60 @@ float pattern_value(const Texture& t, glm::vec3 p) {
   }
 }
 
+// An image_map's place (u, v) of pattern point p, or false where the mapping has none (the axis, the origin).
+bool image_place(const Texture& t, glm::vec3 p, float& u, float& v) {
+  if (t.mapping == ImageMapping::planar) {
+    u = p.x;
+    v = p.y;
+    return true;
+  }
+  const float round = std::sqrt(p.x * p.x + p.z * p.z);
+  if (round == 0.0f) return false;
+  // The angle round y, from +x toward +z, as a fraction of a turn in [0, 1).
+  float turn = std::atan2(p.z, p.x) / 6.2831853f;
+  if (turn < 0.0f) turn += 1.0f;
+  u = turn;
+  if (t.mapping == ImageMapping::spherical) {
+    v = 0.5f + std::atan2(p.y, round) / 3.14159265f;
+  } else {
+    v = p.y;
+  }
+  return true;
+}
+
 }  // namespace
+
+glm::vec3 image_colour(const TextureImage& image, float u, float v, bool interpolate, bool once) {
+  if (image.width <= 0 || image.height <= 0 || image.texels.empty()) return glm::vec3(0.0f);
+  if (!std::isfinite(u) || !std::isfinite(v)) return glm::vec3(0.0f);
+  if (once && (u < 0.0f || u > 1.0f || v < 0.0f || v > 1.0f)) return glm::vec3(0.0f);
+  if (!once) {  // repeated: one period is enough (and keeps the texel numbers small)
+    u -= std::floor(u);
+    v -= std::floor(v);
+  }
+  const int w = image.width, h = image.height;
+  // Texel space: x from the left edge, y from the top edge, in texels.
+  const double x = static_cast<double>(u) * w, y = (1.0 - static_cast<double>(v)) * h;
+  auto texel = [&](long long i, long long j) {
+    if (once) {
+      i = std::clamp<long long>(i, 0, w - 1);
+      j = std::clamp<long long>(j, 0, h - 1);
+    } else {
+      i = ((i % w) + w) % w;
+      j = ((j % h) + h) % h;
+    }
+    return image.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)];
+  };
+  if (!interpolate) return texel(static_cast<long long>(std::floor(x)), static_cast<long long>(std::floor(y)));
+  // Bilinear between the four texel centres round the point (centres at i + 0.5).
+  const double fx = x - 0.5, fy = y - 0.5;
+  const double x0 = std::floor(fx), y0 = std::floor(fy);
+  const float sx = static_cast<float>(fx - x0), sy = static_cast<float>(fy - y0);
+  const auto i = static_cast<long long>(x0), j = static_cast<long long>(y0);
+  const glm::vec3 top = texel(i, j) * (1.0f - sx) + texel(i + 1, j) * sx;
+  const glm::vec3 bottom = texel(i, j + 1) * (1.0f - sx) + texel(i + 1, j + 1) * sx;
+  return top * (1.0f - sy) + bottom * sy;
+}
 
 float gradient_noise(glm::vec3 p) {
   const glm::vec3 f = glm::floor(p);
@@ -172,6 +225,11 @@ glm::vec3 texture_colour(const Texture& t, glm::vec3 world) {
     }
     case Pattern::hexagon: return listed(t, hexagon_cell(p.x, p.z));
     case Pattern::brick: return listed(t, in_mortar(t, p) ? 0 : 1);
+    case Pattern::image: {
+      float u = 0.0f, v = 0.0f;
+      if (!t.image || !image_place(t, p, u, v)) return glm::vec3(0.0f);
+      return image_colour(*t.image, u, v, t.interpolate, t.once);
+    }
     default: return map_colour(t.map, pattern_value(t, p));
   }
 }

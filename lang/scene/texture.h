@@ -6,6 +6,7 @@
 /// hexagon and brick its layouts (cell sizes and placement checked against no POV-Ray image), and the noise
 /// patterns use thrifty's own gradient noise, not POV-Ray's numbers.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -26,6 +27,21 @@ enum class Pattern : std::uint8_t {
   leopard,   ///< the map at ((sin x + sin y + sin z) / 3)^2
   granite,   ///< the map at a sum of noise octaves of rising frequency
   agate,     ///< the map at a noise-bent wave
+  image,     ///< an image_map: the image's colour at the point's place in the image (TextureImage)
+};
+
+/// The pixels of an image_map, decoded to linear RGB (lang/image_file.cpp reads them).
+struct TextureImage {
+  int width = 0, height = 0;
+  std::vector<glm::vec3> texels;  ///< row by row from the top row, width * height
+  glm::vec3 mean{0.0f};           ///< the mean of the texels: what the radiosity solution reflects
+};
+
+/// How an image_map is laid on the surface (POV-Ray's map_type numbers).
+enum class ImageMapping : std::uint8_t {
+  planar = 0,       ///< the image spans 0..1 in x and y of pattern space, seen along z
+  spherical = 1,    ///< u the angle round y from +x toward +z, v the latitude (0 at -y, 1 at +y)
+  cylindrical = 2,  ///< u as spherical, v the height y (0..1)
 };
 
 /// One entry of a colour map: the colour at pattern value `value`; colours between entries are interpolated
@@ -47,6 +63,12 @@ struct Texture {
   float omega = 0.5f, lambda = 2.0f;
   glm::mat4 pattern_from_world{1.0f};  ///< the pattern's own transforms and its object's, inverted
   float diffuse = 0.6f;               ///< the finish's diffuse: reflectance = colour * diffuse
+  /// image: its pixels, how they are laid, whether they are interpolated (bilinear) and repeated; where `once`
+  /// leaves the image the colour is black (POV-Ray's clear there; thrifty draws opaque surfaces).
+  std::shared_ptr<const TextureImage> image = nullptr;
+  ImageMapping mapping = ImageMapping::planar;
+  bool interpolate = false;
+  bool once = false;
 };
 
 /// The pattern's colour at world point p (before the finish's diffuse).
@@ -55,6 +77,10 @@ glm::vec3 texture_colour(const Texture& texture, glm::vec3 p);
 /// The diffuse reflectance at world point p: colour * diffuse, clamped to [0, 0.999] per channel like a
 /// material's (lang/pov_appearance.cpp).
 glm::vec3 texture_reflectance(const Texture& texture, glm::vec3 p);
+
+/// The image's colour at image place (u, v): u = 0 the left edge, v = 0 the bottom edge, 1 the right and top;
+/// repeated outside [0, 1) unless `once` (black there). Nearest texel, or bilinear between texel centres.
+glm::vec3 image_colour(const TextureImage& image, float u, float v, bool interpolate, bool once);
 
 /// thrifty's own gradient noise at p, in [0, 1], 0.5 on the integer lattice; smooth (C2) and deterministic.
 float gradient_noise(glm::vec3 p);

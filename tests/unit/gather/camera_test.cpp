@@ -60,6 +60,25 @@ TEST(Camera, ProjectInvertsRay) {
   EXPECT_FALSE(camera.project(ray.origin - ray.direction).has_value());
 }
 
+// POV-Ray's mirrored camera (a negative right): the same view with left and right swapped, and project() still
+// inverts ray().
+TEST(Camera, MirroredSwapsLeftAndRight) {
+  scene::Camera plain = test::camera_at({0, 1, -5}, {0.3f, 0.2f, 1});
+  scene::Camera mirrored = plain;
+  mirrored.mirrored = true;
+  const Camera a(plain, 40, 30), b(mirrored, 40, 30);
+  for (glm::vec2 p : {glm::vec2(0.5f, 0.5f), glm::vec2(10.25f, 20.5f), glm::vec2(39.5f, 3.0f)}) {
+    const glm::vec3 da = a.ray(p).direction, db = b.ray({40.0f - p.x, p.y}).direction;
+    EXPECT_NEAR(glm::dot(da, db), 1.0f, 1e-6f) << p.x << ", " << p.y;
+    const glm::vec3 q = b.ray(p).origin + 3.0f * b.ray(p).direction;
+    std::optional<glm::vec3> back = b.project(q);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_NEAR(back->x, p.x, 1e-3f);
+    EXPECT_NEAR(back->y, p.y, 1e-3f);
+  }
+  EXPECT_NEAR(glm::dot(a.up(), b.up()), 1.0f, 1e-6f);
+}
+
 TEST(PixelLoop, SamplesAreCentredOrStratified) {
   // antialias 1 samples the pixel centre; antialias 3 puts sample k inside stratum k mod 9 of a 3 x 3 grid.
   SampleRng rng(1, 2, 3);

@@ -135,5 +135,47 @@ TEST(TextureRender, PathAgreesWithBrute) {
   EXPECT_NEAR(light / n_light, kLe + kRhoB * kLe / (1.0f - kMean), 0.05);
 }
 
+// An image_map in the gathers: the furnace with its walls showing a 2 x 2 image of reflectances 0.3 and 0.7
+// (mean 0.5), planar, one image per 0.5 x 0.5 square of x and y; brute and thrifty show each texel's reflectance.
+TEST(TextureRender, ImageMapShowsEachTexel) {
+  TexturedFurnace f = make_textured_furnace();
+  auto image = std::make_shared<scene::TextureImage>();
+  image->width = image->height = 2;
+  image->texels = {glm::vec3(kRhoA), glm::vec3(kRhoB), glm::vec3(kRhoB), glm::vec3(kRhoA)};
+  image->mean = glm::vec3(kMean);
+  scene::Texture& t = f.scene.textures[0];
+  t.pattern = scene::Pattern::image;
+  t.image = image;
+  t.pattern_from_world = glm::mat4(2.0f);  // texels of 0.25 in x and y
+  t.pattern_from_world[3][3] = 1.0f;
+  for (scene::GatherMethod method : {scene::GatherMethod::brute, scene::GatherMethod::thrifty}) {
+    RenderRequest request{&f.scene, test::small_settings(method, 24, 16), &f.geometry, &f.solution};
+    scene::Statistics stats;
+    RenderOutput out = render(request, stats, scene::silent_progress());
+    ASSERT_TRUE(out.error.empty()) << out.error;
+    const Camera camera(*f.scene.camera, out.image.width, out.image.height);
+    int seen[2] = {0, 0};
+    for (int y = 0; y < out.image.height; ++y)
+      for (int x = 0; x < out.image.width; ++x) {
+        std::optional<glm::vec3> p = clear_hit(camera, x, y);  // clear of the 0.5 grid, hence of texel edges in z
+        if (!p) continue;
+        // Texel edges in x and y at multiples of 0.25: skip the points near them too.
+        bool near_edge = false;
+        for (int a = 0; a < 2; ++a) {
+          const float cell = (*p)[a] * 4.0f;
+          near_edge = near_edge || std::abs(cell - std::round(cell)) < 0.12f;
+        }
+        if (near_edge) continue;
+        const float rho = scene::texture_reflectance(t, *p).x;
+        EXPECT_TRUE(std::abs(rho - kRhoA) < 1e-4f || std::abs(rho - kRhoB) < 1e-4f) << rho;
+        const float expected = kLe + rho * kLe / (1.0f - kMean);
+        ++seen[rho > kMean];
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(out.image.at(x, y)[c], expected, 0.02f * expected) << x << ", " << y;
+      }
+    EXPECT_GT(seen[0], 10);
+    EXPECT_GT(seen[1], 10);
+  }
+}
+
 }  // namespace
 }  // namespace thrifty::gather
