@@ -235,6 +235,11 @@ bool read_image_map(Evaluator& ev, const Item& word, const Item& block, scene::T
       decoding.gamma = static_cast<float>(g);
       continue;
     }
+    if (item->node->is(NodeKind::colour_item)) {  // `transmit 5, 1` read as a bare colour item: dropped
+      ev.warn_once("filter", *item->node, item->context,
+                   "filter and transmit are dropped: thrifty draws opaque surfaces (reported once)");
+      continue;
+    }
     if (key == "filter" || key == "transmit") {  // `filter all 0.5`, `transmit 3, 0.8`: dropped
       ev.warn_once("filter", *item->node, item->context,
                    "filter and transmit are dropped: thrifty draws opaque surfaces (reported once)");
@@ -253,6 +258,8 @@ bool read_image_map(Evaluator& ev, const Item& word, const Item& block, scene::T
       name_item = *item;
       continue;
     }
+    if (name_item && kind_of(*item->node) == ItemKind::expression && !item->node->is(NodeKind::identifier))
+      continue;  // the values of settings read past (`transmit 5, 1`)
     if (item->node->is(NodeKind::identifier) && !key.empty()) {
       ev.warn_once("image_map " + key, *item->node, item->context,
                    "'" + key + "' in an image_map is ignored (reported once)");

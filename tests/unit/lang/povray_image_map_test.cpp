@@ -148,12 +148,14 @@ TEST(PovImageMap, IncludeFoldersAndWarnings) {
   const std::string path = other.file("t.pov");
   std::ofstream(path) << kCameraAndLight << "#version 3.7;\n"
                       << "box { 0, 1 pigment { image_map { png \"tile.png\" map_type 5 } } }\n"
-                      << "box { 0, 1 pigment { image_map { \"tile.png\" map_type 5 use_color } } }\n";
+                      << "box { 0, 1 pigment { image_map { \"tile.png\" map_type 5 use_color } } }\n"
+                      << "box { 0, 1 pigment { image_map { png \"tile.png\" once transmit 5, 1 } } }\n";
   ParseOptions options;
   options.include_dirs.push_back(tile.dir.path().string());
   ParseResult r = parse_file(path, options);
   ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
-  EXPECT_EQ(warnings_of(r), "map_type 5 is not drawn yet: the image is mapped as map_type 0 (planar) (reported once)\n");
+  EXPECT_EQ(warnings_of(r), "map_type 5 is not drawn yet: the image is mapped as map_type 0 (planar) (reported once)\n"
+                            "filter and transmit are dropped: thrifty draws opaque surfaces (reported once)\n");
   EXPECT_NE(r.scene.meshes.back().texture, scene::kNoTexture);
 }
 
