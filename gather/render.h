@@ -17,7 +17,6 @@
 namespace thrifty::gather {
 
 class SenderListCache;  // gather/final_gather/sender_list_cache.h
-
 /// What the renders of one solution share (docs/gather.md, "Reuse across renders"): the final gather's sender
 /// lists, which depend on the solution and the gather settings but not on the camera. The caller keeps it beside
 /// the solution, hands it to every render from that solution (the frames of a camera path, the cameras of
@@ -85,6 +84,8 @@ struct RenderRequest {
   bool want_mesh = false;
   const scene::Camera* camera = nullptr;           ///< the camera to render from; null: scene->camera
   RenderReuse* reuse = nullptr;                    ///< what earlier renders of this solution left; may be null
+  /// The processes of one job that share the final gather's preparation (mpirun); null: this one prepares it all.
+  PreparationExchange* exchange = nullptr;
 };
 
 /// Renders with settings.gather.method. Deterministic per pixel whatever the thread count (threads are set by

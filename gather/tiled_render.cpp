@@ -175,7 +175,7 @@ void TiledRender::Impl::prepare(scene::Progress& progress) {
     figures.gather->visible_seconds = visible_clock.seconds();
     SenderListCache* lists = request.reuse ? &request.reuse->lists() : nullptr;
     gather = std::make_unique<FinalGather>(*request.geometry, *request.solution, settings, progress, seen, lists,
-                                           &textures);
+                                           &textures, request.exchange);
     figures.gather->preparation = gather->preparation();
   }
 }

@@ -41,6 +41,13 @@ Ticket broadcast_ticket(const Ticket& ticket);
 /// Rank 0: sends `bytes` to every other rank; the others: receive them. `seconds` gets the broadcast's wall time.
 std::vector<std::uint8_t> broadcast_bytes(std::vector<std::uint8_t> bytes, double& seconds);
 
+/// Every rank: true if every rank says `ready` (before a step that needs them all, such as the shared
+/// preparation of the final gather).
+bool all_ready(bool ready);
+
+/// Every rank: every rank's `bytes`, rank 0 first (the shared preparation's exchange). `seconds` gets its wall time.
+std::vector<std::vector<std::uint8_t>> all_gather_bytes(std::vector<std::uint8_t> bytes, double& seconds);
+
 /// What one rank did in the tile phase.
 struct RankFigures {
   int tiles = 0;                 ///< tiles it rendered
@@ -59,12 +66,14 @@ struct Harvest {
 };
 
 /// Rank 0: renders `queue` (tiles in the order they are handed out) with every rank, itself included, and
-/// collects them. `prepare_seconds`: rank 0's own preparation. Reports one progress unit per tile.
-Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::vector<gather::PixelRect>& queue,
+/// collects them. `prepare_seconds`: rank 0's own preparation. Reports one progress unit per tile. With `render`
+/// null (some rank could not prepare) and an empty queue: only collects the ranks' reports.
+Harvest render_tiles_everywhere(const gather::TiledRender* render, const std::vector<gather::PixelRect>& queue,
                                 double prepare_seconds, scene::Progress& progress);
 
 /// The other ranks: asks rank 0 for tiles and renders them with `render` until told to stop. With `render` null
-/// (this rank could not prepare), reports `status` and `error` instead and renders nothing.
+/// (this rank or another could not prepare), reports `status` (0: this rank could) and `error` and renders
+/// nothing.
 void serve_tiles(const gather::TiledRender* render, const std::vector<gather::PixelRect>& queue, int status,
                  const std::string& error, double prepare_seconds);
 

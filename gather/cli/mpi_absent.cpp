@@ -16,7 +16,14 @@ std::vector<std::uint8_t> broadcast_bytes(std::vector<std::uint8_t> bytes, doubl
   seconds = 0.0;
   return bytes;
 }
-Harvest render_tiles_everywhere(const gather::TiledRender&, const std::vector<gather::PixelRect>&, double,
+bool all_ready(bool ready) { return ready; }
+std::vector<std::vector<std::uint8_t>> all_gather_bytes(std::vector<std::uint8_t> bytes, double& seconds) {
+  seconds = 0.0;
+  std::vector<std::vector<std::uint8_t>> all;
+  all.push_back(std::move(bytes));
+  return all;
+}
+Harvest render_tiles_everywhere(const gather::TiledRender*, const std::vector<gather::PixelRect>&, double,
                                 scene::Progress&) {
   std::abort();
 }

@@ -58,7 +58,19 @@ std::optional<solver::Solution> received_solution(const std::vector<std::uint8_t
   return std::move(decoded.solution);
 }
 
-// One render on a worker: prepare, receive the solution, then serve tiles (or report why not).
+// The final gather's preparation shared by the ranks (PreparationExchange, gather/final_gather/costs.h), over MPI.
+class RankExchange final : public gather::PreparationExchange {
+ public:
+  int part() const override { return cluster::rank(); }
+  int parts() const override { return cluster::size(); }
+  std::vector<std::vector<std::uint8_t>> all_gather(std::vector<std::uint8_t> mine) override {
+    double seconds = 0.0;
+    return cluster::all_gather_bytes(std::move(mine), seconds);
+  }
+};
+
+// One render on a worker: prepare, receive the solution, then serve tiles (or report why not). The ranks prepare
+// the final gather together, so they first agree that every one of them can.
 void serve_one(const RenderOptions& options, const cluster::Ticket& ticket) {
   scene::Stopwatch clock;
   WorkerJob w;
@@ -75,11 +87,15 @@ void serve_one(const RenderOptions& options, const cluster::Ticket& ticket) {
   std::optional<tbb::global_control> threads;
   if (w.error.empty() && w.settings.threads > 0)
     threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(w.settings.threads));
+  if (!cluster::all_ready(w.error.empty()))
+    return cluster::serve_tiles(nullptr, {}, w.error.empty() ? kExitOk : kExitBadInput, w.error, clock.seconds());
   std::vector<gather::PixelRect> queue;
   std::optional<gather::TiledRender> render;
+  RankExchange exchange;
   if (w.error.empty()) {
     gather::RenderRequest request{&w.parsed->scene, w.settings, &*w.geometry, solution ? &*solution : nullptr,
                                   false, w.camera};
+    request.exchange = &exchange;
     render.emplace(request, scene::silent_progress());
     if (!render->error().empty()) w.error = "cannot render: " + render->error();
     queue = tile_queue(render->width(), render->height(), options.tile_size);
@@ -126,14 +142,24 @@ void broadcast_solution(const solver::Solution* solution, const solver::Solution
 
 gather::RenderOutput render_on_every_rank(const gather::RenderRequest& request, int tile_size,
                                           scene::Statistics& stats, ConsoleProgress& progress, int& status) {
+  // Every rank prepares a share of the final gather, so each must have come this far: else only their reports.
+  if (!cluster::all_ready(true)) {
+    cluster::Harvest harvest = cluster::render_tiles_everywhere(nullptr, {}, 0.0, progress);
+    status = harvest.status != kExitOk ? harvest.status : kExitInternal;
+    print_error(harvest.error.empty() ? "a rank could not prepare the render" : harvest.error);
+    return gather::RenderOutput{};
+  }
   // One progress line for the job: "gather", with the preparation and the tiles of every rank inside it.
   progress.begin("gather", 0);
   scene::Stopwatch clock;
-  gather::TiledRender render(request, progress);
+  RankExchange exchange;
+  gather::RenderRequest shared = request;
+  shared.exchange = &exchange;
+  gather::TiledRender render(shared, progress);
   std::vector<gather::PixelRect> queue = tile_queue(render.width(), render.height(), tile_size);
   const double prepare_seconds = clock.seconds();
   progress.begin("tiles", queue.size());
-  cluster::Harvest harvest = cluster::render_tiles_everywhere(render, queue, prepare_seconds, progress);
+  cluster::Harvest harvest = cluster::render_tiles_everywhere(&render, queue, prepare_seconds, progress);
   progress.end();
   progress.end();
   status = harvest.status;
@@ -148,7 +174,25 @@ gather::RenderOutput render_on_every_rank(const gather::RenderRequest& request, 
     stats.set("time." + key + ".prepare", harvest.ranks[r].prepare_seconds);
   }
   if (status != kExitOk || harvest.cancelled) return gather::RenderOutput{};
-  return render.assemble(harvest.tiles, harvest.points, progress);
+  gather::RenderOutput out = render.assemble(harvest.tiles, harvest.points, progress);
+  // The shared preparation (gather/final_gather/preparation_split.h): each rank's share and the exchange.
+  if (out.figures.gather && !out.figures.gather->preparation.parts.empty()) {
+    const gather::PreparationFigures& f = out.figures.gather->preparation;
+    stats.set("mpi.exchange_bytes", f.exchange_bytes);
+    stats.set("time.mpi.exchange", f.exchange_seconds);
+    for (std::size_t r = 0; r < f.parts.size(); ++r) {
+      const std::string key = "mpi.rank" + std::to_string(r);
+      const gather::PartFigures& p = f.parts[r];
+      stats.set(key + ".vertices_listed", p.vertices_listed);
+      stats.set(key + ".vertices_prepared", p.vertices_prepared);
+      stats.set(key + ".vertices_classified", p.vertices_classified);
+      stats.set(key + ".leaf_links", p.leaf_links);
+      stats.set(key + ".exchange_bytes", p.exchange_bytes);
+      stats.set("time." + key + ".share", p.seconds);
+      stats.set("time." + key + ".exchange", p.exchange_seconds);
+    }
+  }
+  return out;
 }
 
 void stop_every_rank(int status) {

@@ -4,6 +4,7 @@
 // MPI_Iprobe and short sleeps, so that it does not spin on a core the rendering threads need.
 #include <mpi.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -218,6 +219,45 @@ std::vector<std::uint8_t> broadcast_bytes(std::vector<std::uint8_t> bytes, doubl
   return bytes;
 }
 
+bool all_ready(bool ready) {
+  int mine = ready ? 1 : 0, all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return all != 0;
+}
+
+std::vector<std::vector<std::uint8_t>> all_gather_bytes(std::vector<std::uint8_t> bytes, double& seconds) {
+  scene::Stopwatch clock;
+  const auto count = static_cast<std::size_t>(ranks), me = static_cast<std::size_t>(my_rank);
+  std::uint64_t size = bytes.size();
+  std::vector<std::uint64_t> sizes(count, 0);
+  MPI_Allgather(&size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD);
+  std::vector<std::vector<std::uint8_t>> all(count);
+  for (std::size_t r = 0; r < count; ++r)
+    if (r != me) all[r].resize(sizes[r]);
+  // MPI counts and displacements are int: rounds of at most 1 GiB in all, the same share of every rank's bytes.
+  const std::uint64_t piece = std::max<std::uint64_t>(1, (1ull << 30) / count);
+  std::vector<int> counts(count), displacements(count);
+  std::vector<std::uint8_t> round;
+  for (std::uint64_t at = 0;; at += piece) {
+    int total = 0;
+    for (std::size_t r = 0; r < count; ++r) {
+      counts[r] = sizes[r] > at ? static_cast<int>(std::min(piece, sizes[r] - at)) : 0;
+      displacements[r] = total;
+      total += counts[r];
+    }
+    if (total == 0) break;
+    round.resize(static_cast<std::size_t>(total));
+    MPI_Allgatherv(bytes.data() + std::min(at, size), counts[me], MPI_BYTE, round.data(), counts.data(),
+                   displacements.data(), MPI_BYTE, MPI_COMM_WORLD);
+    for (std::size_t r = 0; r < count; ++r)
+      if (r != me && counts[r] > 0)
+        std::memcpy(all[r].data() + at, round.data() + displacements[r], static_cast<std::size_t>(counts[r]));
+  }
+  all[me] = std::move(bytes);
+  seconds = clock.seconds();
+  return all;
+}
+
 Ticket broadcast_ticket(const Ticket& ticket) {
   Writer w;
   w.put<std::uint8_t>(ticket.stop), w.put<std::int32_t>(ticket.status);
@@ -242,7 +282,7 @@ Ticket broadcast_ticket(const Ticket& ticket) {
   return t;
 }
 
-Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::vector<gather::PixelRect>& queue,
+Harvest render_tiles_everywhere(const gather::TiledRender* render, const std::vector<gather::PixelRect>& queue,
                                 double prepare_seconds, scene::Progress& progress) {
   Harvest harvest;
   harvest.tiles.resize(queue.size());
@@ -251,12 +291,12 @@ Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::ve
   harvest.ranks[0].prepare_seconds = prepare_seconds;
   std::vector<gather::PointTimes> points(static_cast<std::size_t>(ranks));
   Dispatcher dispatcher(harvest, points, progress, queue.size());
-  if (!threads_serialized) {
+  if (!threads_serialized || !render) {
     dispatcher.serve();  // this MPI cannot be called from a second thread: rank 0 only hands out tiles
   } else {
     std::thread serving([&] { dispatcher.serve(); });
     try {
-      render_here(render, queue, dispatcher, harvest, progress);
+      render_here(*render, queue, dispatcher, harvest, progress);
     } catch (...) {
       dispatcher.stop();
       serving.join();
@@ -264,7 +304,7 @@ Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::ve
     }
     serving.join();
   }
-  points[0] = render.point_times();
+  if (render) points[0] = render->point_times();
   for (const gather::PointTimes& p : points)
     harvest.points.visibility += p.visibility, harvest.points.form_factor += p.form_factor, harvest.points.rest += p.rest;
   harvest.cancelled = progress.cancelled();
@@ -274,7 +314,7 @@ Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::ve
 void serve_tiles(const gather::TiledRender* render, const std::vector<gather::PixelRect>& queue, int status,
                  const std::string& error, double prepare_seconds) {
   Report report;
-  report.status = render ? status : (status != 0 ? status : 1);
+  report.status = status;
   report.error = error;
   report.figures.prepare_seconds = prepare_seconds;
   for (;;) {

@@ -1,6 +1,7 @@
 #include "gather/final_gather/final_gather.h"
 
 #include <chrono>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -8,6 +9,7 @@
 
 #include "gather/final_gather/point_shader.h"
 #include "gather/final_gather/preparation.h"
+#include "gather/final_gather/preparation_split.h"
 #include "gather/final_gather/sender_sampler.h"
 #include "gather/final_gather/vertex_senders.h"
 
@@ -41,6 +43,8 @@ struct FinalGather::Impl {
         shader(s.leaf_mesh, data, sampler, brute, &s) {}
 
   void prepare(std::span<const std::uint32_t> samples, scene::Progress& progress, SenderListCache* cache);
+  void prepare_shared(std::span<const std::uint32_t> samples, scene::Progress& progress, SenderListCache* cache,
+                      PreparationExchange& exchange);
 
   const SurfaceTextures* textures = nullptr;
 };
@@ -96,13 +100,119 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
   figures.senders_per_vertex = roles.listed.empty() ? 0.0 : static_cast<double>(total) / roles.listed.size();
 }
 
+// The same steps shared among the parts of `exchange` (preparation_split.h): this part's lists and vertex pass,
+// the lists' exchange, the drop over every list, this part's classes, the classes' exchange, then the shares and
+// the flat array over every vertex, as prepare() makes them.
+void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, scene::Progress& progress,
+                                       SenderListCache* cache, PreparationExchange& exchange) {
+  const bool thrifty = !brute;
+  const bool vertex_oracle = settings.gather.oracle == scene::Oracle::vertex;
+  roles = assign_roles(solution.leaf_mesh, adjacency, samples, thrifty, vertex_oracle);
+  figures.thrifty = thrifty;
+  figures.vertices = static_cast<double>(adjacency.vertex_count());
+  figures.vertices_listed = static_cast<double>(roles.listed.size());
+  figures.vertices_prepared = static_cast<double>(roles.valued.size());
+  figures.vertices_resampled = static_cast<double>(roles.resampled);
+
+  const int parts = exchange.parts(), me = exchange.part();
+  const std::vector<std::uint32_t> bounds = split_vertices(solution, adjacency, roles, settings.gather.samples, parts);
+  std::vector<std::uint32_t> classified;
+  if (thrifty)
+    for (std::uint32_t v : roles.listed)
+      if (roles.needs[v] & kClasses) classified.push_back(v);
+  auto share = [&](std::span<const std::uint32_t> ids, int part) {
+    return ids_within(ids, bounds[static_cast<std::size_t>(part)], bounds[static_cast<std::size_t>(part) + 1]);
+  };
+  PartFigures mine;
+  mine.vertices_listed = static_cast<double>(share(roles.listed, me).size());
+  mine.vertices_prepared = thrifty ? static_cast<double>(share(roles.valued, me).size()) : 0.0;
+  mine.vertices_classified = static_cast<double>(share(classified, me).size());
+
+  scene::Stopwatch share_clock, vertex_clock;
+  SenderLists listing = collect_sender_lists(solution, adjacency, share(roles.listed, me), settings.gather.samples,
+                                             thrifty && !vertex_oracle, progress, thrifty, cache);
+  std::vector<VertexSenderList>& lists = listing.lists;
+  figures.push_seconds = listing.push_seconds;
+  figures.lists_seconds = vertex_clock.seconds() - figures.push_seconds;
+  mine.leaf_links = static_cast<double>(listing.leaf_links);
+  mine.vertices_reused = static_cast<double>(listing.reused);
+  if (thrifty) {
+    scene::Stopwatch pass_clock;
+    VertexPassCosts pass = vertex_irradiance(solution, adjacency, sampler, share(roles.valued, me), lists, progress);
+    figures.vertex_pass_seconds = pass_clock.seconds();
+    figures.vertex_pass_threads = pass.threads;
+    mine.vertex_shadow_rays = pass.shadow_rays;
+  }
+  mine.seconds = share_clock.seconds();
+
+  // Every part's lists, after their vertex pass; the variations stay with the part that classifies the vertex.
+  scene::Stopwatch exchange_clock;
+  std::vector<std::vector<std::uint8_t>> received = exchange.all_gather(encode_lists(me, share(roles.listed, me), lists));
+  mine.exchange_seconds = exchange_clock.seconds();
+  if (received.size() != static_cast<std::size_t>(parts))
+    throw std::runtime_error("the preparation's exchange returned another number of parts");
+  std::vector<double> bytes(static_cast<std::size_t>(parts), 0.0);
+  for (int p = 0; p < parts; ++p) {
+    bytes[static_cast<std::size_t>(p)] = static_cast<double>(received[static_cast<std::size_t>(p)].size());
+    if (p != me) decode_lists(received[static_cast<std::size_t>(p)], p, share(roles.listed, p), lists);
+    received[static_cast<std::size_t>(p)] = {};
+  }
+  if (thrifty) {
+    std::vector<std::uint8_t> measured(roles.needs.size());
+    for (std::size_t v = 0; v < roles.needs.size(); ++v) measured[v] = (roles.needs[v] & kValues) ? 1 : 0;
+    figures.dropped_invisible_senders = static_cast<double>(drop_invisible_senders(adjacency, lists, measured));
+  }
+  figures.vertex_seconds = vertex_clock.seconds() - figures.push_seconds - mine.exchange_seconds;
+
+  scene::Stopwatch classify_clock;
+  std::vector<std::vector<std::uint8_t>> classes(lists.size());
+  ClassifyParameters parameters{!vertex_oracle, static_cast<float>(settings.image.exposure / glm::pi<double>()),
+                                static_cast<float>(settings.gather.jnd)};
+  const std::uint32_t begin = bounds[static_cast<std::size_t>(me)], end = bounds[static_cast<std::size_t>(me) + 1];
+  if (thrifty) classes = vertex_classes(solution, adjacency, sampler, roles.needs, lists, parameters, begin, end);
+  figures.classify_seconds = classify_clock.seconds();
+  mine.seconds += figures.classify_seconds;
+
+  exchange_clock = scene::Stopwatch();
+  received = exchange.all_gather(encode_classes(me, share(classified, me), classes, mine));
+  figures.exchange_seconds = mine.exchange_seconds + exchange_clock.seconds();
+  if (received.size() != static_cast<std::size_t>(parts))
+    throw std::runtime_error("the preparation's exchange returned another number of parts");
+  figures.parts.assign(static_cast<std::size_t>(parts), PartFigures{});
+  for (int p = 0; p < parts; ++p) {
+    const std::vector<std::uint8_t>& b = received[static_cast<std::size_t>(p)];
+    PartFigures& f = figures.parts[static_cast<std::size_t>(p)];
+    f = p == me ? mine : decode_classes(b, p, share(classified, p), lists, classes);
+    f.exchange_bytes = bytes[static_cast<std::size_t>(p)] + static_cast<double>(b.size());
+    figures.exchange_bytes += f.exchange_bytes;
+    // Counts of whole vertices and rays, summed in part order: the job's, as one process counts them.
+    figures.leaf_links += f.leaf_links;
+    figures.vertices_reused += f.vertices_reused;
+    figures.vertex_shadow_rays += f.vertex_shadow_rays;
+  }
+  received = {};
+  if (thrifty) {
+    ClassShares shares = apply_classes(roles.needs, classes, lists);
+    figures.fraction_vis_sampled = shares.fraction_vis;
+    figures.fraction_ff_sampled = shares.fraction_ff;
+    figures.pairs_vis_sampled = shares.pairs_vis;
+    figures.pairs_ff_sampled = shares.pairs_ff;
+  }
+  classes = {};
+  const std::size_t total = flatten_lists(lists, thrifty, data, solution.closure.reflecting);
+  figures.senders_per_vertex = roles.listed.empty() ? 0.0 : static_cast<double>(total) / roles.listed.size();
+}
+
 FinalGather::FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
                          const scene::Settings& settings, scene::Progress& progress,
                          std::span<const std::uint32_t> samples, SenderListCache* lists,
-                         const SurfaceTextures* textures)
+                         const SurfaceTextures* textures, PreparationExchange* exchange)
     : impl_(std::make_unique<Impl>(geometry, solution, settings)) {
   impl_->textures = textures;
-  impl_->prepare(samples, progress, lists);
+  if (exchange && exchange->parts() > 1)
+    impl_->prepare_shared(samples, progress, lists, *exchange);
+  else
+    impl_->prepare(samples, progress, lists);
 }
 
 FinalGather::~FinalGather() = default;

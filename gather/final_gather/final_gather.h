@@ -32,10 +32,13 @@ class FinalGather {
   /// made and keeps this one's (sender_list_cache.h); the gather is the same bit for bit with or without it.
   /// `textures` (optional, outliving the gather): radiance() reflects the irradiance with the texture's
   /// reflectance at the point instead of the element's mean (docs/rendering.md, "Textures").
+  /// `exchange` (optional, with more than one part): the processes of one job share the preparation
+  /// (preparation_split.h); every part must construct its gather with the same arguments but the cache, and
+  /// each ends with the same gather as one process. The cache then holds this process's share of the lists.
   FinalGather(const solver::InputGeometry& geometry, const solver::Solution& solution,
               const scene::Settings& settings, scene::Progress& progress,
               std::span<const std::uint32_t> samples = {}, SenderListCache* lists = nullptr,
-              const SurfaceTextures* textures = nullptr);
+              const SurfaceTextures* textures = nullptr, PreparationExchange* exchange = nullptr);
   ~FinalGather();
   FinalGather(const FinalGather&) = delete;
   FinalGather& operator=(const FinalGather&) = delete;

@@ -183,9 +183,21 @@ VertexPassCosts vertex_irradiance(const solver::Solution& solution, const Vertex
 ClassShares classify_vertices(const solver::Solution& solution, const VertexAdjacency& adjacency,
                               const SenderSampler& sampler, std::span<const std::uint8_t> needs,
                               std::vector<VertexSenderList>& lists, const ClassifyParameters& parameters) {
+  const auto nv = static_cast<std::uint32_t>(lists.size());
+  return apply_classes(needs, vertex_classes(solution, adjacency, sampler, needs, lists, parameters, 0, nv), lists);
+}
+
+std::vector<std::vector<std::uint8_t>> vertex_classes(const solver::Solution& solution,
+                                                      const VertexAdjacency& adjacency, const SenderSampler& sampler,
+                                                      std::span<const std::uint8_t> needs,
+                                                      const std::vector<VertexSenderList>& lists,
+                                                      const ClassifyParameters& parameters, std::uint32_t begin,
+                                                      std::uint32_t end) {
   const std::size_t nv = lists.size();
   std::vector<std::vector<std::uint8_t>> classes(nv);
-  for_each_index(nv, [&](std::uint32_t v) {
+  end = std::min<std::uint32_t>(end, static_cast<std::uint32_t>(nv));
+  for_each_index(begin < end ? end - begin : 0, [&](std::uint32_t i) {
+    const std::uint32_t v = begin + i;
     const VertexSenderList& list = lists[v];
     if (!(needs[v] & kClasses) || list.senders.empty()) return;
     const solver::Node& m = vertex_material(solution, adjacency, v);
@@ -237,6 +249,12 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
       classes[v][i] = copy[i].classes | (only ? kShaftOnly : 0);
     }
   });
+  return classes;
+}
+
+ClassShares apply_classes(std::span<const std::uint8_t> needs, const std::vector<std::vector<std::uint8_t>>& classes,
+                          std::vector<VertexSenderList>& lists) {
+  const std::size_t nv = lists.size();
   double n_all = 0, n_F = 0, n_V = 0, pairs = 0, pairs_F = 0, pairs_V = 0;
   // The shader reads corners only; a corner without a classification resamples every sender.
   for (std::size_t v = 0; v < nv; ++v)

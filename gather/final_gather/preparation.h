@@ -89,10 +89,25 @@ struct ClassShares {
 };
 
 /// Step 4 (paper 2.3): the oracle and colour test at every vertex with kClasses, then the class bits of every
-/// corner (a corner without a classification resamples both terms).
+/// corner (a corner without a classification resamples both terms). vertex_classes, then apply_classes.
 ClassShares classify_vertices(const solver::Solution& solution, const VertexAdjacency& adjacency,
                               const SenderSampler& sampler, std::span<const std::uint8_t> needs,
                               std::vector<VertexSenderList>& lists, const ClassifyParameters& parameters);
+
+/// Step 4's first half: the class bits of the senders of each vertex with kClasses and an id in [begin, end), in
+/// list order (empty for every other vertex); reads the lists of the vertex and, with the vertex oracle, of its
+/// 1-ring. Each vertex's bits depend on those lists alone, so a process that holds them may classify any share.
+std::vector<std::vector<std::uint8_t>> vertex_classes(const solver::Solution& solution,
+                                                      const VertexAdjacency& adjacency, const SenderSampler& sampler,
+                                                      std::span<const std::uint8_t> needs,
+                                                      const std::vector<VertexSenderList>& lists,
+                                                      const ClassifyParameters& parameters, std::uint32_t begin,
+                                                      std::uint32_t end);
+
+/// Step 4's second half: sets the class bits of every corner's senders from `classes` (kClasses vertices) or to
+/// both terms resampled (other corners), and returns the shares.
+ClassShares apply_classes(std::span<const std::uint8_t> needs, const std::vector<std::vector<std::uint8_t>>& classes,
+                          std::vector<VertexSenderList>& lists);
 
 /// Step 5: the lists as one CSR array for the point shader, each list freed once copied so the two never
 /// coexist whole; with `thrifty`, also the per-vertex sums of the interpolated pairs' irradiance and share of

@@ -3,6 +3,7 @@
 // stops the job with its message and exit status and nothing is written; bad input is reported once.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "tests/unit/cli/run_thrifty.h"
@@ -50,6 +51,57 @@ TEST(MpiCli, TwoRanksGiveTheBytesOfOneProcessForEveryMethod) {
   EXPECT_NE(stats.find("\"mpi.rank1.tiles\""), std::string::npos) << stats;
   EXPECT_NE(stats.find("\"mpi.broadcast_bytes\""), std::string::npos) << stats;
   EXPECT_NE(stats.find("\"time.mpi.rank1.busy\""), std::string::npos) << stats;
+}
+
+// A value of the statistics JSON, or -1 if the key is not there.
+double stat(const std::string& json, const std::string& key) {
+  std::size_t at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? -1.0 : std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+}
+
+// The box at a size where many corners are shared by enough samples to earn the vertex pass and classification,
+// so that every rank prepares and classifies a share (gather/final_gather/preparation_split.h).
+std::string shared_box_scene() {
+  std::string scene = box_scene();
+  scene.replace(scene.find("width 20 height 14"), 18, "width 44 height 32");
+  scene.replace(scene.find("samples 24 }"), 12, "samples 24 antialias 2 }");
+  return scene + "variant \"link\" { gather { oracle link } }\n";
+}
+
+TEST(MpiCli, RanksShareThePreparationAndGiveTheBytesOfOneProcess) {
+  test::TempDir dir("mpi-shared");
+  write(dir.file("s.scene"), shared_box_scene());
+  Outcome one = run(dir, "render s.scene --variant all -o one.pfm -q");
+  ASSERT_EQ(one.status, 0) << one.err;
+  for (int ranks : {2, 3}) {
+    std::string out = "k" + std::to_string(ranks);
+    Outcome k = mpirun(dir, ranks, "render s.scene --variant all -q --tile-size 9 -o " + out + ".pfm");
+    ASSERT_EQ(k.status, 0) << k.err;
+    for (std::string v : {"", "-link", "-brute", "-radiosity", "-path"})
+      EXPECT_EQ(read_all(dir.file(out + v + ".pfm")), read_all(dir.file("one" + v + ".pfm"))) << ranks << v;
+    for (std::string v : {"", "-link", "-brute"}) {
+      const std::string stats = read_all(dir.file(out + v + ".stats.json"));
+      const std::string alone = read_all(dir.file("one" + v + ".stats.json"));
+      EXPECT_GT(stat(stats, "mpi.exchange_bytes"), 0.0) << stats;
+      double listed = 0.0;
+      for (int r = 0; r < ranks; ++r) {
+        const std::string rank = "mpi.rank" + std::to_string(r);
+        EXPECT_GT(stat(stats, rank + ".vertices_listed"), 0.0) << ranks << v << " " << rank;
+        EXPECT_GE(stat(stats, "time." + rank + ".share"), 0.0) << ranks << v << " " << rank;
+        if (v != "-brute") {
+          EXPECT_GT(stat(stats, rank + ".vertices_prepared"), 0.0) << ranks << v << " " << rank;
+          EXPECT_GT(stat(stats, rank + ".vertices_classified"), 0.0) << ranks << v << " " << rank;
+        }
+        listed += stat(stats, rank + ".vertices_listed");
+      }
+      // The shares cover the listed vertices once, and the job's counts are one process's (but the leaf links:
+      // a triangle on a border between shares is pushed by both ranks).
+      EXPECT_EQ(listed, stat(alone, "gather.vertices_listed")) << ranks << v;
+      for (std::string key : {"gather.vertices_listed", "gather.vertices_prepared",
+                              "gather.vertex_shadow_rays", "gather.fraction_vis_sampled", "gather.senders_per_vertex"})
+        EXPECT_EQ(stat(stats, key), stat(alone, key)) << ranks << v << " " << key;
+    }
+  }
 }
 
 TEST(MpiCli, OneSummaryForTheWholeJob) {
