@@ -1,7 +1,8 @@
 // The only file that speaks MPI (gather/cli/cluster.h): start and end, the broadcasts, and the tile queue on
 // rank 0. Rank 0 renders tiles itself on its main thread while a second thread serves the queue to the other
 // ranks; only that thread calls MPI during the tile phase (MPI_THREAD_SERIALIZED), and it polls with
-// MPI_Iprobe and short sleeps, so that it does not spin on a core the rendering threads need.
+// MPI_Iprobe and short sleeps, so that it does not spin on a core the rendering threads need. The collectives
+// where a rank may wait long start with a small non-blocking call, polled the same way (wait_for).
 #include <mpi.h>
 
 #include <algorithm>
@@ -96,6 +97,17 @@ Report decode(const std::vector<std::uint8_t>& bytes) {
   if (counted) r.pixels.counts.resize(n);
   for (gather::SampleCounts& c : r.pixels.counts) c.visibility = in.get<double>(), c.form_factor = in.get<double>();
   return r;
+}
+
+// Waits for a non-blocking collective without spinning: a rank may wait long in one (for rank 0's solve, for the
+// slowest rank's share of the preparation), and must not take a core from the ranks still working beside it.
+// Only the small first message of each exchange waits this way; the bytes then move in a blocking call.
+void wait_for(MPI_Request& request) {
+  for (int done = 0;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
 }
 
 void send_bytes(const std::vector<std::uint8_t>& bytes, int to, int tag) {
@@ -209,7 +221,9 @@ void abort_all(int status) {
 std::vector<std::uint8_t> broadcast_bytes(std::vector<std::uint8_t> bytes, double& seconds) {
   scene::Stopwatch clock;
   std::uint64_t size = bytes.size();
-  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  MPI_Request request;
+  MPI_Ibcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &request);
+  wait_for(request);
   bytes.resize(size);
   // MPI counts are int: send in pieces of at most 1 GiB.
   constexpr std::uint64_t kPiece = 1ull << 30;
@@ -221,7 +235,9 @@ std::vector<std::uint8_t> broadcast_bytes(std::vector<std::uint8_t> bytes, doubl
 
 bool all_ready(bool ready) {
   int mine = ready ? 1 : 0, all = 0;
-  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Request request;
+  MPI_Iallreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD, &request);
+  wait_for(request);
   return all != 0;
 }
 
@@ -230,7 +246,9 @@ std::vector<std::vector<std::uint8_t>> all_gather_bytes(std::vector<std::uint8_t
   const auto count = static_cast<std::size_t>(ranks), me = static_cast<std::size_t>(my_rank);
   std::uint64_t size = bytes.size();
   std::vector<std::uint64_t> sizes(count, 0);
-  MPI_Allgather(&size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD);
+  MPI_Request request;
+  MPI_Iallgather(&size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD, &request);
+  wait_for(request);
   std::vector<std::vector<std::uint8_t>> all(count);
   for (std::size_t r = 0; r < count; ++r)
     if (r != me) all[r].resize(sizes[r]);

@@ -115,21 +115,21 @@ void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, s
   figures.vertices_resampled = static_cast<double>(roles.resampled);
 
   const int parts = exchange.parts(), me = exchange.part();
-  const std::vector<std::uint32_t> bounds = split_vertices(solution, adjacency, roles, settings.gather.samples, parts);
+  const VertexSplit split = split_vertices(solution, adjacency, roles, settings.gather.samples, parts);
   std::vector<std::uint32_t> classified;
   if (thrifty)
     for (std::uint32_t v : roles.listed)
       if (roles.needs[v] & kClasses) classified.push_back(v);
-  auto share = [&](std::span<const std::uint32_t> ids, int part) {
-    return ids_within(ids, bounds[static_cast<std::size_t>(part)], bounds[static_cast<std::size_t>(part) + 1]);
-  };
+  auto share = [&](std::span<const std::uint32_t> ids, int part) { return split.share(ids, part); };
+  const std::vector<std::uint32_t> my_listed = share(roles.listed, me), my_classified = share(classified, me);
+  const std::vector<std::uint32_t> my_valued = thrifty ? share(roles.valued, me) : std::vector<std::uint32_t>{};
   PartFigures mine;
-  mine.vertices_listed = static_cast<double>(share(roles.listed, me).size());
-  mine.vertices_prepared = thrifty ? static_cast<double>(share(roles.valued, me).size()) : 0.0;
-  mine.vertices_classified = static_cast<double>(share(classified, me).size());
+  mine.vertices_listed = static_cast<double>(my_listed.size());
+  mine.vertices_prepared = static_cast<double>(my_valued.size());
+  mine.vertices_classified = static_cast<double>(my_classified.size());
 
   scene::Stopwatch share_clock, vertex_clock;
-  SenderLists listing = collect_sender_lists(solution, adjacency, share(roles.listed, me), settings.gather.samples,
+  SenderLists listing = collect_sender_lists(solution, adjacency, my_listed, settings.gather.samples,
                                              thrifty && !vertex_oracle, progress, thrifty, cache);
   std::vector<VertexSenderList>& lists = listing.lists;
   figures.push_seconds = listing.push_seconds;
@@ -138,7 +138,7 @@ void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, s
   mine.vertices_reused = static_cast<double>(listing.reused);
   if (thrifty) {
     scene::Stopwatch pass_clock;
-    VertexPassCosts pass = vertex_irradiance(solution, adjacency, sampler, share(roles.valued, me), lists, progress);
+    VertexPassCosts pass = vertex_irradiance(solution, adjacency, sampler, my_valued, lists, progress);
     figures.vertex_pass_seconds = pass_clock.seconds();
     figures.vertex_pass_threads = pass.threads;
     mine.vertex_shadow_rays = pass.shadow_rays;
@@ -147,7 +147,7 @@ void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, s
 
   // Every part's lists, after their vertex pass; the variations stay with the part that classifies the vertex.
   scene::Stopwatch exchange_clock;
-  std::vector<std::vector<std::uint8_t>> received = exchange.all_gather(encode_lists(me, share(roles.listed, me), lists));
+  std::vector<std::vector<std::uint8_t>> received = exchange.all_gather(encode_lists(me, my_listed, lists));
   mine.exchange_seconds = exchange_clock.seconds();
   if (received.size() != static_cast<std::size_t>(parts))
     throw std::runtime_error("the preparation's exchange returned another number of parts");
@@ -168,13 +168,12 @@ void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, s
   std::vector<std::vector<std::uint8_t>> classes(lists.size());
   ClassifyParameters parameters{!vertex_oracle, static_cast<float>(settings.image.exposure / glm::pi<double>()),
                                 static_cast<float>(settings.gather.jnd)};
-  const std::uint32_t begin = bounds[static_cast<std::size_t>(me)], end = bounds[static_cast<std::size_t>(me) + 1];
-  if (thrifty) classes = vertex_classes(solution, adjacency, sampler, roles.needs, lists, parameters, begin, end);
+  if (thrifty) classes = vertex_classes(solution, adjacency, sampler, roles.needs, lists, parameters, my_classified);
   figures.classify_seconds = classify_clock.seconds();
   mine.seconds += figures.classify_seconds;
 
   exchange_clock = scene::Stopwatch();
-  received = exchange.all_gather(encode_classes(me, share(classified, me), classes, mine));
+  received = exchange.all_gather(encode_classes(me, my_classified, classes, mine));
   figures.exchange_seconds = mine.exchange_seconds + exchange_clock.seconds();
   if (received.size() != static_cast<std::size_t>(parts))
     throw std::runtime_error("the preparation's exchange returned another number of parts");
@@ -185,7 +184,8 @@ void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, s
     f = p == me ? mine : decode_classes(b, p, share(classified, p), lists, classes);
     f.exchange_bytes = bytes[static_cast<std::size_t>(p)] + static_cast<double>(b.size());
     figures.exchange_bytes += f.exchange_bytes;
-    // Counts of whole vertices and rays, summed in part order: the job's, as one process counts them.
+    // Counts summed in part order: the job's, as one process counts them (but the leaf links, which count a
+    // triangle on a border between two parts' blocks once per part, as a border between chunks of the push).
     figures.leaf_links += f.leaf_links;
     figures.vertices_reused += f.vertices_reused;
     figures.vertex_shadow_rays += f.vertex_shadow_rays;

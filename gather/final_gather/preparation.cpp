@@ -183,21 +183,21 @@ VertexPassCosts vertex_irradiance(const solver::Solution& solution, const Vertex
 ClassShares classify_vertices(const solver::Solution& solution, const VertexAdjacency& adjacency,
                               const SenderSampler& sampler, std::span<const std::uint8_t> needs,
                               std::vector<VertexSenderList>& lists, const ClassifyParameters& parameters) {
-  const auto nv = static_cast<std::uint32_t>(lists.size());
-  return apply_classes(needs, vertex_classes(solution, adjacency, sampler, needs, lists, parameters, 0, nv), lists);
+  std::vector<std::uint32_t> every(lists.size());
+  for (std::size_t v = 0; v < every.size(); ++v) every[v] = static_cast<std::uint32_t>(v);
+  return apply_classes(needs, vertex_classes(solution, adjacency, sampler, needs, lists, parameters, every), lists);
 }
 
 std::vector<std::vector<std::uint8_t>> vertex_classes(const solver::Solution& solution,
                                                       const VertexAdjacency& adjacency, const SenderSampler& sampler,
                                                       std::span<const std::uint8_t> needs,
                                                       const std::vector<VertexSenderList>& lists,
-                                                      const ClassifyParameters& parameters, std::uint32_t begin,
-                                                      std::uint32_t end) {
+                                                      const ClassifyParameters& parameters,
+                                                      std::span<const std::uint32_t> vertices) {
   const std::size_t nv = lists.size();
   std::vector<std::vector<std::uint8_t>> classes(nv);
-  end = std::min<std::uint32_t>(end, static_cast<std::uint32_t>(nv));
-  for_each_index(begin < end ? end - begin : 0, [&](std::uint32_t i) {
-    const std::uint32_t v = begin + i;
+  for_each_index(vertices.size(), [&](std::uint32_t i) {
+    const std::uint32_t v = vertices[i];
     const VertexSenderList& list = lists[v];
     if (!(needs[v] & kClasses) || list.senders.empty()) return;
     const solver::Node& m = vertex_material(solution, adjacency, v);

@@ -94,15 +94,15 @@ ClassShares classify_vertices(const solver::Solution& solution, const VertexAdja
                               const SenderSampler& sampler, std::span<const std::uint8_t> needs,
                               std::vector<VertexSenderList>& lists, const ClassifyParameters& parameters);
 
-/// Step 4's first half: the class bits of the senders of each vertex with kClasses and an id in [begin, end), in
-/// list order (empty for every other vertex); reads the lists of the vertex and, with the vertex oracle, of its
-/// 1-ring. Each vertex's bits depend on those lists alone, so a process that holds them may classify any share.
+/// Step 4's first half: the class bits of the senders of each vertex of `vertices` with kClasses, in list order
+/// (empty for every other vertex); reads the lists of the vertex and, with the vertex oracle, of its 1-ring. Each
+/// vertex's bits depend on those lists alone, so a process that holds them may classify any share.
 std::vector<std::vector<std::uint8_t>> vertex_classes(const solver::Solution& solution,
                                                       const VertexAdjacency& adjacency, const SenderSampler& sampler,
                                                       std::span<const std::uint8_t> needs,
                                                       const std::vector<VertexSenderList>& lists,
-                                                      const ClassifyParameters& parameters, std::uint32_t begin,
-                                                      std::uint32_t end);
+                                                      const ClassifyParameters& parameters,
+                                                      std::span<const std::uint32_t> vertices);
 
 /// Step 4's second half: sets the class bits of every corner's senders from `classes` (kClasses vertices) or to
 /// both terms resampled (other corners), and returns the shares.

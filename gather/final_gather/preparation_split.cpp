@@ -80,9 +80,10 @@ double links_reaching(const solver::Solution& solution, std::uint32_t t) {
 
 }  // namespace
 
-std::vector<std::uint32_t> split_vertices(const solver::Solution& solution, const VertexAdjacency& adjacency,
-                                          const VertexRoles& roles, int N, int parts) {
-  parts = std::max(1, parts);
+VertexSplit split_vertices(const solver::Solution& solution, const VertexAdjacency& adjacency,
+                           const VertexRoles& roles, int N, int parts) {
+  VertexSplit split;
+  split.parts = std::max(1, parts);
   const auto nv = static_cast<std::uint32_t>(adjacency.vertex_count());
   const std::size_t nl = roles.listed.size();
   std::vector<double> cost(nl, 0.0);
@@ -96,18 +97,29 @@ std::vector<std::uint32_t> split_vertices(const solver::Solution& solution, cons
     if ((roles.needs[v] & kValues) && !around.empty()) cost[i] += N + links / static_cast<double>(around.size());
     total += cost[i];
   }
-  std::vector<std::uint32_t> bounds(static_cast<std::size_t>(parts) + 1, nv);
-  bounds[0] = 0;
-  // A vertex belongs to the part its cost's midpoint falls in, so the parts are contiguous runs of `listed`.
+  const std::size_t per_part = nl / (static_cast<std::size_t>(split.parts) * kBlockVertices);
+  const int blocks = split.parts * static_cast<int>(std::clamp<std::size_t>(per_part, 1, kBlocksPerPart));
+  split.bounds.assign(static_cast<std::size_t>(blocks) + 1, nv);
+  split.bounds[0] = 0;
+  // A vertex belongs to the block its cost's midpoint falls in, so the blocks are contiguous runs of `listed`.
   double before = 0.0;
   int filled = 1;
   for (std::size_t i = 0; i < nl && total > 0.0; ++i) {
     const double middle = (before + 0.5 * cost[i]) / total;
-    const int part = std::min(parts - 1, static_cast<int>(std::floor(middle * parts)));
-    for (; filled <= part; ++filled) bounds[static_cast<std::size_t>(filled)] = roles.listed[i];
+    const int block = std::min(blocks - 1, static_cast<int>(std::floor(middle * blocks)));
+    for (; filled <= block; ++filled) split.bounds[static_cast<std::size_t>(filled)] = roles.listed[i];
     before += cost[i];
   }
-  return bounds;
+  return split;
+}
+
+std::vector<std::uint32_t> VertexSplit::share(std::span<const std::uint32_t> ids, int part) const {
+  std::vector<std::uint32_t> out;
+  for (std::size_t b = static_cast<std::size_t>(part); b + 1 < bounds.size(); b += static_cast<std::size_t>(parts)) {
+    std::span<const std::uint32_t> in = ids_within(ids, bounds[b], bounds[b + 1]);
+    out.insert(out.end(), in.begin(), in.end());
+  }
+  return out;
 }
 
 std::span<const std::uint32_t> ids_within(std::span<const std::uint32_t> ids, std::uint32_t begin, std::uint32_t end) {

@@ -1,8 +1,8 @@
 #pragma once
 /// The final gather's preparation shared among the processes of one job (`mpirun`, docs/cli.md "Many machines").
 /// Every process assigns the roles from the whole image's counts (preparation.h, step 1: the same everywhere), then
-/// takes a fixed share of the listed vertices, a block of vertex ids of about equal estimated cost, and makes their
-/// sender lists (with the push) and vertex pass. The processes exchange those lists; each drops the invisible
+/// takes a fixed share of the listed vertices (blocks of consecutive ids of about equal estimated cost, dealt in
+/// turn) and makes their sender lists (with the push) and vertex pass. The processes exchange those lists; each drops the invisible
 /// senders over all of them, classifies its own share, and the processes exchange the class bits. A vertex's list
 /// and vertex-pass values depend on the vertex alone, its drop and classes on its own list and those of its 1-ring,
 /// which every process holds by then: so every process ends with the data one process prepares, bit for bit,
@@ -19,13 +19,27 @@
 
 namespace thrifty::gather {
 
-/// The fixed split: part r prepares the listed vertices with ids in [bounds[r], bounds[r + 1]) (parts + 1 bounds,
-/// from 0 to the vertex count). Contiguous blocks of `roles.listed` of about equal estimated cost: per vertex the
-/// links the push brings to the triangles around it (each triangle's shared among its three corners) and, with the
-/// vertex pass, N samples plus one per link of a triangle around it. Depends on the solution, the roles, N and
-/// `parts` only, never on timings or threads.
-std::vector<std::uint32_t> split_vertices(const solver::Solution& solution, const VertexAdjacency& adjacency,
-                                          const VertexRoles& roles, int N, int parts);
+/// The fixed split: the listed vertices in blocks of consecutive ids of about equal estimated cost, dealt to the
+/// parts in turn (block b to part b mod parts), so that a region dearer than the estimate says is shared out too.
+struct VertexSplit {
+  int parts = 1;
+  std::vector<std::uint32_t> bounds;  ///< blocks + 1 ids: block b holds the vertices with ids in [bounds[b], bounds[b + 1])
+
+  /// The ids of `ids` (ascending) in part `part`'s blocks, ascending.
+  std::vector<std::uint32_t> share(std::span<const std::uint32_t> ids, int part) const;
+};
+
+/// At most this many blocks a part, and blocks of at least about this many listed vertices (a triangle around
+/// vertices of two blocks is pushed twice).
+inline constexpr int kBlocksPerPart = 16;
+inline constexpr std::size_t kBlockVertices = 64;
+
+/// The split of `roles.listed` among `parts`. The estimated cost of a vertex: the links the push brings to the
+/// triangles around it (each triangle's shared among its three corners) and, with the vertex pass, N samples plus
+/// one per link of a triangle around it. Depends on the solution, the roles, N and `parts` only, never on timings
+/// or threads.
+VertexSplit split_vertices(const solver::Solution& solution, const VertexAdjacency& adjacency,
+                           const VertexRoles& roles, int N, int parts);
 
 /// The ids of `ids` (ascending) in [begin, end).
 std::span<const std::uint32_t> ids_within(std::span<const std::uint32_t> ids, std::uint32_t begin, std::uint32_t end);

@@ -90,7 +90,7 @@ for r in range(ranks):
     print(f"| {r} | {int(g(two, k + '.vertices_listed'))} / {int(g(two, k + '.vertices_prepared'))} | "
           f"{g(two, 'time.' + k + '.share'):.2f} | {g(two, 'time.' + k + '.exchange'):.2f} | "
           f"{g(two, k + '.exchange_bytes') / 1e6:.1f} MB |")
-print(f"rank 0 after the exchange: drop {g(two, 'time.gather.vertex') - g(two, 'time.gather.lists') - g(two, 'time.gather.vertex_pass'):.2f} s, "
+print(f"rank 0 after the exchange: decode and drop {g(two, 'time.gather.vertex') - g(two, 'time.gather.lists') - g(two, 'time.gather.vertex_pass'):.2f} s, "
       f"classify (its share) {g(two, 'time.gather.classify'):.2f} s; both exchanges on rank 0 "
       f"{g(two, 'time.mpi.exchange'):.2f} s")
 print(f"broadcast {two['mpi.broadcast_bytes'] / 1e6:.1f} MB in {g(two, 'time.mpi.broadcast'):.3f} s; exchange "

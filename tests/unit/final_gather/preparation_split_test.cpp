@@ -4,6 +4,7 @@
 // bytes of the wrong part, or with a vertex lost, added or out of order, are refused.
 #include "gather/final_gather/preparation_split.h"
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstring>
 #include <functional>
@@ -70,7 +71,7 @@ class Member final : public PreparationExchange {
 
 testing::HandScene lit_floor() {
   testing::HandSceneSpec spec;
-  spec.grid = 14;
+  spec.grid = 20;
   spec.lights.push_back({glm::vec3(0.2f, -0.1f, 1.0f), 0.5f, glm::vec3(1.0f)});
   spec.lights.push_back({glm::vec3(-0.6f, 0.5f, 0.7f), 0.3f, glm::vec3(0.4f, 0.5f, 0.9f)});
   spec.occluder_centre = glm::vec3(0.1f, 0.0f, 0.4f);
@@ -130,22 +131,28 @@ TEST(PreparationSplit, TheSplitIsFixedContiguousAndCoversTheListedVertices) {
   ASSERT_GT(roles.valued.size(), 0u);
   ASSERT_LT(roles.valued.size(), roles.listed.size());
   for (int parts : {1, 2, 3, 7, 1000}) {
-    std::vector<std::uint32_t> bounds = split_vertices(hs.solution, adjacency, roles, 48, parts);
-    ASSERT_EQ(bounds.size(), static_cast<std::size_t>(parts) + 1);
-    EXPECT_EQ(bounds.front(), 0u);
-    EXPECT_EQ(bounds.back(), adjacency.vertex_count());
-    std::size_t covered = 0, busy = 0;
+    VertexSplit split = split_vertices(hs.solution, adjacency, roles, 48, parts);
+    ASSERT_GE(split.bounds.size(), static_cast<std::size_t>(parts) + 1);
+    EXPECT_EQ((split.bounds.size() - 1) % static_cast<std::size_t>(parts), 0u) << parts;  // as many blocks each
+    EXPECT_EQ(split.bounds.front(), 0u);
+    EXPECT_EQ(split.bounds.back(), adjacency.vertex_count());
+    for (std::size_t b = 0; b + 1 < split.bounds.size(); ++b) EXPECT_LE(split.bounds[b], split.bounds[b + 1]) << parts;
+    std::vector<int> owner(adjacency.vertex_count(), -1);
+    std::size_t busy = 0;
     for (int p = 0; p < parts; ++p) {
-      EXPECT_LE(bounds[p], bounds[p + 1]) << parts;
-      std::size_t n = ids_within(roles.listed, bounds[p], bounds[p + 1]).size();
-      covered += n;
-      busy += n > 0 ? 1 : 0;
+      std::vector<std::uint32_t> mine = split.share(roles.listed, p);
+      EXPECT_TRUE(std::is_sorted(mine.begin(), mine.end())) << parts;
+      for (std::uint32_t v : mine) {
+        EXPECT_EQ(owner[v], -1) << parts << ": vertex " << v << " in two parts";
+        owner[v] = p;
+      }
+      busy += mine.empty() ? 0 : 1;
     }
-    EXPECT_EQ(covered, roles.listed.size()) << parts;
+    for (std::uint32_t v : roles.listed) EXPECT_GE(owner[v], 0) << parts << ": vertex " << v << " in no part";
     // Blocks of about equal cost: with many vertices a part, none is left idle. (With more parts than vertices
-    // some must be, and a cheap vertex may share a part's span with its neighbour.)
+    // some must be, and a cheap vertex may share a block's span with its neighbour.)
     if (4 * static_cast<std::size_t>(parts) <= roles.listed.size()) EXPECT_EQ(busy, static_cast<std::size_t>(parts));
-    EXPECT_EQ(bounds, split_vertices(hs.solution, adjacency, roles, 48, parts));
+    EXPECT_EQ(split.bounds, split_vertices(hs.solution, adjacency, roles, 48, parts).bounds);
   }
 }
 
@@ -170,6 +177,12 @@ TEST(PreparationSplit, KPartsEndWithTheGatherOfOneProcess) {
       ASSERT_LT(f1.fraction_vis_sampled, 1.0);  // some pairs interpolated: the classes matter
     }
     for (int parts : {2, 3, 5}) {
+      if (parts == 2) {  // blocks dealt in turn, several a part
+        VertexAdjacency adjacency = build_vertex_adjacency(mesh);
+        VertexRoles roles = assign_roles(mesh, adjacency, samples, c.method == scene::GatherMethod::thrifty,
+                                         c.oracle == scene::Oracle::vertex);
+        ASSERT_GE(split_vertices(hs.solution, adjacency, roles, settings.gather.samples, parts).bounds.size(), 5u);
+      }
       const std::string label = std::string(to_string(c.method)) + " " + std::string(to_string(c.oracle)) + " " +
                                 std::to_string(parts) + " parts";
       std::vector<std::unique_ptr<FinalGather>> gathers = shared_gathers(hs, settings, samples, parts);
