@@ -41,14 +41,18 @@ if [ -z "${THRIFTY_SOLUTION:-}" ]; then
 fi
 echo "bench_mpi: load before the renders: $(uptime)" >&2
 
+# Each process's CPU seconds (user + system, /usr/bin/time) in $out/cpuK.R: on a shared machine the wall time says
+# little, the CPU seconds of the busiest rank say what K free cores would take.
+timed=(sh -c '"$@"')
+[ -x /usr/bin/time ] && timed=(sh -c '/usr/bin/time -f "%U %S" -o "$0.${OMPI_COMM_WORLD_RANK:-0}" "$@"')
 run() {  # run RANKS: one render from the solution file; prints its wall seconds
   local ranks=$1 t0 t1
   t0=$(date +%s.%N)
   if [ "$ranks" -eq 1 ]; then
-    "$thrifty" render "$scene" --solution "$solution" "${common[@]}" -o "$out/r1.exr"
+    "${timed[@]}" "$out/cpu1" "$thrifty" render "$scene" --solution "$solution" "${common[@]}" -o "$out/r1.exr"
   else
-    mpirun -n "$ranks" --oversubscribe "$thrifty" render "$scene" --solution "$solution" "${common[@]}" \
-      -o "$out/r$ranks.exr"
+    mpirun -n "$ranks" --oversubscribe "${timed[@]}" "$out/cpu$ranks" "$thrifty" render "$scene" \
+      --solution "$solution" "${common[@]}" -o "$out/r$ranks.exr"
   fi
   t1=$(date +%s.%N)
   echo "$t1 - $t0" | bc
@@ -93,6 +97,14 @@ for r in range(ranks):
 print(f"rank 0 after the exchange: decode and drop {g(two, 'time.gather.vertex') - g(two, 'time.gather.lists') - g(two, 'time.gather.vertex_pass'):.2f} s, "
       f"classify (its share) {g(two, 'time.gather.classify'):.2f} s; both exchanges on rank 0 "
       f"{g(two, 'time.mpi.exchange'):.2f} s")
+import os
+def cpu(path):
+    return sum(float(x) for x in open(path).read().split()[-2:]) if os.path.exists(path) else float("nan")
+out = os.path.dirname(sys.argv[1])
+cpus = [cpu(f"{out}/cpu{ranks}.{r}") for r in range(ranks)]
+print(f"CPU seconds (user + system): one process {cpu(out + '/cpu1.0'):.2f}; " +
+      ", ".join(f"rank {r} {c:.2f}" for r, c in enumerate(cpus)) +
+      f"; one process / busiest rank {cpu(out + '/cpu1.0') / max(cpus):.2f}")
 print(f"broadcast {two['mpi.broadcast_bytes'] / 1e6:.1f} MB in {g(two, 'time.mpi.broadcast'):.3f} s; exchange "
       f"{g(two, 'mpi.exchange_bytes') / 1e6:.1f} MB; "
       f"gather speed-up {g(one, 'time.gather') / max(1e-9, g(two, 'time.gather')):.2f}, "
