@@ -1,9 +1,11 @@
 // The only file that speaks MPI (gather/cli/cluster.h): start and end, the broadcasts, and the tile queue on
 // rank 0. Rank 0 renders tiles itself on its main thread while a second thread serves the queue to the other
 // ranks; only that thread calls MPI during the tile phase (MPI_THREAD_SERIALIZED), and it polls with
-// MPI_Iprobe and short sleeps, so that it does not spin on a core the rendering threads need.
+// MPI_Iprobe and short sleeps, so that it does not spin on a core the rendering threads need. The collectives
+// where a rank may wait long start with a small non-blocking call, polled the same way (wait_for).
 #include <mpi.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -95,6 +97,17 @@ Report decode(const std::vector<std::uint8_t>& bytes) {
   if (counted) r.pixels.counts.resize(n);
   for (gather::SampleCounts& c : r.pixels.counts) c.visibility = in.get<double>(), c.form_factor = in.get<double>();
   return r;
+}
+
+// Waits for a non-blocking collective without spinning: a rank may wait long in one (for rank 0's solve, for the
+// slowest rank's share of the preparation), and must not take a core from the ranks still working beside it.
+// Only the small first message of each exchange waits this way; the bytes then move in a blocking call.
+void wait_for(MPI_Request& request) {
+  for (int done = 0;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
 }
 
 void send_bytes(const std::vector<std::uint8_t>& bytes, int to, int tag) {
@@ -208,7 +221,9 @@ void abort_all(int status) {
 std::vector<std::uint8_t> broadcast_bytes(std::vector<std::uint8_t> bytes, double& seconds) {
   scene::Stopwatch clock;
   std::uint64_t size = bytes.size();
-  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  MPI_Request request;
+  MPI_Ibcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &request);
+  wait_for(request);
   bytes.resize(size);
   // MPI counts are int: send in pieces of at most 1 GiB.
   constexpr std::uint64_t kPiece = 1ull << 30;
@@ -216,6 +231,49 @@ std::vector<std::uint8_t> broadcast_bytes(std::vector<std::uint8_t> bytes, doubl
     MPI_Bcast(bytes.data() + at, static_cast<int>(std::min(kPiece, size - at)), MPI_BYTE, 0, MPI_COMM_WORLD);
   seconds = clock.seconds();
   return bytes;
+}
+
+bool all_ready(bool ready) {
+  int mine = ready ? 1 : 0, all = 0;
+  MPI_Request request;
+  MPI_Iallreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD, &request);
+  wait_for(request);
+  return all != 0;
+}
+
+std::vector<std::vector<std::uint8_t>> all_gather_bytes(std::vector<std::uint8_t> bytes, double& seconds) {
+  scene::Stopwatch clock;
+  const auto count = static_cast<std::size_t>(ranks), me = static_cast<std::size_t>(my_rank);
+  std::uint64_t size = bytes.size();
+  std::vector<std::uint64_t> sizes(count, 0);
+  MPI_Request request;
+  MPI_Iallgather(&size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD, &request);
+  wait_for(request);
+  std::vector<std::vector<std::uint8_t>> all(count);
+  for (std::size_t r = 0; r < count; ++r)
+    if (r != me) all[r].resize(sizes[r]);
+  // MPI counts and displacements are int: rounds of at most 1 GiB in all, the same share of every rank's bytes.
+  const std::uint64_t piece = std::max<std::uint64_t>(1, (1ull << 30) / count);
+  std::vector<int> counts(count), displacements(count);
+  std::vector<std::uint8_t> round;
+  for (std::uint64_t at = 0;; at += piece) {
+    int total = 0;
+    for (std::size_t r = 0; r < count; ++r) {
+      counts[r] = sizes[r] > at ? static_cast<int>(std::min(piece, sizes[r] - at)) : 0;
+      displacements[r] = total;
+      total += counts[r];
+    }
+    if (total == 0) break;
+    round.resize(static_cast<std::size_t>(total));
+    MPI_Allgatherv(bytes.data() + std::min(at, size), counts[me], MPI_BYTE, round.data(), counts.data(),
+                   displacements.data(), MPI_BYTE, MPI_COMM_WORLD);
+    for (std::size_t r = 0; r < count; ++r)
+      if (r != me && counts[r] > 0)
+        std::memcpy(all[r].data() + at, round.data() + displacements[r], static_cast<std::size_t>(counts[r]));
+  }
+  all[me] = std::move(bytes);
+  seconds = clock.seconds();
+  return all;
 }
 
 Ticket broadcast_ticket(const Ticket& ticket) {
@@ -242,7 +300,7 @@ Ticket broadcast_ticket(const Ticket& ticket) {
   return t;
 }
 
-Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::vector<gather::PixelRect>& queue,
+Harvest render_tiles_everywhere(const gather::TiledRender* render, const std::vector<gather::PixelRect>& queue,
                                 double prepare_seconds, scene::Progress& progress) {
   Harvest harvest;
   harvest.tiles.resize(queue.size());
@@ -251,12 +309,12 @@ Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::ve
   harvest.ranks[0].prepare_seconds = prepare_seconds;
   std::vector<gather::PointTimes> points(static_cast<std::size_t>(ranks));
   Dispatcher dispatcher(harvest, points, progress, queue.size());
-  if (!threads_serialized) {
+  if (!threads_serialized || !render) {
     dispatcher.serve();  // this MPI cannot be called from a second thread: rank 0 only hands out tiles
   } else {
     std::thread serving([&] { dispatcher.serve(); });
     try {
-      render_here(render, queue, dispatcher, harvest, progress);
+      render_here(*render, queue, dispatcher, harvest, progress);
     } catch (...) {
       dispatcher.stop();
       serving.join();
@@ -264,7 +322,7 @@ Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::ve
     }
     serving.join();
   }
-  points[0] = render.point_times();
+  if (render) points[0] = render->point_times();
   for (const gather::PointTimes& p : points)
     harvest.points.visibility += p.visibility, harvest.points.form_factor += p.form_factor, harvest.points.rest += p.rest;
   harvest.cancelled = progress.cancelled();
@@ -274,7 +332,7 @@ Harvest render_tiles_everywhere(const gather::TiledRender& render, const std::ve
 void serve_tiles(const gather::TiledRender* render, const std::vector<gather::PixelRect>& queue, int status,
                  const std::string& error, double prepare_seconds) {
   Report report;
-  report.status = render ? status : (status != 0 ? status : 1);
+  report.status = status;
   report.error = error;
   report.figures.prepare_seconds = prepare_seconds;
   for (;;) {
