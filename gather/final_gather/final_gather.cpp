@@ -42,6 +42,7 @@ struct FinalGather::Impl {
         adjacency(build_vertex_adjacency(s.leaf_mesh)), sampler(s, g.tracer, st.seed),
         shader(s.leaf_mesh, data, sampler, brute, &s) {}
 
+  void assign_roles_and_count(std::span<const std::uint32_t> samples);
   void prepare(std::span<const std::uint32_t> samples, scene::Progress& progress, SenderListCache* cache);
   void prepare_shared(std::span<const std::uint32_t> samples, scene::Progress& progress, SenderListCache* cache,
                       PreparationExchange& exchange);
@@ -49,10 +50,8 @@ struct FinalGather::Impl {
   const SurfaceTextures* textures = nullptr;
 };
 
-// The preparation's steps (preparation.h) in order: roles, lists (with the push), the vertex pass and the drop of
-// invisible senders, the classification, the flat array. The figures are kept for the caller.
-void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::Progress& progress,
-                                SenderListCache* cache) {
+// The vertices' roles from the pixel samples' counts of the whole image, and their figures.
+void FinalGather::Impl::assign_roles_and_count(std::span<const std::uint32_t> samples) {
   const bool thrifty = !brute;
   const bool vertex_oracle = settings.gather.oracle == scene::Oracle::vertex;
   roles = assign_roles(solution.leaf_mesh, adjacency, samples, thrifty, vertex_oracle);
@@ -61,6 +60,15 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
   figures.vertices_listed = static_cast<double>(roles.listed.size());
   figures.vertices_prepared = static_cast<double>(roles.valued.size());
   figures.vertices_resampled = static_cast<double>(roles.resampled);
+}
+
+// The preparation's steps (preparation.h) in order: roles, lists (with the push), the vertex pass and the drop of
+// invisible senders, the classification, the flat array. The figures are kept for the caller.
+void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::Progress& progress,
+                                SenderListCache* cache) {
+  assign_roles_and_count(samples);
+  const bool thrifty = !brute;
+  const bool vertex_oracle = settings.gather.oracle == scene::Oracle::vertex;
 
   scene::Stopwatch vertex_clock;
   SenderLists listing = collect_sender_lists(solution, adjacency, roles.listed, settings.gather.samples,
@@ -105,14 +113,9 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
 // the flat array over every vertex, as prepare() makes them.
 void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, scene::Progress& progress,
                                        SenderListCache* cache, PreparationExchange& exchange) {
+  assign_roles_and_count(samples);
   const bool thrifty = !brute;
   const bool vertex_oracle = settings.gather.oracle == scene::Oracle::vertex;
-  roles = assign_roles(solution.leaf_mesh, adjacency, samples, thrifty, vertex_oracle);
-  figures.thrifty = thrifty;
-  figures.vertices = static_cast<double>(adjacency.vertex_count());
-  figures.vertices_listed = static_cast<double>(roles.listed.size());
-  figures.vertices_prepared = static_cast<double>(roles.valued.size());
-  figures.vertices_resampled = static_cast<double>(roles.resampled);
 
   const int parts = exchange.parts(), me = exchange.part();
   const VertexSplit split = split_vertices(solution, adjacency, roles, settings.gather.samples, parts);
