@@ -143,6 +143,7 @@ void dump_leaf(const solver::InputGeometry& geometry, const Owner& owner, NodeId
       for (const solver::Link& l : sol.links_into(a)) all.push_back({a, &l});
     std::vector<int> hits(all.size(), 0);
     int lamp_hits = 0;
+    double t_lamp = 0, t_other = 0;  // the rays' irradiance, priced with the B of the leaf each meets
     Stream r2(4242, numerics::kGoldenGamma, 1);
     for (int q = 0; q < N; ++q) {
       float a = r2.uniform(), b = r2.uniform();
@@ -152,34 +153,22 @@ void dump_leaf(const solver::InputGeometry& geometry, const Owner& owner, NodeId
       solver::Hit hit = geometry.tracer.intersect(x, d);
       if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) > 0) continue;
       glm::vec3 p = x + hit.t * d;
-      if (geometry.triangles[hit.triangle].Be.y > 0) ++lamp_hits;
+      const bool lamp = geometry.triangles[hit.triangle].Be.y > 0;
+      if (lamp) ++lamp_hits;
       for (std::size_t k = 0; k < all.size(); ++k)
         if (owner.holds(all[k].second->sender, hit.triangle, p)) { ++hits[k]; break; }
+      NodeId leaf = leaf_at(sol, hit.triangle, p);
+      if (leaf != solver::kNoNode) (lamp ? t_lamp : t_other) += sol.nodes[leaf].B.y / N;
     }
-    {
-      double h_lamp = 0, h_other = 0, t_lamp = 0, t_other = 0;
-      Stream r3(4243, numerics::kGoldenGamma, 1);
-      for (int q = 0; q < N; ++q) {
-        float a = r3.uniform(), b = r3.uniform();
-        if (a + b > 1) a = 1 - a, b = 1 - b;
-        glm::vec3 x = n.corner[0] + a * (n.corner[1] - n.corner[0]) + b * (n.corner[2] - n.corner[0]) + eps * n.normal;
-        glm::vec3 d = numerics::cosine_direction(n.normal, r3.uniform2());
-        solver::Hit hit = geometry.tracer.intersect(x, d);
-        if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) > 0) continue;
-        NodeId leaf = leaf_at(sol, hit.triangle, x + hit.t * d);
-        if (leaf == solver::kNoNode) continue;
-        (geometry.triangles[hit.triangle].Be.y > 0 ? t_lamp : t_other) += sol.nodes[leaf].B.y / N;
-      }
-      for (NodeId a = id; a != solver::kNoNode; a = sol.nodes[a].parent)
-        for (const solver::Link& l : sol.links_into(a)) {
-          const Node& sn = sol.nodes[l.sender];
-          (sn.Be.y > 0 ? h_lamp : h_other) += l.F * l.V * sn.B.y;
-        }
-      double H = (n.B.y - n.Be.y) / n.rho.y;
-      std::printf("    H solution %.3f; links F V B: lamp %.3f other %.3f (sum %.3f); rays: lamp %.3f other %.3f (sum %.3f); "
-                  "closure filled %.4f met_B %.3f\n", H, h_lamp, h_other, h_lamp + h_other, t_lamp, t_other, t_lamp + t_other,
-                  sol.closure.filled.empty() ? -1.0f : sol.closure.filled[id], sol.closure.met_B.empty() ? -1.0f : sol.closure.met_B[id].y);
+    double h_lamp = 0, h_other = 0;
+    for (const auto& [a, l] : all) {
+      const Node& sn = sol.nodes[l->sender];
+      (sn.Be.y > 0 ? h_lamp : h_other) += l->F * l->V * sn.B.y;
     }
+    std::printf("    H solution %.3f; links F V B: lamp %.3f other %.3f (sum %.3f); rays: lamp %.3f other %.3f (sum %.3f); "
+                "closure filled %.4f met_B %.3f\n", (n.B.y - n.Be.y) / n.rho.y, h_lamp, h_other, h_lamp + h_other, t_lamp,
+                t_other, t_lamp + t_other, sol.closure.filled.empty() ? -1.0f : sol.closure.filled[id],
+                sol.closure.met_B.empty() ? -1.0f : sol.closure.met_B[id].y);
     double fv_lamp = 0, truth_lamp = 0, fv_all = 0;
     for (std::size_t k = 0; k < all.size(); ++k) {
       const solver::Link& l = *all[k].second;
