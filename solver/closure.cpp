@@ -19,24 +19,29 @@ constexpr int kColumns = 4;
 // Salt of the closure rays' streams, so that they share no draws with the links' shadow rays.
 constexpr std::uint64_t kClosureSalt = 0xc105e5a17ull;
 
+struct Filled {
+  float any = 0.0f;         // share of the rays that met the front of a leaf, a light or not
+  float reflecting = 0.0f;  // share that met the front of a leaf that is not a light
+};
+
 // The closure rays of one leaf: appends the leaves they meet that are not lights (merged, weights summing to 1)
-// and returns the share of rays that met one's front. Each ray starts at an unpressed probe drawn at random, in a
+// and returns the shares of rays that met a front. Each ray starts at an unpressed probe drawn at random, in a
 // cosine-weighted direction stratified over a kColumns x (kClosureRays / kColumns) grid of the unit square.
 // `rays` gains the rays traced, the pressed() tests' three per probe included.
-float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& light, NodeId id,
-                 std::vector<SeenLeaf>& met, std::uint32_t& rays) {
+Filled trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& light, NodeId id,
+                  std::vector<SeenLeaf>& met, std::uint32_t& rays) {
   const Node& leaf = state.solution.nodes[id];
   const InputGeometry& geometry = state.geometry;
   OpenProbes probes = open_probes(geometry, leaf);
   std::vector<glm::vec3>& origins = probes.points;
   rays += 3 * static_cast<std::uint32_t>(probes.tested);
-  if (origins.empty()) return 0.0f;
+  if (origins.empty()) return {};
   for (glm::vec3& o : origins) o += geometry.tracer.epsilon() * leaf.normal;
   rays += kClosureRays;
   const auto open = static_cast<std::uint32_t>(origins.size());
   numerics::CounterStream stream(numerics::hash_combine(state.seed ^ kClosureSalt, id), 1, 0);
   std::vector<SeenLeaf> all;
-  int priced = 0;
+  int priced = 0, filled = 0;
   for (int k = 0; k < kClosureRays; ++k) {
     const glm::vec2 jitter = stream.uniform2();
     const glm::vec2 u((k % kColumns + jitter.x) / kColumns, (k / kColumns + jitter.y) / (kClosureRays / kColumns));
@@ -45,6 +50,7 @@ float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& ligh
     const Hit hit = geometry.tracer.intersect(o, d);
     if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) >= 0.0f) continue;
     const NodeId at = leaf_containing(state.solution, state.solution.triangle_root[hit.triangle], o + hit.t * d);
+    ++filled;
     if (light[at]) continue;
     ++priced;
     auto it = std::find_if(all.begin(), all.end(), [&](const SeenLeaf& s) { return s.leaf == at; });
@@ -53,7 +59,7 @@ float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& ligh
   }
   for (SeenLeaf& s : all) s.weight /= static_cast<float>(priced);
   met.insert(met.end(), all.begin(), all.end());
-  return static_cast<float>(priced) / kClosureRays;
+  return {static_cast<float>(filled) / kClosureRays, static_cast<float>(priced) / kClosureRays};
 }
 
 }  // namespace
@@ -74,11 +80,13 @@ Closure trace_closure(const SolverState& state) {
         n.kind == NodeKind::surface && n.is_leaf() && Be > 0.0f && (Be > kLightShare * B || Be > bright) && B > bright;
   }
   closure.filled.assign(nodes.size(), 0.0f);
+  closure.filled_reflecting.assign(nodes.size(), 0.0f);
   std::vector<std::uint32_t> rays(nodes.size(), 0);
   tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t i) {
     const Node& n = nodes[i];
     if (n.kind != NodeKind::surface || !n.is_leaf() || !(luminance(n.rho) > 0.0f)) return;
-    closure.filled[i] = trace_leaf(state, closure.light, static_cast<NodeId>(i), per_node[i], rays[i]);
+    const Filled f = trace_leaf(state, closure.light, static_cast<NodeId>(i), per_node[i], rays[i]);
+    closure.filled[i] = f.any, closure.filled_reflecting[i] = f.reflecting;
   });
   closure.offsets.assign(nodes.size() + 1, 0);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -120,6 +128,8 @@ ClosureShares publish_closure(const Closure& closure, const std::vector<Node>& n
   light.resize(nodes.size());
   out.filled = closure.filled;
   out.filled.resize(nodes.size());
+  out.filled_reflecting = closure.filled_reflecting;
+  out.filled_reflecting.resize(nodes.size());
   out.met_B.assign(nodes.size(), glm::vec3(0.0f));
   for (std::size_t i = 0; i < traced; ++i)
     for (std::uint32_t k = closure.offsets[i]; k < closure.offsets[i + 1]; ++k)
@@ -128,7 +138,8 @@ ClosureShares publish_closure(const Closure& closure, const std::vector<Node>& n
   // figures, as it takes its B.
   for (std::size_t i = traced; i < nodes.size(); ++i) {
     const NodeId p = nodes[i].parent;
-    light[i] = light[p], out.filled[i] = out.filled[p], out.met_B[i] = out.met_B[p];
+    light[i] = light[p], out.met_B[i] = out.met_B[p];
+    out.filled[i] = out.filled[p], out.filled_reflecting[i] = out.filled_reflecting[p];
   }
   out.reflecting = reflecting_shares(nodes, light);
   return out;

@@ -17,9 +17,9 @@
 namespace thrifty::solver {
 
 struct Closure {
-  std::vector<std::uint8_t> light;     ///< per node: 1 for a leaf that is a light (kLightShare), left out of the rule
-  std::vector<float> filled;           ///< per node: share of the leaf's cosine rays that met the front of a
-                                       ///< leaf that is not a light
+  std::vector<std::uint8_t> light;     ///< per node: 1 for a leaf that is a light (kLightShare), never a price
+  std::vector<float> filled;           ///< per node: share of the leaf's cosine rays that met a leaf's front
+  std::vector<float> filled_reflecting;  ///< per node: share that met the front of a leaf that is not a light
   std::vector<float> deficit;          ///< per node: filled share - linked share, shrunk by its noise; 0 if none
   std::vector<std::uint32_t> offsets;  ///< per node, size nodes + 1: node i's met leaves are met[offsets[i], +1)
   std::vector<SeenLeaf> met;           ///< the leaves that are not lights that the rays met
@@ -52,7 +52,10 @@ inline constexpr float kLightBrightness = 2.0f;
 Closure trace_closure(const SolverState& state);
 
 /// Sets each leaf's deficit from its filled share and `linked` (per node, the share of its view the links account
-/// for with the lights left out: linked_shares() in transport.h with `closure.light`). The difference is shrunk towards 0 by one standard error of the filled share,
+/// for: linked_shares() in transport.h). Both count the lights' view, so that in a closed room the filled share is
+/// exactly 1 and carries no noise, though only the leaves that are not lights price the difference: a count of
+/// the rays that happen to meet a small lamp, on one side only, was a noise the shrinking below turned into a bias
+/// (docs/solver.md S6, "The lamp's share"). The difference is shrunk towards 0 by one standard error of the filled share,
 /// sqrt(f (1 - f) / rays), so that in an open scene a ray that happens to meet a small object adds nothing; in a
 /// closed room f = 1 and the difference is kept whole.
 void set_deficits(Closure& closure, const std::vector<float>& linked);

@@ -79,7 +79,8 @@ inline constexpr int kClosureRays = 32;
 
 struct ClosureShares {
   std::vector<float> reflecting;  ///< 1 for a leaf that is not a light, 0 for a light, the area mean above a leaf
-  std::vector<float> filled;      ///< a leaf's share of cosine rays that met the front of a reflecting leaf
+  std::vector<float> filled;      ///< a leaf's share of cosine rays that met the front of a leaf (a light or not)
+  std::vector<float> filled_reflecting;  ///< the share of them that met the front of a reflecting leaf
   std::vector<glm::vec3> met_B;   ///< the mean B of the reflecting leaves those rays met (0: none met)
 
   bool empty() const { return filled.empty(); }

@@ -139,7 +139,7 @@ Solution solve(const InputGeometry& geometry, const scene::RadiositySettings& se
     if (settings.closure) {
       scene::Stopwatch closure_clock;
       closure = trace_closure(state);
-      set_deficits(closure, linked_shares(state, links, offsets, seen, closure.light));
+      set_deficits(closure, linked_shares(state, links, offsets, seen));
       closure_seconds = closure_clock.seconds();
     }
     counters.shadow_rays += seen.rays + closure.rays;

@@ -321,16 +321,14 @@ void reset_to_emission(SolverState& state) {
 }
 
 std::vector<float> linked_shares(SolverState& state, const WorkLinks& links, const std::vector<std::uint32_t>& offsets,
-                                 const SeenParts& seen, const std::vector<std::uint8_t>& left_out) {
+                                 const SeenParts& seen) {
   std::vector<Node>& nodes = state.solution.nodes;
   std::vector<glm::vec3> kept_B(nodes.size()), kept_H(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     kept_B[i] = nodes[i].B;
     kept_H[i] = nodes[i].H;
   }
-  // Leaves 1 or 0, parents the area mean.
-  const std::vector<float> share = reflecting_shares(nodes, left_out);
-  for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i].B = glm::vec3(share[i]);
+  for (Node& n : nodes) n.B = glm::vec3(1.0f);
   gather(nodes, links, offsets, seen);
   std::vector<glm::vec3> received;
   ClusterPush(state, links, offsets, seen, received).run(state.solution.root);

@@ -27,11 +27,10 @@ int solve_links(SolverState& state, const WorkLinks& links, const std::vector<st
                 const scene::Progress& progress);
 
 /// Per node, the share of a leaf's view that its links account for: the irradiance they bring it, pushed down
-/// and divided by its exposed share as solve_links() does, with every leaf's B set to 1 but those of the leaves
-/// marked in `left_out` (per node), set to 0, and every parent's to the area mean (green channel; 0 for every node
-/// that is not a surface leaf). Leaves B and H as they were.
+/// and divided by its exposed share as solve_links() does, with every node's B set to 1 (green channel; 0 for every
+/// node that is not a surface leaf). Leaves B and H as they were.
 std::vector<float> linked_shares(SolverState& state, const WorkLinks& links, const std::vector<std::uint32_t>& offsets,
-                                 const SeenParts& seen, const std::vector<std::uint8_t>& left_out);
+                                 const SeenParts& seen);
 
 /// Sets every leaf's B back to its Be and every parent's to the area-weighted mean, H to 0: the start of a cold
 /// solve. Serial.

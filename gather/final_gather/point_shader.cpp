@@ -127,11 +127,11 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
 }
 
 // docs/gather.md, "The closure at a point": the share of view the point's senders carry against the share its
-// leaf's rays found filled, the difference less the filled share's standard error (as the solver does for the
-// leaf), at the B of what the rays met. A shortfall is added whole. An excess is taken away only as far as the
-// irradiance from reflecting senders (`reflected`, luminance) exceeds the filled share at that B: a share
-// estimate that counts overlapping senders twice (the office's ceilings: 1.2 against 1, with no light to match)
-// must not darken the point.
+// leaf's rays found filled (lights counted on both sides, as the solver does), the difference less the filled
+// share's standard error, at the B of the reflecting leaves the rays met. A shortfall is added whole. An excess
+// is taken away only as far as the irradiance from reflecting senders (`reflected`, luminance) exceeds the share
+// the rays found filled by reflecting leaves at that B: a share estimate that counts overlapping senders twice
+// (the office's ceilings: 1.2 against 1, with no light to match) must not darken the point.
 glm::vec3 PointShader::close(std::uint32_t triangle, glm::vec3 E, float share, float reflected) const {
   const solver::ClosureShares& closure = solution_->closure;
   const solver::NodeId leaf = mesh_.element[triangle];
@@ -143,7 +143,7 @@ glm::vec3 PointShader::close(std::uint32_t triangle, glm::vec3 E, float share, f
   const float shrunk = std::max(0.0f, std::fabs(d) - noise);
   if (d >= 0.0f) return E + shrunk * met;
   const float Y_met = numerics::luminance(met);
-  const float excess = reflected - f * Y_met;
+  const float excess = reflected - closure.filled_reflecting[leaf] * Y_met;
   if (!(excess > 0.0f) || !(Y_met > 0.0f)) return E;
   return glm::max(E - (std::min(shrunk * Y_met, excess) / Y_met) * met, glm::vec3(0.0f));
 }

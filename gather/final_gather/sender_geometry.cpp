@@ -37,7 +37,7 @@ constexpr int kOpenBudget = 512;  // nodes one evaluation may open; beyond it, t
 
 // Sum of price(node) F over node id at x, opening clusters that x is close to (paper 2.2: F recomputed at the
 // receiver; the isotropic formula from the centroid gave 0 at a sphere's flank whose light sat in a cluster
-// centred behind it). The price is B for the irradiance, the reflecting share for the view.
+// centred behind it). The price is B for the irradiance, 1 for the view.
 template <class Price>
 auto opened(const solver::Solution& sol, solver::NodeId id, glm::vec3 x, glm::vec3 n, int& budget, Price price) {
   const solver::Node& s = sol.nodes[id];
@@ -64,8 +64,7 @@ glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId id,
 
 float opened_view(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n) {
   int budget = kOpenBudget;
-  const std::vector<float>& reflecting = solution.closure.reflecting;
-  return opened(solution, id, x, n, budget, [&](solver::NodeId k) { return reflecting[k]; });
+  return opened(solution, id, x, n, budget, [](solver::NodeId) { return 1.0f; });
 }
 
 float sender_form_factor(const solver::Solution& solution, solver::NodeId id, glm::vec3 x, glm::vec3 n) {

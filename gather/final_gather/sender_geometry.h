@@ -39,8 +39,8 @@ bool cluster_opens_at(const solver::Node& c, glm::vec3 x, glm::vec3 n);
 /// cluster_opens_at (at most a few hundred nodes; beyond that the isotropic formula stands).
 glm::vec3 opened_irradiance(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n);
 
-/// The same sum with each part priced by its reflecting share (solver::ClosureShares) instead of B: the share of
-/// x's view that `s` fills, unoccluded, lights left out. The solution must have a closure.
+/// The same sum with each part priced 1 instead of B: the share of x's view that `s` fills, unoccluded, lights
+/// included (as solver::ClosureShares::filled counts them).
 float opened_view(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n);
 
 /// The largest diameter of a sender (paper eq. 5: D_s): longest edge of a triangle, box diagonal of a cluster.

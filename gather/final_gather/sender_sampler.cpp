@@ -93,7 +93,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
     out.y = numerics::point_on_triangle(u, node.corner[0], node.corner[1], node.corner[2]);
     float G = solver::point_to_point_kernel(r.x, r.n, out.y, node.normal);
     out.contribution = node.B * (G * node.area);
-    out.view = viewing_ ? solution_.closure.reflecting[s] * G * node.area : 0.0f;
+    out.view = viewing_ ? G * node.area : 0.0f;
     out.weight = G;
     out.priced = s;
     return out;
@@ -110,7 +110,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
   out.contribution = pdf > 0.0f ? m.B * (G / pdf) : glm::vec3(0.0f);
   out.weight = numerics::luminance(out.contribution);
   out.priced = solution_.triangle_root[solution_.cluster_members[node.first_member + i]];
-  out.view = viewing_ && pdf > 0.0f ? solution_.closure.reflecting[out.priced] * G / pdf : 0.0f;
+  out.view = viewing_ && pdf > 0.0f ? G / pdf : 0.0f;
   return out;
 }
 
@@ -171,7 +171,7 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
       if (s.kind == solver::NodeKind::surface) {  // one form factor for both terms
         const float F = triangle_form_factor(s, r.x, r.n);
         out[i].Eu = s.B * F;
-        if (viewing_) out[i].view = solution_.closure.reflecting[q.sender] * F;
+        if (viewing_) out[i].view = F;
       } else {
         out[i].Eu = opened_irradiance(solution_, q.sender, r.x, r.n);
         if (viewing_) out[i].view = opened_view(solution_, q.sender, r.x, r.n);

@@ -31,7 +31,7 @@ struct SenderResult {
   float V = 0.0f;        ///< form-factor-weighted visible fraction, if asked for and V_valid
   bool V_valid = false;  ///< false if no sample had any weight (then the caller interpolates V)
   float view = 0.0f;     ///< with the solution's closure and Eu asked for: the share of the point's view the sender
-                         ///< fills, unoccluded (F times its reflecting share; docs/gather.md, "The closure at a point")
+                         ///< fills, unoccluded (its F; docs/gather.md, "The closure at a point")
 };
 
 /// Reusable buffers of one thread.
@@ -75,7 +75,7 @@ class SenderSampler {
   struct Sample {
     glm::vec3 y;
     glm::vec3 contribution;  ///< B(y) G(x, y) / pdf(y) (W/m^2 RGB per unit weight)
-    float view;              ///< reflecting(y) G(x, y) / pdf(y): the same for the share of view (closure)
+    float view;              ///< G(x, y) / pdf(y): the same for the share of view (closure)
     float weight;            ///< its luminance share, the weight of the visibility ratio
     solver::NodeId priced = solver::kNoNode;  ///< the surface node whose B priced it (for seen_ratio)
   };

@@ -15,7 +15,7 @@ namespace {
 struct PatchSums {
   glm::vec3 Eu{0.0f}, dF{0.0f}, dV{0.0f};
   double share = 0.0, weight = 0.0, seen = 0.0;
-  float view = 0.0f;  // the links' unoccluded share of view, F times the sender's reflecting share (closure)
+  float view = 0.0f;  // the links' unoccluded share of view, their F (closure; lights counted)
   bool touched = false, shaft = false;
 };
 
@@ -131,7 +131,7 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
       }
       double e = numerics::luminance(B) * l.F;
       p.Eu += B * l.F;
-      if (!reflecting.empty()) p.view += reflecting[l.sender] * l.F;
+      if (!reflecting.empty()) p.view += l.F;  // the closure's view counts the lights too
       p.share += e / total;
       p.weight += e;
       p.seen += e * l.V;

@@ -390,8 +390,8 @@ int main(int argc, char** argv) {
       loss += n.area * n.rho.y * (H_true - H);
       truth_power += n.area * n.rho.y * H_true;
       if (std::getenv("LEAF_LIST"))
-        std::printf("leafloss %u %.6e %.4f %.4f %.4f n %.0f %.0f %.0f H %.4f Htrue %.4f\n", id, n.area * n.rho.y * (H_true - H),
-                    n.centroid.x, n.centroid.y, n.centroid.z, n.normal.x, n.normal.y, n.normal.z, H, H_true);
+        std::printf("leafloss %u %.6e %.4f %.4f %.4f n %.0f %.0f %.0f H %.4f Htrue %.4f A %.4e\n", id, n.area * n.rho.y * (H_true - H),
+                    n.centroid.x, n.centroid.y, n.centroid.z, n.normal.x, n.normal.y, n.normal.z, H, H_true, n.area);
     }
     std::vector<std::pair<double, std::string>> order;
     for (const auto& [k, v] : by_object) order.push_back({-v.first, k});

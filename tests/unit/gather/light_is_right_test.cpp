@@ -156,8 +156,8 @@ TEST(LightIsRight, LitRoomSolutionBalancesItsEnergy) {
   // piece of ceiling took the piece's mean. Carrying the B of the leaves each receiver sees: 0.996, but that
   // figure hid an invented 19% of view at the ceiling above the lamp, which the closure rule takes away; with it
   // 0.986, as the rule priced that view at the lamp's B (TheCeilingAboveAReflectingLampReceivesWhatItSees); with
-  // the lamp a light, 1.011: the rule adds 0.3-0.6% too much on every wall (docs/solver.md S6). The 1% is
-  // not met: the test holds what is reached, 2%.
+  // the lamp a light, 1.011: the rule added 0.3-0.6% on every wall, from the lamp's share counted by its rays on
+  // one side only (AClosedRoomsClosureRaysFindItsViewFilled); 1.002 since the lamps' view is counted on both.
   const Solved s = solve_file("lit-room.scene");
   const float rho = 0.78f;
   double got = 0.0, emitted = 0.0;
@@ -168,7 +168,28 @@ TEST(LightIsRight, LitRoomSolutionBalancesItsEnergy) {
     emitted += t.area * numerics::luminance(t.Be);
   }
   ASSERT_GT(emitted, 0.0);
-  EXPECT_NEAR(got * (1.0 - rho) / emitted, 1.0, 0.02);
+  EXPECT_NEAR(got * (1.0 - rho) / emitted, 1.0, 0.01);
+}
+
+TEST(LightIsRight, AClosedRoomsClosureRaysFindItsViewFilled) {
+  // The closure rule (docs/solver.md S6, "The lamp's share") compares the share of a leaf's view its rays find
+  // filled with the share its links account for. It used to count only rays that met a leaf that is not a light,
+  // so a wall leaf whose 32 rays happened to miss a lamp filling 1% of its view read f = 1 and kept its whole
+  // difference, while one ray on the lamp (f = 31/32) was shrunk away as noise: the lit room gained 1.1% of its
+  // light. In a closed room every ray meets a front, so counting the lights the filled share is exactly 1.
+  const Solved s = solve_file("lit-room.scene");
+  const solver::ClosureShares& c = s.solution.closure;
+  ASSERT_FALSE(c.empty());
+  int traced = 0, met_a_lamp = 0;
+  for (std::size_t i = 0; i < s.solution.nodes.size(); ++i) {
+    if (c.met_B[i] == glm::vec3(0.0f)) continue;  // traced nothing, or met only lamps
+    ++traced;
+    EXPECT_EQ(c.filled[i], 1.0f) << "leaf " << i;
+    EXPECT_LE(c.filled_reflecting[i], c.filled[i]) << "leaf " << i;
+    if (c.filled_reflecting[i] < 1.0f) ++met_a_lamp;
+  }
+  EXPECT_GT(traced, 1000);
+  EXPECT_GT(met_a_lamp, 50) << "the lamp is in the rays' view, so some rays must meet it";
 }
 
 TEST(LightIsRight, AFurnishedRoomSolvesToBoundedRadiosity) {
