@@ -38,9 +38,10 @@ void PointShader::merge_senders(std::uint32_t triangle, PointScratch& scratch) c
   }
 }
 
-// `share` gains the term's share of the point's view, view V (SenderResult::view).
+// `share` gains the term's share of the point's view, view V (SenderResult::view). `traced`: the request traced V
+// at the point, so that its Eu carries the point's own seen-part factor.
 glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result,
-                               bool skip_V, float& share) const {
+                               bool skip_V, bool traced, float& share) const {
   float V_interp = 0.0f, present = 0.0f;
   for (int i = 0; i < 3; ++i)
     if (at[i]) V_interp += l[i] * at[i]->V, present += l[i];
@@ -57,7 +58,9 @@ glm::vec3 PointShader::combine(const VertexSender* const at[3], glm::vec3 l, con
     const VertexSender* s = at[i];
     if (!s || s->classes == 0) continue;
     const bool sampled_F = (s->classes & kSampleF) != 0;
-    const glm::vec3 Eu = sampled_F ? result->Eu : s->Eu;
+    // docs/gather.md, "The part of a sender a point sees": a form factor sampled without rays is priced with the
+    // sender's mean B; the corner's seen-part factor goes with the corner's V, as its Eu does when interpolated.
+    const glm::vec3 Eu = sampled_F ? (traced ? result->Eu : result->Eu * s->seen) : s->Eu;
     const float V = (s->classes & kSampleV) && !skip_V ? V_sampled : s->V;
     E += l[i] * Eu * V;
     share += l[i] * (sampled_F ? result->view : s->view) * V;
@@ -119,7 +122,8 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
   for (const PointScratch::Entry& e : scratch.entries) {
     const VertexSender* at[3];
     if (!taking_part(e, at) || e.request < 0) continue;
-    const glm::vec3 term = combine(at, l, &scratch.results[e.request], e.skip_V, share);
+    const glm::vec3 term =
+        combine(at, l, &scratch.results[e.request], e.skip_V, scratch.requests[e.request].want_V, share);
     E += term;
     if (closing) reflected += numerics::luminance(term) * solution_->closure.reflecting[e.sender];
   }

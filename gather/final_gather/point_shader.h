@@ -62,7 +62,7 @@ class PointShader {
  private:
   void merge_senders(std::uint32_t triangle, PointScratch& scratch) const;
   glm::vec3 combine(const VertexSender* const at[3], glm::vec3 l, const SenderResult* result, bool skip_V,
-                    float& share) const;
+                    bool traced, float& share) const;
   glm::vec3 close(std::uint32_t triangle, glm::vec3 E, float share, float reflected) const;
 
   const solver::LeafMesh& mesh_;

@@ -165,6 +165,7 @@ VertexPassCosts vertex_irradiance(const solver::Solution& solution, const Vertex
     for (std::size_t i = 0; i < list.senders.size(); ++i) {
       list.senders[i].Eu = ts.point.results[i].Eu;
       list.senders[i].view = ts.point.results[i].view;
+      list.senders[i].seen = ts.point.results[i].seen;
       if (ts.point.results[i].V_valid) {
         list.senders[i].V = ts.point.results[i].V;
         list.invisible[i] = list.senders[i].V > 0.0f ? 0 : 1;

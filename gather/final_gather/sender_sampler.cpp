@@ -214,7 +214,10 @@ void SenderSampler::estimate(std::span<const SenderRequest> requests, const Rece
     out[i].V = out[i].V_valid ? static_cast<float>(seen / all) : 0.0f;
     // docs/gather.md, "The part of a sender a point sees": the unoccluded term, priced with the means of the
     // sender (or of a cluster's members), scaled by the brightness of the leaves its open samples reach over them.
-    if (requests[i].want_F && seen > 0.0) out[i].Eu *= static_cast<float>(seen_Y / seen);
+    if (requests[i].want_F && seen > 0.0) {
+      out[i].seen = static_cast<float>(seen_Y / seen);
+      out[i].Eu *= out[i].seen;
+    }
   }
   timers.visibility += seconds_since(t0);
 }

@@ -32,6 +32,8 @@ struct SenderResult {
   bool V_valid = false;  ///< false if no sample had any weight (then the caller interpolates V)
   float view = 0.0f;     ///< with the solution's closure and Eu asked for: the share of the point's view the sender
                          ///< fills, unoccluded (its F; docs/gather.md, "The closure at a point")
+  float seen = 1.0f;     ///< the seen-part factor c that Eu carries, if V was traced as well (docs/gather.md, "The
+                         ///< part of a sender a point sees"); 1 otherwise
 };
 
 /// Reusable buffers of one thread.

@@ -38,7 +38,7 @@ inline constexpr std::uint8_t kSampleV = 2;
 /// measured variation); a point whose own shaft to the sender is empty keeps the corners' V (docs/gather.md).
 inline constexpr std::uint8_t kShaftOnly = 4;
 
-/// One sender of a vertex (32 bytes). Before the vertex pass, V holds the links' FF-weighted V over P(v).
+/// One sender of a vertex (36 bytes). Before the vertex pass, V holds the links' FF-weighted V over P(v).
 struct VertexSender {
   solver::NodeId sender = solver::kNoNode;
   float N = 0.0f;              ///< N_vs: real-valued sample count (paper 2.4)
@@ -47,6 +47,8 @@ struct VertexSender {
   std::uint8_t classes = 0;    ///< kSampleF | kSampleV
   std::uint8_t shaft = 0;      ///< 1 if the shaft from some triangle of P(v) to the sender is occupied (leaf links)
   float view = 0.0f;           ///< share of the vertex's view the sender fills, unoccluded (SenderResult::view)
+  float seen = 1.0f;           ///< the seen-part factor c in Eu (SenderResult::seen), for points that sample F
+                               ///< without tracing V (docs/gather.md, "The part of a sender a point sees")
 };
 
 /// What the links say about a (vertex, sender) pair, for the link oracle (eq. 3, 4), RGB exitance / rho.

@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "gather/image/compare.h"
 #include "gather/render.h"
 #include "lang/numerics/counter_stream.h"
 #include "lang/numerics/hash.h"
@@ -190,6 +191,22 @@ TEST(LightIsRight, AClosedRoomsClosureRaysFindItsViewFilled) {
   }
   EXPECT_GT(traced, 1000);
   EXPECT_GT(met_a_lamp, 50) << "the lamp is in the rays' view, so some rays must meet it";
+}
+
+TEST(LightIsRight, ThriftyAgreesWithBruteWhereItSamplesFormFactorsWithoutRays) {
+  // Where the vertex oracle resamples a sender's form factor but interpolates its V, the point shader traced no
+  // rays for it and priced it with the sender's mean B, while its corners' terms carried the B of the parts they
+  // see (docs/gather.md, "The part of a sender a point sees"). The lit room's ceiling pieces around the lamp hold
+  // the very bright patch the lamp hides from the floor: thrifty was 0.4% above brute here at the mean (2.1% at
+  // N 400), 99th-percentile Delta E 2.2 against brute; with the corners' seen-part factor 1.0002 and 0.33.
+  const Solved s = solve_file("lit-room.scene");
+  const Image brute = render_with(s, scene::GatherMethod::brute);
+  const Image thrifty = render_with(s, scene::GatherMethod::thrifty);
+  EXPECT_NEAR(mean_luminance(thrifty) / mean_luminance(brute), 1.0, 0.002);
+  std::string error;
+  const auto d = compare_images(brute, thrifty, error);
+  ASSERT_TRUE(d) << error;
+  EXPECT_LT(d->p99_delta_e, 1.0);
 }
 
 TEST(LightIsRight, AFurnishedRoomSolvesToBoundedRadiosity) {
