@@ -70,9 +70,12 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
   const bool thrifty = !brute;
   const bool vertex_oracle = settings.gather.oracle == scene::Oracle::vertex;
 
+  // The vertices with the vertex pass: only their lists need the bounds and shaft flags.
+  std::vector<std::uint8_t> measured(roles.needs.size());
+  for (std::size_t v = 0; v < roles.needs.size(); ++v) measured[v] = (roles.needs[v] & kValues) ? 1 : 0;
   scene::Stopwatch vertex_clock;
   SenderLists listing = collect_sender_lists(solution, adjacency, roles.listed, settings.gather.samples,
-                                             thrifty && !vertex_oracle, progress, thrifty, cache);
+                                             thrifty && !vertex_oracle, progress, thrifty, cache, measured);
   std::vector<VertexSenderList>& lists = listing.lists;
   figures.push_seconds = listing.push_seconds;
   figures.leaf_links = static_cast<double>(listing.leaf_links);
@@ -85,8 +88,6 @@ void FinalGather::Impl::prepare(std::span<const std::uint32_t> samples, scene::P
     figures.vertex_shadow_rays = pass.shadow_rays;
     figures.vertex_pass_threads = pass.threads;
     // Paper 2.2 drops senders of zero visibility; here on the vertex pass's rays, not the links' (docs/gather.md).
-    std::vector<std::uint8_t> measured(roles.needs.size());
-    for (std::size_t v = 0; v < roles.needs.size(); ++v) measured[v] = (roles.needs[v] & kValues) ? 1 : 0;
     figures.dropped_invisible_senders = static_cast<double>(drop_invisible_senders(adjacency, lists, measured));
   }
   figures.vertex_seconds = vertex_clock.seconds() - figures.push_seconds;
@@ -131,9 +132,11 @@ void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, s
   mine.vertices_prepared = static_cast<double>(my_valued.size());
   mine.vertices_classified = static_cast<double>(my_classified.size());
 
+  std::vector<std::uint8_t> measured(roles.needs.size());
+  for (std::size_t v = 0; v < roles.needs.size(); ++v) measured[v] = (roles.needs[v] & kValues) ? 1 : 0;
   scene::Stopwatch share_clock, vertex_clock;
   SenderLists listing = collect_sender_lists(solution, adjacency, my_listed, settings.gather.samples,
-                                             thrifty && !vertex_oracle, progress, thrifty, cache);
+                                             thrifty && !vertex_oracle, progress, thrifty, cache, measured);
   std::vector<VertexSenderList>& lists = listing.lists;
   figures.push_seconds = listing.push_seconds;
   figures.lists_seconds = vertex_clock.seconds() - figures.push_seconds;
@@ -161,8 +164,6 @@ void FinalGather::Impl::prepare_shared(std::span<const std::uint32_t> samples, s
     received[static_cast<std::size_t>(p)] = {};
   }
   if (thrifty) {
-    std::vector<std::uint8_t> measured(roles.needs.size());
-    for (std::size_t v = 0; v < roles.needs.size(); ++v) measured[v] = (roles.needs[v] & kValues) ? 1 : 0;
     figures.dropped_invisible_senders = static_cast<double>(drop_invisible_senders(adjacency, lists, measured));
   }
   figures.vertex_seconds = vertex_clock.seconds() - figures.push_seconds - mine.exchange_seconds;

@@ -559,7 +559,7 @@ solver::NodeId shaft_group_key(const solver::Solution& solution, std::uint32_t t
 }  // namespace
 
 LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
-                                   bool with_bounds, bool with_shafts) {
+                                   bool with_bounds, bool with_shafts, std::span<const std::uint8_t> extras) {
   LeafLinkTable table;
   table.triangles = std::move(triangles);
   const std::size_t n = table.triangles.size();
@@ -567,8 +567,10 @@ LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector
   if (solution.link_offsets.empty()) return table;
   std::vector<LeafReceiver> receivers(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    const bool full = extras.empty() || extras[i];
     receivers[i] = leaf_receiver(solution, table.triangles[i]);
-    table.links[i] = collect_leaf_links(solution, receivers[i], table.triangles[i], with_bounds, with_shafts);
+    table.links[i] =
+        collect_leaf_links(solution, receivers[i], table.triangles[i], with_bounds && full, with_shafts && full);
     if (!with_shafts) sort_by_sender(table.links[i]);
   });
   if (!with_shafts) return table;

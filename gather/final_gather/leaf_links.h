@@ -87,8 +87,12 @@ struct LeafLinkTable {
 /// Pushes the links of every triangle in `triangles` (sorted, unique), in parallel (TBB). Deterministic. With
 /// `with_shafts`, each link's flag is push_links_to_leaf's; the shafts of the triangles under one HR node are
 /// tested together first, which changes only the work (docs/gather.md, "Shadows between the vertices", cost).
+/// `extras`, if not empty, holds per entry of `triangles` whether that triangle gets the bounds and shafts asked
+/// for (a triangle that no vertex pass reads needs neither); a triangle without them has F_spread, V_factor 0 and
+/// `shaft` false, and every other triangle's links are the same as without `extras`.
 LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
-                                   bool with_bounds, bool with_shafts = false);
+                                   bool with_bounds, bool with_shafts = false,
+                                   std::span<const std::uint8_t> extras = {});
 
 /// Paper eq. 5: the penumbra width that sender s casts through blocker point `blocker` on a receiver at
 /// `receiver_centre` with normal `receiver_normal`: D_s (cos a_s / cos a_r) (d_br / d_sb), cos a_r >= 0.1.

@@ -102,20 +102,28 @@ VertexRoles assign_roles(const solver::LeafMesh& mesh, const VertexAdjacency& ad
 // Paper 2.2, 2.4: links pushed to the leaves (F recomputed, visibility reused), then the sender lists and sample
 // numbers per vertex. Chunks of vertices bound the memory of the pushed links; a triangle on a chunk border is
 // pushed once per chunk it touches. A list depends on its vertex alone (the push is per triangle), so the lists a
-// cache holds are copied and only the others pushed; which chunk a vertex falls in changes nothing.
+// cache holds are copied and only the others pushed; which chunk a vertex falls in changes nothing. The link
+// oracle's bounds and the shaft flags are read only at vertices with the vertex pass (the drop of invisible senders
+// and the classification), so only the triangles around those get them (`full`).
 SenderLists collect_sender_lists(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                  std::span<const std::uint32_t> all_listed, int N, bool with_variation,
-                                 scene::Progress& progress, bool with_shafts, SenderListCache* cache) {
+                                 scene::Progress& progress, bool with_shafts, SenderListCache* cache,
+                                 std::span<const std::uint8_t> full) {
   SenderLists out;
   out.lists.resize(adjacency.vertex_count());
+  const bool any_extras = with_variation || with_shafts;
+  // Whether v's list needs its extras; a list made without extras is the same as one with them where none are
+  // asked for at all.
+  auto extras_at = [&](std::uint32_t v) { return !any_extras || full.empty() || full[v] != 0; };
   std::vector<std::uint32_t> missing;
   std::span<const std::uint32_t> listed = all_listed;
   if (cache) {
     cache->use_for(solution, adjacency.vertex_count(), N, with_variation, with_shafts);
     for (std::uint32_t v : all_listed)
-      if (!cache->find(v)) missing.push_back(v);
+      if (!cache->find(v, extras_at(v))) missing.push_back(v);
     for_each_index(all_listed.size(), [&](std::uint32_t i) {
-      if (const VertexSenderList* kept = cache->find(all_listed[i])) out.lists[all_listed[i]] = *kept;
+      const std::uint32_t v = all_listed[i];
+      if (const VertexSenderList* kept = cache->find(v, extras_at(v))) out.lists[v] = *kept;
     });
     out.reused = all_listed.size() - missing.size();
     listed = missing;
@@ -131,15 +139,25 @@ SenderLists collect_sender_lists(const solver::Solution& solution, const VertexA
     }
     std::sort(triangles.begin(), triangles.end());
     triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
-    LeafLinkTable table = push_links_to_leaves(solution, std::move(triangles), with_variation, with_shafts);
+    // A triangle gets the extras if a vertex of this chunk that needs them lies around it.
+    std::vector<std::uint8_t> extras;
+    if (any_extras && !full.empty()) {
+      extras.assign(triangles.size(), 0);
+      for (std::size_t i = begin; i < end; ++i) {
+        if (!extras_at(listed[i])) continue;
+        for (std::uint32_t t : adjacency.around(listed[i]))
+          extras[static_cast<std::size_t>(std::lower_bound(triangles.begin(), triangles.end(), t) - triangles.begin())] = 1;
+      }
+    }
+    LeafLinkTable table = push_links_to_leaves(solution, std::move(triangles), with_variation, with_shafts, extras);
     out.leaf_links += table.link_count();
     out.push_seconds += push_clock.seconds();
     for_each_index(end - begin, [&](std::uint32_t i) {
       std::uint32_t v = listed[begin + i];
-      out.lists[v] = collect_vertex_senders(solution, adjacency, table, v, N, with_variation);
+      out.lists[v] = collect_vertex_senders(solution, adjacency, table, v, N, with_variation, extras_at(v));
     });
     if (cache)
-      for (std::size_t i = begin; i < end; ++i) cache->keep(listed[i], out.lists[listed[i]]);
+      for (std::size_t i = begin; i < end; ++i) cache->keep(listed[i], out.lists[listed[i]], extras_at(listed[i]));
   }
   return out;
 }

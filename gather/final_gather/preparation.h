@@ -57,11 +57,14 @@ struct SenderLists {
 /// then each listed vertex's senders and sample numbers for N samples; `with_shafts` (thrifty) marks the senders
 /// whose shaft from a triangle around the vertex is occupied (shaft_occupied). Works in chunks of vertices to bound the
 /// memory of the pushed links. Stops early if progress is cancelled. With a `cache` (of this solution), a vertex
-/// whose list it holds gets a copy, the same list bit for bit, and the lists made here are kept in it.
+/// whose list it holds gets a copy, the same list bit for bit, and the lists made here are kept in it. `full`
+/// (per leaf-mesh vertex, or empty for every vertex): the vertices whose lists need the variations and shaft flags
+/// (those with the vertex pass, which alone read them); the others get lists without them (collect_vertex_senders'
+/// `extras`), and their triangles are pushed without bounds and shaft tests unless a full vertex lies around them.
 SenderLists collect_sender_lists(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                  std::span<const std::uint32_t> listed, int N, bool with_variation,
                                  scene::Progress& progress, bool with_shafts = false,
-                                 SenderListCache* cache = nullptr);
+                                 SenderListCache* cache = nullptr, std::span<const std::uint8_t> full = {});
 
 /// Step 3's figures.
 struct VertexPassCosts {

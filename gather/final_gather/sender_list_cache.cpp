@@ -13,16 +13,19 @@ void SenderListCache::use_for(const solver::Solution& solution, std::size_t vert
   kept_.assign(vertices, 0);
 }
 
-const VertexSenderList* SenderListCache::find(std::uint32_t v) const {
-  return v < kept_.size() && kept_[v] ? &lists_[v] : nullptr;
+const VertexSenderList* SenderListCache::find(std::uint32_t v, bool extras) const {
+  return v < kept_.size() && kept_[v] >= (extras ? 2 : 1) ? &lists_[v] : nullptr;
 }
 
-void SenderListCache::keep(std::uint32_t v, const VertexSenderList& list) {
-  if (v >= kept_.size() || kept_[v] || senders_kept_ + list.senders.size() > kMaxSenders) return;
+void SenderListCache::keep(std::uint32_t v, const VertexSenderList& list, bool extras) {
+  const std::uint8_t level = extras ? 2 : 1;
+  if (v >= kept_.size() || kept_[v] >= level) return;
+  const std::size_t held = kept_[v] ? lists_[v].senders.size() : 0;
+  if (senders_kept_ - held + list.senders.size() > kMaxSenders) return;
+  if (!kept_[v]) ++vertices_kept_;
   lists_[v] = list;
-  kept_[v] = 1;
-  ++vertices_kept_;
-  senders_kept_ += list.senders.size();
+  kept_[v] = level;
+  senders_kept_ += list.senders.size() - held;
 }
 
 void SenderListCache::clear() {

@@ -26,11 +26,13 @@ class SenderListCache {
   void use_for(const solver::Solution& solution, std::size_t vertices, int N, bool with_variation,
                bool with_shafts);
 
-  /// Vertex v's kept list, or null.
-  const VertexSenderList* find(std::uint32_t v) const;
+  /// Vertex v's kept list, or null; with `extras`, only a list that was kept with its bounds and shaft flags
+  /// (collect_vertex_senders' `extras`: a vertex that gets the vertex pass reads them).
+  const VertexSenderList* find(std::uint32_t v, bool extras = true) const;
 
-  /// Keeps a copy of v's list, unless the cache is full or holds one already.
-  void keep(std::uint32_t v, const VertexSenderList& list);
+  /// Keeps a copy of v's list, made with or without its `extras`, unless the cache is full or holds one already
+  /// (a list with extras replaces one without).
+  void keep(std::uint32_t v, const VertexSenderList& list, bool extras = true);
 
   /// Forgets every list.
   void clear();
@@ -47,7 +49,7 @@ class SenderListCache {
   };
   Key key_;
   std::vector<VertexSenderList> lists_;
-  std::vector<std::uint8_t> kept_;
+  std::vector<std::uint8_t> kept_;  // per vertex: 0 none, 1 kept without its extras, 2 with them
   std::size_t vertices_kept_ = 0, senders_kept_ = 0;
 };
 

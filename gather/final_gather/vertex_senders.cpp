@@ -78,7 +78,7 @@ VertexAdjacency build_vertex_adjacency(const solver::LeafMesh& mesh) {
 
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                         const LeafLinkTable& links, std::uint32_t v, int N,
-                                        bool with_variation) {
+                                        bool with_variation, bool extras) {
   thread_local ListScratch scratch;
   ListScratch& w = scratch;
   if (w.slot.size() != solution.nodes.size()) w.slot.assign(solution.nodes.size(), kNoSlot);
@@ -135,9 +135,11 @@ VertexSenderList collect_vertex_senders(const solver::Solution& solution, const 
       p.share += e / total;
       p.weight += e;
       p.seen += e * l.V;
-      p.dF += B * (l.F_spread * l.V);
-      p.dV += B * (l.F * l.V_factor);
-      p.shaft = p.shaft || l.shaft;
+      if (extras) {
+        p.dF += B * (l.F_spread * l.V);
+        p.dV += B * (l.F * l.V_factor);
+        p.shaft = p.shaft || l.shaft;
+      }
     }
     std::sort(touched.begin(), touched.end());
     // Averages over P(v) for irradiance-type values, maxima for variations (paper 2.2).

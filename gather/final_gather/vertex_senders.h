@@ -66,10 +66,12 @@ struct VertexSenderList {
 /// Builds the list of vertex v from the pushed links of its triangles (`links` must hold all of P(v)). Senders present at several
 /// levels are lifted to the topmost one present (so the list never counts a region twice). Senders with V = 0
 /// on every patch around v are kept but flagged `invisible`, for drop_invisible_senders. Eu and V are left for
-/// the vertex pass. Deterministic.
+/// the vertex pass. Deterministic. Without `extras` the links' bounds and shaft flags are not read (the list's
+/// variations are 0, no sender is flagged `shaft`): for a vertex without the vertex pass, which never reads them,
+/// so that its list is the same whichever of its triangles the push gave them.
 VertexSenderList collect_vertex_senders(const solver::Solution& solution, const VertexAdjacency& adjacency,
                                         const LeafLinkTable& links, std::uint32_t v, int N,
-                                        bool with_variation);
+                                        bool with_variation, bool extras = true);
 
 
 /// Paper 2.2: drops the senders flagged invisible at v, except those that some 1-ring neighbour holds as

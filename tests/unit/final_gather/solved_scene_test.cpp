@@ -8,6 +8,8 @@
 
 #include "gather/final_gather/final_gather.h"
 #include "gather/final_gather/leaf_links.h"
+#include "gather/final_gather/preparation.h"
+#include "gather/final_gather/sender_list_cache.h"
 #include "lang/scene/scene.h"
 #include "solver/input_geometry.h"
 #include "solver/solution.h"
@@ -165,6 +167,82 @@ TEST(SolvedScene, ShaftsTestedByGroupsGiveEachTrianglesOwnAnswer) {
   EXPECT_GT(occupied, 20);
   EXPECT_GT(free, 20);
   EXPECT_GT(siblings, 20);
+}
+
+
+TEST(SolvedScene, ListsWithoutTheVertexPassSkipBoundsAndShaftsAndTheOthersStayTheSame) {
+  // collect_sender_lists' `full`: only the vertices with the vertex pass read the link oracle's bounds and the
+  // shaft flags, so the others get lists without them, and their triangles skip the shaft tests unless a full
+  // vertex lies around them. A full vertex's list must be the one made with every vertex full, bit for bit; a
+  // vertex that is not full keeps its senders and sample numbers but has no variations and no shaft flags.
+  scene::Scene sc = shadow_scene();
+  for (int k = 0; k < 4; ++k)
+    add_quad(add_mesh(sc, glm::vec3(0.5f), glm::vec3(0)), {-0.8f + 0.4f * k, -0.6f, 0.03f}, {0.02f, 0, 0},
+             {0, 1.2f, 0}, {0, 0, 1});
+  Solved s = solve_scene(sc);
+  const solver::Solution& sol = s.solution;
+  const VertexAdjacency adjacency = build_vertex_adjacency(sol.leaf_mesh);
+  std::vector<std::uint32_t> listed(adjacency.vertex_count());
+  for (std::uint32_t v = 0; v < listed.size(); ++v) listed[v] = v;
+  std::vector<std::uint8_t> full(listed.size(), 0);
+  for (std::uint32_t v = 0; v < full.size(); v += 3) full[v] = 1;
+  const SenderLists every = collect_sender_lists(sol, adjacency, listed, 64, true, scene::silent_progress(), true);
+  const SenderLists some =
+      collect_sender_lists(sol, adjacency, listed, 64, true, scene::silent_progress(), true, nullptr, full);
+  int shafts_left_out = 0, spreads_left_out = 0, full_shafts = 0;
+  for (std::uint32_t v : listed) {
+    const VertexSenderList &a = every.lists[v], &b = some.lists[v];
+    ASSERT_EQ(a.senders.size(), b.senders.size()) << v;
+    ASSERT_EQ(b.variation.size(), b.senders.size()) << v;
+    for (std::size_t i = 0; i < a.senders.size(); ++i) {
+      EXPECT_EQ(a.senders[i].sender, b.senders[i].sender) << v;
+      EXPECT_EQ(a.senders[i].N, b.senders[i].N) << v;
+      EXPECT_EQ(a.senders[i].Eu, b.senders[i].Eu) << v;
+      EXPECT_EQ(a.senders[i].V, b.senders[i].V) << v;
+      EXPECT_EQ(a.invisible[i], b.invisible[i]) << v;
+      if (full[v]) {
+        EXPECT_EQ(a.senders[i].shaft, b.senders[i].shaft) << v;
+        EXPECT_EQ(a.variation[i].dF, b.variation[i].dF) << v;
+        EXPECT_EQ(a.variation[i].dV, b.variation[i].dV) << v;
+        EXPECT_EQ(a.variation[i].dV_shaft, b.variation[i].dV_shaft) << v;
+        full_shafts += a.senders[i].shaft;
+      } else {
+        EXPECT_EQ(b.senders[i].shaft, 0) << v;
+        EXPECT_EQ(b.variation[i].dF, glm::vec3(0.0f)) << v;
+        EXPECT_EQ(b.variation[i].dV, glm::vec3(0.0f)) << v;
+        EXPECT_EQ(b.variation[i].dV_shaft, glm::vec3(0.0f)) << v;
+        shafts_left_out += a.senders[i].shaft;
+        spreads_left_out += a.variation[i].dF != glm::vec3(0.0f) ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(full_shafts, 5);
+  EXPECT_GT(shafts_left_out, 5);
+  EXPECT_GT(spreads_left_out, 5);
+  // Fewer triangles are tested, never more links pushed.
+  EXPECT_EQ(some.leaf_links, every.leaf_links);
+
+  // The cache tells the two kinds apart: a list kept without its extras serves only a vertex that needs none, and
+  // a list with them replaces it.
+  SenderListCache cache;
+  const SenderLists first =
+      collect_sender_lists(sol, adjacency, listed, 64, true, scene::silent_progress(), true, &cache, full);
+  EXPECT_EQ(first.reused, 0u);
+  const SenderLists second = collect_sender_lists(sol, adjacency, listed, 64, true, scene::silent_progress(), true,
+                                                  &cache, std::vector<std::uint8_t>(listed.size(), 1));
+  std::size_t full_count = 0;
+  for (std::uint8_t f : full) full_count += f;
+  EXPECT_EQ(second.reused, full_count);
+  for (std::uint32_t v : listed) {
+    ASSERT_EQ(second.lists[v].senders.size(), every.lists[v].senders.size()) << v;
+    for (std::size_t i = 0; i < every.lists[v].senders.size(); ++i) {
+      EXPECT_EQ(second.lists[v].senders[i].shaft, every.lists[v].senders[i].shaft) << v;
+      EXPECT_EQ(second.lists[v].variation[i].dF, every.lists[v].variation[i].dF) << v;
+    }
+  }
+  const SenderLists third = collect_sender_lists(sol, adjacency, listed, 64, true, scene::silent_progress(), true,
+                                                 &cache, std::vector<std::uint8_t>(listed.size(), 1));
+  EXPECT_EQ(third.reused, listed.size());
 }
 
 }  // namespace
