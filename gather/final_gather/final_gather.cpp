@@ -7,6 +7,7 @@
 #include <glm/gtc/constants.hpp>
 #include <tbb/enumerable_thread_specific.h>
 
+#include "gather/final_gather/leaf_links.h"
 #include "gather/final_gather/point_shader.h"
 #include "gather/final_gather/preparation.h"
 #include "gather/final_gather/preparation_split.h"
@@ -32,6 +33,7 @@ struct FinalGather::Impl {
   VertexAdjacency adjacency;
   SenderSampler sampler;
   VertexData data;
+  ShaftIndex shaft_index;  // the point shader's shaft tests (thrifty only)
   PointShader shader;
   VertexRoles roles;
   PreparationFigures figures;
@@ -40,7 +42,7 @@ struct FinalGather::Impl {
   Impl(const solver::InputGeometry& g, const solver::Solution& s, const scene::Settings& st)
       : geometry(g), solution(s), settings(st), brute(st.gather.method == scene::GatherMethod::brute),
         adjacency(build_vertex_adjacency(s.leaf_mesh)), sampler(s, g.tracer, st.seed),
-        shader(s.leaf_mesh, data, sampler, brute, &s) {}
+        shaft_index(brute ? ShaftIndex{} : make_shaft_index(s)), shader(s.leaf_mesh, data, sampler, brute, &s, &shaft_index) {}
 
   void assign_roles_and_count(std::span<const std::uint32_t> samples);
   void prepare(std::span<const std::uint32_t> samples, scene::Progress& progress, SenderListCache* cache);

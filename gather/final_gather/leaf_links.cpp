@@ -200,9 +200,11 @@ bool meets_point_shaft(glm::vec3 x, const solver::Node& s, const solver::Node& q
 // walk below would reach it (every cluster above it opened, none of them the sender) and it blocks, so the answer
 // is the walk's whatever the hint: the walk answers whether some reachable triangle blocks.
 // With `hint_only`, only the hint is tried (false: it does not block, the walk was not made).
+// With `index`, a cluster's fields are read from its compact copy (ShaftIndex::nodes): the same values, so the
+// same answers; `opens` takes either a solver::Node or a ShaftIndex::WalkNode.
 template <class Opens, class Blocks>
 bool walk_shaft(const solver::Solution& solution, solver::NodeId sid, Opens&& opens, Blocks&& triangle_blocks,
-                solver::NodeId* hint, bool hint_only = false) {
+                solver::NodeId* hint, bool hint_only = false, const ShaftIndex* index = nullptr) {
   if (hint && *hint < solution.nodes.size() && *hint != sid) {
     const solver::NodeId q = *hint;
     const solver::Node& n = solution.nodes[q];
@@ -219,6 +221,28 @@ bool walk_shaft(const solver::Solution& solution, solver::NodeId sid, Opens&& op
   };
   thread_local std::vector<solver::NodeId> stack;  // called per point by the shader: no allocation per call
   stack.assign(1, solution.root);
+  if (index && index->nodes.size() == solution.nodes.size()) {
+    while (!stack.empty()) {
+      const solver::NodeId id = stack.back();
+      stack.pop_back();
+      if (id == sid) continue;  // the sender's own parts (a convex light does not shadow itself)
+      const ShaftIndex::WalkNode& n = index->nodes[id];
+      if (!n.cluster) {
+        if (triangle_blocks(solution.nodes[id], id)) return found(id);
+        continue;
+      }
+      if (!opens(n, id)) continue;
+      if (n.members) {
+        for (std::uint32_t k = 0; k < n.count; ++k) {
+          const solver::NodeId q = solution.triangle_root[solution.cluster_members[n.first + k]];
+          if (q != sid && triangle_blocks(solution.nodes[q], q)) return found(q);
+        }
+        continue;
+      }
+      for (std::uint32_t k = 0; k < n.count; ++k) stack.push_back(n.first + k);
+    }
+    return false;
+  }
   while (!stack.empty()) {
     const solver::NodeId id = stack.back();
     stack.pop_back();
@@ -297,7 +321,7 @@ bool group_shaft_occupied(const solver::Solution& solution, solver::NodeId sid, 
     const float penumbra = d_sb > 0.0f ? spread * d_br / d_sb : 0.0f;
     return altitude + penumbra * (1.0f - 1e-5f) < reach_edge;
   };
-  auto wide_below = [&](const solver::Node& n, solver::NodeId id) {
+  auto wide_below = [&](const auto& n, solver::NodeId id) {
     const glm::vec3 mid = 0.5f * (n.box_lo + n.box_hi), half = 0.5f * (n.box_hi - n.box_lo);
     const glm::vec3 d = glm::abs(mid - centre);
     const float height = glm::dot(normal, mid - centre) -
@@ -316,11 +340,11 @@ bool group_shaft_occupied(const solver::Solution& solution, solver::NodeId sid, 
     glm::vec3 hi = glm::max(q.corner[0], glm::max(q.corner[1], q.corner[2]));
     return may_block(lo, hi) && hull_meets(q.centroid, q.radius);
   };
-  auto opens = [&](const solver::Node& n, solver::NodeId id) {
+  auto opens = [&](const auto& n, solver::NodeId id) {
     if (!may_block(n.box_lo, n.box_hi) || wide_below(n, id)) return false;
     return hull_meets(n.centroid, n.radius);
   };
-  return walk_shaft(solution, sid, opens, triangle_blocks, hint);
+  return walk_shaft(solution, sid, opens, triangle_blocks, hint, false, index);
 }
 
 }  // namespace
@@ -356,6 +380,16 @@ ShaftIndex make_shaft_index(const solver::Solution& solution) {
       lo = std::min(lo, index.min_altitude[q]);
     }
     index.min_altitude[id] = lo;
+  }
+  index.nodes.resize(solution.nodes.size());
+  for (std::size_t id = 0; id < solution.nodes.size(); ++id) {
+    const solver::Node& n = solution.nodes[id];
+    ShaftIndex::WalkNode& w = index.nodes[id];
+    w.box_lo = n.box_lo, w.box_hi = n.box_hi, w.centroid = n.centroid, w.radius = n.radius;
+    w.cluster = n.kind == solver::NodeKind::cluster ? 1 : 0;
+    w.members = w.cluster && n.child_count == 0 ? 1 : 0;
+    w.first = w.members ? n.first_member : n.first_child;
+    w.count = w.members ? n.member_count : n.child_count;
   }
   return index;
 }
@@ -401,7 +435,7 @@ bool shaft_test(const solver::Solution& solution, solver::NodeId sid, const Leaf
   // the sender's centroid; every member centroid lies in the box) reach t's longest edge. The bound is shrunk by
   // far more than rounding (the height by 1e-5 of the distances it is taken from, the penumbra by 0.1%), so it
   // skips only subtrees whose every triangle narrow_shadow refuses.
-  auto wide_below = [&](const solver::Node& n, solver::NodeId id) {
+  auto wide_below = [&](const auto& n, solver::NodeId id) {
     const glm::vec3 mid = 0.5f * (n.box_lo + n.box_hi), half = 0.5f * (n.box_hi - n.box_lo);
     const glm::vec3 d = glm::abs(mid - r.centroid);
     const float height = glm::dot(r.normal, mid - r.centroid) -
@@ -425,12 +459,12 @@ bool shaft_test(const solver::Solution& solution, solver::NodeId sid, const Leaf
   };
   // Whether the walk opens cluster n: it may hold a blocker.
   // Every test must pass, so their order changes no answer: the cheapest first.
-  auto opens = [&](const solver::Node& n, solver::NodeId id) {
+  auto opens = [&](const auto& n, solver::NodeId id) {
     if (!may_block(n.box_lo, n.box_hi) || (tetrahedron && sides.separates(n.box_lo, n.box_hi))) return false;
     if (narrow_only && wide_below(n, id)) return false;
     return hull.meets(n.centroid, n.radius);
   };
-  return walk_shaft(solution, sid, opens, triangle_blocks, hint, hint_only);
+  return walk_shaft(solution, sid, opens, triangle_blocks, hint, hint_only, index);
 }
 
 }  // namespace
@@ -441,11 +475,11 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId sid, const 
 }
 
 bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
-                          solver::NodeId* hint) {
+                          solver::NodeId* hint, const ShaftIndex* index) {
   LeafReceiver r;
   r.corner[0] = r.corner[1] = r.corner[2] = r.centroid = x;
   r.normal = n;
-  return shaft_occupied(solution, s, r, false, nullptr, hint);
+  return shaft_occupied(solution, s, r, false, index, hint);
 }
 
 LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t) {

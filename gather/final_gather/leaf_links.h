@@ -41,6 +41,17 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 /// subtree with no blocker narrow enough to count is skipped whole. It changes no answer.
 struct ShaftIndex {
   std::vector<float> min_altitude;
+  /// The fields of a cluster node that the walk reads, copied close together (a solver::Node is 168 bytes, and the
+  /// walk reads three of its cache lines; these are 56 bytes), by node id. Only the walk's memory traffic changes.
+  struct WalkNode {
+    glm::vec3 box_lo{0.0f}, box_hi{0.0f}, centroid{0.0f};
+    float radius = 0.0f;
+    std::uint32_t first = 0;   ///< first child, or (no children) first member in cluster_members
+    std::uint32_t count = 0;   ///< children, or members
+    std::uint8_t cluster = 0;  ///< 1 for a cluster
+    std::uint8_t members = 0;  ///< 1 for a cluster without children: `first`, `count` index its members
+  };
+  std::vector<WalkNode> nodes;
 };
 
 ShaftIndex make_shaft_index(const solver::Solution& solution);
@@ -68,10 +79,10 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const Le
                     bool narrow_only = true, const ShaftIndex* index = nullptr, solver::NodeId* hint = nullptr);
 
 /// shaft_occupied for the cone from the point x (normal n) to s, every blocker counted: false means nothing can
-/// block any segment from x to s. `hint` as for shaft_occupied (a blocker found for a nearby point; it changes no
-/// answer).
+/// block any segment from x to s. `hint` as for shaft_occupied (a blocker found for a nearby point) and `index`
+/// (make_shaft_index of this solution) change no answer, only the work.
 bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
-                          solver::NodeId* hint = nullptr);
+                          solver::NodeId* hint = nullptr, const ShaftIndex* index = nullptr);
 
 /// The pushed links of a set of triangles (a chunk of the mesh, so the whole scene's leaf links never exist at
 /// once; docs/gather.md G1).

@@ -12,8 +12,8 @@
 namespace thrifty::gather {
 
 PointShader::PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler,
-                         bool brute, const solver::Solution* solution)
-    : mesh_(mesh), data_(data), sampler_(sampler), brute_(brute), solution_(solution) {}
+                         bool brute, const solver::Solution* solution, const ShaftIndex* index)
+    : mesh_(mesh), data_(data), sampler_(sampler), brute_(brute), solution_(solution), index_(index) {}
 
 // Paper 2.5: the union of the three sorted vertex lists of a triangle. A sender that no corner resamples adds
 // only interpolated terms, which the corners' sums `interpolated` already hold, so it is left out.
@@ -94,7 +94,7 @@ glm::vec3 PointShader::irradiance(std::uint32_t triangle, glm::vec3 l, const Rec
         if (at[i] && (at[i]->classes & kSampleV) && !(at[i]->classes & kShaftOnly)) only = false;
       if (only && scratch.shaft_hints.size() != solution_->nodes.size())
         scratch.shaft_hints.assign(solution_->nodes.size(), solver::kNoNode);
-      if (only && !point_shaft_occupied(*solution_, e.sender, r.x, r.n, &scratch.shaft_hints[e.sender])) {
+      if (only && !point_shaft_occupied(*solution_, e.sender, r.x, r.n, &scratch.shaft_hints[e.sender], index_)) {
         e.skip_V = true;
         classes &= static_cast<std::uint8_t>(~kSampleV);
       }

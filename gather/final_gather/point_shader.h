@@ -46,13 +46,16 @@ struct PointScratch {
   std::vector<solver::NodeId> shaft_hints;  ///< per sender id, the blocker the last point test found (a hint only)
 };
 
+struct ShaftIndex;
+
 class PointShader {
  public:
   /// `brute`: every sender resampled, F and V, at its full share N_x (the classic importance-weighted gather).
   /// With `solution`, a sender whose V every resampling corner holds as kShaftOnly is resampled only at points
-  /// whose own shaft to it is occupied (point_shaft_occupied); elsewhere the corners' V is kept.
+  /// whose own shaft to it is occupied (point_shaft_occupied); elsewhere the corners' V is kept. `index`
+  /// (make_shaft_index of `solution`) only speeds those tests up.
   PointShader(const solver::LeafMesh& mesh, const VertexData& data, const SenderSampler& sampler, bool brute,
-              const solver::Solution* solution = nullptr);
+              const solver::Solution* solution = nullptr, const ShaftIndex* index = nullptr);
 
   /// Irradiance (W/m^2 RGB) at `r`, a point of leaf-mesh triangle `triangle` with barycentrics `l`
   /// (l[i] the weight of the triangle's corner i). Deterministic.
@@ -70,6 +73,7 @@ class PointShader {
   const SenderSampler& sampler_;
   bool brute_;
   const solver::Solution* solution_;
+  const ShaftIndex* index_;
 };
 
 }  // namespace thrifty::gather

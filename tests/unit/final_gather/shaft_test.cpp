@@ -169,6 +169,13 @@ TEST(Shaft, FreeMeansNoSegmentMeetsTheBlocker) {
       hint = h;  // the point shader's hint, per sender (point_shader.cpp)
       EXPECT_EQ(point_shaft_occupied(sol, 1, r.corner[0], r.normal, &hint), says_point)
           << "trial " << trial << " point hint " << h;
+      // The index's compact copies of the clusters (ShaftIndex::nodes, which the shader's walks read) give every
+      // test the same answer.
+      hint = h;
+      EXPECT_EQ(shaft_occupied(sol, 1, r, false, &index, &hint), says) << "trial " << trial << " index, hint " << h;
+      hint = h;
+      EXPECT_EQ(point_shaft_occupied(sol, 1, r.corner[0], r.normal, &hint, &index), says_point)
+          << "trial " << trial << " point, index, hint " << h;
     }
     // Only points in front of a triangle sender receive from it (one-sided senders, docs/gather.md "Sender
     // radiosity"); a cluster sender has no plane.

@@ -150,11 +150,21 @@ TEST(SolvedScene, ShaftsTestedByGroupsGiveEachTrianglesOwnAnswer) {
   std::vector<std::uint32_t> all(sol.leaf_mesh.triangle_count());
   for (std::uint32_t t = 0; t < all.size(); ++t) all[t] = t;
   const LeafLinkTable table = push_links_to_leaves(sol, all, false, true);
-  int occupied = 0, free = 0, siblings = 0;
+  const ShaftIndex index = make_shaft_index(sol);
+  int occupied = 0, free = 0, siblings = 0, point_occupied = 0, point_free = 0;
   for (std::uint32_t t : all) {
     const std::vector<LeafLink> own = push_links_to_leaf(sol, t, false, true);
     const std::span<const LeafLink> got = table.of(t);
     ASSERT_EQ(got.size(), own.size()) << t;
+    // The point shader's test walks the index's compact copies of the clusters (ShaftIndex::nodes): the same
+    // answer as the walk over the solution's nodes, at the centroid and at a corner.
+    const LeafReceiver r = leaf_receiver(sol, t);
+    for (const LeafLink& l : own)
+      for (const glm::vec3& x : {r.centroid, 0.9f * r.corner[0] + 0.1f * r.centroid}) {
+        const bool plain = point_shaft_occupied(sol, l.sender, x, r.normal);
+        EXPECT_EQ(point_shaft_occupied(sol, l.sender, x, r.normal, nullptr, &index), plain) << t << " " << l.sender;
+        (plain ? point_occupied : point_free) += 1;
+      }
     for (std::size_t i = 0; i < own.size(); ++i) {
       EXPECT_EQ(got[i].sender, own[i].sender) << t;
       EXPECT_EQ(got[i].F, own[i].F) << t;
@@ -167,6 +177,8 @@ TEST(SolvedScene, ShaftsTestedByGroupsGiveEachTrianglesOwnAnswer) {
   EXPECT_GT(occupied, 20);
   EXPECT_GT(free, 20);
   EXPECT_GT(siblings, 20);
+  EXPECT_GT(point_occupied, 20);
+  EXPECT_GT(point_free, 20);
 }
 
 
