@@ -156,8 +156,11 @@ SenderLists collect_sender_lists(const solver::Solution& solution, const VertexA
       std::uint32_t v = listed[begin + i];
       out.lists[v] = collect_vertex_senders(solution, adjacency, table, v, N, with_variation, extras_at(v));
     });
-    if (cache)
-      for (std::size_t i = begin; i < end; ++i) cache->keep(listed[i], out.lists[listed[i]], extras_at(listed[i]));
+    if (cache) {
+      std::vector<std::uint8_t> kept_extras(end - begin);
+      for (std::size_t i = begin; i < end; ++i) kept_extras[i - begin] = extras_at(listed[i]) ? 1 : 0;
+      cache->keep_all(listed.subspan(begin, end - begin), out.lists, kept_extras);
+    }
   }
   return out;
 }

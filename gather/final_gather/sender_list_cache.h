@@ -7,6 +7,7 @@
 /// depend on which vertices the pixels need, so they still run per render, on the copies.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "gather/final_gather/vertex_senders.h"
@@ -33,6 +34,11 @@ class SenderListCache {
   /// Keeps a copy of v's list, made with or without its `extras`, unless the cache is full or holds one already
   /// (a list with extras replaces one without).
   void keep(std::uint32_t v, const VertexSenderList& list, bool extras = true);
+
+  /// keep(vertices[i], lists[vertices[i]], extras[i]) for every i in order (`extras` empty: all with them), the
+  /// lists copied in parallel: the same lists kept as by the calls one after the other.
+  void keep_all(std::span<const std::uint32_t> vertices, const std::vector<VertexSenderList>& lists,
+                std::span<const std::uint8_t> extras = {});
 
   /// Forgets every list.
   void clear();

@@ -1,5 +1,6 @@
 // The final gather's preparation steps, each alone on plain data.
 #include "gather/final_gather/preparation.h"
+#include "gather/final_gather/sender_list_cache.h"
 
 #include <vector>
 
@@ -159,6 +160,50 @@ TEST(Preparation, TheColourTestResamplesMoreAtALowerThreshold) {
   EXPECT_EQ(loose.fraction_vis, 0.0);
   EXPECT_EQ(loose.fraction_ff, 0.0);
   EXPECT_GE(strict.pairs_ff, loose.pairs_ff);
+}
+
+
+TEST(Preparation, TheCacheKeepsTheSameListsWhetherKeptOneByOneOrAllAtOnce) {
+  // SenderListCache::keep_all decides in order, as keep one call after the other, then copies in parallel: a list
+  // kept without its extras is replaced by one with them, never the other way, and a vertex asked twice keeps the
+  // first list of the highest level.
+  testing::HandSceneSpec spec;
+  spec.lights.push_back({glm::vec3(0.1f, 0.0f, 1.0f), 0.5f, glm::vec3(1.0f)});
+  const testing::HandScene hs = testing::make_hand_scene(spec);
+  const std::size_t nv = hs.solution.leaf_mesh.positions.size();
+  std::vector<VertexSenderList> lists(nv);
+  for (std::size_t v = 0; v < nv; ++v)
+    for (std::size_t k = 0; k <= v % 4; ++k)
+      lists[v].senders.push_back({static_cast<solver::NodeId>(v + k), float(k + 1), glm::vec3(float(v)), 0.5f, 0});
+  std::vector<std::uint32_t> order;
+  std::vector<std::uint8_t> extras;
+  for (std::uint32_t v = 0; v < nv; ++v) order.push_back(v), extras.push_back(v % 3 == 0 ? 0 : 1);
+  for (std::uint32_t v = 0; v < nv; v += 2) order.push_back(v), extras.push_back(1);
+  SenderListCache one, all;
+  one.use_for(hs.solution, nv, 64, false, true);
+  all.use_for(hs.solution, nv, 64, false, true);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    VertexSenderList l = lists[order[i]];
+    if (i >= nv) l.senders.back().N += 10.0f;  // the second list asked for a vertex differs from its first
+    one.keep(order[i], l, extras[i] != 0);
+  }
+  std::vector<VertexSenderList> second = lists;
+  for (std::size_t v = 0; v < nv; v += 2) second[v].senders.back().N += 10.0f;
+  all.keep_all(std::span<const std::uint32_t>(order).first(nv), lists, std::span<const std::uint8_t>(extras).first(nv));
+  all.keep_all(std::span<const std::uint32_t>(order).subspan(nv), second, std::span<const std::uint8_t>(extras).subspan(nv));
+  EXPECT_EQ(all.vertices_kept(), one.vertices_kept());
+  EXPECT_EQ(all.senders_kept(), one.senders_kept());
+  int replaced = 0;
+  for (std::uint32_t v = 0; v < nv; ++v)
+    for (bool with : {false, true}) {
+      const VertexSenderList *a = one.find(v, with), *b = all.find(v, with);
+      ASSERT_EQ(a == nullptr, b == nullptr) << v;
+      if (!a) continue;
+      ASSERT_EQ(a->senders.size(), b->senders.size()) << v;
+      for (std::size_t k = 0; k < a->senders.size(); ++k) EXPECT_EQ(a->senders[k].N, b->senders[k].N) << v;
+      replaced += with && a->senders.back().N > 5.0f ? 1 : 0;
+    }
+  EXPECT_GT(replaced, 0);
 }
 
 }  // namespace
