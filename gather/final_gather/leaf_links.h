@@ -42,7 +42,7 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 struct ShaftIndex {
   std::vector<float> min_altitude;
   /// The fields of a cluster node that the walk reads, copied close together (a solver::Node is 168 bytes, and the
-  /// walk reads three of its cache lines; these are 56 bytes), by node id. Only the walk's memory traffic changes.
+  /// walk reads three of its cache lines; these are 52 bytes), by node id. Only the walk's memory traffic changes.
   struct WalkNode {
     glm::vec3 box_lo{0.0f}, box_hi{0.0f}, centroid{0.0f};
     float radius = 0.0f;
