@@ -41,6 +41,17 @@ LeafReceiver leaf_receiver(const solver::Solution& solution, std::uint32_t t);
 /// subtree with no blocker narrow enough to count is skipped whole. It changes no answer.
 struct ShaftIndex {
   std::vector<float> min_altitude;
+  /// The fields of a cluster node that the walk reads, copied close together (a solver::Node is 168 bytes, and the
+  /// walk reads three of its cache lines; these are 52 bytes), by node id. Only the walk's memory traffic changes.
+  struct WalkNode {
+    glm::vec3 box_lo{0.0f}, box_hi{0.0f}, centroid{0.0f};
+    float radius = 0.0f;
+    std::uint32_t first = 0;   ///< first child, or (no children) first member in cluster_members
+    std::uint32_t count = 0;   ///< children, or members
+    std::uint8_t cluster = 0;  ///< 1 for a cluster
+    std::uint8_t members = 0;  ///< 1 for a cluster without children: `first`, `count` index its members
+  };
+  std::vector<WalkNode> nodes;
 };
 
 ShaftIndex make_shaft_index(const solver::Solution& solution);
@@ -68,10 +79,10 @@ bool shaft_occupied(const solver::Solution& solution, solver::NodeId s, const Le
                     bool narrow_only = true, const ShaftIndex* index = nullptr, solver::NodeId* hint = nullptr);
 
 /// shaft_occupied for the cone from the point x (normal n) to s, every blocker counted: false means nothing can
-/// block any segment from x to s. `hint` as for shaft_occupied (a blocker found for a nearby point; it changes no
-/// answer).
+/// block any segment from x to s. `hint` as for shaft_occupied (a blocker found for a nearby point) and `index`
+/// (make_shaft_index of this solution) change no answer, only the work.
 bool point_shaft_occupied(const solver::Solution& solution, solver::NodeId s, glm::vec3 x, glm::vec3 n,
-                          solver::NodeId* hint = nullptr);
+                          solver::NodeId* hint = nullptr, const ShaftIndex* index = nullptr);
 
 /// The pushed links of a set of triangles (a chunk of the mesh, so the whole scene's leaf links never exist at
 /// once; docs/gather.md G1).
@@ -87,8 +98,12 @@ struct LeafLinkTable {
 /// Pushes the links of every triangle in `triangles` (sorted, unique), in parallel (TBB). Deterministic. With
 /// `with_shafts`, each link's flag is push_links_to_leaf's; the shafts of the triangles under one HR node are
 /// tested together first, which changes only the work (docs/gather.md, "Shadows between the vertices", cost).
+/// `extras`, if not empty, holds per entry of `triangles` whether that triangle gets the bounds and shafts asked
+/// for (a triangle that no vertex pass reads needs neither); a triangle without them has F_spread, V_factor 0 and
+/// `shaft` false, and every other triangle's links are the same as without `extras`.
 LeafLinkTable push_links_to_leaves(const solver::Solution& solution, std::vector<std::uint32_t> triangles,
-                                   bool with_bounds, bool with_shafts = false);
+                                   bool with_bounds, bool with_shafts = false,
+                                   std::span<const std::uint8_t> extras = {});
 
 /// Paper eq. 5: the penumbra width that sender s casts through blocker point `blocker` on a receiver at
 /// `receiver_centre` with normal `receiver_normal`: D_s (cos a_s / cos a_r) (d_br / d_sb), cos a_r >= 0.1.
