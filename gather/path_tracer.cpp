@@ -68,7 +68,8 @@ glm::vec3 PathTracer::direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self,
   if (geometry_.tracer.occluded(x, y)) return glm::vec3(0.0f);
   float pdf_light = area_pdf_[e] * r2 / cos_y;
   float pdf_bsdf = cos_x * glm::one_over_pi<float>();
-  return light.Be * glm::one_over_pi<float>() * (cos_x / pdf_light * power_heuristic(pdf_light, pdf_bsdf));
+  const glm::vec3 Be = textures_ ? textures_->Be(e, y, light.Be) : light.Be;
+  return Be * glm::one_over_pi<float>() * (cos_x / pdf_light * power_heuristic(pdf_light, pdf_bsdf));
 }
 
 glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertexSample* first) const {
@@ -76,7 +77,8 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertex
   glm::vec3 origin = ray.origin, dir = ray.direction;
   float pdf_bsdf = 0.0f;  // solid-angle density of the bounce that chose `dir`; unused on the primary ray
   for (int bounce = 0;; ++bounce) {
-    solver::Hit hit = geometry_.tracer.intersect(origin, dir);
+    // The camera sees no_shadow surfaces; the bounces pass through them, as the solver's visibility does.
+    solver::Hit hit = bounce == 0 ? geometry_.tracer.intersect_seen(origin, dir) : geometry_.tracer.intersect(origin, dir);
     if (!hit.valid) break;
     const solver::InputTriangle& tri = geometry_.triangles[hit.triangle];
     glm::vec3 x = origin + hit.t * dir;
@@ -85,7 +87,8 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertex
     if (cos_front > 0.0f && area_pdf_[hit.triangle] > 0.0f) {
       float weight = 1.0f;
       if (bounce > 0) weight = power_heuristic(pdf_bsdf, area_pdf_[hit.triangle] * hit.t * hit.t / cos_front);
-      L += beta * tri.Be * glm::one_over_pi<float>() * weight;
+      const glm::vec3 Be = textures_ ? textures_->Be(hit.triangle, x, tri.Be) : tri.Be;
+      L += beta * Be * glm::one_over_pi<float>() * weight;
     }
     if (bounce == max_bounces_) break;
     // A surface seen from behind reflects nothing (the tracer shows a double-sided surface's facing side).

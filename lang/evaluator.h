@@ -87,6 +87,8 @@ struct PovState {
   bool radiosity = false;         ///< global_settings { radiosity { ... } } was read
   glm::dvec3 ambient_light{1.0};  ///< global_settings { ambient_light C }
   std::map<std::string, MaterialRef> materials;  ///< one material per distinct texture result
+  /// One material per patterned texture, by its layout (held by the material, so the address stays its own).
+  std::map<const scene::Texture*, MaterialRef> layered_materials;
   /// image_map files read so far, by path and decoding: a pigment declared once and used often reads it once.
   std::map<std::string, std::shared_ptr<const scene::TextureImage>> images;
 };

@@ -122,9 +122,11 @@ struct kw_pov_words
              TAO_PEGTL_KEYWORD("fade_distance"), TAO_PEGTL_KEYWORD("fade_power"), TAO_PEGTL_KEYWORD("radius"),
              TAO_PEGTL_KEYWORD("falloff"), TAO_PEGTL_KEYWORD("tightness")> {};
 struct kw_array : TAO_PEGTL_KEYWORD("array") {};
+/// An image_map's `gamma srgb`, one word: `srgb` alone would start a colour and want a value after it.
+struct kw_gamma_srgb : p::seq<TAO_PEGTL_KEYWORD("gamma"), p::plus<p::space>, TAO_PEGTL_KEYWORD("srgb")> {};
 
 /// A reserved statement word, kept as an item (its text says which).
-struct word : p::sor<kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle, kw_material, kw_diffuse,
+struct word : p::sor<kw_gamma_srgb, kw_camera, kw_location, kw_look_at, kw_up, kw_fov, kw_angle, kw_material, kw_diffuse,
                      kw_emission, kw_triangle, kw_polygon, kw_box, kw_sphere, kw_subdivisions, kw_cylinder,
                      kw_segments, kw_open, kw_cone, kw_disc, kw_mesh, kw_vertex_vectors, kw_face_indices, kw_file,
                      kw_union, kw_object, kw_translate, kw_rotate, kw_scale, kw_double_sided, kw_name, kw_settings,

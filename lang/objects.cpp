@@ -18,7 +18,7 @@ using Options = ShapeOptions;
 
 /// One modifier as written: applied after tessellation, in order.
 struct Modifier {
-  enum class Kind { translate, rotate, scale, material, double_sided, name, inverse, clip } kind;
+  enum class Kind { translate, rotate, scale, material, double_sided, name, inverse, clip, no_shadow } kind;
   glm::dvec3 v{0.0};
   MaterialRef material = nullptr;
   std::string text = {};
@@ -295,7 +295,14 @@ bool read_modifier(Evaluator& ev, Cursor& c, const Item& item, std::vector<Modif
     return true;
   } else if (flag == "inverse") {
     out.push_back({K::inverse});
-  } else if (flag == "hollow" || flag == "no_shadow" || flag == "no_image" || flag == "no_reflection" ||
+  } else if (flag == "no_shadow") {  // seen and lit, blocks no light (docs/povray.md, "no_shadow")
+    bool on = true;  // `no_shadow off` (a boolean after the flag) turns it off
+    if (const Item* next = c.peek(); next && next->node->is(NodeKind::constant)) {
+      const Item value = *c.next();
+      on = ev.number(value, "after 'no_shadow'") != 0;
+    }
+    if (on) out.push_back({K::no_shadow});
+  } else if (flag == "hollow" || flag == "no_image" || flag == "no_reflection" ||
              flag == "no_radiosity" || flag == "double_illuminate" || flag == "sturm" || flag == "uv_mapping") {
     // Flags of POV-Ray's ray tracer (media inside, shadow and visibility tricks): a diffuse solution has no use.
     if (const Item* next = c.peek(); next && next->node->is(NodeKind::constant)) c.next();
@@ -361,6 +368,7 @@ void apply(Evaluator& ev, ObjectValue& object, const Modifier& m, bool own) {
         }
         break;
       case K::double_sided: p.double_sided = true; break;
+      case K::no_shadow: p.no_shadow = true; break;
       case K::name:
         if (own || p.name.empty()) p.name = m.text;
         break;

@@ -161,10 +161,40 @@ std::optional<scene::Pattern> drawn_pattern(std::string_view name) {
   static const std::pair<std::string_view, P> kDrawn[] = {
       {"checker", P::checker}, {"hexagon", P::hexagon}, {"brick", P::brick},   {"gradient", P::gradient},
       {"bozo", P::bozo},       {"spotted", P::spotted}, {"wood", P::wood},     {"onion", P::onion},
-      {"marble", P::marble},   {"leopard", P::leopard}, {"granite", P::granite}, {"agate", P::agate}};
+      {"marble", P::marble},   {"leopard", P::leopard}, {"granite", P::granite}, {"agate", P::agate},
+      {"radial", P::radial},   {"ripples", P::ripples}, {"waves", P::waves},   {"crackle", P::crackle}};
   for (const auto& [n, k] : kDrawn)
     if (n == name) return k;
   return std::nullopt;
+}
+
+// The modifiers of the patterns thrifty draws, read into `drawn`: true if `name` was one. (The transforms are
+// read by the callers: a pigment's and a texture's move different things.)
+bool read_drawn_modifier(Evaluator& ev, Cursor& c, const std::string& name, scene::Texture& drawn) {
+  if (name == "turbulence") {
+    Item v = need_item(ev, c, "the turbulence");
+    drawn.turbulence = glm::vec3(ev.vector(v, "after 'turbulence'"));
+  } else if (name == "octaves" || name == "omega" || name == "lambda" || name == "mortar" || name == "frequency" ||
+             name == "phase") {
+    const double d = read_number(ev, c, "the " + name);
+    if (name == "octaves") drawn.octaves = std::clamp(static_cast<int>(d), 1, 10);
+    if (name == "omega") drawn.omega = static_cast<float>(d);
+    if (name == "lambda") drawn.lambda = static_cast<float>(d);
+    if (name == "mortar") drawn.mortar = static_cast<float>(d);
+    if (name == "frequency") drawn.frequency = static_cast<float>(d);
+    if (name == "phase") drawn.phase = static_cast<float>(d);
+  } else if (name == "brick_size") {
+    Item v = need_item(ev, c, "the brick size");
+    drawn.brick_size = glm::vec3(ev.vector(v, "after 'brick_size'"));
+  } else if (name == "form") {
+    Item v = need_item(ev, c, "crackle's form");
+    drawn.form = glm::vec3(ev.vector(v, "after 'form'"));
+  } else if (name == "solid") {
+    drawn.solid = true;
+  } else {
+    return false;
+  }
+  return true;
 }
 
 // How many listed colours a cell pattern takes (0: the pattern reads a colour map).
@@ -228,7 +258,11 @@ bool read_image_map(Evaluator& ev, const Item& word, const Item& block, scene::T
       drawn.once = true;
       continue;
     }
-    if (key == "gamma") {  // `gamma srgb` does not get here: the grammar reads srgb as a colour
+    if (word_of(*item).starts_with("gamma")) {  // `gamma srgb`, one word of the grammar: decoded as sRGB
+      decoding.kind = ImageDecoding::Kind::srgb;
+      continue;
+    }
+    if (key == "gamma") {
       const double g = read_number(ev, c, "the image's gamma");
       if (!(g > 0) || g > 100) ev.fail(block, "an image's gamma must be positive (and at most 100), not " + number_text(g));
       decoding.kind = ImageDecoding::Kind::power;
@@ -371,24 +405,7 @@ PigmentRef read_pigment_block(Evaluator& ev, const Item& word, const Item& block
       continue;
     }
     // The modifiers of the patterns thrifty draws.
-    if (name == "turbulence") {
-      Item v = need_item(ev, c, "the turbulence");
-      drawn.turbulence = glm::vec3(ev.vector(v, "after 'turbulence'"));
-      continue;
-    }
-    if (name == "octaves" || name == "omega" || name == "lambda" || name == "mortar") {
-      const double d = read_number(ev, c, "the " + name);
-      if (name == "octaves") drawn.octaves = std::clamp(static_cast<int>(d), 1, 10);
-      if (name == "omega") drawn.omega = static_cast<float>(d);
-      if (name == "lambda") drawn.lambda = static_cast<float>(d);
-      if (name == "mortar") drawn.mortar = static_cast<float>(d);
-      continue;
-    }
-    if (name == "brick_size") {
-      Item v = need_item(ev, c, "the brick size");
-      drawn.brick_size = glm::vec3(ev.vector(v, "after 'brick_size'"));
-      continue;
-    }
+    if (read_drawn_modifier(ev, c, name, drawn)) continue;
     if (kind_of(*item->node) == ItemKind::word) {
       // Other transforms (matrix, transform) move the pattern too: not followed.
       if (c.peek() && kind_of(*c.peek()->node) != ItemKind::word) c.next();
@@ -512,6 +529,121 @@ FinishRef read_finish_block(Evaluator& ev, const Item& word, const Item& block) 
   return f;
 }
 
+namespace {
+
+// What a texture block says of its pattern when it chooses between whole textures: the pattern's name, its
+// settings (in a scene::Texture without colours), its transforms, and the textures with their places in the map.
+struct TexturePattern {
+  std::string name;
+  scene::Texture drawn;
+  glm::mat4 moved{1.0f};  ///< the block's transforms after the pattern, in written order
+  std::vector<TextureRef> layers;
+  std::vector<double> places;
+};
+
+// texture_map { [value texture { ... }] [value DeclaredTexture] [value pigment { ... } finish { ... }] ... }:
+// each entry's texture and place (the old form `[v1, v2 A B]` gives A the place v1 and B the place v2). An
+// entry's pigment and finish written bare are a texture's body, from the #default texture or a declared one.
+void read_texture_map(Evaluator& ev, const Item& block, TexturePattern& tp) {
+  Cursor map(ev, block);
+  while (std::optional<Item> entry = map.next()) {
+    if (kind_of(*entry->node) != ItemKind::bracket) misplaced(ev, *entry, "in a texture_map", "'[value texture]' entries");
+    Cursor e(ev, *entry);
+    std::vector<double> numbers;
+    std::size_t textures = 0;
+    std::optional<TextureValue> body;
+    auto add = [&](TextureRef layer) {
+      tp.layers.push_back(std::move(layer));
+      tp.places.push_back(numbers.empty() ? 0.0 : numbers[std::min(textures, numbers.size() - 1)]);
+      ++textures;
+    };
+    while (std::optional<Item> part = e.next()) {
+      if (kind_of(*part->node) == ItemKind::comma) continue;
+      if (word_of(*part) == "texture") {
+        add(read_texture_block(ev, *part, expect_block(ev, e, *part)));
+        continue;
+      }
+      if (kind_of(*part->node) == ItemKind::word) {
+        if (!body) body = ev.pov.default_texture;
+        if (!read_texture_item(ev, e, *part, *body)) misplaced(ev, *part, "in a texture_map entry", "a texture");
+        continue;
+      }
+      if (kind_of(*part->node) != ItemKind::expression) misplaced(ev, *part, "in a texture_map entry", "a texture");
+      Value v = ev.evaluate(*part);
+      if (const TextureRef* declared = std::get_if<TextureRef>(&v)) {
+        if (body) add(std::make_shared<const TextureValue>(*body));
+        body = **declared;
+      } else if (const double* d = std::get_if<double>(&v); d && textures == 0 && !body) {
+        numbers.push_back(*d);
+      } else {
+        ev.fail(*part, "expected a texture in a texture_map entry, found " + type_name(v));
+      }
+    }
+    if (body) add(std::make_shared<const TextureValue>(*body));
+  }
+}
+
+// The pattern's own settings and transforms inside a texture block: true if `item` was one.
+bool read_texture_pattern_item(Evaluator& ev, Cursor& c, const Item& item, const std::string& name,
+                               TexturePattern& tp) {
+  if (name == "scale" || name == "rotate" || name == "translate") {
+    Item v = need_item(ev, c, "the value after '" + name + "'");
+    const glm::vec3 a(ev.vector(v, "after '" + name + "'"));
+    if (name == "scale" && (a.x == 0 || a.y == 0 || a.z == 0)) ev.fail(v, "a pattern's scale cannot be zero");
+    tp.moved = (name == "scale" ? scale_matrix(a) : name == "rotate" ? rotate_matrix(a) : translate_matrix(a)) * tp.moved;
+    return true;
+  }
+  (void)item;
+  return read_drawn_modifier(ev, c, name, tp.drawn);
+}
+
+// The texture a block of whole textures makes: a patterned texture if thrifty draws the pattern, else (with one
+// warning) its first texture, as before patterned textures were drawn.
+void finish_texture_pattern(Evaluator& ev, const Item& word, TexturePattern& tp, TextureValue& t) {
+  if (tp.name.empty()) {  // a texture written inside a texture without a pattern: that texture
+    t = *tp.layers.front();
+    return;
+  }
+  if (tp.layers.empty()) {
+    if (!tp.name.empty())
+      ev.warn_once("texture pattern", *word.node, word.context,
+                   "the patterned texture ('" + tp.name + "' here) lists no texture: it shows the texture it starts "
+                   "from (reported once)");
+    return;
+  }
+  std::optional<scene::Pattern> kind = tp.name == "image_map" ? std::nullopt : drawn_pattern(tp.name);
+  t = *tp.layers.front();
+  t.name.clear();
+  if (!kind) {
+    ev.warn_once("texture pattern", *word.node, word.context,
+                 "patterned textures ('" + tp.name + "' here) show their first texture: thrifty does not draw this "
+                 "pattern of whole textures yet (reported once)");
+    return;
+  }
+  // Cell patterns take one texture a cell: missing ones repeat the last, as missing colours take defaults.
+  if (const std::size_t cells = cell_colours(*kind); cells > 0) {
+    while (tp.layers.size() < cells) tp.layers.push_back(tp.layers.back());
+    tp.layers.resize(cells);
+    tp.places.assign(cells, 0.0);
+  } else {  // a map: its entries by place (stable, so equal places keep their written order)
+    std::vector<std::size_t> order(tp.layers.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return tp.places[a] < tp.places[b]; });
+    std::vector<TextureRef> layers;
+    std::vector<double> places;
+    for (std::size_t i : order) layers.push_back(tp.layers[i]), places.push_back(tp.places[i]);
+    tp.layers = std::move(layers);
+    tp.places = std::move(places);
+  }
+  tp.drawn.pattern = *kind;
+  tp.drawn.pattern_from_world = glm::inverse(tp.moved);
+  t.layout = std::make_shared<const scene::Texture>(tp.drawn);
+  t.layers = tp.layers;
+  t.layer_places = tp.places;
+}
+
+}  // namespace
+
 TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block) {
   EvalLevel level(ev, word);
   Cursor c(ev, block);
@@ -527,39 +659,35 @@ TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block
     *t = **base;
   }
   // A patterned texture (`texture { checker texture { A } texture { B } }`, `gradient x texture_map { ... }`)
-  // shows its first texture: the pattern's detail is not shown yet.
-  std::string pattern;
-  bool taken = false;
+  // chooses between whole textures at each point (finish_texture_pattern).
+  TexturePattern tp;
   while (std::optional<Item> item = c.next()) {
     const std::string name = name_of(*item);
     if (kind_of(*item->node) != ItemKind::word && pattern_word(name)) {
-      pattern = name;
-      if (pattern_takes_argument(name) && c.peek()) c.next();
+      tp.name = name;
+      if (name == "gradient" && c.peek()) {
+        Item v = *c.next();
+        tp.drawn.direction = glm::vec3(ev.vector(v, "after 'gradient'"));
+      } else if (pattern_takes_argument(name) && c.peek()) {
+        c.next();
+      }
     } else if (item->node->is(NodeKind::function_literal)) {
-      pattern = "function";
+      tp.name = "function";
     } else if (name == "texture") {
       TextureRef nested = read_texture_block(ev, *item, expect_block(ev, c, *item));
-      if (!taken) *t = *nested;
-      taken = true;
-    } else if (name == "texture_map" || name == "material_map") {
-      const Item block = expect_block(ev, c, *item);
-      if (pattern.empty()) pattern = name;
-      if (name == "material_map" || taken) continue;
-      Cursor map(ev, block);
-      std::optional<Item> entry = map.next();
-      if (!entry || kind_of(*entry->node) != ItemKind::bracket) continue;
-      Cursor e(ev, *entry);
-      while (std::optional<Item> part = e.next()) {
-        if (kind_of(*part->node) == ItemKind::comma) continue;
-        if (read_texture_item(ev, e, *part, *t)) continue;
-        if (kind_of(*part->node) != ItemKind::expression) misplaced(ev, *part, "in a texture_map entry", "a texture");
-        Value v = ev.evaluate(*part);
-        if (const TextureRef* base = std::get_if<TextureRef>(&v)) *t = **base;
-      }
-      taken = true;
-    } else if (!pattern.empty() && item->node->is(NodeKind::identifier) && !ev.lookup(name)) {
-      skip_values(ev, c);  // the pattern's modifiers
-    } else if (!pattern.empty() && (kind_of(*item->node) == ItemKind::comma ||
+      tp.layers.push_back(nested);
+      tp.places.push_back(0.0);
+    } else if (name == "texture_map") {
+      if (tp.name.empty()) tp.name = name;
+      read_texture_map(ev, expect_block(ev, c, *item), tp);
+    } else if (name == "material_map") {  // textures chosen by an image's colours: not drawn
+      expect_block(ev, c, *item);
+      tp.name = name;
+    } else if (!tp.name.empty() && read_texture_pattern_item(ev, c, *item, name, tp)) {
+      continue;
+    } else if (!tp.name.empty() && item->node->is(NodeKind::identifier) && !ev.lookup(name)) {
+      skip_values(ev, c);  // the pattern's other modifiers
+    } else if (!tp.name.empty() && (kind_of(*item->node) == ItemKind::comma ||
                                     (kind_of(*item->node) == ItemKind::expression &&
                                      !item->node->is(NodeKind::identifier)))) {
       continue;  // a pattern's commas and numbers (checker's or brick's values)
@@ -567,10 +695,7 @@ TextureRef read_texture_block(Evaluator& ev, const Item& word, const Item& block
       misplaced(ev, *item, "in a texture", "pigment, finish or normal");
     }
   }
-  if (!pattern.empty())
-    ev.warn_once("texture pattern", *word.node, word.context,
-                 "patterned textures ('" + pattern + "' here) show their first texture: texture detail is not "
-                 "shown yet (reported once)");
+  if (!tp.name.empty() || !tp.layers.empty()) finish_texture_pattern(ev, word, tp, *t);
   return t;
 }
 
@@ -586,11 +711,18 @@ bool read_texture_item(Evaluator& ev, Cursor& c, const Item& item, TextureValue&
     // Moves the pattern of the pigment given so far (a later pigment is not moved, as in POV-Ray).
     Item v = need_item(ev, c, "the value after '" + std::string(w) + "'");
     const glm::vec3 a(ev.vector(v, "after '" + std::string(w) + "'"));
-    if (t.pigment.pattern && !(w == "scale" && (a.x == 0 || a.y == 0 || a.z == 0))) {
+    if (!(w == "scale" && (a.x == 0 || a.y == 0 || a.z == 0))) {
       const glm::mat4 m = w == "scale" ? scale_matrix(a) : w == "rotate" ? rotate_matrix(a) : translate_matrix(a);
-      auto moved = std::make_shared<scene::Texture>(*t.pigment.pattern);
-      moved->pattern_from_world = moved->pattern_from_world * glm::inverse(m);
-      t.pigment.pattern = moved;
+      if (t.pigment.pattern) {
+        auto moved = std::make_shared<scene::Texture>(*t.pigment.pattern);
+        moved->pattern_from_world = moved->pattern_from_world * glm::inverse(m);
+        t.pigment.pattern = moved;
+      }
+      if (t.layout) {  // a declared patterned texture, moved here: its pattern and, through it, its layers
+        auto moved = std::make_shared<scene::Texture>(*t.layout);
+        moved->pattern_from_world = moved->pattern_from_world * glm::inverse(m);
+        t.layout = moved;
+      }
     }
   } else if (is_name(item, "uv_mapping")) {  // places texture detail, not shown yet
   } else {
@@ -621,17 +753,57 @@ void read_default(Evaluator& ev, const Item& block) {
   ev.pov.default_set = true;
 }
 
+namespace {
+
+// A patterned texture's material: each layer's own material, the mean of their reflectances and emissions for
+// the solution, and the layers (their patterns, or one colour each) for the gathers.
+MaterialRef layered_material(Evaluator& ev, const TextureValue& t, const scene::SourceLocation& where) {
+  auto& cached = ev.pov.layered_materials[t.layout.get()];
+  if (cached) return cached;
+  auto m = std::make_shared<MaterialValue>();
+  scene::Texture texture = *t.layout;
+  glm::vec3 rho(0.0f), emission(0.0f);
+  const float n = static_cast<float>(t.layers.size());
+  for (std::size_t i = 0; i < t.layers.size(); ++i) {
+    const MaterialRef layer = texture_material(ev, *t.layers[i], where);
+    rho += layer->material.diffuse / n;
+    emission += layer->material.emission / n;
+    if (layer->texture) {
+      texture.layers.push_back(*layer->texture);
+    } else {  // one colour: the layer's material as it is
+      scene::Texture plain;
+      plain.pattern = scene::Pattern::plain;
+      plain.colours = {layer->material.diffuse};
+      plain.diffuse = 1.0f;
+      plain.emission = layer->material.emission;
+      texture.layers.push_back(std::move(plain));
+    }
+    texture.layer_values.push_back(static_cast<float>(i < t.layer_places.size() ? t.layer_places[i] : 0.0));
+  }
+  m->material.name = t.name;
+  m->material.diffuse = rho;
+  m->material.emission = emission;
+  m->material.where = where;
+  m->texture = std::make_shared<const scene::Texture>(std::move(texture));
+  m->pattern = t.layout;
+  cached = m;
+  return cached;
+}
+
+}  // namespace
+
 MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::SourceLocation& where) {
+  if (t.layout && !t.layers.empty()) return layered_material(ev, t, where);
   const ColourValue& colour = t.pigment.colour;
   if (colour.filter != 0 || colour.transmit != 0)
     ev.warn_once("filter", where, "filter and transmit are dropped: thrifty draws opaque surfaces (reported once)");
   glm::dvec3 rho = colour.rgb * t.finish.diffuse;
-  glm::dvec3 emission = colour.rgb * t.finish.emission;
+  glm::dvec3 emits = t.finish.emission;  // emitted radiance = pigment colour * emits
   if (t.finish.ambient_written && (t.finish.ambient.x > 0 || t.finish.ambient.y > 0 || t.finish.ambient.z > 0)) {
     // POV-Ray 3.6 radiosity lets ambient surfaces light the scene; 3.7 has `emission` for that and ignores
     // ambient under radiosity; without radiosity ambient only imitates the indirect light thrifty computes.
     if (ev.pov.radiosity && ev.version() < 3.7) {
-      emission += colour.rgb * t.finish.ambient * ev.pov.ambient_light;
+      emits += t.finish.ambient * ev.pov.ambient_light;
     } else {
       ev.warn_once("ambient", where,
                    "'ambient' is ignored: thrifty computes the indirect light it imitates (it is a light only in "
@@ -645,7 +817,7 @@ MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::
                      "reported once)");
     rho = glm::clamp(rho, glm::dvec3(0.0), glm::dvec3(0.999));
   }
-  emission = glm::clamp(emission, glm::dvec3(0.0), glm::dvec3(1e30));
+  const glm::dvec3 emission = glm::clamp(colour.rgb * emits, glm::dvec3(0.0), glm::dvec3(1e30));
   std::string name = t.name;
   if (name.empty()) name = t.pigment.name;
   char key[400];
@@ -661,6 +833,7 @@ MaterialRef texture_material(Evaluator& ev, const TextureValue& t, const scene::
     if (t.pigment.pattern) {  // the solution reflects the mean above; the gathers draw the pattern
       auto texture = std::make_shared<scene::Texture>(*t.pigment.pattern);
       texture->diffuse = static_cast<float>(t.finish.diffuse);
+      texture->emission = glm::vec3(glm::max(emits, glm::dvec3(0.0)));
       m->texture = texture;
       m->pattern = t.pigment.pattern;
     }

@@ -113,6 +113,7 @@ void add_object(Evaluator& ev, SceneBuilder& b, const ObjectValue& object) {
     mesh.positions = p.triangles.positions;
     mesh.indices = p.triangles.indices;
     mesh.double_sided = p.double_sided;
+    mesh.casts_shadow = !p.no_shadow;
     mesh.where = p.where;
     if (!p.material && ev.pov.default_set) {
       // POV-Ray attaches the #default texture in force where an object without one is placed in the scene.

@@ -42,6 +42,7 @@ struct PendingMesh {
   /// With a textured material: the transforms applied to the object since its texture was given (a pattern
   /// follows its object's later transforms, as in POV-Ray).
   glm::mat4 world_from_texture{1.0f};
+  bool no_shadow = false;  ///< POV-Ray's no_shadow: scene::Mesh::casts_shadow false
 };
 
 /// A POV-Ray light_source as read; it becomes emitting geometry once the camera is known (pov_lights.cpp).
@@ -100,6 +101,12 @@ struct TextureValue {
   PigmentValue pigment;
   FinishValue finish;
   std::string name;
+  /// A patterned texture (`checker texture { A } texture { B }`, `gradient x texture_map { ... }`): the pattern
+  /// (its settings and place; no colours) and the whole textures it chooses between, in pattern order, with their
+  /// places in the map (map patterns only). Empty `layers`: a texture of one pigment and finish.
+  std::shared_ptr<const scene::Texture> layout = nullptr;
+  std::vector<std::shared_ptr<const TextureValue>> layers = {};
+  std::vector<double> layer_places = {};
 };
 
 using PigmentRef = std::shared_ptr<const PigmentValue>;

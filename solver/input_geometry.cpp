@@ -40,6 +40,7 @@ std::size_t append_mesh(const scene::Scene& scene, std::uint32_t mesh_index, std
     tri.Be = glm::pi<float>() * material.emission;
     tri.mesh = mesh_index;
     tri.material = mesh.material;
+    tri.casts_shadow = mesh.casts_shadow;
     if (!mesh.double_sided) {
       out.push_back(tri);
       continue;
@@ -77,14 +78,18 @@ InputGeometry build_input_geometry(const scene::Scene& scene, scene::Diagnostics
   }
   std::vector<glm::vec3> corners = corners_of(triangles);
   std::vector<std::uint8_t> front_only(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t) front_only[t] = triangles[t].twin != kNoTwin ? 1 : 0;
+  std::vector<std::uint8_t> no_shadow(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    front_only[t] = triangles[t].twin != kNoTwin ? 1 : 0;
+    no_shadow[t] = triangles[t].casts_shadow ? 0 : 1;
+  }
   glm::vec3 lo(0.0f), hi(0.0f);
   if (!corners.empty()) lo = hi = corners[0];
   for (const glm::vec3& p : corners) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  return InputGeometry{std::move(triangles), RayTracer(corners, front_only), lo, hi};
+  return InputGeometry{std::move(triangles), RayTracer(corners, front_only, no_shadow), lo, hi};
 }
 
 }  // namespace thrifty::solver

@@ -26,6 +26,7 @@ struct InputTriangle {
   std::uint32_t mesh = 0;     ///< index into Scene::meshes
   std::uint32_t material = 0; ///< index into Scene::materials
   std::uint32_t twin = kNoTwin;  ///< the other side of a double-sided surface, or kNoTwin
+  bool casts_shadow = true;   ///< false: its mesh is `no_shadow`, seen by camera rays only (RayTracer)
 };
 
 struct InputGeometry {

@@ -49,34 +49,57 @@ RTCRay make_ray(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far
 }
 
 // The triangles of one Embree geometry: their indices in the soup and their normals (right-handed:
-// cross(c1 - c0, c2 - c0), the soup's convention).
+// cross(c1 - c0, c2 - c0), the soup's convention), and what they are: front-only, no_shadow.
 struct TriangleSet {
   std::vector<std::uint32_t> index;
   std::vector<glm::vec3> normal;
+  bool front_only = false;
+  bool no_shadow = false;
 };
 
-// Embree's intersect filter for front-only triangles: a hit on the back is ignored, so the ray goes on to the
-// coincident triangle that faces it.
-void front_only_filter(const RTCFilterFunctionNArguments* args) {
+// The context of every query. `camera`: the query meets the no_shadow triangles too (intersect_seen()). `sets`:
+// for back_at()'s filter, which keeps only hits on the back of an ordinary triangle (the front-only geometry's
+// own filter has already dropped its backs), so that query reports whether any back lies in the ray's interval,
+// whatever Embree would have reported first there.
+struct QueryContext {
+  RTCIntersectContext base;  // first member: Embree hands the filters a pointer to it
+  bool camera = false;
+  const TriangleSet* sets = nullptr;
+};
+
+QueryContext query_context(bool camera) {
+  QueryContext context;
+  rtcInitIntersectContext(&context.base);
+  context.camera = camera;
+  return context;
+}
+
+// Embree's intersect filter of the front-only and the no_shadow geometries: a hit on a front-only triangle's back
+// is ignored, so the ray goes on to the coincident triangle that faces it; a no_shadow triangle is met by camera
+// queries only.
+void intersect_filter(const RTCFilterFunctionNArguments* args) {
   const auto* set = static_cast<const TriangleSet*>(args->geometryUserPtr);
+  const bool camera = reinterpret_cast<const QueryContext*>(args->context)->camera;
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
+    if (set->no_shadow && !camera) {
+      args->valid[i] = 0;
+      continue;
+    }
+    if (!set->front_only) continue;
     const glm::vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
                       RTCRayN_dir_z(args->ray, args->N, i));
     if (glm::dot(set->normal[RTCHitN_primID(args->hit, args->N, i)], d) > 0.0f) args->valid[i] = 0;
   }
 }
 
-// The context of back_at(): its filter keeps only hits on the back of an ordinary triangle (the front-only
-// geometry's own filter has already dropped its backs), so the query reports whether any back lies in the ray's
-// interval, whatever Embree would have reported first there.
-struct BackContext {
-  RTCIntersectContext base;  // first member: Embree hands the filter a pointer to it
-  const TriangleSet* sets;
-};
+// Embree's occluded filter of the no_shadow geometries: they block no segment.
+void pass_through_filter(const RTCFilterFunctionNArguments* args) {
+  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+}
 
 void backs_only_filter(const RTCFilterFunctionNArguments* args) {
-  const auto* context = reinterpret_cast<const BackContext*>(args->context);
+  const auto* context = reinterpret_cast<const QueryContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
     const unsigned geometry = RTCHitN_geomID(args->hit, args->N, i);
@@ -95,7 +118,9 @@ struct RayTracer::Impl {
   RTCScene scene = nullptr;
   float epsilon = 1e-6f;
   std::uint32_t triangles = 0;
-  TriangleSet sets[2];  ///< geometry 0: the ordinary triangles, geometry 1: the front-only ones
+  /// Geometry g = front_only + 2 * no_shadow: 0 the ordinary triangles, 1 the front-only ones, 2 and 3 the same
+  /// of no_shadow meshes.
+  TriangleSet sets[4];
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -109,7 +134,7 @@ struct RayTracer::Impl {
 
   void attach(std::span<const glm::vec3> corners, TriangleSet& set, unsigned id);
   Hit hit_of(const RTCRayHit& query) const;
-  Hit nearest(const RTCRay& ray) const;
+  Hit nearest(const RTCRay& ray, bool camera = false) const;
   bool segment_ray(glm::vec3 from, glm::vec3 to, RTCRay& ray) const;
 };
 
@@ -125,14 +150,13 @@ Hit RayTracer::Impl::hit_of(const RTCRayHit& query) const {
   return hit;
 }
 
-Hit RayTracer::Impl::nearest(const RTCRay& ray) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+Hit RayTracer::Impl::nearest(const RTCRay& ray, bool camera) const {
+    QueryContext context = query_context(camera);
     RTCRayHit query;
     query.ray = ray;
     query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &context, &query);
+    rtcIntersect1(scene, &context.base, &query);
     return hit_of(query);
 }
 
@@ -146,9 +170,10 @@ bool RayTracer::Impl::segment_ray(glm::vec3 from, glm::vec3 to, RTCRay& ray) con
     return true;
 }
 
-// Attaches the triangles of `set` as Embree geometry `id`; id 1 holds the front-only ones.
+// Attaches the triangles of `set` as Embree geometry `id` (see `sets`).
 void RayTracer::Impl::attach(std::span<const glm::vec3> corners, TriangleSet& set, unsigned id) {
-  const bool front_only = id == 1;
+  set.front_only = (id & 1u) != 0;
+  set.no_shadow = (id & 2u) != 0;
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   const std::size_t count = set.index.size();
   // rtcSetNewGeometryBuffer pads the vertex buffer as Embree's SSE loads require.
@@ -167,16 +192,18 @@ void RayTracer::Impl::attach(std::span<const glm::vec3> corners, TriangleSet& se
     }
     set.normal.push_back(glm::cross(c[1] - c[0], c[2] - c[0]));
   }
-  if (front_only) {
+  if (set.front_only || set.no_shadow) {
     rtcSetGeometryUserData(geometry, &set);
-    rtcSetGeometryIntersectFilterFunction(geometry, front_only_filter);
+    rtcSetGeometryIntersectFilterFunction(geometry, intersect_filter);
   }
+  if (set.no_shadow) rtcSetGeometryOccludedFilterFunction(geometry, pass_through_filter);
   rtcCommitGeometry(geometry);
   rtcAttachGeometryByID(scene, geometry, id);
   rtcReleaseGeometry(geometry);
 }
 
-RayTracer::RayTracer(std::span<const glm::vec3> corners, std::span<const std::uint8_t> front_only)
+RayTracer::RayTracer(std::span<const glm::vec3> corners, std::span<const std::uint8_t> front_only,
+                     std::span<const std::uint8_t> no_shadow)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.device = rtcNewDevice(nullptr);
@@ -196,9 +223,12 @@ RayTracer::RayTracer(std::span<const glm::vec3> corners, std::span<const std::ui
   }
   m.epsilon = std::max(kRelativeEpsilon * glm::length(hi - lo), 1e-7f);
 
-  for (std::uint32_t t = 0; t < m.triangles; ++t) m.sets[t < front_only.size() && front_only[t] ? 1 : 0].index.push_back(t);
-  // Geometry id 0 holds the ordinary triangles, 1 the front-only ones.
-  for (unsigned g = 0; g < 2; ++g)
+  for (std::uint32_t t = 0; t < m.triangles; ++t) {
+    const unsigned front = t < front_only.size() && front_only[t] ? 1 : 0;
+    const unsigned pass = t < no_shadow.size() && no_shadow[t] ? 2 : 0;
+    m.sets[front + pass].index.push_back(t);
+  }
+  for (unsigned g = 0; g < 4; ++g)
     if (!m.sets[g].index.empty()) m.attach(corners, m.sets[g], g);
   rtcCommitScene(m.scene);
   m.fail_if_error("cannot build the ray-tracing scene");
@@ -214,11 +244,16 @@ Hit RayTracer::intersect(glm::vec3 origin, glm::vec3 direction, float t_max) con
   return impl_->nearest(make_ray(origin, direction, impl_->epsilon / length, t_max));
 }
 
+Hit RayTracer::intersect_seen(glm::vec3 origin, glm::vec3 direction, float t_max) const {
+  float length = glm::length(direction);
+  if (!(length > 0.0f) || impl_->triangles == 0) return {};
+  return impl_->nearest(make_ray(origin, direction, impl_->epsilon / length, t_max), true);
+}
+
 bool RayTracer::back_at(glm::vec3 origin, glm::vec3 direction, float t, float tolerance) const {
   if (impl_->triangles == 0 || !(glm::length(direction) > 0.0f)) return false;
   RTCRay ray = make_ray(origin, direction, std::max(0.0f, t - tolerance), t + tolerance);
-  BackContext context;
-  rtcInitIntersectContext(&context.base);
+  QueryContext context = query_context(false);
   context.base.filter = backs_only_filter;
   context.sets = impl_->sets;
   rtcOccluded1(impl_->scene, &context.base, &ray);
@@ -228,9 +263,8 @@ bool RayTracer::back_at(glm::vec3 origin, glm::vec3 direction, float t, float to
 bool RayTracer::occluded(glm::vec3 from, glm::vec3 to) const {
   RTCRay ray;
   if (impl_->triangles == 0 || !impl_->segment_ray(from, to, ray)) return false;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  rtcOccluded1(impl_->scene, &context, &ray);
+  QueryContext context = query_context(false);
+  rtcOccluded1(impl_->scene, &context.base, &ray);
   return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }
 
@@ -238,8 +272,7 @@ void RayTracer::occluded(std::span<const Segment> segments, std::span<std::uint8
   constexpr std::size_t kBatch = 64;
   RTCRay rays[kBatch];
   std::size_t index[kBatch];
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  QueryContext context = query_context(false);
   for (std::size_t start = 0; start < segments.size(); start += kBatch) {
     std::size_t end = std::min(segments.size(), start + kBatch), count = 0;
     for (std::size_t i = start; i < end; ++i) {
@@ -247,7 +280,7 @@ void RayTracer::occluded(std::span<const Segment> segments, std::span<std::uint8
       if (impl_->triangles > 0 && impl_->segment_ray(segments[i].from, segments[i].to, rays[count])) index[count++] = i;
     }
     if (count == 0) continue;
-    rtcOccluded1M(impl_->scene, &context, rays, static_cast<unsigned>(count), sizeof(RTCRay));
+    rtcOccluded1M(impl_->scene, &context.base, rays, static_cast<unsigned>(count), sizeof(RTCRay));
     for (std::size_t k = 0; k < count; ++k) blocked[index[k]] = rays[k].tfar < 0.0f ? 1 : 0;
   }
 }

@@ -30,9 +30,12 @@ class RayTracer {
   /// Builds a robust Embree scene over `corners` (three per triangle, world space). Triangle i with
   /// `front_only[i] != 0` (the span may be empty: none) is one side of a double-sided surface whose other side is a
   /// coincident triangle of opposite winding: intersect() and nearest_blocker_to_end() never report its back, so a
-  /// ray meets the side that faces it; it blocks segments from either side. Throws std::runtime_error naming the
-  /// cause if the device or the scene cannot be made.
-  explicit RayTracer(std::span<const glm::vec3> corners, std::span<const std::uint8_t> front_only = {});
+  /// ray meets the side that faces it; it blocks segments from either side. Triangle i with `no_shadow[i] != 0`
+  /// (POV-Ray's `no_shadow`; the span may be empty: none) is met by intersect_seen() alone: every other query
+  /// passes through it, so it blocks no light. Throws std::runtime_error naming the cause if the device or the
+  /// scene cannot be made.
+  explicit RayTracer(std::span<const glm::vec3> corners, std::span<const std::uint8_t> front_only = {},
+                     std::span<const std::uint8_t> no_shadow = {});
   ~RayTracer();
   RayTracer(RayTracer&&) noexcept;
   RayTracer& operator=(RayTracer&&) noexcept;
@@ -40,6 +43,9 @@ class RayTracer {
   /// Nearest hit with t in (epsilon, t_max). `direction` need not be normalised; t is in its units.
   Hit intersect(glm::vec3 origin, glm::vec3 direction,
                 float t_max = std::numeric_limits<float>::infinity()) const;
+  /// As intersect(), but the no_shadow triangles are met too: what a camera ray sees.
+  Hit intersect_seen(glm::vec3 origin, glm::vec3 direction,
+                     float t_max = std::numeric_limits<float>::infinity()) const;
   /// True if the back of a triangle (never of a front-only one) faces the ray within `tolerance` of `t` along it,
   /// t and tolerance in `direction`'s units. Where two faces coincide, intersect() reports either; this tells
   /// whether one of them is a back (docs/solver.md S6, "leaves across a contact").

@@ -32,6 +32,7 @@ std::uint64_t geometry_hash(const InputGeometry& g) {
     for (const glm::vec3& p : t.p) h.add(p);
     h.add(t.normal), h.add(t.area);
     h.add(static_cast<std::uint64_t>(t.mesh)), h.add(static_cast<std::uint64_t>(t.twin));
+    if (!t.casts_shadow) h.add(std::uint64_t{0x6e6f5f736861646full});  // only then, so other scenes keep their hash
   }
   return h.h;
 }

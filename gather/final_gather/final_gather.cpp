@@ -235,7 +235,8 @@ glm::vec3 FinalGather::radiance(std::uint32_t triangle, float u, float v, Sample
   glm::vec3 E = impl_->shader.irradiance(triangle, l, r, counts, ts.timers, ts.point);
   // The texture's reflectance at the point where there is one (the solution reflected its mean).
   const glm::vec3 rho = impl_->textures ? impl_->textures->rho(e.input_triangle, r.x, e.rho) : e.rho;
-  glm::vec3 B = e.Be + rho * E;
+  const glm::vec3 Be = impl_->textures ? impl_->textures->Be(e.input_triangle, r.x, e.Be) : e.Be;
+  glm::vec3 B = Be + rho * E;
   double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ts.rest += spent - (ts.timers.visibility + ts.timers.form_factor - before);
   return B / glm::pi<float>();

@@ -37,6 +37,9 @@ struct Mesh {
   /// the radiosity solution uses); the gathers shade with the texture (lang/scene/texture.h).
   std::uint32_t texture = kNoTexture;
   bool double_sided = false;               ///< reflects on both sides (emission stays front-only)
+  /// POV-Ray's `no_shadow`: the mesh is seen by the camera and lit, but blocks no light on its way between two
+  /// surfaces (the solver's and the gathers' visibility pass through it; docs/povray.md, "no_shadow").
+  bool casts_shadow = true;
   SourceLocation where;                    ///< where the object was written
 
   std::size_t triangle_count() const { return indices.size() / 3; }

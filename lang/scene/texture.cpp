@@ -112,8 +112,63 @@ bool in_mortar(const Texture& t, glm::vec3 p) {
   return false;
 }
 
+// A hash of a lattice cell as a number in [0, 1), one per `salt`.
+float cell_random(std::int32_t x, std::int32_t y, std::int32_t z, std::uint32_t salt) {
+  return static_cast<float>(lattice_hash(x, y, z) ^ (salt * 0x9e3779b9u)) * 0x1p-32f;
+}
+
+// thrifty's own ten wave centres in the unit cube, and the spacing of each one's waves: fixed numbers spread
+// by hand, so every scene's ripples look the same.
+constexpr float kWaveCentres[10][4] = {
+    {0.12f, 0.81f, 0.35f, 1.00f}, {0.77f, 0.23f, 0.64f, 0.83f}, {0.45f, 0.52f, 0.08f, 1.17f},
+    {0.91f, 0.67f, 0.88f, 0.91f}, {0.31f, 0.14f, 0.72f, 1.09f}, {0.58f, 0.94f, 0.49f, 0.77f},
+    {0.05f, 0.39f, 0.97f, 1.23f}, {0.69f, 0.05f, 0.19f, 0.95f}, {0.23f, 0.61f, 0.56f, 1.05f},
+    {0.84f, 0.33f, 0.27f, 0.87f}};
+
+// ripples: the mean of 0.5 + 0.5 sin(2 pi d) over the centres, d the distance to each; waves: each centre's
+// rings spaced by its own factor and fading as 1 / (1 + d), renormalised to [0, 1].
+float waves_value(glm::vec3 p, bool fading) {
+  float sum = 0.0f, weight = 0.0f;
+  for (const auto& c : kWaveCentres) {
+    const float d = glm::length(p - glm::vec3(c[0], c[1], c[2]));
+    const float w = fading ? 1.0f / (1.0f + d) : 1.0f;
+    sum += w * std::sin(6.2831853f * d * (fading ? c[3] : 1.0f));
+    weight += w;
+  }
+  return std::clamp(0.5f + 0.5f * sum / weight, 0.0f, 1.0f);
+}
+
+// crackle: one feature point per unit cube (at a hashed place inside it); F1 <= F2 <= F3 the distances from p to
+// the nearest three of the 27 cubes round p's.
+float crackle_value(const Texture& t, glm::vec3 p) {
+  const glm::vec3 base = glm::floor(p);
+  float f[3] = {1e30f, 1e30f, 1e30f};
+  float nearest_value = 0.0f;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const auto x = static_cast<std::int32_t>(base.x) + dx, y = static_cast<std::int32_t>(base.y) + dy,
+                   z = static_cast<std::int32_t>(base.z) + dz;
+        const glm::vec3 point(float(x) + cell_random(x, y, z, 1), float(y) + cell_random(x, y, z, 2),
+                              float(z) + cell_random(x, y, z, 3));
+        float d = glm::length(p - point);
+        if (d < f[0]) nearest_value = cell_random(x, y, z, 4);
+        for (int k = 0; k < 3; ++k)
+          if (d < f[k]) std::swap(d, f[k]);
+      }
+  if (t.solid) return nearest_value;
+  return std::clamp(t.form.x * f[0] + t.form.y * f[1] + t.form.z * f[2], 0.0f, 1.0f);
+}
+
 float pattern_value(const Texture& t, glm::vec3 p) {
   switch (t.pattern) {
+    case Pattern::radial: {
+      const float turn = std::atan2(-p.z, p.x) / 6.2831853f;
+      return turn < 0.0f ? turn + 1.0f : turn;
+    }
+    case Pattern::ripples: return waves_value(p, false);
+    case Pattern::waves: return waves_value(p, true);
+    case Pattern::crackle: return crackle_value(t, p);
     case Pattern::gradient: return frac(glm::dot(p, t.direction));
     case Pattern::bozo:
     case Pattern::spotted: return gradient_noise(p);
@@ -139,6 +194,13 @@ float pattern_value(const Texture& t, glm::vec3 p) {
   }
 }
 
+// A map pattern's value with its frequency and phase.
+float map_value(const Texture& t, glm::vec3 p) {
+  const float v = pattern_value(t, p);
+  if (t.frequency == 1.0f && t.phase == 0.0f) return v;
+  return frac(t.frequency * v + t.phase);
+}
+
 // An image_map's place (u, v) of pattern point p, or false where the mapping has none (the axis, the origin).
 bool image_place(const Texture& t, glm::vec3 p, float& u, float& v) {
   if (t.mapping == ImageMapping::planar) {
@@ -158,6 +220,86 @@ bool image_place(const Texture& t, glm::vec3 p, float& u, float& v) {
     v = p.y;
   }
   return true;
+}
+
+
+// The cell patterns: a listed colour (or layer) per cell.
+bool cell_pattern(Pattern p) { return p == Pattern::checker || p == Pattern::hexagon || p == Pattern::brick; }
+
+// Which listed colour or layer a cell pattern takes at pattern point p.
+std::size_t cell_of(const Texture& t, glm::vec3 p) {
+  switch (t.pattern) {
+    case Pattern::checker: {
+      // A small offset before the floor, so that a surface lying on a cell boundary (a floor at y = 0) falls in
+      // one cell whatever the rounding of its points.
+      constexpr float kOffset = 1e-4f;
+      const double sum = std::floor(p.x + kOffset) + std::floor(p.y + kOffset) + std::floor(p.z + kOffset);
+      return std::fmod(std::abs(sum), 2.0) == 1.0 ? 1 : 0;
+    }
+    case Pattern::hexagon: return hexagon_cell(p.x, p.z);
+    case Pattern::brick: return in_mortar(t, p) ? 0 : 1;
+    default: return 0;
+  }
+}
+
+// A texture's pattern point of point q of its parent's space (the world for a mesh's texture).
+glm::vec3 pattern_point(const Texture& t, glm::vec3 q) {
+  glm::vec3 p = glm::vec3(t.pattern_from_world * glm::vec4(q, 1.0f));
+  if (t.turbulence != glm::vec3(0.0f)) p += turbulence_displacement(t, p);
+  return p;
+}
+
+// The colour at pattern point p of a texture without layers.
+glm::vec3 colour_at(const Texture& t, glm::vec3 p) {
+  if (cell_pattern(t.pattern)) return listed(t, cell_of(t, p));
+  switch (t.pattern) {
+    case Pattern::plain: return listed(t, 0);
+    case Pattern::image: {
+      float u = 0.0f, v = 0.0f;
+      if (!t.image || !image_place(t, p, u, v)) return glm::vec3(0.0f);
+      return image_colour(*t.image, u, v, t.interpolate, t.once);
+    }
+    default: return map_colour(t.map, map_value(t, p));
+  }
+}
+
+// A patterned texture's value at pattern point p: `f` of the layer the pattern takes there, or of the two its
+// value lies between, blended linearly as a colour map's colours are.
+template <class F>
+glm::vec3 of_layers(const Texture& t, glm::vec3 p, F f) {
+  const std::size_t n = t.layers.size();
+  if (cell_pattern(t.pattern)) return f(t.layers[std::min(cell_of(t, p), n - 1)], p);
+  const float v = t.pattern == Pattern::plain ? 0.0f : map_value(t, p);
+  auto place = [&](std::size_t i) { return i < t.layer_values.size() ? t.layer_values[i] : float(i) / float(n); };
+  if (v <= place(0)) return f(t.layers.front(), p);
+  for (std::size_t i = 1; i < n; ++i) {
+    if (v > place(i)) continue;
+    const float width = place(i) - place(i - 1);
+    const float s = width > 0.0f ? (v - place(i - 1)) / width : 1.0f;
+    if (s <= 0.0f) return f(t.layers[i - 1], p);
+    if (s >= 1.0f) return f(t.layers[i], p);
+    return (1.0f - s) * f(t.layers[i - 1], p) + s * f(t.layers[i], p);
+  }
+  return f(t.layers.back(), p);
+}
+
+glm::vec3 colour_in(const Texture& t, glm::vec3 q) {
+  const glm::vec3 p = pattern_point(t, q);
+  if (t.layers.empty()) return colour_at(t, p);
+  return of_layers(t, p, [](const Texture& l, glm::vec3 x) { return colour_in(l, x); });
+}
+
+glm::vec3 reflectance_in(const Texture& t, glm::vec3 q) {
+  const glm::vec3 p = pattern_point(t, q);
+  if (t.layers.empty()) return glm::clamp(colour_at(t, p) * t.diffuse, glm::vec3(0.0f), glm::vec3(0.999f));
+  return of_layers(t, p, [](const Texture& l, glm::vec3 x) { return reflectance_in(l, x); });
+}
+
+glm::vec3 emission_in(const Texture& t, glm::vec3 q) {
+  const glm::vec3 p = pattern_point(t, q);
+  if (t.pattern == Pattern::plain) return glm::max(t.emission, glm::vec3(0.0f));
+  if (t.layers.empty()) return glm::max(colour_at(t, p) * t.emission, glm::vec3(0.0f));
+  return of_layers(t, p, [](const Texture& l, glm::vec3 x) { return emission_in(l, x); });
 }
 
 }  // namespace
@@ -212,30 +354,15 @@ float gradient_noise(glm::vec3 p) {
   return std::clamp(0.5f + 0.5f * n, 0.0f, 1.0f);
 }
 
-glm::vec3 texture_colour(const Texture& t, glm::vec3 world) {
-  glm::vec3 p = glm::vec3(t.pattern_from_world * glm::vec4(world, 1.0f));
-  if (t.turbulence != glm::vec3(0.0f)) p += turbulence_displacement(t, p);
-  switch (t.pattern) {
-    case Pattern::checker: {
-      // A small offset before the floor, so that a surface lying on a cell boundary (a floor at y = 0) falls in
-      // one cell whatever the rounding of its points.
-      constexpr float kOffset = 1e-4f;
-      const double sum = std::floor(p.x + kOffset) + std::floor(p.y + kOffset) + std::floor(p.z + kOffset);
-      return listed(t, std::fmod(std::abs(sum), 2.0) == 1.0 ? 1 : 0);
-    }
-    case Pattern::hexagon: return listed(t, hexagon_cell(p.x, p.z));
-    case Pattern::brick: return listed(t, in_mortar(t, p) ? 0 : 1);
-    case Pattern::image: {
-      float u = 0.0f, v = 0.0f;
-      if (!t.image || !image_place(t, p, u, v)) return glm::vec3(0.0f);
-      return image_colour(*t.image, u, v, t.interpolate, t.once);
-    }
-    default: return map_colour(t.map, pattern_value(t, p));
-  }
-}
+glm::vec3 texture_colour(const Texture& t, glm::vec3 world) { return colour_in(t, world); }
 
-glm::vec3 texture_reflectance(const Texture& t, glm::vec3 p) {
-  return glm::clamp(texture_colour(t, p) * t.diffuse, glm::vec3(0.0f), glm::vec3(0.999f));
+glm::vec3 texture_reflectance(const Texture& t, glm::vec3 p) { return reflectance_in(t, p); }
+
+glm::vec3 texture_emission(const Texture& t, glm::vec3 p) { return emission_in(t, p); }
+
+bool texture_emits(const Texture& t) {
+  if (t.layers.empty()) return t.emission.x > 0.0f || t.emission.y > 0.0f || t.emission.z > 0.0f;
+  return std::any_of(t.layers.begin(), t.layers.end(), [](const Texture& l) { return texture_emits(l); });
 }
 
 }  // namespace thrifty::scene

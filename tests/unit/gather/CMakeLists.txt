@@ -12,3 +12,9 @@ target_link_libraries(light_is_right_test PRIVATE thrifty_gather thrifty_lang GT
 target_include_directories(light_is_right_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/final_gather)
 target_compile_definitions(light_is_right_test PRIVATE THRIFTY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(light_is_right_test PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+
+# POV-Ray scenes of the project's own, solved and rendered whole (no_shadow, patterned textures): labelled slow.
+add_executable(povray_render_test povray_render_test.cpp)
+target_link_libraries(povray_render_test PRIVATE thrifty_gather thrifty_lang GTest::gtest GTest::gtest_main)
+target_compile_definitions(povray_render_test PRIVATE THRIFTY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(povray_render_test PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)

@@ -347,16 +347,20 @@ TEST(PovOldForms, DefaultWithoutHashAndDiscHole) {
             std::string::npos);
 }
 
-// A patterned texture shows its first texture (one warning): checker with nested textures, and texture_map.
-TEST(PovTexturePatterns, FirstTextureShown) {
+// A patterned texture is drawn (no warning): checker with nested textures, and texture_map; the solution's
+// material is the mean of the textures.
+TEST(PovTexturePatterns, PatternedTexturesDrawn) {
   ParseResult r = parse_snippet(
       "box { 0, 1 texture { checker texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb 1 } } } }\n"
       "box { 2, 3 texture { gradient x texture_map { [0.2 pigment { rgb <0, 1, 0> }] [0.8 pigment { rgb 1 }] } } }\n");
   ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
   EXPECT_NEAR(r.scene.materials[r.scene.meshes[1].material].diffuse.x, 0.6, 1e-6);
+  EXPECT_NEAR(r.scene.materials[r.scene.meshes[1].material].diffuse.y, 0.3, 1e-6);
+  EXPECT_NEAR(r.scene.materials[r.scene.meshes[2].material].diffuse.x, 0.3, 1e-6);
   EXPECT_NEAR(r.scene.materials[r.scene.meshes[2].material].diffuse.y, 0.6, 1e-6);
-  EXPECT_EQ(warnings_of(r), "patterned textures ('checker' here) show their first texture: texture detail is not "
-                            "shown yet (reported once)\n");
+  EXPECT_NE(r.scene.meshes[1].texture, scene::kNoTexture);
+  EXPECT_NE(r.scene.meshes[2].texture, scene::kNoTexture);
+  EXPECT_EQ(warnings_of(r), "");
 }
 
 // #fopen / #write / #fclose are read and ignored with one warning; #read is refused.

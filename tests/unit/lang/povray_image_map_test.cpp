@@ -120,6 +120,13 @@ TEST(PovImageMap, Decoding) {
   Parsed old = parse_beside(tile, "#version 3.6;\nbox { 0, 1 pigment { image_map { png \"grey.png\" } } }\n");
   ASSERT_NE(old.texture, nullptr) << old.result.diagnostics.format_all();
   EXPECT_NEAR(scene::texture_colour(*old.texture, {0.5f, 0.5f, 0}).x, encoded, 1e-4f);
+  // `gamma srgb` decodes through the sRGB curve whatever the version (here 3.6, whose default is the raw values),
+  // with settings after it.
+  Parsed named = parse_beside(
+      tile, "#version 3.6;\nbox { 0, 1 pigment { image_map { png \"grey.png\" gamma srgb interpolate 2 } } }\n");
+  ASSERT_NE(named.texture, nullptr) << named.result.diagnostics.format_all();
+  EXPECT_TRUE(named.texture->interpolate);
+  EXPECT_NEAR(scene::texture_colour(*named.texture, {0.5f, 0.5f, 0}).x, gather::linear_from_srgb(encoded), 1e-4f);
 }
 
 // Spherical (map_type 1): u the angle round y from +x toward +z, v from the south pole (0) to the north (1);

@@ -162,6 +162,27 @@ TEST(PovScenes, SkySphereIsAnEmittingDome) {
   EXPECT_GT(dome_radius, plane_extent);
 }
 
+// no_shadow marks the meshes it is written on (a union's children, a CSG result's parts) as casting no shadow,
+// silently; `no_shadow off` and objects without it cast shadows.
+TEST(PovScenes, NoShadowMarksItsMeshes) {
+  ParseResult r = parse_snippet(
+      "box { 0, 1 no_shadow }\n"
+      "sphere { 0, 1 no_shadow off }\n"
+      "union { box { 0, 1 } box { 2, 3 } no_shadow }\n"
+      "difference { box { 0, 2 } box { 1, 3 } no_shadow }\n"
+      "box { 5, 6 }\n",
+      ParseOptions{});
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.diagnostics.format_all(), "");
+  const std::vector<scene::Mesh>& m = r.scene.meshes;
+  ASSERT_GE(m.size(), 7u);  // the snippet's light, box, sphere, the union's two, the difference's parts, box
+  EXPECT_TRUE(m[0].casts_shadow);
+  EXPECT_FALSE(m[1].casts_shadow);
+  EXPECT_TRUE(m[2].casts_shadow);
+  for (std::size_t i = 3; i + 1 < m.size(); ++i) EXPECT_FALSE(m[i].casts_shadow) << i;
+  EXPECT_TRUE(m.back().casts_shadow);
+}
+
 // The example POV-Ray scene parses with no error or warning: camera, a light_source and an emitting panel.
 TEST(PovScenes, ExampleRoomParsesCleanly) {
   ParseResult r = parse_file(std::string(THRIFTY_SOURCE_DIR) + "/scenes/povray/room.pov");

@@ -142,7 +142,8 @@ TEST(PovTextures, HexagonAndBrick) {
 
 // The noise patterns read their map and turbulence; their values stay within the map's colours and are smooth.
 TEST(PovTextures, NoisePatterns) {
-  for (const char* name : {"bozo", "spotted", "wood", "marble", "onion", "leopard", "granite", "agate"}) {
+  for (const char* name : {"bozo", "spotted", "wood", "marble", "onion", "leopard", "granite", "agate", "ripples",
+                           "waves", "crackle"}) {
     scene::Texture t = last_texture(std::string("box { 0, 1 pigment { ") + name +
                                     " color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.3 octaves 4 scale 0.5 } }\n");
     EXPECT_EQ(t.turbulence, glm::vec3(0.3f)) << name;
@@ -162,22 +163,117 @@ TEST(PovTextures, NoisePatterns) {
   EXPECT_FLOAT_EQ(scene::gradient_noise({1.0f, 2.0f, -3.0f}), 0.5f);
 }
 
+// radial: the angle round y as a fraction of a turn, 0 at +x, 0.25 at -z, 0.5 at -x, 0.75 at +z (POV-Ray's
+// documented layout); frequency and phase repeat and shift the map.
+TEST(PovTextures, RadialFrequencyPhase) {
+  scene::Texture t = last_texture("box { -1, 1 pigment { radial color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+  EXPECT_NEAR(scene::texture_colour(t, {1.0f, 0.3f, -1e-4f}).x, 0.0f, 1e-3f);
+  EXPECT_NEAR(scene::texture_colour(t, {0.0f, 0.3f, -1.0f}).x, 0.25f, 1e-5f);
+  EXPECT_NEAR(scene::texture_colour(t, {-1.0f, -0.2f, 0.0f}).x, 0.5f, 1e-5f);
+  EXPECT_NEAR(scene::texture_colour(t, {0.0f, 0.0f, 1.0f}).x, 0.75f, 1e-5f);
+  scene::Texture f = last_texture(
+      "box { -1, 1 pigment { radial frequency 2 phase 0.1 color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+  EXPECT_FLOAT_EQ(f.frequency, 2.0f);
+  EXPECT_NEAR(scene::texture_colour(f, {0.0f, 0.0f, -1.0f}).x, 0.6f, 1e-5f);   // frac(2 * 0.25 + 0.1)
+  EXPECT_NEAR(scene::texture_colour(f, {0.0f, 0.0f, 1.0f}).x, 0.6f, 1e-5f);    // frac(2 * 0.75 + 0.1)
+}
+
+// crackle: F2 - F1 by default (0 on the cracks, so its darkest values are thin lines), `form` weighs F1, F2, F3,
+// and `solid` gives each cell one value, so the value is constant over most small steps.
+TEST(PovTextures, CrackleFormAndSolid) {
+  scene::Texture cracks = last_texture("box { 0, 1 pigment { crackle color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+  scene::Texture near = last_texture(
+      "box { 0, 1 pigment { crackle form <1, 0, 0> color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+  scene::Texture solid = last_texture("box { 0, 1 pigment { crackle solid color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+  EXPECT_EQ(near.form, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_TRUE(solid.solid);
+  int same = 0, differ = 0;
+  for (int i = 0; i < 400; ++i) {
+    const glm::vec3 p(0.013f * i, 0.007f * i, 0.011f * i);
+    const float a = scene::texture_colour(solid, p).x, b = scene::texture_colour(solid, p + glm::vec3(0.01f, 0, 0)).x;
+    (a == b ? same : differ) += 1;
+    // F2 - F1 and F1 differ: the cracks' value is not the distance to the nearest point.
+    EXPECT_GE(scene::texture_colour(cracks, p).x, 0.0f);
+  }
+  EXPECT_GT(same, 350);
+  EXPECT_GT(differ, 0);
+  float gap = 0.0f;
+  for (int i = 0; i < 100; ++i) {
+    const glm::vec3 p(0.031f * i, 0.017f * i, 0.023f * i);
+    gap = std::max(gap, std::abs(scene::texture_colour(cracks, p).x - scene::texture_colour(near, p).x));
+  }
+  EXPECT_GT(gap, 0.1f);
+}
+
+// Patterned textures: checker of whole textures chooses a texture per cell, with its own finish (reflectance and
+// emission); the solution's material is the mean of the two.
+TEST(PovTextures, CheckerOfTextures) {
+  const scene::Material* m = nullptr;
+  scene::Texture t = last_texture(
+      "box { -2, 2 texture { checker texture { pigment { rgb <1, 0, 0> } finish { diffuse 0.5 } }\n"
+      "  texture { pigment { rgb 1 } finish { diffuse 0.8 emission 0.25 } } scale 0.5 } }\n",
+      &m);
+  ASSERT_EQ(t.layers.size(), 2u);
+  expect_near(m->diffuse, {0.65f, 0.4f, 0.4f});
+  expect_near(m->emission, glm::vec3(0.125f));
+  expect_near(scene::texture_reflectance(t, {0.25f, 0.25f, 0.25f}), {0.5f, 0.0f, 0.0f});  // pattern (.5, .5, .5)
+  expect_near(scene::texture_reflectance(t, {0.75f, 0.25f, 0.25f}), glm::vec3(0.8f));     // pattern (1.5, .5, .5)
+  expect_near(scene::texture_emission(t, {0.25f, 0.25f, 0.25f}), glm::vec3(0.0f));
+  expect_near(scene::texture_emission(t, {0.75f, 0.25f, 0.25f}), glm::vec3(0.25f));
+  EXPECT_TRUE(scene::texture_emits(t));
+}
+
+// texture_map: the textures at their places, blended between (here by gradient x); a declared texture, a texture
+// body written bare in the entry, and a layer that is itself patterned (a checker pigment) all take part.
+TEST(PovTextures, TextureMapBlendsTextures) {
+  const scene::Material* m = nullptr;
+  scene::Texture t = last_texture(
+      "#declare White = texture { pigment { rgb 1 } finish { diffuse 0.5 } }\n"
+      "box { 0, 1 texture { gradient x texture_map { [0.2 pigment { rgb <0, 0.9, 0> } finish { diffuse 1 }]\n"
+      "  [0.6 White] [1 pigment { checker rgb 0, rgb 1 scale 0.25 } finish { diffuse 1 }] } } }\n",
+      &m);
+  ASSERT_EQ(t.layers.size(), 3u);
+  expect_near(scene::texture_reflectance(t, {0.1f, 0.5f, 0.5f}), {0.0f, 0.9f, 0.0f});
+  expect_near(scene::texture_reflectance(t, {0.4f, 0.5f, 0.5f}), {0.25f, 0.7f, 0.25f});  // halfway
+  expect_near(scene::texture_reflectance(t, {0.6f, 0.5f, 0.5f}), glm::vec3(0.5f));
+  // Between White and the checker: 0.75 of the checker's cell at x = 0.9.
+  const glm::vec3 at(0.9f, 0.05f, 0.05f);  // checker cell floor(3.6) + 0 + 0 = 3: odd, white
+  expect_near(scene::texture_reflectance(t, at), glm::vec3(0.25f * 0.5f + 0.75f * 0.999f));
+  expect_near(m->diffuse, {1.0f / 3.0f, 1.9f / 3.0f, 1.0f / 3.0f});
+}
+
+// A patterned texture thrifty does not draw shows its first texture, with one warning (exact text).
+TEST(PovTextures, UndrawnTexturePatternShowsItsFirstTexture) {
+  ParseResult r = parse_snippet(
+      "box { 0, 1 texture { cells texture_map { [0.2 pigment { rgb <0, 1, 0> }] [0.8 pigment { rgb 1 }] } } }\n"
+      "box { 0, 1 texture { cells texture_map { [0.2 pigment { rgb <0, 1, 0> }] [0.8 pigment { rgb 1 }] } } }\n");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
+  EXPECT_EQ(r.diagnostics.format_all(),
+            "t.scene:3:12: warning: patterned textures ('cells' here) show their first texture: thrifty does not "
+            "draw this pattern of whole textures yet (reported once)\n"
+            "  box { 0, 1 texture { cells texture_map { [0.2 pigment { rgb <0, 1, 0> }] [0.8 pigment { rgb 1 }] } "
+            "} }\n"
+            "             ^\n");
+  EXPECT_EQ(r.scene.meshes.back().texture, scene::kNoTexture);
+  expect_near(r.scene.materials[r.scene.meshes.back().material].diffuse, {0.0f, 0.6f, 0.0f});
+}
+
 // A pattern not drawn yet shows its mean colour with one warning per pattern kind, exact text.
 TEST(PovTextures, UndrawnPatternsWarnOncePerKind) {
   ParseResult r = parse_snippet(
-      "box { 0, 1 pigment { ripples color_map { [0 rgb 1] [1 rgb 0] } } }\n"
-      "box { 0, 1 pigment { ripples color_map { [0 rgb 1] [1 rgb 0] } } }\n"
-      "box { 0, 1 pigment { radial color_map { [0 rgb <1, 0, 0>] [1 rgb 0] } } finish { diffuse 1 } }\n"
+      "box { 0, 1 pigment { cells color_map { [0 rgb 1] [1 rgb 0] } } }\n"
+      "box { 0, 1 pigment { cells color_map { [0 rgb 1] [1 rgb 0] } } }\n"
+      "box { 0, 1 pigment { wrinkles color_map { [0 rgb <1, 0, 0>] [1 rgb 0] } } finish { diffuse 1 } }\n"
       "box { 0, 1 pigment { checker rgb 1, rgb 0 } }\n");
   ASSERT_TRUE(r.ok()) << r.diagnostics.format_all();
   EXPECT_EQ(r.diagnostics.format_all(),
-            "t.scene:3:12: warning: pigment pattern 'ripples' is not drawn yet: it shows the mean of the colours it "
+            "t.scene:3:12: warning: pigment pattern 'cells' is not drawn yet: it shows the mean of the colours it "
             "lists (reported once per pattern)\n"
-            "  box { 0, 1 pigment { ripples color_map { [0 rgb 1] [1 rgb 0] } } }\n"
+            "  box { 0, 1 pigment { cells color_map { [0 rgb 1] [1 rgb 0] } } }\n"
             "             ^\n"
-            "t.scene:5:12: warning: pigment pattern 'radial' is not drawn yet: it shows the mean of the colours it "
+            "t.scene:5:12: warning: pigment pattern 'wrinkles' is not drawn yet: it shows the mean of the colours it "
             "lists (reported once per pattern)\n"
-            "  box { 0, 1 pigment { radial color_map { [0 rgb <1, 0, 0>] [1 rgb 0] } } finish { diffuse 1 } }\n"
+            "  box { 0, 1 pigment { wrinkles color_map { [0 rgb <1, 0, 0>] [1 rgb 0] } } finish { diffuse 1 } }\n"
             "             ^\n");
   const std::size_t n = r.scene.meshes.size();
   EXPECT_EQ(r.scene.meshes[n - 2].texture, scene::kNoTexture);

@@ -93,5 +93,33 @@ TEST(RayTracer, EmptySceneBlocksNothing) {
   EXPECT_FALSE(tracer.intersect({0, 0, 0}, {1, 0, 0}).valid);
 }
 
+// A no_shadow blocker (POV-Ray's no_shadow, docs/povray.md): camera queries meet it, every other query passes
+// through it, front-only or not; the floor under it stays an ordinary blocker.
+TEST(RayTracer, NoShadowTrianglesAreSeenByCameraQueriesOnly) {
+  const std::vector<std::uint8_t> no_shadow{0, 0, 1, 1};
+  for (const std::vector<std::uint8_t>& front_only :
+       {std::vector<std::uint8_t>{}, std::vector<std::uint8_t>{0, 0, 1, 1}}) {
+    RayTracer tracer(floor_and_blocker(), front_only, no_shadow);
+    EXPECT_FALSE(tracer.occluded({0.5f, 0.5f, 0.0f}, {0.5f, 0.5f, 2.0f}));
+    std::vector<Segment> segments{{{0.5f, 0.5f, 0.0f}, {0.5f, 0.5f, 2.0f}}, {{0.5f, 0.5f, 2.0f}, {0.5f, 0.5f, -1.0f}}};
+    std::vector<std::uint8_t> blocked(2);
+    tracer.occluded(segments, blocked);
+    EXPECT_EQ(blocked[0], 0);
+    EXPECT_EQ(blocked[1], 1);  // the floor still blocks
+    const Hit through = tracer.intersect({0.5f, 0.5f, 5.0f}, {0, 0, -1});
+    ASSERT_TRUE(through.valid);
+    EXPECT_LT(through.triangle, 2u);
+    EXPECT_NEAR(through.t, 5.0f, 1e-5f);
+    const Hit seen = tracer.intersect_seen({0.5f, 0.5f, 5.0f}, {0, 0, -1});
+    ASSERT_TRUE(seen.valid);
+    EXPECT_GE(seen.triangle, 2u);
+    EXPECT_NEAR(seen.t, 4.0f, 1e-5f);
+    EXPECT_FALSE(tracer.nearest_blocker_to_end({0.5f, 0.5f, 0.0f}, {0.5f, 0.5f, 2.0f}).valid);
+    EXPECT_FALSE(tracer.back_at({0.5f, 0.5f, 0.5f}, {0, 0, 1}, 0.5f, 0.01f));  // the blocker's back is not met
+  }
+  // Without the flags the same blocker blocks (the test's own check).
+  EXPECT_TRUE(RayTracer(floor_and_blocker()).occluded({0.5f, 0.5f, 0.0f}, {0.5f, 0.5f, 2.0f}));
+}
+
 }  // namespace
 }  // namespace thrifty::solver
