@@ -258,6 +258,14 @@ TEST(PovTextures, UndrawnTexturePatternShowsItsFirstTexture) {
   expect_near(r.scene.materials[r.scene.meshes.back().material].diffuse, {0.0f, 0.6f, 0.0f});
 }
 
+// A texture_map entry that is not a texture is an error at its place (exact text).
+TEST(PovTextures, TextureMapEntryMustBeATexture) {
+  EXPECT_EQ(testing::errors_of("box { 0, 1 texture { gradient x texture_map { [0.2 rgb 1] [0.8 pigment { rgb 1 }] } } }\n"),
+            "t.scene:1:52: error: expected a texture in a texture_map entry, found a vector\n"
+            "  box { 0, 1 texture { gradient x texture_map { [0.2 rgb 1] [0.8 pigment { rgb 1 }] } } }\n"
+            "                                                     ^\n");
+}
+
 // A pattern not drawn yet shows its mean colour with one warning per pattern kind, exact text.
 TEST(PovTextures, UndrawnPatternsWarnOncePerKind) {
   ParseResult r = parse_snippet(
