@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -65,7 +66,7 @@ glm::vec3 PathTracer::direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self,
   float cos_x = glm::dot(n, w);
   float cos_y = -glm::dot(light.normal, w);  // emission is front-only
   if (cos_x <= 0.0f || cos_y <= 0.0f) return glm::vec3(0.0f);
-  if (geometry_.tracer.occluded(x, y)) return glm::vec3(0.0f);
+  if (geometry_.tracer.occluded(x, y, self, e)) return glm::vec3(0.0f);
   float pdf_light = area_pdf_[e] * r2 / cos_y;
   float pdf_bsdf = cos_x * glm::one_over_pi<float>();
   return light.Be * glm::one_over_pi<float>() * (cos_x / pdf_light * power_heuristic(pdf_light, pdf_bsdf));
@@ -74,9 +75,10 @@ glm::vec3 PathTracer::direct_light(glm::vec3 x, glm::vec3 n, std::uint32_t self,
 glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertexSample* first) const {
   glm::vec3 L(0.0f), beta(1.0f);
   glm::vec3 origin = ray.origin, dir = ray.direction;
+  std::uint32_t origin_triangle = solver::kNoTriangle;  // the camera's; then the triangle the path left
   float pdf_bsdf = 0.0f;  // solid-angle density of the bounce that chose `dir`; unused on the primary ray
   for (int bounce = 0;; ++bounce) {
-    solver::Hit hit = geometry_.tracer.intersect(origin, dir);
+    solver::Hit hit = geometry_.tracer.intersect(origin, dir, std::numeric_limits<float>::infinity(), origin_triangle);
     if (!hit.valid) break;
     const solver::InputTriangle& tri = geometry_.triangles[hit.triangle];
     glm::vec3 x = origin + hit.t * dir;
@@ -104,6 +106,7 @@ glm::vec3 PathTracer::radiance(const Ray& ray, SampleRng& rng, const FirstVertex
     if (!(pdf_bsdf > 0.0f)) break;
     beta = reflect;
     origin = x;
+    origin_triangle = hit.triangle;
     if (bounce + 1 >= kRouletteAfter) {
       // Survival by the vertex's albedo: the path ends at the rate its energy decays, and the throughput of a
       // survivor stays near its value at the first roulette instead of jumping up.

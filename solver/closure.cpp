@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
@@ -31,7 +32,7 @@ float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& ligh
   std::vector<glm::vec3>& origins = probes.points;
   rays += 3 * static_cast<std::uint32_t>(probes.tested);
   if (origins.empty()) return 0.0f;
-  for (glm::vec3& o : origins) o += geometry.tracer.epsilon() * leaf.normal;
+  for (glm::vec3& o : origins) o += geometry.tracer.epsilon_at(o, leaf.input_triangle) * leaf.normal;
   rays += kClosureRays;
   const auto open = static_cast<std::uint32_t>(origins.size());
   numerics::CounterStream stream(numerics::hash_combine(state.seed ^ kClosureSalt, id), 1, 0);
@@ -42,7 +43,7 @@ float trace_leaf(const SolverState& state, const std::vector<std::uint8_t>& ligh
     const glm::vec2 u((k % kColumns + jitter.x) / kColumns, (k / kColumns + jitter.y) / (kClosureRays / kColumns));
     const glm::vec3 o = origins[stream.below(open)];
     const glm::vec3 d = numerics::cosine_direction(leaf.normal, u);
-    const Hit hit = geometry.tracer.intersect(o, d);
+    const Hit hit = geometry.tracer.intersect(o, d, std::numeric_limits<float>::infinity(), leaf.input_triangle);
     if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) >= 0.0f) continue;
     const NodeId at = leaf_containing(state.solution, state.solution.triangle_root[hit.triangle], o + hit.t * d);
     if (light[at]) continue;

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -45,6 +48,11 @@ Node surface_root(const InputTriangle& t, std::uint32_t index, NodeId parent) {
 // Ranges of at least this many triangles sort and build their two halves as parallel tasks.
 constexpr std::size_t kParallelRange = 4096;
 
+// A range whose largest member is this many times its smallest tries a split by size (split_point).
+constexpr float kSizeSpread = 100.0f;
+// The split by size is taken when it costs less than this share of the median split (spread_cost).
+constexpr double kSizeSplitGain = 0.25;
+
 class BvhBuilder {
  public:
   explicit BvhBuilder(SolverState& state) : state_(state), tris_(state.geometry.triangles) {}
@@ -57,6 +65,12 @@ class BvhBuilder {
     sol.triangle_root.assign(n, kNoNode);
     centroids_.resize(n);
     for (std::size_t i = 0; i < n; ++i) centroids_[i] = (tris_[i].p[0] + tris_[i].p[1] + tris_[i].p[2]) / 3.0f;
+    sizes_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec3* p = tris_[i].p;
+      sizes_[i] = std::max(glm::length(glm::max(p[0], glm::max(p[1], p[2])) - glm::min(p[0], glm::min(p[1], p[2]))),
+                           std::numeric_limits<float>::min());
+    }
     sol.nodes.clear();
     state_.extra.clear();
     state_.member_cdf.assign(1, 0.0);
@@ -154,9 +168,58 @@ class BvhBuilder {
     if (root) {
       auto emits = [&](std::uint32_t t) { return tris_[t].Be.x > 0.0f || tris_[t].Be.y > 0.0f || tris_[t].Be.z > 0.0f; };
       auto split = std::stable_partition(first, last, emits);
-      if (split != first && split != last) mid = static_cast<std::size_t>(split - sol.cluster_members.begin());
+      if (split != first && split != last) return static_cast<std::size_t>(split - sol.cluster_members.begin());
     }
-    return mid;
+    return by_size(begin, end, mid);
+  }
+
+  // How badly a split's members fit their clusters: the sum over members of their cluster's box diagonal over the
+  // member's own size. A small object inside a huge sky sphere is the case it exists for.
+  double spread_cost(const std::uint32_t* members, std::size_t count, std::size_t mid) const {
+    double cost = 0.0;
+    for (const auto [from, to] : {std::pair<std::size_t, std::size_t>{0, mid}, {mid, count}}) {
+      glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+      double inverse = 0.0;
+      for (std::size_t i = from; i < to; ++i) {
+        for (const glm::vec3& p : tris_[members[i]].p) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        inverse += 1.0 / sizes_[members[i]];
+      }
+      cost += static_cast<double>(glm::length(hi - lo)) * inverse;
+    }
+    return cost;
+  }
+
+  // A split by size instead of the median one (whose order the range holds), where members of very different
+  // sizes share the range: a POV-Ray sky sphere of radius 30000 round a set of unit-size objects at its centre.
+  // Every median split through the centre puts the set in with half the sky, and such a cluster, its area all
+  // sky, carries the set's light as the sky's (dark) mean: the set lost its indirect light (issue 13). The
+  // members sorted by size split at the widest ratio between neighbours; the split is taken if its spread_cost
+  // is under kSizeSplitGain of the median's, which ordinary scenes (a room and its furniture) do not reach.
+  std::size_t by_size(std::size_t begin, std::size_t end, std::size_t mid) {
+    Solution& sol = state_.solution;
+    const std::size_t count = end - begin;
+    if (count < 3) return mid;
+    float smallest = std::numeric_limits<float>::max(), largest = 0.0f;
+    for (std::size_t i = begin; i < end; ++i) {
+      smallest = std::min(smallest, sizes_[sol.cluster_members[i]]);
+      largest = std::max(largest, sizes_[sol.cluster_members[i]]);
+    }
+    if (!(largest > kSizeSpread * smallest)) return mid;
+    std::vector<std::uint32_t> sorted(sol.cluster_members.begin() + static_cast<std::ptrdiff_t>(begin),
+                                      sol.cluster_members.begin() + static_cast<std::ptrdiff_t>(end));
+    std::sort(sorted.begin(), sorted.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return sizes_[a] < sizes_[b] || (sizes_[a] == sizes_[b] && a < b);
+    });
+    std::size_t gap = 1;
+    float widest = 0.0f;
+    for (std::size_t i = 1; i < count; ++i) {
+      const float ratio = sizes_[sorted[i]] / sizes_[sorted[i - 1]];
+      if (ratio > widest) widest = ratio, gap = i;
+    }
+    const double median = spread_cost(sol.cluster_members.data() + begin, count, mid - begin);
+    if (!(spread_cost(sorted.data(), count, gap) < kSizeSplitGain * median)) return mid;
+    std::copy(sorted.begin(), sorted.end(), sol.cluster_members.begin() + static_cast<std::ptrdiff_t>(begin));
+    return begin + gap;
   }
 
   // Paper 2 / docs/solver.md S1: a cluster's area, mean emission and radiosity, largest reflectance, bounds.
@@ -244,6 +307,7 @@ class BvhBuilder {
   SolverState& state_;
   const std::vector<InputTriangle>& tris_;
   std::vector<glm::vec3> centroids_;
+  std::vector<float> sizes_;  ///< per input triangle: its corners' box diagonal
 };
 
 }  // namespace

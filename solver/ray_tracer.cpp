@@ -27,9 +27,14 @@ void on_device_error(void* user, RTCError code, const char* message) {
   if (errors->first.empty()) errors->first = "Embree error " + std::to_string(code) + ": " + (message ? message : "");
 }
 
-// Rays are shortened by this fraction of the scene's bounding-box diagonal at both ends, so that a ray leaving a
-// surface never hits that surface again, whatever the scene's scale.
+// Rays are shortened at each end by this share of the coordinates' magnitude there (docs/solver.md, "The
+// tracer's epsilon"): about 84 ulps of a float, so that a ray leaving a surface never meets that surface again,
+// whatever the scene's scale, and local, so that a huge sky sphere far away does not widen it near the objects.
 constexpr float kRelativeEpsilon = 1e-5f;
+// The floor under it, for a point at the very origin on a plane along the axes (exact in float there).
+constexpr float kSmallestEpsilon = 1e-20f;
+
+float largest_coordinate(glm::vec3 p) { return std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}); }
 
 RTCRay make_ray(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) {
   RTCRay ray;
@@ -93,8 +98,10 @@ struct RayTracer::Impl {
   DeviceErrors errors;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  float epsilon = 1e-6f;
   std::uint32_t triangles = 0;
+  /// Per soup triangle: the largest of its corners' coordinates weighted by its unit normal's, sum_k |c_k| |n_k|,
+  /// the magnitude whose rounding moves the triangle's plane in Embree's arithmetic (0 for a plane along the axes).
+  std::vector<float> plane_scale;
   TriangleSet sets[2];  ///< geometry 0: the ordinary triangles, geometry 1: the front-only ones
 
   ~Impl() {
@@ -110,7 +117,13 @@ struct RayTracer::Impl {
   void attach(std::span<const glm::vec3> corners, TriangleSet& set, unsigned id);
   Hit hit_of(const RTCRayHit& query) const;
   Hit nearest(const RTCRay& ray) const;
-  bool segment_ray(glm::vec3 from, glm::vec3 to, RTCRay& ray) const;
+  bool segment_ray(glm::vec3 from, glm::vec3 to, std::uint32_t from_triangle, std::uint32_t to_triangle,
+                   RTCRay& ray) const;
+  float epsilon_at(glm::vec3 p, std::uint32_t triangle) const {
+    float scale = largest_coordinate(p);
+    if (triangle < plane_scale.size()) scale = std::max(scale, plane_scale[triangle]);
+    return std::max(kRelativeEpsilon * scale, kSmallestEpsilon);
+  }
 };
 
 // The nearest hit of a finished query, or an invalid Hit.
@@ -136,13 +149,14 @@ Hit RayTracer::Impl::nearest(const RTCRay& ray) const {
     return hit_of(query);
 }
 
-// A segment's ray: direction = to - from, t in (0, 1) trimmed by epsilon at both ends.
-bool RayTracer::Impl::segment_ray(glm::vec3 from, glm::vec3 to, RTCRay& ray) const {
+// A segment's ray: direction = to - from, t in (0, 1) trimmed at each end by that end's epsilon.
+bool RayTracer::Impl::segment_ray(glm::vec3 from, glm::vec3 to, std::uint32_t from_triangle,
+                                  std::uint32_t to_triangle, RTCRay& ray) const {
     glm::vec3 d = to - from;
     float length = glm::length(d);
-    if (!(length > 2.0f * epsilon)) return false;
-    float trim = epsilon / length;
-    ray = make_ray(from, d, trim, 1.0f - trim);
+    const float near = epsilon_at(from, from_triangle), far = epsilon_at(to, to_triangle);
+    if (!(length > near + far)) return false;
+    ray = make_ray(from, d, near / length, 1.0f - far / length);
     return true;
 }
 
@@ -166,6 +180,11 @@ void RayTracer::Impl::attach(std::span<const glm::vec3> corners, TriangleSet& se
       indices[3 * t + k] = static_cast<unsigned>(3 * t + k);
     }
     set.normal.push_back(glm::cross(c[1] - c[0], c[2] - c[0]));
+    const float length = glm::length(set.normal.back());
+    const glm::vec3 n = length > 0.0f ? glm::abs(set.normal.back()) / length : glm::vec3(1.0f);
+    float scale = 0.0f;
+    for (int k = 0; k < 3; ++k) scale = std::max(scale, glm::dot(glm::abs(c[k]), n));
+    plane_scale[set.index[t]] = std::isfinite(scale) ? scale : 0.0f;
   }
   if (front_only) {
     rtcSetGeometryUserData(geometry, &set);
@@ -188,13 +207,7 @@ RayTracer::RayTracer(std::span<const glm::vec3> corners, std::span<const std::ui
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
 
   m.triangles = static_cast<std::uint32_t>(corners.size() / 3);
-  glm::vec3 lo(0.0f), hi(0.0f);
-  if (!corners.empty()) lo = hi = corners[0];
-  for (const glm::vec3& p : corners) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  m.epsilon = std::max(kRelativeEpsilon * glm::length(hi - lo), 1e-7f);
+  m.plane_scale.assign(m.triangles, 0.0f);
 
   for (std::uint32_t t = 0; t < m.triangles; ++t) m.sets[t < front_only.size() && front_only[t] ? 1 : 0].index.push_back(t);
   // Geometry id 0 holds the ordinary triangles, 1 the front-only ones.
@@ -208,10 +221,10 @@ RayTracer::~RayTracer() = default;
 RayTracer::RayTracer(RayTracer&&) noexcept = default;
 RayTracer& RayTracer::operator=(RayTracer&&) noexcept = default;
 
-Hit RayTracer::intersect(glm::vec3 origin, glm::vec3 direction, float t_max) const {
+Hit RayTracer::intersect(glm::vec3 origin, glm::vec3 direction, float t_max, std::uint32_t origin_triangle) const {
   float length = glm::length(direction);
   if (!(length > 0.0f) || impl_->triangles == 0) return {};
-  return impl_->nearest(make_ray(origin, direction, impl_->epsilon / length, t_max));
+  return impl_->nearest(make_ray(origin, direction, impl_->epsilon_at(origin, origin_triangle) / length, t_max));
 }
 
 bool RayTracer::back_at(glm::vec3 origin, glm::vec3 direction, float t, float tolerance) const {
@@ -225,9 +238,10 @@ bool RayTracer::back_at(glm::vec3 origin, glm::vec3 direction, float t, float to
   return ray.tfar < 0.0f;
 }
 
-bool RayTracer::occluded(glm::vec3 from, glm::vec3 to) const {
+bool RayTracer::occluded(glm::vec3 from, glm::vec3 to, std::uint32_t from_triangle,
+                         std::uint32_t to_triangle) const {
   RTCRay ray;
-  if (impl_->triangles == 0 || !impl_->segment_ray(from, to, ray)) return false;
+  if (impl_->triangles == 0 || !impl_->segment_ray(from, to, from_triangle, to_triangle, ray)) return false;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcOccluded1(impl_->scene, &context, &ray);
@@ -244,7 +258,9 @@ void RayTracer::occluded(std::span<const Segment> segments, std::span<std::uint8
     std::size_t end = std::min(segments.size(), start + kBatch), count = 0;
     for (std::size_t i = start; i < end; ++i) {
       blocked[i] = 0;
-      if (impl_->triangles > 0 && impl_->segment_ray(segments[i].from, segments[i].to, rays[count])) index[count++] = i;
+      const Segment& s = segments[i];
+      if (impl_->triangles > 0 && impl_->segment_ray(s.from, s.to, s.from_triangle, s.to_triangle, rays[count]))
+        index[count++] = i;
     }
     if (count == 0) continue;
     rtcOccluded1M(impl_->scene, &context, rays, static_cast<unsigned>(count), sizeof(RTCRay));
@@ -252,13 +268,20 @@ void RayTracer::occluded(std::span<const Segment> segments, std::span<std::uint8
   }
 }
 
-Hit RayTracer::nearest_blocker_to_end(glm::vec3 from, glm::vec3 to) const {
+Hit RayTracer::nearest_blocker_to_end(glm::vec3 from, glm::vec3 to, std::uint32_t from_triangle,
+                                      std::uint32_t to_triangle) const {
   RTCRay ray;
-  if (impl_->triangles == 0 || !impl_->segment_ray(to, from, ray)) return {};
+  if (impl_->triangles == 0 || !impl_->segment_ray(to, from, to_triangle, from_triangle, ray)) return {};
   return impl_->nearest(ray);
 }
 
-float RayTracer::epsilon() const { return impl_->epsilon; }
+float RayTracer::epsilon_at(glm::vec3 p, std::uint32_t triangle) const { return impl_->epsilon_at(p, triangle); }
+
+float RayTracer::epsilon_on(const glm::vec3 (&corner)[3], std::uint32_t triangle) const {
+  // epsilon_at grows with the largest coordinate, which over a triangle is largest at a corner.
+  return std::max({impl_->epsilon_at(corner[0], triangle), impl_->epsilon_at(corner[1], triangle),
+                   impl_->epsilon_at(corner[2], triangle)});
+}
 std::uint32_t RayTracer::triangle_count() const { return impl_->triangles; }
 
 }  // namespace thrifty::solver

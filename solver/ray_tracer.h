@@ -10,10 +10,16 @@
 
 namespace thrifty::solver {
 
-/// A segment whose interior is tested for blockers.
+/// No triangle: a point in space (a camera), or on a surface the caller does not know.
+inline constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
+
+/// A segment whose interior is tested for blockers. Each end may name the triangle it lies on, which can only
+/// widen the trim there (RayTracer::epsilon_at).
 struct Segment {
   glm::vec3 from;
   glm::vec3 to;
+  std::uint32_t from_triangle = kNoTriangle;
+  std::uint32_t to_triangle = kNoTriangle;
 };
 
 /// The nearest hit along a ray. Barycentrics: p = (1 - u - v) * corner0 + u * corner1 + v * corner2.
@@ -37,23 +43,33 @@ class RayTracer {
   RayTracer(RayTracer&&) noexcept;
   RayTracer& operator=(RayTracer&&) noexcept;
 
-  /// Nearest hit with t in (epsilon, t_max). `direction` need not be normalised; t is in its units.
-  Hit intersect(glm::vec3 origin, glm::vec3 direction,
-                float t_max = std::numeric_limits<float>::infinity()) const;
+  /// Nearest hit with t in (epsilon_at(origin, origin_triangle), t_max), both along `direction`, which need not be
+  /// normalised; t is in its units.
+  Hit intersect(glm::vec3 origin, glm::vec3 direction, float t_max = std::numeric_limits<float>::infinity(),
+                std::uint32_t origin_triangle = kNoTriangle) const;
   /// True if the back of a triangle (never of a front-only one) faces the ray within `tolerance` of `t` along it,
   /// t and tolerance in `direction`'s units. Where two faces coincide, intersect() reports either; this tells
   /// whether one of them is a back (docs/solver.md S6, "leaves across a contact").
   bool back_at(glm::vec3 origin, glm::vec3 direction, float t, float tolerance) const;
-  /// True if a triangle blocks the segment, excluding `epsilon()` at both ends.
-  bool occluded(glm::vec3 from, glm::vec3 to) const;
+  /// True if a triangle blocks the segment, excluding epsilon_at() of each end (and of its triangle) there.
+  bool occluded(glm::vec3 from, glm::vec3 to, std::uint32_t from_triangle = kNoTriangle,
+                std::uint32_t to_triangle = kNoTriangle) const;
   /// Batched: blocked[i] = occluded(segments[i]). Spans must have equal length.
   void occluded(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const;
-  /// The blocker nearest to `to` on the segment (from, to), both ends trimmed by `epsilon()`. If valid, the hit
+  /// The blocker nearest to `to` on the segment (from, to), each end trimmed by its epsilon_at(). If valid, the hit
   /// point is to + hit.t * (from - to): t is the fraction of the way back from `to` towards `from`.
-  Hit nearest_blocker_to_end(glm::vec3 from, glm::vec3 to) const;
+  Hit nearest_blocker_to_end(glm::vec3 from, glm::vec3 to, std::uint32_t from_triangle = kNoTriangle,
+                             std::uint32_t to_triangle = kNoTriangle) const;
 
-  /// Scene-relative offset used at ray ends: a small fraction of the bounding-box diagonal.
-  float epsilon() const;
+  /// The offset at a ray's end at point p (docs/solver.md, "The tracer's epsilon"): a fixed share (1e-5, about 84
+  /// float ulps) of the point's largest coordinate, and, when p lies on input triangle `triangle`, of that
+  /// triangle's coordinates seen along its normal (what Embree's float arithmetic can err by across its plane:
+  /// nothing for a plane along the axes, a huge tilted triangle's size near the origin). Local: a sky sphere of
+  /// radius 30000 no longer widens the offsets of unit-size objects at the origin.
+  float epsilon_at(glm::vec3 p, std::uint32_t triangle = kNoTriangle) const;
+  /// The largest epsilon_at() over a triangle with these corners lying on input triangle `triangle` (a leaf, a
+  /// node, or the input triangle itself): what insets inside it must exceed.
+  float epsilon_on(const glm::vec3 (&corner)[3], std::uint32_t triangle = kNoTriangle) const;
   std::uint32_t triangle_count() const;
 
  private:

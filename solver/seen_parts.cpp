@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
@@ -50,18 +51,19 @@ std::uint32_t parts_of(const SolverState& state, const WorkLink& w, std::vector<
 // ray along the panel's normal runs the board's length inside it and meets, at the far panel, the board's end
 // (a back) and that panel's inner face (a front) at the same distance, and Embree may report either. So a ray
 // whose first hit is a front also asks whether a back lies at that distance (RayTracer::back_at).
-bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n) {
+bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n, std::uint32_t triangle) {
   const glm::vec3 other = std::fabs(n.x) < 0.9f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
   const glm::vec3 t = glm::normalize(glm::cross(n, other));
-  const glm::vec3 o = p + geometry.tracer.epsilon() * n;
+  const glm::vec3 o = p + geometry.tracer.epsilon_at(p, triangle) * n;
   int backs = 0;
   for (const glm::vec3 d : {n, glm::normalize(n + t), glm::normalize(n - t)}) {
-    const Hit hit = geometry.tracer.intersect(o, d);
+    const Hit hit = geometry.tracer.intersect(o, d, std::numeric_limits<float>::infinity(), triangle);
     if (!hit.valid) continue;
     // A front at the first distance may hide a coincident back there (a book standing on a plinth: from inside
-    // the plinth a ray meets the plinth's top, a back, and the book's bottom, a front, at once): any back counts.
+    // the plinth a ray meets the plinth's top, a back, and the book's bottom, a front, at once): any back counts,
+    // within the epsilon at the hit (d is a unit vector, so t is a distance).
     backs += glm::dot(geometry.triangles[hit.triangle].normal, d) > 0.0f ||
-                     geometry.tracer.back_at(o, d, hit.t, geometry.tracer.epsilon())
+                     geometry.tracer.back_at(o, d, hit.t, geometry.tracer.epsilon_at(o + hit.t * d, hit.triangle))
                  ? 1
                  : 0;
   }
@@ -79,7 +81,7 @@ glm::vec3 probe_point(const Node& leaf, int k) {
 // halfway into the strip.
 void open_strips(const InputGeometry& geometry, const Node& leaf, OpenProbes& out) {
   const glm::vec3 g = (leaf.corner[0] + leaf.corner[1] + leaf.corner[2]) / 3.0f;
-  const float inset = 10.0f * geometry.tracer.epsilon();
+  const float inset = 10.0f * geometry.tracer.epsilon_on(leaf.corner, leaf.input_triangle);
   double area = 0.0;
   for (int e = 0; e < 3; ++e) {
     const glm::vec3 a = leaf.corner[e], edge = leaf.corner[(e + 1) % 3] - a;
@@ -94,11 +96,11 @@ void open_strips(const InputGeometry& geometry, const Node& leaf, OpenProbes& ou
       if (!(reach > 2.0f * inset)) continue;
       const glm::vec3 towards = (g - q) / reach;
       ++out.tested;
-      if (pressed(geometry, q + inset * towards, leaf.normal)) continue;
+      if (pressed(geometry, q + inset * towards, leaf.normal, leaf.input_triangle)) continue;
       float open = inset, shut = reach;
       for (int k = 0; k < kStripSteps; ++k, ++out.tested) {
         const float mid = 0.5f * (open + shut);
-        (pressed(geometry, q + mid * towards, leaf.normal) ? shut : open) = mid;
+        (pressed(geometry, q + mid * towards, leaf.normal, leaf.input_triangle) ? shut : open) = mid;
       }
       area += static_cast<double>(glm::length(edge) / kEdgeProbes) * open * glm::dot(towards, across);
       out.points.push_back(q + 0.5f * open * towards);
@@ -110,7 +112,8 @@ void open_strips(const InputGeometry& geometry, const Node& leaf, OpenProbes& ou
 OpenProbes open_probes(const InputGeometry& geometry, const Node& leaf) {
   OpenProbes out;
   for (int k = 0; k < kExposedProbes; ++k)
-    if (const glm::vec3 p = probe_point(leaf, k); !pressed(geometry, p, leaf.normal)) out.points.push_back(p);
+    if (const glm::vec3 p = probe_point(leaf, k); !pressed(geometry, p, leaf.normal, leaf.input_triangle))
+      out.points.push_back(p);
   out.tested = kExposedProbes;
   if (!out.points.empty()) {
     out.share = static_cast<float>(out.points.size()) / kExposedProbes;
@@ -121,7 +124,7 @@ OpenProbes open_probes(const InputGeometry& geometry, const Node& leaf) {
     const glm::vec2 u((k % kFineProbeColumns + 0.5f) / kFineProbeColumns,
                       (k / kFineProbeColumns + 0.5f) / kFineProbeColumns);
     const glm::vec3 p = numerics::point_on_triangle(u, leaf.corner[0], leaf.corner[1], leaf.corner[2]);
-    if (!pressed(geometry, p, leaf.normal)) out.points.push_back(p);
+    if (!pressed(geometry, p, leaf.normal, leaf.input_triangle)) out.points.push_back(p);
   }
   out.tested += kFine;
   if (!out.points.empty()) {

@@ -44,8 +44,9 @@ inline constexpr int kExposedProbes = 16;
 glm::vec3 probe_point(const Node& leaf, int k);
 
 /// True if point p of a surface with normal n lies pressed against another surface: two of three rays about n
-/// meet the back of a surface first (p is inside a closed object: the floor under a block).
-bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n);
+/// meet the back of a surface first (p is inside a closed object: the floor under a block). `triangle`: the input
+/// triangle p lies on, if known; the probe's offset is the tracer's epsilon there.
+bool pressed(const InputGeometry& geometry, glm::vec3 p, glm::vec3 n, std::uint32_t triangle = kNoTriangle);
 
 /// Columns of the finer grid of probes a leaf tries when every one of its kExposedProbes is pressed.
 inline constexpr int kFineProbeColumns = 8;

@@ -33,18 +33,21 @@ glm::vec3 on_triangle(const glm::vec3 (&c)[3], float u, float v) {
   return numerics::point_on_triangle({u, v}, c[0], c[1], c[2]);
 }
 
-// How far a sample point on triangle c is pulled towards its centroid, so that it lies a few epsilons inside every
-// edge. A segment to a point on an edge where another face meets the triangle (the inside of a box's wall at its
-// corner, seen from outside) crosses that face within the epsilon the tracer trims at the segment's ends, and so
-// passed through the wall: a lamp inside a closed box lit the floor outside.
+// How far a sample point on triangle c (lying on input triangle `triangle`) is pulled towards its centroid, so
+// that it lies a few epsilons inside every edge. A segment to a point on an edge where another face meets the
+// triangle (the inside of a box's wall at its corner, seen from outside) crosses that face within the epsilon the
+// tracer trims at the segment's ends, and so passed through the wall: a lamp inside a closed box lit the floor
+// outside. The epsilon is the tracer's largest over the triangle (epsilon_on), which bounds its trim at any point.
 struct Inset {
   glm::vec3 centre;
   float pull = 0.0f;
 
-  Inset(const SolverState& state, const glm::vec3 (&c)[3]) : centre((c[0] + c[1] + c[2]) / 3.0f) {
+  Inset(const SolverState& state, const glm::vec3 (&c)[3], std::uint32_t triangle)
+      : centre((c[0] + c[1] + c[2]) / 3.0f) {
     const float reach =
         std::max({glm::length(c[0] - centre), glm::length(c[1] - centre), glm::length(c[2] - centre)});
-    pull = reach > 0.0f ? std::clamp(16.0f * state.geometry.tracer.epsilon() / reach, 1e-4f, 0.05f) : 0.0f;
+    const float epsilon = state.geometry.tracer.epsilon_on(c, triangle);
+    pull = reach > 0.0f ? std::clamp(16.0f * epsilon / reach, 1e-4f, 0.05f) : 0.0f;
   }
   // A member's, with the pull computed once for it (MemberSample).
   explicit Inset(const MemberSample& m) : centre((m.p[0] + m.p[1] + m.p[2]) / 3.0f), pull(m.pull) {}
@@ -62,7 +65,7 @@ struct End {
   std::optional<Inset> inset;  ///< a surface end's
 
   End(const SolverState& state, NodeId id) : node(state.solution.nodes[id]) {
-    if (node.kind == NodeKind::surface) inset.emplace(state, node.corner);
+    if (node.kind == NodeKind::surface) inset.emplace(state, node.corner, node.input_triangle);
   }
 };
 
@@ -83,7 +86,7 @@ SurfacePoint sample_node(const SolverState& state, const End& end, float u, floa
   }
   const std::uint32_t triangle = state.solution.cluster_members[k];
   const InputTriangle& t = state.geometry.triangles[triangle];
-  return {Inset(state, t.p).point(t.p, rest, v), t.normal, triangle};
+  return {Inset(state, t.p, triangle).point(t.p, rest, v), t.normal, triangle};
 }
 
 // Latin-hypercube strata in the unit square: u stratified in order, v through a hashed permutation.
@@ -122,22 +125,26 @@ bool front_centroid(const glm::vec3 (&c)[3], glm::vec3 p, glm::vec3 n, glm::vec3
 struct Facet {
   glm::vec3 corner[3];
   glm::vec3 normal;
+  std::uint32_t triangle;  ///< the input triangle it lies on
 };
 
 // The end itself if it is a surface; for a cluster, the member input triangle that faces `toward` most.
 Facet facing_facet(const SolverState& state, NodeId id, glm::vec3 toward) {
   const Node& node = state.solution.nodes[id];
-  if (node.kind == NodeKind::surface) return {{node.corner[0], node.corner[1], node.corner[2]}, node.normal};
+  if (node.kind == NodeKind::surface)
+    return {{node.corner[0], node.corner[1], node.corner[2]}, node.normal, node.input_triangle};
   const InputTriangle* best = nullptr;
+  std::uint32_t best_index = kNoTriangle;
   float best_cos = -2.0f;
   for (std::uint32_t k = 0; k < node.member_count; ++k) {
-    const InputTriangle& t = state.geometry.triangles[state.solution.cluster_members[node.first_member + k]];
+    const std::uint32_t index = state.solution.cluster_members[node.first_member + k];
+    const InputTriangle& t = state.geometry.triangles[index];
     glm::vec3 d = toward - (t.p[0] + t.p[1] + t.p[2]) / 3.0f;
     float len = glm::length(d);
     float c = len > 0.0f ? glm::dot(t.normal, d) / len : -1.0f;
-    if (c > best_cos) best_cos = c, best = &t;
+    if (c > best_cos) best_cos = c, best = &t, best_index = index;
   }
-  return {{best->p[0], best->p[1], best->p[2]}, best->normal};
+  return {{best->p[0], best->p[1], best->p[2]}, best->normal, best_index};
 }
 
 // Two ends whose stratified pairs all miss each other's front can still exchange light through the parts that
@@ -155,7 +162,7 @@ bool fallback_pair(const SolverState& state, NodeId r, NodeId s, Segment& out) {
   if (!front_centroid(b.corner, a.corner[0], a.normal, y)) return false;
   const SurfacePoint px{x, a.normal}, py{y, b.normal};
   if (!faces(px, y) || !faces(py, x)) return false;
-  out = {x, y};
+  out = {x, y, a.triangle, b.triangle};
   return true;
 }
 
@@ -189,7 +196,7 @@ int facing_pairs(const SolverState& state, NodeId r, NodeId s, Segment* out, flo
     if (!faces(x, y.p) || !faces(y, x.p)) continue;
     weight[count] = kernel(x, y);
     if (sender_triangle) sender_triangle[count] = y.triangle;
-    out[count++] = {x.p, y.p};
+    out[count++] = {x.p, y.p, x.triangle, y.triangle};
   }
   // The fallback pair's sender point has no triangle recorded: open_sender_points reports none for it.
   if (count == 0 && fallback_pair(state, r, s, out[0])) weight[count++] = 1.0f;
@@ -206,7 +213,7 @@ void prepare_member_samples(SolverState& state) {
     MemberSample& m = state.member_samples[k];
     std::copy(t.p, t.p + 3, m.p);
     m.normal = t.normal;
-    m.pull = Inset(state, t.p).pull;
+    m.pull = Inset(state, t.p, members[k]).pull;
     m.triangle = members[k];
   });
 }
@@ -281,7 +288,8 @@ BlockerEstimate nearest_blocker(const SolverState& state, NodeId r, NodeId s, co
   for (int i = 0; i < count; ++i) {
     if (known && !(*blocked >> i & 1u)) continue;
     // The segment runs receiver -> sender; the tracer starts at its `to` end, so pass the sender as `from`.
-    Hit hit = state.geometry.tracer.nearest_blocker_to_end(segments[i].to, segments[i].from);
+    Hit hit = state.geometry.tracer.nearest_blocker_to_end(segments[i].to, segments[i].from, segments[i].to_triangle,
+                                                           segments[i].from_triangle);
     ++e.rays;
     if (!hit.valid) continue;
     glm::vec3 d = segments[i].to - segments[i].from;

@@ -116,7 +116,7 @@ SenderSampler::Sample SenderSampler::sample(solver::NodeId s, const ScrambledSob
 
 void SenderSampler::add_shadow_ray(glm::vec3 y, float weight, float seen_Y, const ReceiverPoint& r,
                                    SamplerScratch& scratch) const {
-  glm::vec3 from = r.x + tracer_.epsilon() * r.n;
+  glm::vec3 from = r.x + tracer_.epsilon_at(r.x) * r.n;
   scratch.segments.push_back({from, from + kShadowLength * (y - from)});
   scratch.weights.push_back(weight);
   scratch.seen_Y.push_back(seen_Y);

@@ -85,6 +85,11 @@ std::string kind_of(const solver::Solution& sol, const solver::Link& l, const No
 }
 
 
+// The tracer's epsilon over a surface node (its largest at the node's corners): the probes' offset along n.
+float epsilon_of(const solver::InputGeometry& geometry, const Node& n) {
+  return geometry.tracer.epsilon_on(n.corner, n.input_triangle);
+}
+
 void print_node(const char* what, const Node& n) {
   std::printf("      %s: (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f) n (%.3f %.3f %.3f)\n", what, n.corner[0].x,
               n.corner[0].y, n.corner[0].z, n.corner[1].x, n.corner[1].y, n.corner[1].z, n.corner[2].x, n.corner[2].y,
@@ -105,7 +110,7 @@ void dump_leaf(const solver::InputGeometry& geometry, const Owner& owner, NodeId
                   sn.centroid.x, sn.centroid.y, sn.centroid.z, sn.radius, l.F, l.Fmin, l.Fmax, l.V,
                   l.partial ? " partial" : "");
     }
-  const float eps = geometry.tracer.epsilon();
+  const float eps = epsilon_of(geometry, n);
   Stream rng(777, numerics::kGoldenGamma, 1);
   int covered = 0, uncovered = 0;
   for (int q = 0; q < 64; ++q) {
@@ -212,7 +217,6 @@ int main(int argc, char** argv) {
   std::map<std::string, Tally> tallies;
   struct Worst { double deficit; NodeId r; solver::Link link; };
   std::vector<Worst> worst;
-  const float eps = geometry.tracer.epsilon();
   Stream rng(12345, numerics::kGoldenGamma, 1);
   for (NodeId r = 0; r < sol.nodes.size(); ++r) {
     const Node& rn = sol.nodes[r];
@@ -232,11 +236,11 @@ int main(int argc, char** argv) {
       if (a + b > 1) a = 1 - a, b = 1 - b;
       glm::vec3 x = rn.corner[0] + a * (rn.corner[1] - rn.corner[0]) + b * (rn.corner[2] - rn.corner[0]);
       glm::vec3 d = numerics::cosine_direction(n, rng.uniform2());
-      solver::Hit hit = geometry.tracer.intersect(x + eps * n, d);
+      solver::Hit hit = geometry.tracer.intersect(x + epsilon_of(geometry, rn) * n, d);
       if (!hit.valid) continue;
       const solver::InputTriangle& tri = geometry.triangles[hit.triangle];
       if (glm::dot(tri.normal, d) > 0) continue;  // a back face: it sends nothing
-      glm::vec3 p = x + eps * n + hit.t * d;
+      glm::vec3 p = x + epsilon_of(geometry, rn) * n + hit.t * d;
       NodeId leaf = leaf_at(sol, hit.triangle, p);
       double Yhit = leaf == solver::kNoNode ? 0.0 : numerics::luminance(sol.nodes[leaf].B);
       for (std::size_t l = 0; l < links.size(); ++l)
@@ -301,8 +305,8 @@ int main(int argc, char** argv) {
     if (!(exact > 0)) continue;
     // A face pressed against another (a board's bottom on the floor) exchanges nothing and is never seen: a ray
     // along its normal leaves the closed room or meets a back face at once.
-    solver::Hit probe = geometry.tracer.intersect(n.centroid + eps * n.normal, n.normal);
-    if (!probe.valid || probe.t < 10 * eps ||
+    solver::Hit probe = geometry.tracer.intersect(n.centroid + epsilon_of(geometry, n) * n.normal, n.normal);
+    if (!probe.valid || probe.t < 10 * epsilon_of(geometry, n) ||
         glm::dot(geometry.triangles[probe.triangle].normal, n.normal) > 0)
       continue;
     leaves.push_back({Y / exact, n.area});
@@ -376,9 +380,9 @@ int main(int argc, char** argv) {
         if (a + b > 1) a = 1 - a, b = 1 - b;
         glm::vec3 x = n.corner[0] + a * (n.corner[1] - n.corner[0]) + b * (n.corner[2] - n.corner[0]);
         glm::vec3 d = numerics::cosine_direction(n.normal, rng.uniform2());
-        solver::Hit hit = geometry.tracer.intersect(x + eps * n.normal, d);
+        solver::Hit hit = geometry.tracer.intersect(x + epsilon_of(geometry, n) * n.normal, d);
         if (!hit.valid || glm::dot(geometry.triangles[hit.triangle].normal, d) > 0) continue;
-        NodeId leaf = leaf_at(sol, hit.triangle, x + eps * n.normal + hit.t * d);
+        NodeId leaf = leaf_at(sol, hit.triangle, x + epsilon_of(geometry, n) * n.normal + hit.t * d);
         if (leaf != solver::kNoNode) sum += sol.nodes[leaf].B.y;
       }
       const double H_true = sum / n_rays, H = (n.B.y - n.Be.y) / n.rho.y;
@@ -426,7 +430,7 @@ int main(int argc, char** argv) {
             float a = (i + 0.5f) / 8, b = (j + 0.5f) / 8;
             if (a + b > 1) a = 1 - a, b = 1 - b;
             glm::vec3 x = n.corner[0] + a * (n.corner[1] - n.corner[0]) + b * (n.corner[2] - n.corner[0]);
-            solver::Hit h = geometry.tracer.intersect(x + eps * n.normal, n.normal);
+            solver::Hit h = geometry.tracer.intersect(x + epsilon_of(geometry, n) * n.normal, n.normal);
             if (h.valid && glm::dot(geometry.triangles[h.triangle].normal, n.normal) > 0) continue;
             ++open;
           }

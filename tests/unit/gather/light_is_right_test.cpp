@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -100,10 +101,10 @@ TEST(LightIsRight, FurnishedFurnaceSolutionBalancesItsEnergy) {
   // Faces pressed against another (a book's bottom on the board) exchange nothing and are never seen: a ray
   // along their normal meets a back face or leaves the room at once, and they are left out.
   const Solved& s = furnished();
-  const float eps = s.geometry.tracer.epsilon();
   double got = 0.0, exact = 0.0;
   for (const solver::Node& n : s.solution.nodes) {
     if (n.kind != solver::NodeKind::surface || !n.is_leaf()) continue;
+    const float eps = s.geometry.tracer.epsilon_on(n.corner, n.input_triangle);
     solver::Hit probe = s.geometry.tracer.intersect(n.centroid + eps * n.normal, n.normal);
     if (!probe.valid || probe.t < 10 * eps || glm::dot(s.geometry.triangles[probe.triangle].normal, n.normal) > 0)
       continue;
@@ -123,7 +124,6 @@ TEST(LightIsRight, TheCeilingAboveAReflectingLampReceivesWhatItSees) {
   // B of the leaf it meets.
   const Solved s = solve_file("lit-room.scene");
   const solver::Solution& sol = s.solution;
-  const float eps = s.geometry.tracer.epsilon();
   numerics::CounterStream stream(2024, numerics::kGoldenGamma, 1);
   double H = 0.0, seen = 0.0;
   int leaves = 0;
@@ -131,6 +131,7 @@ TEST(LightIsRight, TheCeilingAboveAReflectingLampReceivesWhatItSees) {
     if (n.kind != solver::NodeKind::surface || !n.is_leaf() || n.normal.y > -0.9f || n.centroid.y < 2.69f) continue;
     if (std::fabs(n.centroid.x) > 0.25f || n.centroid.z < 0.6f || n.centroid.z > 1.6f) continue;
     constexpr int kRays = 256;
+    const float eps = s.geometry.tracer.epsilon_on(n.corner, n.input_triangle);
     double sum = 0.0;
     for (int k = 0; k < kRays; ++k) {
       const glm::vec3 x = numerics::point_on_triangle(stream.uniform2(), n.corner[0], n.corner[1], n.corner[2]) +
@@ -201,6 +202,41 @@ TEST(LightIsRight, DoubleSidedPartitionKeepsTheUnlitSideBlack) {
     const double bright = mean_luminance(render_with(s, method, &turned));
     EXPECT_GT(bright, 0.1) << scene::to_string(method);
     EXPECT_LT(dark, 1e-3 * bright) << scene::to_string(method);
+  }
+}
+
+// Area-weighted mean luminance of the leaves' B per named mesh.
+std::map<std::string, double> mean_B_by_mesh(const Solved& s) {
+  std::map<std::string, double> area, sum;
+  for (const solver::Node& n : s.solution.nodes) {
+    if (n.kind != solver::NodeKind::surface || !n.is_leaf()) continue;
+    const std::string& name = s.scene.meshes[s.geometry.triangles[n.input_triangle].mesh].name;
+    area[name] += n.area;
+    sum[name] += n.area * numerics::luminance(n.B);
+  }
+  for (auto& [name, a] : area) sum[name] /= a;
+  return sum;
+}
+
+TEST(LightIsRight, AHugeSkySphereLeavesTheSmallSetAlone) {
+  // Issue 13: a POV-Ray-sized sky sphere (radius 30000) round a set of unit-size boxes under a lamp. The sphere
+  // faces out, so the set sees only its back and the light is the same; but the tracer's epsilon was 1e-5 of the
+  // scene's diagonal (0.6 here), and every offset (trims, probes, gather origins) swallowed the objects. Now the
+  // epsilon is local (docs/solver.md, "The tracer's epsilon"). Each object's mean B, and the images of three
+  // methods, within 3% of the set alone. Measured before the fix: see the commit; after: within 1%.
+  const Solved alone = solve_file("small-set.scene");
+  const Solved sky = solve_file("small-set-sky.scene");
+  const std::map<std::string, double> want = mean_B_by_mesh(alone), got = mean_B_by_mesh(sky);
+  for (const char* name : {"floor", "back wall", "left wall", "right wall", "left box", "right box"}) {
+    ASSERT_TRUE(want.count(name) && got.count(name)) << name;
+    EXPECT_GT(want.at(name), 0.05) << name;
+    EXPECT_NEAR(got.at(name) / want.at(name), 1.0, 0.03) << name << ": " << got.at(name) << " against " << want.at(name);
+  }
+  for (scene::GatherMethod method : {scene::GatherMethod::radiosity, scene::GatherMethod::brute,
+                                     scene::GatherMethod::path}) {
+    const double a = mean_luminance(render_with(alone, method)), b = mean_luminance(render_with(sky, method));
+    EXPECT_GT(a, 0.05) << scene::to_string(method);
+    EXPECT_NEAR(b / a, 1.0, 0.03) << scene::to_string(method) << ": " << b << " against " << a;
   }
 }
 

@@ -1,8 +1,11 @@
 // The Embree-backed tracer: nearest hits with barycentrics, segment occlusion trimmed at both ends, batches.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "solver/ray_tracer.h"
 
@@ -66,6 +69,53 @@ TEST(RayTracer, NearestBlockerToTheEnd) {
   ASSERT_TRUE(hit.valid);
   glm::vec3 p = floor_point + hit.t * (light - floor_point);
   EXPECT_NEAR(p.z, 1.0f, 1e-4f);
+}
+
+TEST(RayTracer, TheEpsilonIsLocalToThePoint) {
+  // Issue 13: a sky sphere of radius 30000 made the scene's epsilon 0.6, the size of the objects. Now the offset
+  // at a point scales with its coordinates, not with the scene: the floor and blocker with a huge square far away.
+  std::vector<glm::vec3> corners = floor_and_blocker();
+  for (glm::vec3 p : {glm::vec3(-3e4f, -3e4f, 5e3f), glm::vec3(3e4f, -3e4f, 5e3f), glm::vec3(3e4f, 3e4f, 5e3f)})
+    corners.push_back(p);
+  RayTracer tracer(corners);
+  EXPECT_LT(tracer.epsilon_at({0.5f, 0.5f, 1.0f}), 1e-4f);
+  EXPECT_GT(tracer.epsilon_at({3e4f, 0.0f, 0.0f}), 1e-2f);  // 84 float ulps or so there
+  EXPECT_LT(tracer.epsilon_at({0.5f, 0.5f, 0.0f}, 0), 1e-4f);  // a plane along the axes is exact
+  // A segment from the floor to a point 1 mm above the blocker is blocked; so is one whose end is 1 mm past it.
+  EXPECT_TRUE(tracer.occluded({0.5f, 0.5f, 0.0f}, {0.5f, 0.5f, 1.001f}, 0));
+  EXPECT_TRUE(tracer.occluded({0.5f, 0.5f, 0.999f}, {0.5f, 0.5f, 1.001f}));
+  // A ray 1 mm under the blocker meets it.
+  const Hit hit = tracer.intersect({0.5f, 0.5f, 0.999f}, {0, 0, 1});
+  ASSERT_TRUE(hit.valid);
+  EXPECT_GE(hit.triangle, 2u);
+  EXPECT_NEAR(hit.t, 0.001f, 1e-5f);
+  // Leaving a surface, a ray never meets that surface again: from points on the floor (with
+  // the triangle it lies on), rays in many directions into the upper half space.
+  for (int i = 0; i < 200; ++i) {
+    const float a = (i % 20 + 0.5f) / 20.0f, b = (i / 20 + 0.5f) / 10.0f;
+    const glm::vec3 d(std::cos(6.2832f * a) * b, std::sin(6.2832f * a) * b, 1.0f);
+    const glm::vec3 p(0.05f + 0.9f * a, 0.1f + 0.8f * b, 0.0f);
+    const Hit up = tracer.intersect(p, d, 0.5f, p.x > p.y ? 0u : 1u);
+    EXPECT_FALSE(up.valid && up.triangle < 2u) << i;
+  }
+}
+
+TEST(RayTracer, ATiltedHugeTriangleWidensTheEpsilonOnItOnly) {
+  // Near the origin a tilted triangle 60000 across is known to float precision of its corners' size only:
+  // points on it get an epsilon of that size (a ray leaving it does not meet it again), other points do not.
+  const std::vector<glm::vec3> corners = {{-3e4f, -3e4f, -3e4f}, {3e4f, -3e4f, 3e4f}, {0.0f, 3e4f, 0.0f},
+                                          {0, 0, 1}, {1, 0, 1}, {1, 1, 1}};
+  RayTracer tracer(corners);
+  EXPECT_GT(tracer.epsilon_at({0.0f, 0.0f, 0.0f}, 0), 1e-2f);
+  EXPECT_LT(tracer.epsilon_at({0.0f, 0.0f, 0.0f}, 1), 1e-4f);
+  EXPECT_LT(tracer.epsilon_at({0.0f, 0.0f, 0.0f}), 1e-4f);
+  const glm::vec3 n = glm::normalize(glm::cross(corners[1] - corners[0], corners[2] - corners[0]));
+  for (int i = 0; i < 100; ++i) {
+    const glm::vec3 p(0.013f * i - 0.6f, 0.0f, 0.013f * i - 0.6f);  // on the plane x = z through the origin
+    const glm::vec3 d = glm::normalize(n + glm::vec3(0.01f * (i % 7), 0.01f * (i % 5), 0.0f));
+    const Hit again = tracer.intersect(p, d, 10.0f, 0);
+    EXPECT_FALSE(again.valid && again.triangle == 0u) << i;
+  }
 }
 
 TEST(RayTracer, BackAtFindsABackCoincidentWithTheReportedFront) {
