@@ -49,7 +49,7 @@ Node surface_root(const InputTriangle& t, std::uint32_t index, NodeId parent) {
 constexpr std::size_t kParallelRange = 4096;
 
 // A range whose largest member is this many times its smallest tries a split by size (split_point).
-constexpr float kSizeSpread = 100.0f;
+constexpr float kSizeSpread = 1000.0f;
 // The split by size is taken when it costs less than this share of the median split (spread_cost).
 constexpr double kSizeSplitGain = 0.25;
 
