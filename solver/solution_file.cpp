@@ -46,8 +46,9 @@ std::uint64_t material_hash(const InputGeometry& g) {
 // The solver's revision: raised whenever a change to the solver changes the numbers it computes for the same
 // scene and settings, so that a solution file or cache entry of an older thrifty is refused (as solved from other
 // radiosity settings) instead of being taken for today's. 1: the closure's lights told by emission too (a448fef).
-// 2: the closure counts the lights' view on both sides.
-constexpr std::uint64_t kSolverRevision = 2;
+// 2: the closure counts the lights' view on both sides. 3: the tracer's epsilon local to the point, clusters split
+// by size where triangle sizes differ 1000-fold (docs/solver.md, "The tracer's epsilon").
+constexpr std::uint64_t kSolverRevision = 3;
 
 std::uint64_t radiosity_hash(const scene::RadiositySettings& s, std::uint64_t seed) {
   Hasher h;
