@@ -518,7 +518,10 @@ ObjectRef read_object(Evaluator& ev, const Item& word, const Item& block) {
     ev.report(scene::Severity::warning, *word.node, word.context, std::move(warning));
   ev.spend_triangles(result.triangles.indices.size() / 3, word);
   auto object = std::make_shared<ObjectValue>();
-  object->meshes.push_back({std::move(result.triangles), nullptr, false, {}, ev.location(word), shape == "plane",
+  // A POV-Ray plane's surface reflects on both sides, as every POV-Ray surface does; seen from behind, a
+  // front-only one was black (txtrmap.pov's back wall). In CSG it is a half-space's face and one-sided again.
+  const bool two_sided_plane = shape == "plane";
+  object->meshes.push_back({std::move(result.triangles), nullptr, two_sided_plane, {}, ev.location(word), shape == "plane",
                             shape == "sphere" && ev.pov_file && !options.subdivisions_given});
   if ((shape == "cylinder" || shape == "cone") && ev.pov_file && !options.segments_given)
     object->meshes.back().remake = std::make_shared<const std::function<ShapeResult(int)>>([make, options](int n) {

@@ -91,6 +91,7 @@ std::vector<PendingMesh> meshes_of(const CsgResult& result, const std::vector<Pe
     if (added) {
       out = inputs[tag];
       out.triangles = {};
+      if (out.plane) out.double_sided = false;  // a half-space's face, on a closed solid
       out.plane = false;
       out.pov_sphere = false;
       out.remake = nullptr;

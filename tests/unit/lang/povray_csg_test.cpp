@@ -78,6 +78,7 @@ TEST(PovCsg, PlaneIsAHalfSpace) {
   for (const glm::vec3& p : dome->positions) EXPECT_LE(p.y, 1e-5f);
   for (const glm::vec3& p : cut->positions) EXPECT_NEAR(p.y, 0.0f, 1e-5f);
   EXPECT_NEAR(area_of(*cut), std::acos(-1.0), 0.05);
+  EXPECT_FALSE(cut->double_sided);  // a face of the closed half sphere, not a two-sided plane
 }
 
 // An intersection of planes only is the polyhedron they bound (POV-Ray's regular solids): six planes, a cube.

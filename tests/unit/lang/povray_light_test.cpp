@@ -120,7 +120,7 @@ TEST(PovLights, UnknownKeyword) {
 }
 
 // A plane is a square facing along its normal, through normalize(n) * d, centred under the scene and 20 scene
-// radii across each way; its appearance and transforms apply.
+// radii across each way; its appearance and transforms apply. It reflects on both sides, as POV-Ray's surfaces do.
 TEST(PovPlanes, SquareWellBeyondTheScene) {
   ParseResult r = parse("light_source { <0, 5, 0> rgb 1 }\nbox { <-1, 0, -1> <1, 2, 1> }\n"
                         "plane { <0, 2, 0>, -1 pigment { rgb 0.5 } translate <0, 0.5, 0> }\n");
@@ -135,6 +135,7 @@ TEST(PovPlanes, SquareWellBeyondTheScene) {
   for (const glm::vec3& p : plane.positions) extent = std::max(extent, std::abs(p.x));
   EXPECT_GT(extent, 100.0f);  // the box, camera and light span about 11 units
   EXPECT_NEAR(r.scene.materials[plane.material].diffuse.x, 0.3f, 1e-6f);
+  EXPECT_TRUE(plane.double_sided);
 }
 
 }  // namespace
