@@ -47,7 +47,7 @@ inline constexpr float kLightShare = 0.75f;
 inline constexpr float kLightBrightness = 2.0f;
 
 /// Traces every reflecting leaf's closure rays from its unpressed probes (pressed() in seen_parts.h; a finer grid of
-/// them for a leaf whose exposed share is 0), with the lights decided from the current B: fills `light`, `filled`,
+/// them for a leaf whose exposed share is 0), with the lights decided from the current B: fills `light`, `filled`, `filled_reflecting`,
 /// `offsets`, `met`, `rays`; `deficit` stays empty until set_deficits().
 Closure trace_closure(const SolverState& state);
 
