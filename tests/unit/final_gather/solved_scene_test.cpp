@@ -137,15 +137,20 @@ TEST(SolvedScene, ContinuousAcrossSharedEdgesOfTheLeafMesh) {
   EXPECT_GT(checked, 50);
 }
 
-TEST(SolvedScene, ShaftsTestedByGroupsGiveEachTrianglesOwnAnswer) {
-  // push_links_to_leaves tests the shafts of the triangles under one grandparent, then under one parent, together
-  // first (leaf_links.cpp, group_shaft_occupied): every link must get the answer the triangle's own test gives.
-  // Thin strips just above the floor cast shadows narrower than its triangles, so both answers occur.
+// The shadow scene with four thin strips 3 cm above the floor: shadows narrower than the floor's triangles.
+scene::Scene strips_scene() {
   scene::Scene sc = shadow_scene();
   for (int k = 0; k < 4; ++k)
     add_quad(add_mesh(sc, glm::vec3(0.5f), glm::vec3(0)), {-0.8f + 0.4f * k, -0.6f, 0.03f}, {0.02f, 0, 0},
              {0, 1.2f, 0}, {0, 0, 1});
-  Solved s = solve_scene(sc);
+  return sc;
+}
+
+TEST(SolvedScene, ShaftsTestedByGroupsGiveEachTrianglesOwnAnswer) {
+  // push_links_to_leaves tests the shafts of the triangles under one grandparent, then under one parent, together
+  // first (leaf_links.cpp, group_shaft_occupied): every link must get the answer the triangle's own test gives.
+  // Thin strips just above the floor cast shadows narrower than its triangles, so both answers occur.
+  Solved s = solve_scene(strips_scene());
   const solver::Solution& sol = s.solution;
   std::vector<std::uint32_t> all(sol.leaf_mesh.triangle_count());
   for (std::uint32_t t = 0; t < all.size(); ++t) all[t] = t;
@@ -187,11 +192,7 @@ TEST(SolvedScene, ListsWithoutTheVertexPassSkipBoundsAndShaftsAndTheOthersStayTh
   // shaft flags, so the others get lists without them, and their triangles skip the shaft tests unless a full
   // vertex lies around them. A full vertex's list must be the one made with every vertex full, bit for bit; a
   // vertex that is not full keeps its senders and sample numbers but has no variations and no shaft flags.
-  scene::Scene sc = shadow_scene();
-  for (int k = 0; k < 4; ++k)
-    add_quad(add_mesh(sc, glm::vec3(0.5f), glm::vec3(0)), {-0.8f + 0.4f * k, -0.6f, 0.03f}, {0.02f, 0, 0},
-             {0, 1.2f, 0}, {0, 0, 1});
-  Solved s = solve_scene(sc);
+  Solved s = solve_scene(strips_scene());
   const solver::Solution& sol = s.solution;
   const VertexAdjacency adjacency = build_vertex_adjacency(sol.leaf_mesh);
   std::vector<std::uint32_t> listed(adjacency.vertex_count());

@@ -11,6 +11,7 @@
 
 #include "gather/image/compare.h"
 #include "gather/render.h"
+#include "tests/unit/gather/image_mean.h"
 #include "lang/numerics/counter_stream.h"
 #include "lang/numerics/hash.h"
 #include "lang/numerics/luminance.h"
@@ -37,12 +38,6 @@ Image render_with(const Solved& s, scene::GatherMethod method, const scene::Scen
   RenderOutput out = render(request, stats, scene::silent_progress());
   EXPECT_TRUE(out.error.empty()) << out.error;
   return out.image;
-}
-
-double mean_luminance(const Image& image) {
-  double sum = 0.0;
-  for (const glm::vec3& p : image.pixels) sum += numerics::luminance(p);
-  return image.pixels.empty() ? 0.0 : sum / static_cast<double>(image.pixels.size());
 }
 
 const Solved& furnished() {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "gather/render.h"
+#include "tests/unit/gather/image_mean.h"
 #include "lang/numerics/luminance.h"
 #include "lang/parse.h"
 #include "solver/input_geometry.h"
@@ -51,12 +52,6 @@ Image render_text(const std::string& text, const std::string& name, scene::Gathe
   RenderOutput out = render(request, stats, scene::silent_progress());
   EXPECT_TRUE(out.error.empty()) << out.error;
   return out.image;
-}
-
-double mean_luminance(const Image& image) {
-  double sum = 0.0;
-  for (const glm::vec3& p : image.pixels) sum += numerics::luminance(p);
-  return image.pixels.empty() ? 0.0 : sum / static_cast<double>(image.pixels.size());
 }
 
 TEST(PovRender, NoShadowLightPatchLetsItsLightThrough) {
